@@ -1,0 +1,272 @@
+//! The graph file as written: a serde mirror of the RON schema, version 1.
+//!
+//! Nothing here is validated beyond RON syntax and field names; `compile` resolves names,
+//! evaluates expressions and reports every semantic error with its source position.
+
+use serde::{de, Deserialize, Deserializer};
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// The schema version this crate reads.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// One graph file (`graphs/*.ron`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraphFile {
+    /// Must equal [`SCHEMA_VERSION`].
+    pub version: u32,
+    /// Named parameters with their default values (numbers, booleans or expressions).
+    #[serde(default)]
+    pub params: BTreeMap<String, Expr>,
+    /// wgpu feature names (snake case, e.g. `"float32_filterable"`) the graph needs.
+    #[serde(default)]
+    pub features: Vec<String>,
+    /// Uniform blocks the host registers by name (plain `bytemuck` structs).
+    #[serde(default)]
+    pub uniforms: Vec<String>,
+    /// Texture declarations.
+    #[serde(default)]
+    pub textures: Vec<TextureDecl>,
+    /// Buffer declarations.
+    #[serde(default)]
+    pub buffers: Vec<BufferDecl>,
+    /// Resources the host provides (back buffer, depth, shadow map, ...).
+    #[serde(default)]
+    pub imports: Vec<String>,
+    /// Resources the graph hands back; culling keeps exactly what these depend on.
+    #[serde(default)]
+    pub exports: Vec<String>,
+    /// Other graph files included as subgraphs.
+    #[serde(default)]
+    pub subgraphs: Vec<SubgraphDecl>,
+    /// Passes in declaration order (declaration order breaks ordering ties).
+    #[serde(default)]
+    pub passes: Vec<PassDecl>,
+}
+
+/// An arithmetic expression over parameters, written as a RON string, number or boolean.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expr(pub String);
+
+impl<'de> Deserialize<'de> for Expr {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl de::Visitor<'_> for V {
+            type Value = Expr;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an expression: a string, a number or a boolean")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Expr, E> {
+                Ok(Expr(v.to_owned()))
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Expr, E> {
+                Ok(Expr(v.to_string()))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Expr, E> {
+                Ok(Expr(v.to_string()))
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Expr, E> {
+                Ok(Expr(format!("{v:?}")))
+            }
+            fn visit_bool<E: de::Error>(self, v: bool) -> Result<Expr, E> {
+                Ok(Expr(if v { "1" } else { "0" }.to_owned()))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+impl Expr {
+    /// The constant `1`, the default of optional extents and counts.
+    pub fn one() -> Self {
+        Expr("1".to_owned())
+    }
+    /// The constant `0`.
+    pub fn zero() -> Self {
+        Expr("0".to_owned())
+    }
+}
+
+/// Texture dimensionality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+pub enum Dimension {
+    /// 2D texture, optionally with array layers.
+    #[default]
+    D2,
+    /// 3D texture.
+    D3,
+}
+
+/// A texture resource.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TextureDecl {
+    /// Unique name; WGSL globals with this name bind to it.
+    pub name: String,
+    /// wgpu format name as wgpu-types spells it (`"rgba16float"`, `"depth32float"`, ...).
+    pub format: String,
+    /// Width in texels.
+    pub width: Expr,
+    /// Height in texels.
+    #[serde(default = "Expr::one")]
+    pub height: Expr,
+    /// Depth in texels (3D only).
+    #[serde(default = "Expr::one")]
+    pub depth: Expr,
+    /// Array layers (2D only).
+    #[serde(default = "Expr::one")]
+    pub layers: Expr,
+    /// Mip level count.
+    #[serde(default = "Expr::one")]
+    pub mips: Expr,
+    /// 2D or 3D.
+    #[serde(default)]
+    pub dimension: Dimension,
+    /// Kept from one frame to the next: never aliased.
+    #[serde(default)]
+    pub history: bool,
+}
+
+/// A buffer resource.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BufferDecl {
+    /// Unique name; WGSL globals with this name bind to it.
+    pub name: String,
+    /// Size in bytes.
+    pub size: Expr,
+    /// Kept from one frame to the next: never aliased.
+    #[serde(default)]
+    pub history: bool,
+}
+
+/// Another graph file included as a subgraph; its names are prefixed with `name/`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SubgraphDecl {
+    /// Prefix of every resource and pass of the subgraph.
+    pub name: String,
+    /// Path of the included graph file, relative to the including file.
+    pub file: String,
+    /// Parameter overrides, evaluated in the including graph's scope.
+    #[serde(default)]
+    pub params: BTreeMap<String, Expr>,
+    /// Child import name -> resource of the including graph that feeds it.
+    #[serde(default)]
+    pub imports: BTreeMap<String, String>,
+    /// Child export name -> the name it takes in the including graph.
+    #[serde(default)]
+    pub exports: BTreeMap<String, String>,
+}
+
+/// One pass.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PassDecl {
+    /// Unique name, used as the debug label.
+    pub name: String,
+    /// What the pass records.
+    pub kind: PassKindDecl,
+    /// WGSL file relative to the shader root (`shaders/`); not used by `Copy`.
+    #[serde(default)]
+    pub shader: Option<String>,
+    /// Compute or fragment entry point.
+    #[serde(default)]
+    pub entry: Option<String>,
+    /// Vertex entry point of a `Render` pass (`Fullscreen` draws a built-in triangle).
+    #[serde(default)]
+    pub vertex_entry: Option<String>,
+    /// Typed accesses to resources and uniform blocks.
+    #[serde(default)]
+    pub uses: Vec<UseDecl>,
+    /// The pass exists only where this expression is non-zero (graph variants in one file).
+    #[serde(default)]
+    pub enabled_if: Option<Expr>,
+}
+
+/// Pass kinds.
+#[derive(Debug, Clone, Deserialize)]
+pub enum PassKindDecl {
+    /// A compute dispatch.
+    Compute {
+        /// Workgroup counts, thread counts or an indirect argument buffer.
+        dispatch: DispatchDecl,
+    },
+    /// One full-screen triangle over the colour/depth attachments.
+    Fullscreen,
+    /// A general draw with a vertex and a fragment entry point.
+    Render {
+        /// Vertex count.
+        vertices: Expr,
+        /// Instance count.
+        #[serde(default = "Expr::one")]
+        instances: Expr,
+    },
+    /// A whole-resource copy.
+    Copy {
+        /// Source resource.
+        from: String,
+        /// Destination resource.
+        to: String,
+    },
+}
+
+/// How many workgroups a compute pass runs.
+#[derive(Debug, Clone, Deserialize)]
+pub enum DispatchDecl {
+    /// Workgroup counts.
+    Groups(Expr, Expr, Expr),
+    /// Thread counts, divided (rounding up) by the entry point's reflected workgroup size.
+    Threads(Expr, Expr, Expr),
+    /// Arguments read from a buffer at a byte offset.
+    Indirect(String, Expr),
+}
+
+/// How a colour attachment starts.
+#[derive(Debug, Clone, Deserialize)]
+pub enum ColorLoad {
+    /// Keep previous contents.
+    Load,
+    /// Clear to RGBA.
+    Clear(f64, f64, f64, f64),
+}
+
+/// How a depth attachment starts.
+#[derive(Debug, Clone, Deserialize)]
+pub enum DepthLoad {
+    /// Keep previous contents.
+    Load,
+    /// Clear to a depth value.
+    Clear(f64),
+}
+
+/// Whether a depth attachment is written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+pub enum DepthWrite {
+    /// Depth test only.
+    ReadOnly,
+    /// Depth test and write.
+    ReadWrite,
+}
+
+/// A typed access of a pass to a resource or uniform block.
+#[derive(Debug, Clone, Deserialize)]
+pub enum UseDecl {
+    /// Texture read through `textureLoad` / comparison or non-filtering sampling.
+    Sampled(String),
+    /// Texture read through a filtering sampler (needs a filterable format).
+    Filtered(String),
+    /// Read-only storage texture or buffer.
+    StorageRead(String),
+    /// Write-only storage texture or buffer.
+    StorageWrite(String),
+    /// Read-write storage texture or buffer.
+    StorageReadWrite(String),
+    /// Colour attachment.
+    Color(String, ColorLoad),
+    /// Depth-stencil attachment.
+    Depth(String, DepthLoad, DepthWrite),
+    /// Uniform block registered by the host under this name.
+    Uniform(String),
+}

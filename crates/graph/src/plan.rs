@@ -1,0 +1,346 @@
+//! The compiled plan: plain data the executor realises, indexed by newtype ids.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+pub use wgpu_types::{BufferUsages, Features, TextureDimension, TextureFormat, TextureUsages};
+
+/// Index into [`Plan::resources`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct ResourceId(pub u32);
+
+/// Declaration index of a pass (after subgraph flattening), stable across culling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct PassId(pub u32);
+
+/// Where something was written: file, 1-based line and column.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Location {
+    /// Graph file path as given to the loader.
+    pub file: PathBuf,
+    /// 1-based line.
+    pub line: u32,
+    /// 1-based column.
+    pub column: u32,
+}
+
+/// Everything the executor needs to allocate and record one frame.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// Final parameter values after defaults, profile and overrides.
+    pub params: BTreeMap<String, f64>,
+    /// wgpu features the graph declared (and so the device must have).
+    pub features: Features,
+    /// Uniform block names used by live passes.
+    pub uniforms: Vec<String>,
+    /// Every declared resource after flattening; culled-only ones have no lifetime.
+    pub resources: Vec<Resource>,
+    /// Live passes in execution order.
+    pub passes: Vec<Pass>,
+    /// Passes removed by culling or by a false `enabled_if`, with the reason.
+    pub culled: Vec<CulledPass>,
+    /// Physical textures; several virtual textures may share one.
+    pub texture_slots: Vec<TextureSlot>,
+    /// The one buffer arena transient buffers are sub-allocated from.
+    pub arena: Arena,
+    /// Byte figures.
+    pub memory: MemoryReport,
+}
+
+/// Who owns a resource's memory and whether it may be aliased.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// Lives between its first and last use inside the frame; may be aliased.
+    Transient,
+    /// Provided by the host; never aliased, never allocated by the plan.
+    Import,
+    /// Handed back to the host; never aliased.
+    Export,
+    /// Kept across frames; never aliased.
+    History,
+}
+
+/// A resource's descriptor.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ResourceDesc {
+    /// A texture.
+    Texture(TextureDesc),
+    /// A buffer.
+    Buffer(BufferDesc),
+}
+
+/// A texture's descriptor with usage derived from every access.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextureDesc {
+    /// Texel format.
+    pub format: TextureFormat,
+    /// 2D or 3D.
+    pub dimension: TextureDimension,
+    /// Width, height, depth or array layers.
+    pub size: [u32; 3],
+    /// Mip level count.
+    pub mip_level_count: u32,
+    /// Union of the usages its accesses need.
+    pub usage: TextureUsages,
+}
+
+/// A buffer's descriptor with usage derived from every access.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BufferDesc {
+    /// Size in bytes.
+    pub size: u64,
+    /// Union of the usages its accesses need.
+    pub usage: BufferUsages,
+}
+
+/// First and last use, as indices into [`Plan::passes`] (inclusive).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Lifetime {
+    /// Index of the first live pass that touches the resource.
+    pub first: usize,
+    /// Index of the last live pass that touches the resource.
+    pub last: usize,
+}
+
+/// Where a resource's memory comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Placement {
+    /// No live pass touches it.
+    Unused,
+    /// The host binds it.
+    Imported,
+    /// Physical texture `Plan::texture_slots[slot]`.
+    TextureSlot(usize),
+    /// Byte offset into the buffer arena.
+    Arena(u64),
+}
+
+/// One resource after flattening.
+#[derive(Debug, Clone)]
+pub struct Resource {
+    /// Its id (its index in `Plan::resources`).
+    pub id: ResourceId,
+    /// Full name, subgraph prefixes included (`scatter/coordinates`).
+    pub name: String,
+    /// Where it was declared.
+    pub origin: Location,
+    /// Ownership and aliasing rule.
+    pub role: Role,
+    /// Descriptor.
+    pub desc: ResourceDesc,
+    /// Live range over the pass order, `None` if unused.
+    pub lifetime: Option<Lifetime>,
+    /// Exact bytes: block size x extent x layers, summed over mips.
+    pub bytes: u64,
+    /// Physical placement.
+    pub placement: Placement,
+}
+
+/// A physical texture shared by compatible virtual textures with disjoint lifetimes.
+#[derive(Debug, Clone)]
+pub struct TextureSlot {
+    /// Descriptor; `usage` is the union over the virtual textures it serves.
+    pub desc: TextureDesc,
+    /// The virtual textures it serves, in order of first use.
+    pub residents: Vec<ResourceId>,
+    /// Bytes of the physical texture.
+    pub bytes: u64,
+}
+
+/// The buffer arena.
+#[derive(Debug, Clone, Default)]
+pub struct Arena {
+    /// Total size in bytes (0 when no transient buffer exists).
+    pub size: u64,
+    /// Alignment of every sub-allocation.
+    pub alignment: u64,
+    /// Union of the usages of its residents.
+    pub usage: BufferUsages,
+}
+
+/// How a colour or depth attachment starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoadOp {
+    /// Keep previous contents.
+    Load,
+    /// Clear to these values (depth uses the first).
+    Clear([f64; 4]),
+}
+
+/// The typed access of a pass to a resource.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Access {
+    /// Texture binding, non-filtering or comparison sampling or `textureLoad`.
+    Sampled,
+    /// Texture binding read through a filtering sampler.
+    Filtered,
+    /// Read-only storage binding.
+    StorageRead,
+    /// Write-only storage binding.
+    StorageWrite,
+    /// Read-write storage binding.
+    StorageReadWrite,
+    /// Colour attachment; `store` is false when nothing reads it afterwards.
+    Color {
+        /// Initial contents.
+        load: LoadOp,
+        /// Whether the result is stored.
+        store: bool,
+    },
+    /// Depth attachment.
+    Depth {
+        /// Initial contents.
+        load: LoadOp,
+        /// Depth writes enabled.
+        write: bool,
+        /// Whether the result is stored.
+        store: bool,
+    },
+    /// Indirect dispatch arguments.
+    Indirect,
+    /// Copy source.
+    CopySrc,
+    /// Copy destination.
+    CopyDst,
+}
+
+impl Access {
+    /// Whether the access may modify the resource.
+    pub fn writes(&self) -> bool {
+        match self {
+            Access::StorageWrite | Access::StorageReadWrite | Access::Color { .. } => true,
+            Access::Depth { write, .. } => *write,
+            Access::CopyDst => true,
+            _ => false,
+        }
+    }
+    /// Whether the access observes earlier contents.
+    pub fn reads(&self) -> bool {
+        match self {
+            Access::Sampled
+            | Access::Filtered
+            | Access::StorageRead
+            | Access::StorageReadWrite
+            | Access::Indirect
+            | Access::CopySrc => true,
+            Access::Color { load, .. } | Access::Depth { load, .. } => *load == LoadOp::Load,
+            _ => false,
+        }
+    }
+}
+
+/// One access in a live pass.
+#[derive(Debug, Clone)]
+pub struct Use {
+    /// The resource.
+    pub resource: ResourceId,
+    /// How it is used.
+    pub access: Access,
+    /// Where the access was written.
+    pub origin: Location,
+}
+
+/// A resolved compute dispatch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dispatch {
+    /// Workgroup counts.
+    Groups([u32; 3]),
+    /// Thread counts; the executor divides by the reflected workgroup size.
+    Threads([u32; 3]),
+    /// Indirect arguments at a byte offset of a buffer.
+    Indirect {
+        /// The argument buffer.
+        buffer: ResourceId,
+        /// Byte offset.
+        offset: u64,
+    },
+}
+
+/// What a pass records.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PassKind {
+    /// Compute dispatch.
+    Compute(Dispatch),
+    /// Full-screen triangle.
+    Fullscreen,
+    /// General draw.
+    Render {
+        /// Vertex count.
+        vertices: u32,
+        /// Instance count.
+        instances: u32,
+    },
+    /// Whole-resource copy.
+    Copy {
+        /// Source.
+        from: ResourceId,
+        /// Destination.
+        to: ResourceId,
+    },
+}
+
+/// A shader entry of a pass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShaderRef {
+    /// WGSL file relative to the shader root.
+    pub path: PathBuf,
+    /// Compute or fragment entry point.
+    pub entry: String,
+    /// Vertex entry point of a `Render` pass.
+    pub vertex_entry: Option<String>,
+}
+
+/// A live pass.
+#[derive(Debug, Clone)]
+pub struct Pass {
+    /// Declaration index.
+    pub id: PassId,
+    /// Full name (debug label).
+    pub name: String,
+    /// Where it was declared.
+    pub origin: Location,
+    /// What it records.
+    pub kind: PassKind,
+    /// Its shader, `None` for copies.
+    pub shader: Option<ShaderRef>,
+    /// Resource accesses in declaration order.
+    pub uses: Vec<Use>,
+    /// Uniform blocks it binds, by name.
+    pub uniforms: Vec<String>,
+}
+
+/// Why a pass is not in the plan.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CullReason {
+    /// Its `enabled_if` evaluated to zero.
+    Disabled {
+        /// The condition as written.
+        condition: String,
+    },
+    /// No export or history resource depends on what it writes.
+    NoConsumer,
+}
+
+/// A pass that was removed.
+#[derive(Debug, Clone)]
+pub struct CulledPass {
+    /// Declaration index.
+    pub id: PassId,
+    /// Full name.
+    pub name: String,
+    /// Why.
+    pub reason: CullReason,
+}
+
+/// The memory figures of a plan, in bytes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct MemoryReport {
+    /// Sum of every live non-imported resource, each on its own.
+    pub requested_bytes: u64,
+    /// What the allocation creates: texture slots plus the buffer arena plus dedicated resources.
+    pub allocated_bytes: u64,
+    /// Maximum over the pass order of the bytes of resources alive at that pass.
+    pub peak_live_bytes: u64,
+    /// Bytes of imported resources (owned by the host, not counted above).
+    pub imported_bytes: u64,
+}
