@@ -236,6 +236,8 @@ pub struct Use {
     pub resource: ResourceId,
     /// How it is used.
     pub access: Access,
+    /// The name as written in the pass's own graph file: the WGSL global that binds to it.
+    pub local_name: String,
     /// Where the access was written.
     pub origin: Location,
 }

@@ -1,0 +1,1 @@
+//! Scenes: camera, light, medium and primitives.
