@@ -148,7 +148,7 @@ pub struct TextureSlot {
 }
 
 /// The buffer arena.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Arena {
     /// Total size in bytes (0 when no transient buffer exists).
     pub size: u64,
