@@ -1,0 +1,233 @@
+//! Headless device selection: a hardware adapter first, lavapipe as the fallback, an
+//! environment variable to pick one by name or backend.
+
+use std::fmt;
+use wgpu::{Adapter, AdapterInfo, Backends, DeviceType, Features, Limits};
+
+/// Environment variable that picks an adapter by name substring, backend or device type.
+pub const ADAPTER_ENV: &str = "EPIGRAPH_ADAPTER";
+
+/// What the caller needs from a device.
+#[derive(Debug, Clone, Default)]
+pub struct GpuRequest {
+    /// Features the device must have (usually `Plan::features`).
+    pub features: Features,
+    /// Adapter filter; `None` reads [`ADAPTER_ENV`]. Matches a substring of the adapter name,
+    /// a backend (`vulkan`, `gl`, `metal`, `dx12`) or a device type (`cpu`, `discrete`, ...),
+    /// case-insensitively.
+    pub adapter: Option<String>,
+    /// Skip TIMESTAMP_QUERY even where the adapter has it.
+    pub no_timestamps: bool,
+}
+
+/// Why no device could be created.
+#[derive(Debug, thiserror::Error)]
+pub enum GpuError {
+    /// No adapter at all.
+    #[error(
+        "no wgpu adapter found; on Linux without a GPU install the software Vulkan driver: \
+         `apt-get install mesa-vulkan-drivers libvulkan1`"
+    )]
+    NoAdapter,
+    /// The filter matched nothing.
+    #[error("no adapter matches {ADAPTER_ENV}={filter:?}; available: {available}")]
+    NoMatch {
+        /// The filter as given.
+        filter: String,
+        /// The adapters that exist, one description each.
+        available: String,
+    },
+    /// The chosen adapter lacks features the plan needs.
+    #[error("adapter {adapter:?} lacks features the graph needs: {missing}")]
+    MissingFeatures {
+        /// Adapter name.
+        adapter: String,
+        /// Missing feature names.
+        missing: String,
+    },
+    /// Device creation failed.
+    #[error("adapter {adapter:?} refused to create a device: {source}")]
+    Device {
+        /// Adapter name.
+        adapter: String,
+        /// The wgpu error.
+        source: wgpu::RequestDeviceError,
+    },
+}
+
+/// An open device with what was learned about its adapter.
+#[derive(Debug, Clone)]
+pub struct Gpu {
+    /// The adapter.
+    pub adapter: Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+    /// Name, backend, device type, driver.
+    pub info: AdapterInfo,
+    /// Features enabled on the device.
+    pub features: Features,
+    /// Limits of the device (the adapter's own).
+    pub limits: Limits,
+}
+
+impl Gpu {
+    /// Opens a device on the preferred adapter with the requested features.
+    pub fn new(request: &GpuRequest) -> Result<Gpu, GpuError> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends: Backends::all(),
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        });
+        let adapters = pollster::block_on(instance.enumerate_adapters(Backends::all()));
+        if adapters.is_empty() {
+            return Err(GpuError::NoAdapter);
+        }
+        let filter = request
+            .adapter
+            .clone()
+            .or_else(|| std::env::var(ADAPTER_ENV).ok())
+            .filter(|f| !f.trim().is_empty());
+        let adapter = choose(adapters, filter.as_deref())?;
+        let info = adapter.get_info();
+        let missing = request.features - adapter.features();
+        if !missing.is_empty() {
+            return Err(GpuError::MissingFeatures {
+                adapter: info.name.clone(),
+                missing: feature_names(missing),
+            });
+        }
+        let mut features = request.features;
+        if !request.no_timestamps {
+            features |= adapter.features() & Features::TIMESTAMP_QUERY;
+        }
+        let limits = adapter.limits();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("epigraph"),
+            required_features: features,
+            required_limits: limits.clone(),
+            ..Default::default()
+        }))
+        .map_err(|source| GpuError::Device {
+            adapter: info.name.clone(),
+            source,
+        })?;
+        Ok(Gpu {
+            adapter,
+            device,
+            queue,
+            info,
+            features,
+            limits,
+        })
+    }
+
+    /// Whether per-pass GPU timing is available.
+    pub fn has_timestamps(&self) -> bool {
+        self.features.contains(Features::TIMESTAMP_QUERY)
+    }
+}
+
+impl fmt::Display for Gpu {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", describe(&self.info))
+    }
+}
+
+/// One line about an adapter: name, backend, device type.
+pub fn describe(info: &AdapterInfo) -> String {
+    format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
+}
+
+/// Space-separated names of a feature set, as wgpu spells them.
+pub fn feature_names(features: Features) -> String {
+    features
+        .iter_names()
+        .map(|(name, _)| name.to_ascii_lowercase())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn choose(adapters: Vec<Adapter>, filter: Option<&str>) -> Result<Adapter, GpuError> {
+    let available = adapters
+        .iter()
+        .map(|a| describe(&a.get_info()))
+        .collect::<Vec<_>>()
+        .join("; ");
+    let mut candidates: Vec<Adapter> = match filter {
+        Some(f) => adapters
+            .into_iter()
+            .filter(|a| matches_filter(&a.get_info(), f))
+            .collect(),
+        None => adapters,
+    };
+    // Hardware first; among equals, Vulkan before GL (lavapipe and llvmpipe both appear).
+    candidates.sort_by_key(|a| {
+        let info = a.get_info();
+        (
+            rank(info.device_type),
+            info.backend != wgpu::Backend::Vulkan,
+        )
+    });
+    candidates
+        .into_iter()
+        .next()
+        .ok_or_else(|| GpuError::NoMatch {
+            filter: filter.unwrap_or_default().to_owned(),
+            available,
+        })
+}
+
+fn rank(device_type: DeviceType) -> u8 {
+    match device_type {
+        DeviceType::DiscreteGpu => 0,
+        DeviceType::IntegratedGpu => 1,
+        DeviceType::VirtualGpu => 2,
+        DeviceType::Other => 3,
+        DeviceType::Cpu => 4,
+    }
+}
+
+/// Whether an adapter matches a user filter (name substring, backend or device type).
+pub fn matches_filter(info: &AdapterInfo, filter: &str) -> bool {
+    let f = filter.trim().to_ascii_lowercase();
+    let backend = format!("{:?}", info.backend).to_ascii_lowercase();
+    let kind = format!("{:?}", info.device_type).to_ascii_lowercase();
+    info.name.to_ascii_lowercase().contains(&f) || backend == f || kind.contains(&f)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info(name: &str, backend: wgpu::Backend, device_type: DeviceType) -> AdapterInfo {
+        AdapterInfo {
+            name: name.to_owned(),
+            ..AdapterInfo::new(device_type, backend)
+        }
+    }
+
+    #[test]
+    fn filter_matches_name_backend_and_type() {
+        let lvp = info("llvmpipe (LLVM 19)", wgpu::Backend::Vulkan, DeviceType::Cpu);
+        assert!(matches_filter(&lvp, "LLVMpipe"));
+        assert!(matches_filter(&lvp, "vulkan"));
+        assert!(matches_filter(&lvp, "cpu"));
+        assert!(!matches_filter(&lvp, "gl"));
+        assert!(!matches_filter(&lvp, "nvidia"));
+        let gpu = info(
+            "NVIDIA H100",
+            wgpu::Backend::Vulkan,
+            DeviceType::DiscreteGpu,
+        );
+        assert!(matches_filter(&gpu, "discrete"));
+        assert!(rank(gpu.device_type) < rank(lvp.device_type));
+    }
+
+    #[test]
+    fn feature_names_are_lower_case_wgpu_names() {
+        let names = feature_names(Features::TIMESTAMP_QUERY | Features::FLOAT32_FILTERABLE);
+        assert!(names.contains("timestamp_query"), "{names}");
+        assert!(names.contains("float32_filterable"), "{names}");
+    }
+}

@@ -1,0 +1,209 @@
+//! WGSL loading: compose includes, parse and validate with naga, and report every error at
+//! its file, line and column.
+
+pub mod include;
+
+use include::Composed;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// A shader that did not load.
+#[derive(Debug, thiserror::Error)]
+pub enum ShaderError {
+    /// The file could not be read.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// Full path tried.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// An include, parse or validation error at a source position.
+    #[error("{}:{line}:{column}: {message}", file.display())]
+    At {
+        /// File relative to the shader root.
+        file: PathBuf,
+        /// 1-based line in that file.
+        line: u32,
+        /// 1-based column (bytes) in that line.
+        column: u32,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl ShaderError {
+    /// An error at a source position.
+    pub fn at(file: &Path, line: u32, column: u32, message: String) -> Self {
+        ShaderError::At {
+            file: file.to_owned(),
+            line,
+            column,
+            message,
+        }
+    }
+}
+
+/// A parsed and validated WGSL module.
+#[derive(Debug)]
+pub struct Shader {
+    /// Path relative to the shader root.
+    pub path: PathBuf,
+    /// The composed text and its line table.
+    pub composed: Composed,
+    /// naga's IR, for reflection.
+    pub module: naga::Module,
+    /// naga's analysis (which globals each entry point uses).
+    pub info: naga::valid::ModuleInfo,
+}
+
+/// Loads shaders from a root folder, each file once.
+#[derive(Debug)]
+pub struct ShaderLibrary {
+    root: PathBuf,
+    loaded: HashMap<PathBuf, Arc<Shader>>,
+}
+
+impl ShaderLibrary {
+    /// A library reading from `root` (usually the repository's `shaders/`).
+    pub fn new(root: &Path) -> Self {
+        ShaderLibrary {
+            root: root.to_owned(),
+            loaded: HashMap::new(),
+        }
+    }
+
+    /// The shader root.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// Loads (or returns the cached) shader at `path`, relative to the root.
+    pub fn load(&mut self, path: &Path) -> Result<Arc<Shader>, ShaderError> {
+        if let Some(shader) = self.loaded.get(path) {
+            return Ok(shader.clone());
+        }
+        let shader = Arc::new(load_shader(&self.root, path)?);
+        self.loaded.insert(path.to_owned(), shader.clone());
+        Ok(shader)
+    }
+}
+
+/// Composes, parses and validates one shader file.
+pub fn load_shader(root: &Path, path: &Path) -> Result<Shader, ShaderError> {
+    let composed = include::compose(root, path)?;
+    let module = naga::front::wgsl::parse_str(&composed.text).map_err(|e| {
+        let at = e.location(&composed.text);
+        located(&composed, path, at, e.message().to_owned())
+    })?;
+    let mut validator = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    );
+    let info = validator.validate(&module).map_err(|e| {
+        let at = e.location(&composed.text);
+        located(&composed, path, at, error_chain(e.as_inner()))
+    })?;
+    Ok(Shader {
+        path: path.to_owned(),
+        composed,
+        module,
+        info,
+    })
+}
+
+/// Maps a position in the composed text to its source file.
+fn located(
+    composed: &Composed,
+    root_file: &Path,
+    at: Option<naga::SourceLocation>,
+    message: String,
+) -> ShaderError {
+    match at {
+        Some(loc) => match composed.lines.resolve(loc.line_number) {
+            Some((file, line)) => ShaderError::at(file, line, loc.line_position, message),
+            None => ShaderError::at(root_file, loc.line_number, loc.line_position, message),
+        },
+        None => ShaderError::at(root_file, 1, 1, message),
+    }
+}
+
+/// An error and its causes on one line.
+fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut cause = e.source();
+    while let Some(c) = cause {
+        text.push_str(": ");
+        text.push_str(&c.to_string());
+        cause = c.source();
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root_with(name: &str, files: &[(&str, &str)]) -> PathBuf {
+        let dir =
+            std::env::temp_dir().join(format!("epigraph-shader-{}-{name}", std::process::id()));
+        for (file, text) in files {
+            std::fs::create_dir_all(dir.join(file).parent().unwrap()).unwrap();
+            std::fs::write(dir.join(file), text).unwrap();
+        }
+        dir
+    }
+
+    #[test]
+    fn parse_error_in_included_file_points_into_that_file() {
+        let root = root_with(
+            "parse",
+            &[
+                ("a.wgsl", "// first\n#include \"common/m.wgsl\"\n@compute @workgroup_size(1) fn main() {}\n"),
+                ("common/m.wgsl", "fn ok() {}\nfn broken( {}\n"),
+            ],
+        );
+        let err = load_shader(&root, Path::new("a.wgsl")).unwrap_err();
+        match &err {
+            ShaderError::At {
+                file, line, column, ..
+            } => {
+                assert_eq!(file, Path::new("common/m.wgsl"));
+                assert_eq!((*line, *column), (2, 12), "{err}");
+            }
+            other => panic!("unexpected {other}"),
+        }
+    }
+
+    #[test]
+    fn validation_error_after_an_include_keeps_its_line() {
+        let root = root_with(
+            "valid",
+            &[
+                (
+                    "b.wgsl",
+                    "#include \"c.wgsl\"\n\nfn f() -> f32 { return 1u; }\n",
+                ),
+                ("c.wgsl", "fn g() {}\nfn h() {}\nfn i() {}\n"),
+            ],
+        );
+        let err = load_shader(&root, Path::new("b.wgsl")).unwrap_err();
+        match &err {
+            ShaderError::At { file, line, .. } => {
+                assert_eq!(file, Path::new("b.wgsl"), "{err}");
+                assert_eq!(*line, 3, "{err}");
+            }
+            other => panic!("unexpected {other}"),
+        }
+    }
+
+    #[test]
+    fn missing_file_names_the_full_path() {
+        let err = load_shader(Path::new("/nonexistent-root"), Path::new("x.wgsl")).unwrap_err();
+        assert!(
+            err.to_string().starts_with("/nonexistent-root/x.wgsl: "),
+            "{err}"
+        );
+    }
+}
