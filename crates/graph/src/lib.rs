@@ -2,4 +2,8 @@
 //! Pure data: nothing here touches a GPU.
 
 pub mod desc;
+pub mod error;
 pub mod plan;
+pub mod source;
+
+pub use error::{Errors, GraphError};
