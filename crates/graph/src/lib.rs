@@ -2,6 +2,7 @@
 //! Pure data: nothing here touches a GPU.
 
 pub mod desc;
+pub mod expr;
 pub mod error;
 pub mod plan;
 pub mod source;

@@ -52,7 +52,15 @@ impl fmt::Display for PathDisplay<'_> {
 /// 1-based line and column (in characters) of every value of a RON document, by path.
 #[derive(Debug, Clone, Default)]
 pub struct SourceMap {
-    positions: HashMap<Vec<PathSeg>, (u32, u32)>,
+    positions: HashMap<Vec<PathSeg>, Start>,
+}
+
+/// Where a value starts and whether it is a quoted string.
+#[derive(Debug, Clone, Copy)]
+struct Start {
+    line: u32,
+    column: u32,
+    quoted: bool,
 }
 
 impl SourceMap {
@@ -79,7 +87,15 @@ impl SourceMap {
 
     /// Where the value at `path` starts, if the text has it.
     pub fn locate(&self, path: &[PathSeg]) -> Option<(u32, u32)> {
-        self.positions.get(path).copied()
+        self.positions.get(path).map(|s| (s.line, s.column))
+    }
+
+    /// Where the text of the value at `path` starts: inside the quotes of a string, so that
+    /// a character offset into the string adds to the column.
+    pub fn locate_text(&self, path: &[PathSeg]) -> Option<(u32, u32)> {
+        self.positions
+            .get(path)
+            .map(|s| (s.line, s.column + u32::from(s.quoted)))
     }
 
     /// Where the value at `path` starts, or else its nearest enclosing value that the text
@@ -196,9 +212,12 @@ impl Walker {
     }
 
     fn record(&mut self) {
-        self.map
-            .positions
-            .insert(self.path.clone(), (self.line, self.column));
+        let start = Start {
+            line: self.line,
+            column: self.column,
+            quoted: self.peek() == Some('"'),
+        };
+        self.map.positions.insert(self.path.clone(), start);
     }
 
     fn value(&mut self, depth: usize) {
@@ -584,6 +603,8 @@ mod tests {
         assert_eq!(m.locate(&[f("params"), k("slices")]), Some((5, 44)));
         assert_eq!(m.locate(&[f("passes"), I(0), f("name")]), Some((8, 16)));
         assert_eq!(m.locate(&[f("passes"), I(1)]), Some((9, 9)));
+        assert_eq!(m.locate_text(&[f("params"), k("slices")]), Some((5, 45)));
+        assert_eq!(m.locate_text(&[f("version")]), Some((4, 14)));
     }
 
     #[test]
