@@ -1,1 +1,22 @@
-//! Scenes: camera, light, medium and primitives.
+//! Scenes for light-shaft rendering: camera, one light, a homogeneous medium and a few analytic
+//! primitives, read from RON (`graphs/scenes/*.ron`), with the matrices, graph parameters and
+//! GPU uniform blocks a frame needs.
+//!
+//! Conventions: right-handed world, Y up, metres; cameras and lights look down their view -Z;
+//! clip depth in [0, 1] with 0 at the near plane (camera and shadow map alike, cleared to 1);
+//! shadow-map UV has its origin at the top left.
+
+pub mod camera;
+pub mod file;
+pub mod glass;
+pub mod light;
+pub mod load;
+pub mod medium;
+pub mod params;
+pub mod primitive;
+pub mod scene;
+pub mod uniforms;
+pub mod validate;
+
+pub use load::{load, parse};
+pub use scene::Scene;

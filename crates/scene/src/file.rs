@@ -1,0 +1,210 @@
+//! The scene file as written (`graphs/scenes/*.ron`): a serde mirror, checked by `validate`.
+//!
+//! Vectors are RON tuples `(x, y, z)`; angles are in degrees; lengths in metres.
+
+use serde::Deserialize;
+
+/// One scene file.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// The viewer.
+    pub camera: CameraDesc,
+    /// The one light.
+    pub light: LightDesc,
+    /// The homogeneous participating medium.
+    pub medium: MediumDesc,
+    /// The light's shadow map.
+    pub shadow: ShadowDesc,
+    /// Radiance added to every lit or unlit surface (albedo x ambient), so shadows are not black.
+    #[serde(default)]
+    pub ambient: f64,
+    /// Ray-cast analytic primitives.
+    #[serde(default)]
+    pub primitives: Vec<PrimitiveDesc>,
+    /// A stained-glass pane that tints the light behind it (coloured shafts).
+    #[serde(default)]
+    pub glass: Option<GlassDesc>,
+}
+
+/// A perspective camera.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CameraDesc {
+    /// Eye position.
+    pub position: [f64; 3],
+    /// The point the camera looks at.
+    pub target: [f64; 3],
+    /// World up hint; must not be parallel to the view direction.
+    #[serde(default = "up_y")]
+    pub up: [f64; 3],
+    /// Vertical field of view in degrees, in (0, 180).
+    pub fov_y_degrees: f64,
+    /// Near plane distance, > 0.
+    pub near: f64,
+    /// Far plane distance, > near; also the maximum tracing distance.
+    pub far: f64,
+}
+
+fn up_y() -> [f64; 3] {
+    [0.0, 1.0, 0.0]
+}
+
+/// The light source.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub enum LightDesc {
+    /// Omnidirectional point light; its shadow frustum looks at `target`, outside it counts as lit.
+    Point {
+        /// Light position.
+        position: [f64; 3],
+        /// Where the shadow frustum looks.
+        target: [f64; 3],
+        /// Full vertical and horizontal angle of the square shadow frustum, in (0, 180).
+        #[serde(default = "default_point_fov")]
+        shadow_fov_degrees: f64,
+        /// Radiant intensity (W/sr), scaled per channel by `color`.
+        intensity: f64,
+        /// Linear RGB colour.
+        #[serde(default = "white")]
+        color: [f64; 3],
+    },
+    /// Spot light with a hard circular cone; outside the cone there is no light.
+    Spot {
+        /// Light position.
+        position: [f64; 3],
+        /// The cone's axis points at this.
+        target: [f64; 3],
+        /// Cone half-angle in degrees, in (0, 90); the shadow frustum's half-angle equals it.
+        cone_half_angle_degrees: f64,
+        /// Radiant intensity (W/sr), scaled per channel by `color`.
+        intensity: f64,
+        /// Linear RGB colour.
+        #[serde(default = "white")]
+        color: [f64; 3],
+    },
+    /// Directional light (sun) with an orthographic shadow box.
+    Directional {
+        /// Direction the light travels (from the sun towards the scene).
+        direction: [f64; 3],
+        /// Irradiance (W/m^2) on a plane facing the light, scaled per channel by `color`.
+        irradiance: f64,
+        /// Linear RGB colour.
+        #[serde(default = "white")]
+        color: [f64; 3],
+        /// Centre of the shadow box.
+        shadow_center: [f64; 3],
+        /// Half-width of the shadow box; its depth range is twice this along `direction`.
+        shadow_extent: f64,
+    },
+}
+
+fn default_point_fov() -> f64 {
+    120.0
+}
+
+fn white() -> [f64; 3] {
+    [1.0, 1.0, 1.0]
+}
+
+/// The medium: Rayleigh plus Mie, homogeneous.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MediumDesc {
+    /// Rayleigh scattering coefficient per metre, RGB.
+    #[serde(default)]
+    pub rayleigh: [f64; 3],
+    /// Mie scattering coefficient per metre (grey).
+    #[serde(default)]
+    pub mie: f64,
+    /// Extra Mie extinction (absorption) per metre, added to the extinction only.
+    #[serde(default)]
+    pub mie_absorption: f64,
+    /// Phase function of the Mie part.
+    #[serde(default)]
+    pub mie_phase: PhaseDesc,
+}
+
+/// Phase function choice for the Mie constituent.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize, Default)]
+pub enum PhaseDesc {
+    /// 1 / (4 pi).
+    #[default]
+    Isotropic,
+    /// Henyey-Greenstein with asymmetry `g` in (-1, 1).
+    HenyeyGreenstein {
+        /// Asymmetry parameter.
+        g: f64,
+    },
+    /// Cornette-Shanks with asymmetry `g` in (-1, 1).
+    CornetteShanks {
+        /// Asymmetry parameter.
+        g: f64,
+    },
+}
+
+/// Shadow-map settings.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShadowDesc {
+    /// Width and height in texels, in [1, 16384].
+    pub size: u32,
+}
+
+/// An analytic primitive.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub enum PrimitiveDesc {
+    /// Infinite plane `dot(normal, p) = offset` (normal is normalised on load).
+    Plane {
+        /// Plane normal; the front side faces it.
+        normal: [f64; 3],
+        /// Signed distance of the plane from the origin along the normal.
+        offset: f64,
+        /// Diffuse albedo in [0, 1].
+        albedo: [f64; 3],
+    },
+    /// Axis-aligned box.
+    Box {
+        /// Centre.
+        center: [f64; 3],
+        /// Half extents, each > 0.
+        half_size: [f64; 3],
+        /// Diffuse albedo in [0, 1].
+        albedo: [f64; 3],
+    },
+    /// Sphere.
+    Sphere {
+        /// Centre.
+        center: [f64; 3],
+        /// Radius, > 0.
+        radius: f64,
+        /// Diffuse albedo in [0, 1].
+        albedo: [f64; 3],
+    },
+    /// Capped cylinder along the world Y axis (a column).
+    Cylinder {
+        /// Centre.
+        center: [f64; 3],
+        /// Radius, > 0.
+        radius: f64,
+        /// Half height, > 0.
+        half_height: f64,
+        /// Diffuse albedo in [0, 1].
+        albedo: [f64; 3],
+    },
+}
+
+/// A rectangular stained-glass pane divided into tiles of cycling colours.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GlassDesc {
+    /// Centre of the pane.
+    pub center: [f64; 3],
+    /// Pane normal.
+    pub normal: [f64; 3],
+    /// Half width and half height of the pane.
+    pub half_size: [f64; 2],
+    /// Tile counts across and down.
+    pub tiles: [u32; 2],
+    /// Transmittance colours in [0, 1], assigned to tiles in turn.
+    pub colors: Vec<[f64; 3]>,
+}

@@ -1,0 +1,36 @@
+//! The graph parameters a scene implies (`point_light`, `colored_shafts`, `shadow.size`, ...).
+
+use crate::light::LightKind;
+use crate::scene::Scene;
+use std::collections::BTreeMap;
+
+/// Parameter name -> value, to override a graph's defaults with. 1 means true, 0 false.
+///
+/// - `point_light`: 1 for point and spot lights (table look-ups), 0 for directional;
+/// - `spot_light`, `directional_light`: 1 for that kind;
+/// - `colored_shafts`: 1 with stained glass (a light-colour texture is rendered);
+/// - `shadow.size`: shadow-map width and height in texels;
+/// - `max_distance`: maximum tracing distance (the camera's far plane);
+/// - `table_range`: the point-light table's range D.
+pub fn graph_params(scene: &Scene) -> BTreeMap<String, f64> {
+    let flag = |b: bool| if b { 1.0 } else { 0.0 };
+    let kind = scene.light.kind;
+    [
+        (
+            "point_light",
+            flag(!matches!(kind, LightKind::Directional { .. })),
+        ),
+        ("spot_light", flag(matches!(kind, LightKind::Spot { .. }))),
+        (
+            "directional_light",
+            flag(matches!(kind, LightKind::Directional { .. })),
+        ),
+        ("colored_shafts", flag(scene.glass.is_some())),
+        ("shadow.size", f64::from(scene.shadow_size)),
+        ("max_distance", scene.max_distance()),
+        ("table_range", scene.table_range()),
+    ]
+    .into_iter()
+    .map(|(k, v)| (k.to_owned(), v))
+    .collect()
+}
