@@ -1,0 +1,259 @@
+//! Pipelines and their bind group layouts, derived from reflection and built once.
+
+use crate::binding_check::BindingSource;
+use crate::reflect::{BindingKind, ReflectedBinding, SampleKind};
+use std::num::NonZeroU64;
+use std::path::PathBuf;
+use wgpu::{BindGroupLayoutEntry, BindingType, TextureFormat};
+
+/// The built-in vertex stage of fullscreen passes: one triangle covering the target at the
+/// far plane (z = 1), with `@location(0) uv` in [0, 1] from the top-left corner.
+pub const FULLSCREEN_VS: &str = "\
+struct FullscreenOut {
+    @builtin(position) position: vec4<f32>,
+    @location(0) uv: vec2<f32>,
+}
+
+@vertex
+fn fullscreen_vs(@builtin(vertex_index) index: u32) -> FullscreenOut {
+    let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
+    var out: FullscreenOut;
+    out.position = vec4<f32>(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 1.0, 1.0);
+    out.uv = uv;
+    return out;
+}
+";
+
+/// How a pipeline draws or dispatches.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Stages {
+    /// A compute entry point.
+    Compute {
+        /// Entry name.
+        entry: String,
+    },
+    /// The built-in triangle and a fragment entry point.
+    Fullscreen {
+        /// Fragment entry.
+        fragment: String,
+    },
+    /// A vertex and a fragment entry point of the pass's shader.
+    Render {
+        /// Vertex entry.
+        vertex: String,
+        /// Fragment entry.
+        fragment: String,
+    },
+}
+
+/// Everything a pipeline depends on; equal keys share one pipeline across rebuilds.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PipelineKey {
+    /// Shader path relative to the shader root.
+    pub shader: PathBuf,
+    /// Entry points.
+    pub stages: Stages,
+    /// Layout entries per bind group, in group order.
+    pub groups: Vec<Vec<BindGroupLayoutEntry>>,
+    /// Colour target formats in attachment order.
+    pub colors: Vec<TextureFormat>,
+    /// Depth format and whether depth is written.
+    pub depth: Option<(TextureFormat, bool)>,
+}
+
+/// A built pipeline.
+#[derive(Debug, Clone)]
+pub enum Pipeline {
+    /// Compute.
+    Compute(wgpu::ComputePipeline),
+    /// Render (fullscreen or general).
+    Render(wgpu::RenderPipeline),
+}
+
+/// A pipeline with the bind group layouts its bind groups must use.
+#[derive(Debug, Clone)]
+pub struct BuiltPipeline {
+    /// What it was built from.
+    pub key: PipelineKey,
+    /// One layout per group index.
+    pub layouts: Vec<wgpu::BindGroupLayout>,
+    /// The pipeline.
+    pub pipeline: Pipeline,
+}
+
+/// Layout entries per group derived from the reflected bindings and what each is bound to.
+pub fn layout_entries(
+    bindings: &[ReflectedBinding],
+    sources: &[BindingSource],
+) -> Vec<Vec<BindGroupLayoutEntry>> {
+    let groups = bindings.iter().map(|b| b.group + 1).max().unwrap_or(0) as usize;
+    let mut out = vec![Vec::new(); groups];
+    for (b, source) in bindings.iter().zip(sources) {
+        let filterable = matches!(
+            source,
+            BindingSource::Resource {
+                access: epigraph_graph::plan::Access::Filtered,
+                ..
+            }
+        );
+        let ty = match (&b.kind, source) {
+            (_, BindingSource::Sampler(kind)) => BindingType::Sampler(*kind),
+            (BindingKind::Uniform { size }, _) => BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: NonZeroU64::new(*size),
+            },
+            (BindingKind::Storage { read_only, size }, _) => BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage {
+                    read_only: *read_only,
+                },
+                has_dynamic_offset: false,
+                min_binding_size: NonZeroU64::new(*size),
+            },
+            (
+                BindingKind::Texture {
+                    sample,
+                    view,
+                    multisampled,
+                },
+                _,
+            ) => BindingType::Texture {
+                sample_type: match sample {
+                    SampleKind::Float => wgpu::TextureSampleType::Float { filterable },
+                    SampleKind::Depth => wgpu::TextureSampleType::Depth,
+                    SampleKind::Uint => wgpu::TextureSampleType::Uint,
+                    SampleKind::Sint => wgpu::TextureSampleType::Sint,
+                },
+                view_dimension: *view,
+                multisampled: *multisampled,
+            },
+            (
+                BindingKind::StorageTexture {
+                    access,
+                    format,
+                    view,
+                },
+                _,
+            ) => BindingType::StorageTexture {
+                access: *access,
+                format: *format,
+                view_dimension: *view,
+            },
+            // Rejected by the binding check before layouts are built.
+            (BindingKind::Sampler { .. } | BindingKind::Unsupported(_), _) => continue,
+        };
+        out[b.group as usize].push(BindGroupLayoutEntry {
+            binding: b.binding,
+            visibility: b.stages,
+            ty,
+            count: None,
+        });
+    }
+    out
+}
+
+/// Builds a pipeline; wgpu's validation errors come back as the error string.
+pub fn build_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    fullscreen_vs: &wgpu::ShaderModule,
+    key: PipelineKey,
+    label: &str,
+) -> Result<BuiltPipeline, String> {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let layouts: Vec<wgpu::BindGroupLayout> = key
+        .groups
+        .iter()
+        .enumerate()
+        .map(|(i, entries)| {
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some(&format!("{label} group {i}")),
+                entries,
+            })
+        })
+        .collect();
+    let layout_refs: Vec<Option<&wgpu::BindGroupLayout>> = layouts.iter().map(Some).collect();
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &layout_refs,
+        immediate_size: 0,
+    });
+    let pipeline = match &key.stages {
+        Stages::Compute { entry } => Pipeline::Compute(device.create_compute_pipeline(
+            &wgpu::ComputePipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                module,
+                entry_point: Some(entry),
+                compilation_options: Default::default(),
+                cache: None,
+            },
+        )),
+        Stages::Fullscreen { fragment } => Pipeline::Render(render_pipeline(
+            device,
+            &layout,
+            (fullscreen_vs, "fullscreen_vs"),
+            (module, fragment),
+            &key,
+            label,
+        )),
+        Stages::Render { vertex, fragment } => Pipeline::Render(render_pipeline(
+            device,
+            &layout,
+            (module, vertex),
+            (module, fragment),
+            &key,
+            label,
+        )),
+    };
+    match pollster::block_on(scope.pop()) {
+        Some(e) => Err(e.to_string()),
+        None => Ok(BuiltPipeline {
+            key,
+            layouts,
+            pipeline,
+        }),
+    }
+}
+
+fn render_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    vertex: (&wgpu::ShaderModule, &str),
+    fragment: (&wgpu::ShaderModule, &str),
+    key: &PipelineKey,
+    label: &str,
+) -> wgpu::RenderPipeline {
+    let targets: Vec<Option<wgpu::ColorTargetState>> = key
+        .colors
+        .iter()
+        .map(|format| Some((*format).into()))
+        .collect();
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: vertex.0,
+            entry_point: Some(vertex.1),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: key.depth.map(|(format, write)| wgpu::DepthStencilState {
+            format,
+            depth_write_enabled: Some(write),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: fragment.0,
+            entry_point: Some(fragment.1),
+            compilation_options: Default::default(),
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
