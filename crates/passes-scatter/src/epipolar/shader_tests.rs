@@ -1,0 +1,84 @@
+//! Every kernel of `shaders/epipolar/` composes, parses and validates with naga, and the
+//! uniform block's WGSL layout matches its Rust mirror.
+
+use super::uniforms::EpipolarParams;
+use epigraph_resources::shader::{load_shader, Shader};
+use std::path::{Path, PathBuf};
+
+fn shader_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders")
+}
+
+fn load(file: &str) -> Shader {
+    let path = Path::new("epipolar").join(file);
+    load_shader(&shader_root(), &path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn entry_points(shader: &Shader) -> Vec<&str> {
+    shader
+        .module
+        .entry_points
+        .iter()
+        .map(|e| e.name.as_str())
+        .collect()
+}
+
+#[test]
+fn every_epipolar_shader_validates_and_has_its_entry_points() {
+    let want: &[(&str, &[&str])] = &[
+        ("common.wgsl", &[]),
+        ("slice_end_points.wgsl", &["slice_end_points_main"]),
+        ("coordinates.wgsl", &["coordinates_main"]),
+        ("refine.wgsl", &["refine_main"]),
+        (
+            "mark_ray_march.wgsl",
+            &["clear_march_args_main", "mark_ray_march_main"],
+        ),
+    ];
+    for (file, entries) in want {
+        assert_eq!(entry_points(&load(file)), *entries, "{file}");
+    }
+    // No file in the folder escapes the list above.
+    let mut on_disk: Vec<String> = std::fs::read_dir(shader_root().join("epipolar"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    on_disk.sort();
+    let mut listed: Vec<String> = want.iter().map(|(f, _)| f.to_string()).collect();
+    listed.sort();
+    assert_eq!(on_disk, listed);
+}
+
+#[test]
+fn epipolar_params_layout_matches_wgsl() {
+    let shader = load("common.wgsl");
+    let module = &shader.module;
+    let (_, ty) = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some("EpipolarParams"))
+        .expect("EpipolarParams in common.wgsl");
+    let naga::TypeInner::Struct { members, span } = &ty.inner else {
+        panic!("EpipolarParams is not a struct");
+    };
+    assert_eq!(*span as usize, std::mem::size_of::<EpipolarParams>());
+    let offsets: Vec<(String, u32)> = members
+        .iter()
+        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+        .collect();
+    let rust = vec![
+        (
+            "counts".to_owned(),
+            std::mem::offset_of!(EpipolarParams, counts) as u32,
+        ),
+        (
+            "tree".to_owned(),
+            std::mem::offset_of!(EpipolarParams, tree) as u32,
+        ),
+        (
+            "thresholds".to_owned(),
+            std::mem::offset_of!(EpipolarParams, thresholds) as u32,
+        ),
+    ];
+    assert_eq!(offsets, rust);
+}
