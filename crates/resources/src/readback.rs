@@ -50,7 +50,8 @@ pub fn decoder(format: TextureFormat) -> Option<(u32, fn(&[u8]) -> Vec<f32>)> {
     })
 }
 
-fn decode_f32(b: &[u8]) -> Vec<f32> {
+/// Little-endian f32 values.
+pub fn decode_f32(b: &[u8]) -> Vec<f32> {
     b.chunks_exact(4)
         .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
         .collect()

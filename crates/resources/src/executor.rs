@@ -1,0 +1,330 @@
+//! The executor: realises a plan on a device, records and runs frames, reads results back.
+
+use crate::bind::{bind_all, BindContext, BindError, BoundPass};
+use crate::error::{ExecError, LoadErrors};
+use crate::gpu::{feature_names, Gpu};
+use crate::pool::{Imported, Physical, Pool, RebuildStats};
+use crate::prepare::{prepare, Cache, PreparedPass};
+use crate::readback::{decode_f32, decoder, read_buffer, read_texture, Readback};
+use crate::record::{record, RecordContext};
+use crate::samplers::Samplers;
+use crate::timing::{FrameStats, PassStats, Timestamps};
+use crate::uniforms::Uniforms;
+use epigraph_graph::plan::{PassKind, Plan, ResourceDesc};
+use std::path::Path;
+use std::time::Instant;
+
+/// A plan realised on a device: resources, pipelines, bind groups, timing queries.
+#[derive(Debug)]
+pub struct Executor {
+    gpu: Gpu,
+    plan: Plan,
+    cache: Cache,
+    samplers: Samplers,
+    pool: Pool,
+    uniforms: Uniforms,
+    prepared: Vec<PreparedPass>,
+    bound: Option<Vec<BoundPass>>,
+    timestamps: Option<Timestamps>,
+    last_rebuild: RebuildStats,
+}
+
+impl Executor {
+    /// Loads every shader of `plan` from `shader_root`, checks every binding by reflection
+    /// (all errors are collected), builds the pipelines and creates the plan's resources.
+    pub fn new(gpu: &Gpu, plan: &Plan, shader_root: &Path) -> Result<Executor, ExecError> {
+        let mut executor = Executor {
+            gpu: gpu.clone(),
+            plan: plan.clone(),
+            cache: Cache::new(&gpu.device, shader_root),
+            samplers: Samplers::new(&gpu.device),
+            pool: Pool::default(),
+            uniforms: Uniforms::default(),
+            prepared: Vec::new(),
+            bound: None,
+            timestamps: None,
+            last_rebuild: RebuildStats::default(),
+        };
+        executor.rebuild(plan)?;
+        Ok(executor)
+    }
+
+    /// Switches to a new plan (a resize or a profile change): pipelines with unchanged inputs,
+    /// textures with unchanged descriptors, the arena and uniform values are kept; the rest
+    /// is created. On error the previous plan stays in place.
+    pub fn rebuild(&mut self, plan: &Plan) -> Result<RebuildStats, ExecError> {
+        let missing = plan.features - self.gpu.device.features();
+        if !missing.is_empty() {
+            return Err(ExecError::MissingFeatures {
+                missing: feature_names(missing),
+            });
+        }
+        let features = self.gpu.device.features();
+        let (prepared, mut uniforms) =
+            prepare(&self.gpu.device, features, &mut self.cache, plan).map_err(LoadErrors)?;
+        uniforms.realise(&self.gpu.device, std::mem::take(&mut self.uniforms));
+        self.uniforms = uniforms;
+        self.prepared = prepared;
+        self.plan = plan.clone();
+        self.last_rebuild = self.pool.realise(&self.gpu.device, plan);
+        self.bound = None;
+        self.timestamps = if self.gpu.has_timestamps() {
+            let timed: Vec<bool> = plan
+                .passes
+                .iter()
+                .map(|p| !matches!(p.kind, PassKind::Copy { .. }))
+                .collect();
+            Timestamps::new(&self.gpu.device, &self.gpu.queue, &timed)
+        } else {
+            None
+        };
+        Ok(self.last_rebuild)
+    }
+
+    /// The plan being run.
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// What the last `new` or `rebuild` created and kept.
+    pub fn last_rebuild(&self) -> RebuildStats {
+        self.last_rebuild
+    }
+
+    /// Bytes of the textures and arena really created for the plan (uniform, query and
+    /// readback buffers excluded); equals `plan.memory.allocated_bytes`.
+    pub fn allocated_bytes(&self) -> u64 {
+        self.pool.allocated_bytes()
+    }
+
+    /// Number of physical textures created for the plan.
+    pub fn texture_count(&self) -> usize {
+        self.pool.texture_count()
+    }
+
+    /// Whether frames report per-pass GPU times.
+    pub fn has_timestamps(&self) -> bool {
+        self.timestamps.is_some()
+    }
+
+    /// Whether `shadow_compare` clamps to a white border (else to the edge).
+    pub fn shadow_border(&self) -> bool {
+        self.samplers.shadow_border
+    }
+
+    /// Sets uniform block `name` for the next frames; `T` must have the WGSL struct's size.
+    pub fn set_uniform<T: bytemuck::Pod>(
+        &mut self,
+        name: &str,
+        value: &T,
+    ) -> Result<(), ExecError> {
+        Ok(self.uniforms.set(name, bytemuck::bytes_of(value))?)
+    }
+
+    /// Reflected size of uniform block `name`, `None` if no pass binds it.
+    pub fn uniform_size(&self, name: &str) -> Option<u64> {
+        self.uniforms.size(name)
+    }
+
+    /// Binds a host texture to an import of the graph.
+    pub fn import_texture(&mut self, name: &str, texture: wgpu::Texture) -> Result<(), ExecError> {
+        self.pool
+            .import(&self.plan, name, Imported::Texture(texture))?;
+        self.bound = None;
+        Ok(())
+    }
+
+    /// Binds a host buffer to an import of the graph.
+    pub fn import_buffer(&mut self, name: &str, buffer: wgpu::Buffer) -> Result<(), ExecError> {
+        self.pool
+            .import(&self.plan, name, Imported::Buffer(buffer))?;
+        self.bound = None;
+        Ok(())
+    }
+
+    /// The physical texture of a resource (slot texture or import).
+    pub fn texture(&self, name: &str) -> Result<&wgpu::Texture, ExecError> {
+        match self.physical(name)? {
+            Physical::Texture(t) => Ok(t),
+            Physical::Buffer { .. } => Err(ExecError::Readback {
+                name: name.into(),
+                message: "it is a buffer".into(),
+            }),
+        }
+    }
+
+    fn physical(&self, name: &str) -> Result<Physical<'_>, ExecError> {
+        let index = self
+            .plan
+            .resources
+            .iter()
+            .position(|r| r.name == name)
+            .ok_or_else(|| crate::pool::PoolError::Unknown { name: name.into() })?;
+        Ok(self.pool.physical(&self.plan, index)?)
+    }
+
+    fn ensure_bound(&mut self) -> Result<(), ExecError> {
+        if self.bound.is_some() {
+            return Ok(());
+        }
+        let cx = BindContext {
+            device: &self.gpu.device,
+            plan: &self.plan,
+            pool: &self.pool,
+            uniforms: &self.uniforms,
+            samplers: &self.samplers,
+            pipelines: &self.cache.pipelines,
+        };
+        let bound = bind_all(&cx, &self.prepared).map_err(|e| match e {
+            BindError::Pool(p) => ExecError::Pool(p),
+            other => ExecError::Wgpu {
+                during: "binding".into(),
+                message: other.to_string(),
+            },
+        })?;
+        self.bound = Some(bound);
+        Ok(())
+    }
+
+    /// Records a frame without submitting it (bind groups are built on first use after a
+    /// rebuild or an import). Returns the command buffer and per-pass CPU record times (µs).
+    pub fn record_frame(&mut self) -> Result<(wgpu::CommandBuffer, Vec<f64>), ExecError> {
+        self.ensure_bound()?;
+        let cx = RecordContext {
+            device: &self.gpu.device,
+            plan: &self.plan,
+            prepared: &self.prepared,
+            bound: self.bound.as_deref().unwrap_or_default(),
+            pipelines: &self.cache.pipelines,
+            timestamps: self.timestamps.as_ref(),
+        };
+        Ok(record(&cx))
+    }
+
+    /// Writes changed uniforms, records, submits and (with timestamps) waits for the GPU
+    /// times of every pass.
+    pub fn run_frame(&mut self) -> Result<FrameStats, ExecError> {
+        self.uniforms.upload(&self.gpu.queue)?;
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
+        let start = Instant::now();
+        let recorded = self.record_frame();
+        let cpu_record_us = start.elapsed().as_secs_f64() * 1e6;
+        let (commands, cpu) = match recorded {
+            Ok(r) => r,
+            Err(e) => {
+                let _ = pollster::block_on(scope.pop());
+                return Err(e);
+            }
+        };
+        self.gpu.queue.submit([commands]);
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(ExecError::Wgpu {
+                during: "the frame".into(),
+                message: e.to_string(),
+            });
+        }
+        let spans = match &self.timestamps {
+            Some(t) => t
+                .read(&self.gpu.device)
+                .map_err(|message| ExecError::Wgpu {
+                    during: "timestamp readback".into(),
+                    message,
+                })?,
+            None => vec![None; self.plan.passes.len()],
+        };
+        Ok(FrameStats {
+            passes: self
+                .plan
+                .passes
+                .iter()
+                .zip(cpu)
+                .zip(spans)
+                .map(|((p, cpu_record_us), gpu)| PassStats {
+                    name: p.name.clone(),
+                    gpu,
+                    cpu_record_us,
+                })
+                .collect(),
+            cpu_record_us,
+            timestamps: self.timestamps.is_some(),
+        })
+    }
+
+    /// Reads a resource back as f32 values: mip 0 of every layer of a texture, or a buffer's
+    /// bytes as little-endian f32. Aliased transients hold the slot's last resident's data.
+    pub fn read_f32(&self, name: &str) -> Result<Readback, ExecError> {
+        let fail = |message: String| ExecError::Readback {
+            name: name.into(),
+            message,
+        };
+        let (device, queue) = (&self.gpu.device, &self.gpu.queue);
+        match self.physical(name)? {
+            Physical::Texture(t) => {
+                let format = t.format();
+                let (channels, decode) = decoder(format)
+                    .ok_or_else(|| fail(format!("format {format:?} is not readable")))?;
+                let texel = if format.is_depth_stencil_format() {
+                    format.block_copy_size(Some(wgpu::TextureAspect::DepthOnly))
+                } else {
+                    format.block_copy_size(None)
+                }
+                .ok_or_else(|| fail(format!("format {format:?} is not readable")))?;
+                let bytes = read_texture(device, queue, t, texel).map_err(fail)?;
+                let size = t.size();
+                Ok(Readback {
+                    width: size.width,
+                    height: size.height,
+                    layers: size.depth_or_array_layers,
+                    channels,
+                    data: decode(&bytes),
+                })
+            }
+            Physical::Buffer {
+                buffer,
+                offset,
+                size,
+            } => {
+                if !buffer.usage().contains(wgpu::BufferUsages::COPY_SRC) {
+                    return Err(fail("the imported buffer lacks COPY_SRC usage".into()));
+                }
+                let bytes = read_buffer(device, queue, buffer, offset, size & !3).map_err(fail)?;
+                let data = decode_f32(&bytes);
+                Ok(Readback {
+                    width: data.len() as u32,
+                    height: 1,
+                    layers: 1,
+                    channels: 1,
+                    data,
+                })
+            }
+        }
+    }
+
+    /// Reads a buffer resource's raw bytes.
+    pub fn read_bytes(&self, name: &str) -> Result<Vec<u8>, ExecError> {
+        let fail = |message: String| ExecError::Readback {
+            name: name.into(),
+            message,
+        };
+        match self.physical(name)? {
+            Physical::Buffer {
+                buffer,
+                offset,
+                size,
+            } => read_buffer(&self.gpu.device, &self.gpu.queue, buffer, offset, size).map_err(fail),
+            Physical::Texture(_) => Err(fail("it is a texture; use read_f32".into())),
+        }
+    }
+
+    /// Descriptor of a resource by name.
+    pub fn resource_desc(&self, name: &str) -> Option<&ResourceDesc> {
+        self.plan
+            .resources
+            .iter()
+            .find(|r| r.name == name)
+            .map(|r| &r.desc)
+    }
+}

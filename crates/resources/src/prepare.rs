@@ -1,0 +1,247 @@
+//! Load-time work for a plan: shaders, reflection, binding checks, uniform sizes and
+//! pipelines. Every problem of every pass is collected before anything is reported.
+
+use crate::binding_check::{check_pass, BindingSource};
+use crate::error::LoadError;
+use crate::pipelines::{build_pipeline, layout_entries, BuiltPipeline, PipelineKey, Stages};
+use crate::reflect::{reflect, BindingKind, ReflectedBinding};
+use crate::shader::{Shader, ShaderLibrary};
+use crate::uniforms::Uniforms;
+use epigraph_graph::plan::{Access, Pass, PassKind, Plan, ResourceDesc};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// What recording needs to know about one pass, beyond the plan.
+#[derive(Debug, Clone)]
+pub struct PreparedPass {
+    /// Bindings its entry points use.
+    pub bindings: Vec<ReflectedBinding>,
+    /// What each binding is bound to.
+    pub sources: Vec<BindingSource>,
+    /// Index into the pipeline cache; `None` for copies.
+    pub pipeline: Option<usize>,
+    /// Reflected workgroup size of a compute entry point.
+    pub workgroup_size: [u32; 3],
+}
+
+/// Shader modules and pipelines kept across plans.
+#[derive(Debug)]
+pub struct Cache {
+    /// Parsed shaders.
+    pub library: ShaderLibrary,
+    /// wgpu modules by shader path.
+    pub modules: HashMap<PathBuf, wgpu::ShaderModule>,
+    /// The built-in fullscreen vertex stage.
+    pub fullscreen_vs: wgpu::ShaderModule,
+    /// Every pipeline built so far; a plan reuses equal keys.
+    pub pipelines: Vec<BuiltPipeline>,
+}
+
+impl Cache {
+    /// An empty cache reading shaders from `root`.
+    pub fn new(device: &wgpu::Device, root: &std::path::Path) -> Self {
+        let fullscreen_vs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("fullscreen_vs"),
+            source: wgpu::ShaderSource::Wgsl(crate::pipelines::FULLSCREEN_VS.into()),
+        });
+        Cache {
+            library: ShaderLibrary::new(root),
+            modules: HashMap::new(),
+            fullscreen_vs,
+            pipelines: Vec::new(),
+        }
+    }
+}
+
+/// Prepares every pass of `plan`, returning the passes and the uniform blocks they bind.
+pub fn prepare(
+    device: &wgpu::Device,
+    features: wgpu::Features,
+    cache: &mut Cache,
+    plan: &Plan,
+) -> Result<(Vec<PreparedPass>, Uniforms), Vec<LoadError>> {
+    let mut errors = Vec::new();
+    let mut uniforms = Uniforms::default();
+    let mut passes = Vec::with_capacity(plan.passes.len());
+    for pass in &plan.passes {
+        match prepare_pass(device, features, cache, plan, pass, &mut uniforms) {
+            Ok(p) => passes.push(p),
+            Err(mut e) => errors.append(&mut e),
+        }
+    }
+    if errors.is_empty() {
+        Ok((passes, uniforms))
+    } else {
+        Err(errors)
+    }
+}
+
+fn prepare_pass(
+    device: &wgpu::Device,
+    features: wgpu::Features,
+    cache: &mut Cache,
+    plan: &Plan,
+    pass: &Pass,
+    uniforms: &mut Uniforms,
+) -> Result<PreparedPass, Vec<LoadError>> {
+    let Some(shader_ref) = &pass.shader else {
+        return prepare_copy(plan, pass).map_err(|e| vec![e]);
+    };
+    let unsupported = |message: String| LoadError::Unsupported {
+        origin: pass.origin.clone(),
+        pass: pass.name.clone(),
+        message,
+    };
+    let stages = match (&pass.kind, &shader_ref.vertex_entry) {
+        (PassKind::Compute(_), _) => Stages::Compute {
+            entry: shader_ref.entry.clone(),
+        },
+        (PassKind::Fullscreen, _) => Stages::Fullscreen {
+            fragment: shader_ref.entry.clone(),
+        },
+        (PassKind::Render { .. }, Some(vertex)) => Stages::Render {
+            vertex: vertex.clone(),
+            fragment: shader_ref.entry.clone(),
+        },
+        (PassKind::Render { .. }, None) => {
+            return Err(vec![unsupported(
+                "a Render pass needs a vertex entry point".into(),
+            )])
+        }
+        (PassKind::Copy { .. }, _) => {
+            return Err(vec![unsupported("a Copy pass takes no shader".into())])
+        }
+    };
+    let shader = cache.library.load(&shader_ref.path).map_err(|source| {
+        vec![LoadError::Shader {
+            origin: pass.origin.clone(),
+            pass: pass.name.clone(),
+            source,
+        }]
+    })?;
+    let entries: Vec<(naga::ShaderStage, &str)> = match &stages {
+        Stages::Compute { entry } => vec![(naga::ShaderStage::Compute, entry)],
+        Stages::Fullscreen { fragment } => vec![(naga::ShaderStage::Fragment, fragment)],
+        Stages::Render { vertex, fragment } => vec![
+            (naga::ShaderStage::Vertex, vertex),
+            (naga::ShaderStage::Fragment, fragment),
+        ],
+    };
+    let reflection = reflect(&shader, &entries).map_err(|e| {
+        vec![LoadError::Entry {
+            origin: pass.origin.clone(),
+            pass: pass.name.clone(),
+            shader: shader_ref.path.clone(),
+            message: e.to_string(),
+        }]
+    })?;
+    let sources = check_pass(plan, pass, &shader_ref.path, &reflection.bindings, features)
+        .map_err(|errors| errors.into_iter().map(LoadError::from).collect::<Vec<_>>())?;
+    for (b, source) in reflection.bindings.iter().zip(&sources) {
+        if let (BindingSource::Uniform(name), BindingKind::Uniform { size }) = (source, &b.kind) {
+            uniforms
+                .declare(name, *size, &pass.name)
+                .map_err(|e| vec![LoadError::from(e)])?;
+        }
+    }
+    let key = PipelineKey {
+        shader: shader_ref.path.clone(),
+        stages,
+        groups: layout_entries(&reflection.bindings, &sources),
+        colors: color_formats(plan, pass),
+        depth: depth_target(plan, pass),
+    };
+    let pipeline = pipeline_for(device, cache, &shader, key, pass)?;
+    Ok(PreparedPass {
+        bindings: reflection.bindings,
+        sources,
+        pipeline: Some(pipeline),
+        workgroup_size: reflection.workgroup_size,
+    })
+}
+
+fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, LoadError> {
+    if let PassKind::Copy { from, to } = pass.kind {
+        let desc = |id: epigraph_graph::plan::ResourceId| &plan.resources[id.0 as usize].desc;
+        let same_kind = matches!(
+            (desc(from), desc(to)),
+            (ResourceDesc::Texture(_), ResourceDesc::Texture(_))
+                | (ResourceDesc::Buffer(_), ResourceDesc::Buffer(_))
+        );
+        if !same_kind {
+            return Err(LoadError::Unsupported {
+                origin: pass.origin.clone(),
+                pass: pass.name.clone(),
+                message: "copies go texture to texture or buffer to buffer".into(),
+            });
+        }
+    }
+    Ok(PreparedPass {
+        bindings: Vec::new(),
+        sources: Vec::new(),
+        pipeline: None,
+        workgroup_size: [1, 1, 1],
+    })
+}
+
+fn texture_format(
+    plan: &Plan,
+    id: epigraph_graph::plan::ResourceId,
+) -> Option<wgpu::TextureFormat> {
+    match &plan.resources[id.0 as usize].desc {
+        ResourceDesc::Texture(t) => Some(t.format),
+        ResourceDesc::Buffer(_) => None,
+    }
+}
+
+fn color_formats(plan: &Plan, pass: &Pass) -> Vec<wgpu::TextureFormat> {
+    pass.uses
+        .iter()
+        .filter(|u| matches!(u.access, Access::Color { .. }))
+        .filter_map(|u| texture_format(plan, u.resource))
+        .collect()
+}
+
+fn depth_target(plan: &Plan, pass: &Pass) -> Option<(wgpu::TextureFormat, bool)> {
+    pass.uses.iter().find_map(|u| match u.access {
+        Access::Depth { write, .. } => texture_format(plan, u.resource).map(|f| (f, write)),
+        _ => None,
+    })
+}
+
+fn pipeline_for(
+    device: &wgpu::Device,
+    cache: &mut Cache,
+    shader: &Arc<Shader>,
+    key: PipelineKey,
+    pass: &Pass,
+) -> Result<usize, Vec<LoadError>> {
+    if let Some(i) = cache.pipelines.iter().position(|p| p.key == key) {
+        return Ok(i);
+    }
+    let wgpu_error = |what, message| {
+        vec![LoadError::Wgpu {
+            origin: pass.origin.clone(),
+            pass: pass.name.clone(),
+            what,
+            message,
+        }]
+    };
+    if !cache.modules.contains_key(&shader.path) {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&shader.path.to_string_lossy()),
+            source: wgpu::ShaderSource::Wgsl(shader.composed.text.as_str().into()),
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(wgpu_error("shader module", e.to_string()));
+        }
+        cache.modules.insert(shader.path.clone(), module);
+    }
+    let module = &cache.modules[&shader.path];
+    let built = build_pipeline(device, module, &cache.fullscreen_vs, key, &pass.name)
+        .map_err(|m| wgpu_error("pipeline", m))?;
+    cache.pipelines.push(built);
+    Ok(cache.pipelines.len() - 1)
+}

@@ -1,0 +1,150 @@
+//! Recording one frame: a labelled compute or render pass per plan pass, copies, and the
+//! timestamp writes around each pass.
+
+use crate::bind::{BoundCopy, BoundDispatch, BoundPass, BoundWork};
+use crate::pipelines::{BuiltPipeline, Pipeline};
+use crate::prepare::PreparedPass;
+use crate::timing::Timestamps;
+use epigraph_graph::plan::Plan;
+use std::time::Instant;
+
+/// Inputs of recording.
+pub struct RecordContext<'a> {
+    /// The device.
+    pub device: &'a wgpu::Device,
+    /// The plan.
+    pub plan: &'a Plan,
+    /// Per-pass load-time data.
+    pub prepared: &'a [PreparedPass],
+    /// Per-pass bind groups and attachments.
+    pub bound: &'a [BoundPass],
+    /// The pipeline cache.
+    pub pipelines: &'a [BuiltPipeline],
+    /// Timestamp queries, if timing.
+    pub timestamps: Option<&'a Timestamps>,
+}
+
+/// Records the frame; returns the command buffer and each pass's CPU record time in µs.
+pub fn record(cx: &RecordContext) -> (wgpu::CommandBuffer, Vec<f64>) {
+    let mut encoder = cx
+        .device
+        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("frame"),
+        });
+    let mut cpu_us = Vec::with_capacity(cx.bound.len());
+    for (i, bound) in cx.bound.iter().enumerate() {
+        let start = Instant::now();
+        let label = cx.plan.passes[i].name.as_str();
+        let queries = cx.timestamps.and_then(|t| t.queries_of(i));
+        let pipeline = cx.prepared[i].pipeline.map(|p| &cx.pipelines[p].pipeline);
+        match (&bound.work, pipeline) {
+            (BoundWork::Compute(dispatch), Some(Pipeline::Compute(pipeline))) => {
+                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some(label),
+                    timestamp_writes: queries.map(|(query_set, b, e)| {
+                        wgpu::ComputePassTimestampWrites {
+                            query_set,
+                            beginning_of_pass_write_index: Some(b),
+                            end_of_pass_write_index: Some(e),
+                        }
+                    }),
+                });
+                pass.set_pipeline(pipeline);
+                for (g, group) in bound.groups.iter().enumerate() {
+                    pass.set_bind_group(g as u32, group, &[]);
+                }
+                match dispatch {
+                    BoundDispatch::Direct([x, y, z]) => pass.dispatch_workgroups(*x, *y, *z),
+                    BoundDispatch::Indirect(buffer, offset) => {
+                        pass.dispatch_workgroups_indirect(buffer, *offset)
+                    }
+                }
+            }
+            (
+                BoundWork::Draw {
+                    vertices,
+                    instances,
+                },
+                Some(Pipeline::Render(pipeline)),
+            ) => {
+                let colors: Vec<Option<wgpu::RenderPassColorAttachment>> = bound
+                    .colors
+                    .iter()
+                    .map(|(view, ops)| {
+                        Some(wgpu::RenderPassColorAttachment {
+                            view,
+                            depth_slice: None,
+                            resolve_target: None,
+                            ops: *ops,
+                        })
+                    })
+                    .collect();
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some(label),
+                    color_attachments: &colors,
+                    depth_stencil_attachment: bound.depth.as_ref().map(|(view, ops)| {
+                        wgpu::RenderPassDepthStencilAttachment {
+                            view,
+                            depth_ops: Some(*ops),
+                            stencil_ops: None,
+                        }
+                    }),
+                    timestamp_writes: queries.map(|(query_set, b, e)| {
+                        wgpu::RenderPassTimestampWrites {
+                            query_set,
+                            beginning_of_pass_write_index: Some(b),
+                            end_of_pass_write_index: Some(e),
+                        }
+                    }),
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                pass.set_pipeline(pipeline);
+                for (g, group) in bound.groups.iter().enumerate() {
+                    pass.set_bind_group(g as u32, group, &[]);
+                }
+                pass.draw(0..*vertices, 0..*instances);
+            }
+            (BoundWork::Copy(copy), _) => {
+                encoder.push_debug_group(label);
+                record_copy(&mut encoder, copy);
+                encoder.pop_debug_group();
+            }
+            // Prepare pairs compute work with compute pipelines and draws with render ones.
+            _ => {}
+        }
+        cpu_us.push(start.elapsed().as_secs_f64() * 1e6);
+    }
+    if let Some(t) = cx.timestamps {
+        t.resolve(&mut encoder);
+    }
+    (encoder.finish(), cpu_us)
+}
+
+fn record_copy(encoder: &mut wgpu::CommandEncoder, copy: &BoundCopy) {
+    match copy {
+        BoundCopy::Texture(from, to) => {
+            for mip in 0..from.mip_level_count().min(to.mip_level_count()) {
+                let size = from.size().mip_level_size(mip, from.dimension());
+                encoder.copy_texture_to_texture(
+                    wgpu::TexelCopyTextureInfo {
+                        texture: from,
+                        mip_level: mip,
+                        origin: wgpu::Origin3d::ZERO,
+                        aspect: wgpu::TextureAspect::All,
+                    },
+                    wgpu::TexelCopyTextureInfo {
+                        texture: to,
+                        mip_level: mip,
+                        origin: wgpu::Origin3d::ZERO,
+                        aspect: wgpu::TextureAspect::All,
+                    },
+                    size,
+                );
+            }
+        }
+        BoundCopy::Buffer { from, to, size } => {
+            encoder.copy_buffer_to_buffer(&from.0, from.1, &to.0, to.1, *size)
+        }
+    }
+}
