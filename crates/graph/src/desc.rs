@@ -224,7 +224,7 @@ pub enum DispatchDecl {
 }
 
 /// How a colour attachment starts.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 pub enum ColorLoad {
     /// Keep previous contents.
     Load,
@@ -233,7 +233,7 @@ pub enum ColorLoad {
 }
 
 /// How a depth attachment starts.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 pub enum DepthLoad {
     /// Keep previous contents.
     Load,

@@ -372,10 +372,12 @@ impl Parser {
                 break;
             }
         }
-        text.parse::<f64>().map(Node::Number).map_err(|_| ExprError {
-            offset: start,
-            message: format!("`{text}` is not a number"),
-        })
+        text.parse::<f64>()
+            .map(Node::Number)
+            .map_err(|_| ExprError {
+                offset: start,
+                message: format!("`{text}` is not a number"),
+            })
     }
 
     fn name(&mut self) -> Result<Node, ExprError> {
@@ -459,11 +461,23 @@ mod tests {
         assert_eq!(eval_with("1 + 2 * 3", &[]), Ok(7.0));
         assert_eq!(eval_with("(1 + 2) * 3 % 4", &[]), Ok(1.0));
         assert_eq!(eval_with("-2 * -3", &[]), Ok(6.0));
-        assert_eq!(eval_with("shadow.size / 32", &[("shadow.size", 1024.0)]), Ok(32.0));
-        assert_eq!(eval_with("min(shadow.size / 4, 256)", &[("shadow.size", 512.0)]), Ok(128.0));
+        assert_eq!(
+            eval_with("shadow.size / 32", &[("shadow.size", 1024.0)]),
+            Ok(32.0)
+        );
+        assert_eq!(
+            eval_with("min(shadow.size / 4, 256)", &[("shadow.size", 512.0)]),
+            Ok(128.0)
+        );
         assert_eq!(eval_with("log2(4096) - 2", &[]), Ok(10.0));
-        assert_eq!(eval_with("pow(2, 10) + sqrt(16) + abs(-1)", &[]), Ok(1029.0));
-        assert_eq!(eval_with("ceil(1.2) + floor(1.8) + round(2.5)", &[]), Ok(6.0));
+        assert_eq!(
+            eval_with("pow(2, 10) + sqrt(16) + abs(-1)", &[]),
+            Ok(1029.0)
+        );
+        assert_eq!(
+            eval_with("ceil(1.2) + floor(1.8) + round(2.5)", &[]),
+            Ok(6.0)
+        );
         assert_eq!(eval_with("max(1e3, 2.5E-1)", &[]), Ok(1000.0));
     }
 
@@ -502,9 +516,15 @@ mod tests {
         let e = Ast::parse("min(1)").expect_err("arity");
         assert_eq!(e.message, "`min` takes 2 argument(s), found 1");
         let e = Ast::parse("2 3").expect_err("trailing");
-        assert_eq!((e.offset, e.message.as_str()), (2, "unexpected `3` after the expression"));
+        assert_eq!(
+            (e.offset, e.message.as_str()),
+            (2, "unexpected `3` after the expression")
+        );
         let e = eval_with("4 * slices", &[]).expect_err("unknown");
-        assert_eq!((e.offset, e.message.as_str()), (4, "unknown parameter `slices`"));
+        assert_eq!(
+            (e.offset, e.message.as_str()),
+            (4, "unknown parameter `slices`")
+        );
         let e = Ast::parse("").expect_err("empty");
         assert_eq!(e.offset, 0);
         let deep = format!("{}1{}", "(".repeat(200), ")".repeat(200));

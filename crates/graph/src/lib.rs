@@ -1,10 +1,27 @@
 //! epigraph's render-graph description and compiler: RON in, a validated [`plan::Plan`] out.
 //! Pure data: nothing here touches a GPU.
+//!
+//! [`load`] reads a graph file and its subgraphs into a flat [`GraphDesc`]; [`compile`] turns
+//! it, under a [`ParamSet`], into a [`plan::Plan`]: order, culling, lifetimes, usage flags,
+//! load/store, aliasing and a memory report. Every error is a [`GraphError`] at
+//! `file:line:column`.
 
+pub mod alias;
+mod compile;
 pub mod desc;
-pub mod expr;
 pub mod error;
+pub mod expr;
+pub mod formats;
+pub mod graph_desc;
+mod load;
+mod order;
+pub mod params;
 pub mod plan;
+mod resolve;
 pub mod source;
 
+pub use compile::{compile, load_and_compile, ARENA_ALIGNMENT};
 pub use error::{Errors, GraphError};
+pub use graph_desc::GraphDesc;
+pub use load::{load, load_str};
+pub use params::ParamSet;

@@ -1,0 +1,218 @@
+//! The flattened graph: every subgraph included, every name resolved to its full name, every
+//! item carrying the file, line and column it was written at. Input of [`crate::compile`].
+
+use crate::desc::{ColorLoad, DepthLoad, DepthWrite, Dimension};
+use crate::plan::Location;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// A value and where it was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct At<T> {
+    /// The value.
+    pub value: T,
+    /// Where it starts.
+    pub location: Location,
+}
+
+/// Expression text and the location of its first character (inside the quotes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExprAt {
+    /// The expression as written.
+    pub text: String,
+    /// Where its first character is.
+    pub location: Location,
+}
+
+impl ExprAt {
+    /// The location of a character offset inside the expression.
+    pub fn location_at(&self, offset: usize) -> Location {
+        let mut at = self.location.clone();
+        at.column = at
+            .column
+            .saturating_add(u32::try_from(offset).unwrap_or(u32::MAX));
+        at
+    }
+}
+
+/// A parameter definition that won over the others of the same name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamDef {
+    /// Its default value.
+    pub value: ExprAt,
+}
+
+/// A flattened graph: the input of [`crate::compile`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraphDesc {
+    /// The root file.
+    pub file: PathBuf,
+    /// One global parameter namespace.
+    pub params: BTreeMap<String, ParamDef>,
+    /// Feature names.
+    pub features: Vec<At<String>>,
+    /// Uniform block names.
+    pub uniforms: Vec<At<String>>,
+    /// Every texture, full names.
+    pub textures: Vec<TextureDef>,
+    /// Every buffer, full names.
+    pub buffers: Vec<BufferDef>,
+    /// The root's imports.
+    pub imports: Vec<At<String>>,
+    /// The root's exports.
+    pub exports: Vec<At<String>>,
+    /// Every pass in flattened declaration order (a subgraph's passes at its declaration).
+    pub passes: Vec<PassDef>,
+    /// Subgraph imports and the parent resources that feed them, checked by the compiler.
+    pub bindings: Vec<ImportBinding>,
+}
+
+/// A texture declaration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextureDef {
+    /// Full name and where it was declared.
+    pub name: At<String>,
+    /// Format name.
+    pub format: At<String>,
+    /// Width, height, depth, layers and mips.
+    pub extent: TextureExtent,
+    /// 2D or 3D.
+    pub dimension: Dimension,
+    /// Kept across frames.
+    pub history: bool,
+}
+
+/// A texture's size expressions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextureExtent {
+    /// Width.
+    pub width: ExprAt,
+    /// Height.
+    pub height: ExprAt,
+    /// Depth (3D).
+    pub depth: ExprAt,
+    /// Array layers (2D).
+    pub layers: ExprAt,
+    /// Mip levels.
+    pub mips: ExprAt,
+}
+
+/// A buffer declaration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BufferDef {
+    /// Full name and where it was declared.
+    pub name: At<String>,
+    /// Byte size.
+    pub size: ExprAt,
+    /// Kept across frames.
+    pub history: bool,
+}
+
+/// A resource name in a pass: the full name and the name as written in its file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NameRef {
+    /// Full name in the flattened graph.
+    pub full: String,
+    /// As written (what WGSL globals bind to).
+    pub local: String,
+    /// Where it was written.
+    pub location: Location,
+}
+
+/// How a pass touches a resource, as declared.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UseKind {
+    /// `Sampled`.
+    Sampled,
+    /// `Filtered`.
+    Filtered,
+    /// `StorageRead`.
+    StorageRead,
+    /// `StorageWrite`.
+    StorageWrite,
+    /// `StorageReadWrite`.
+    StorageReadWrite,
+    /// `Color`.
+    Color(ColorLoad),
+    /// `Depth`.
+    Depth(DepthLoad, DepthWrite),
+    /// `Uniform` (the name is a uniform block, not a resource).
+    Uniform,
+}
+
+/// One declared access.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UseDef {
+    /// The access.
+    pub kind: UseKind,
+    /// The resource or uniform block.
+    pub name: NameRef,
+    /// Where the access starts.
+    pub location: Location,
+}
+
+/// A dispatch as declared.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DispatchDef {
+    /// Workgroup counts.
+    Groups([ExprAt; 3]),
+    /// Thread counts.
+    Threads([ExprAt; 3]),
+    /// Indirect arguments.
+    Indirect(NameRef, ExprAt),
+}
+
+/// A pass kind as declared.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PassKindDef {
+    /// Compute.
+    Compute(DispatchDef),
+    /// Full-screen triangle.
+    Fullscreen,
+    /// Draw.
+    Render {
+        /// Vertex count.
+        vertices: ExprAt,
+        /// Instance count.
+        instances: ExprAt,
+    },
+    /// Copy.
+    Copy {
+        /// Source.
+        from: NameRef,
+        /// Destination.
+        to: NameRef,
+    },
+}
+
+/// A pass declaration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassDef {
+    /// Full name.
+    pub name: At<String>,
+    /// Kind.
+    pub kind: PassKindDef,
+    /// WGSL file.
+    pub shader: Option<At<String>>,
+    /// Entry point.
+    pub entry: Option<At<String>>,
+    /// Vertex entry point.
+    pub vertex_entry: Option<At<String>>,
+    /// Accesses.
+    pub uses: Vec<UseDef>,
+    /// Condition.
+    pub enabled_if: Option<ExprAt>,
+}
+
+/// A subgraph import fed by a parent resource; the formats must agree.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportBinding {
+    /// The child's declaration of the import (format as the child expects it).
+    pub expected_format: Option<At<String>>,
+    /// The child's import name as written.
+    pub import: String,
+    /// Full name of the parent resource.
+    pub parent: String,
+    /// The mapping in the parent file.
+    pub location: Location,
+}

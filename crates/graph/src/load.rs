@@ -1,0 +1,507 @@
+//! Reading graph files: parse, include subgraphs, prefix their names, flatten.
+
+use crate::desc::{
+    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, SubgraphDecl, TextureDecl,
+    UseDecl, SCHEMA_VERSION,
+};
+use crate::error::{Errors, GraphError};
+use crate::graph_desc::{
+    At, BufferDef, DispatchDef, ExprAt, GraphDesc, ImportBinding, NameRef, ParamDef, PassDef,
+    PassKindDef, TextureDef, TextureExtent, UseDef, UseKind,
+};
+use crate::plan::Location;
+use crate::source::{parse_ron, read_source, PathSeg, SourceMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::path::{Path, PathBuf};
+
+/// Deepest subgraph nesting accepted.
+const MAX_NESTING: usize = 16;
+
+/// Reads a graph file, includes its subgraphs and flattens everything into one description.
+pub fn load(path: &Path) -> Result<GraphDesc, Errors> {
+    let src = read_source(path)?;
+    load_str(path, &src)
+}
+
+/// Like [`load`] for text already in memory; subgraph files are read relative to `file`.
+pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
+    let mut loader = Loader {
+        out: GraphDesc {
+            file: file.to_path_buf(),
+            params: BTreeMap::new(),
+            features: Vec::new(),
+            uniforms: Vec::new(),
+            textures: Vec::new(),
+            buffers: Vec::new(),
+            imports: Vec::new(),
+            exports: Vec::new(),
+            passes: Vec::new(),
+            bindings: Vec::new(),
+        },
+        ranks: HashMap::new(),
+        errors: Errors::default(),
+        stack: vec![canonical(file)],
+    };
+    match parse_ron::<GraphFile>(file, src) {
+        Ok(graph) => {
+            let map = SourceMap::build(src);
+            let scope = Scope {
+                file,
+                map: &map,
+                names: Names::default(),
+                depth: 0,
+            };
+            loader.file(&graph, &scope);
+        }
+        Err(e) => loader.errors.push(e),
+    }
+    loader.errors.into_result(loader.out)
+}
+
+fn canonical(path: &Path) -> PathBuf {
+    path.canonicalize().unwrap_or_else(|_| path.to_path_buf())
+}
+
+/// How the names of one included file map to full names.
+#[derive(Default)]
+struct Names {
+    prefix: String,
+    /// Mapped imports and exports: local name -> full name in the including graph.
+    renames: HashMap<String, String>,
+    /// Where each mapped import was mapped (in the including file).
+    import_sites: HashMap<String, Location>,
+}
+
+impl Names {
+    fn full(&self, local: &str) -> String {
+        match self.renames.get(local) {
+            Some(full) => full.clone(),
+            None => format!("{}{local}", self.prefix),
+        }
+    }
+}
+
+/// One file being flattened.
+struct Scope<'a> {
+    file: &'a Path,
+    map: &'a SourceMap,
+    names: Names,
+    depth: usize,
+}
+
+impl Scope<'_> {
+    fn at(&self, path: &[PathSeg]) -> Location {
+        let (line, column) = self.map.locate_nearest(path);
+        Location {
+            file: self.file.to_path_buf(),
+            line,
+            column,
+        }
+    }
+
+    fn expr(&self, text: &str, path: &[PathSeg]) -> ExprAt {
+        let (line, column) = self
+            .map
+            .locate_text(path)
+            .unwrap_or_else(|| self.map.locate_nearest(path));
+        ExprAt {
+            text: text.to_owned(),
+            location: Location {
+                file: self.file.to_path_buf(),
+                line,
+                column,
+            },
+        }
+    }
+
+    fn name_ref(&self, local: &str, path: &[PathSeg]) -> NameRef {
+        NameRef {
+            full: self.names.full(local),
+            local: local.to_owned(),
+            location: self.at(path),
+        }
+    }
+
+    fn is_root(&self) -> bool {
+        self.depth == 0
+    }
+}
+
+fn f(name: &str) -> PathSeg {
+    PathSeg::field(name)
+}
+
+fn join(base: &[PathSeg], tail: &[PathSeg]) -> Vec<PathSeg> {
+    [base, tail].concat()
+}
+
+struct Loader {
+    out: GraphDesc,
+    /// Strength of each parameter's winning definition: lower wins.
+    ranks: HashMap<String, usize>,
+    errors: Errors,
+    stack: Vec<PathBuf>,
+}
+
+impl Loader {
+    /// Flattens one file; returns the parameter names its subtree declares.
+    fn file(&mut self, g: &GraphFile, s: &Scope) -> BTreeSet<String> {
+        if g.version != SCHEMA_VERSION {
+            self.errors.push(GraphError::at(
+                &s.at(&[f("version")]),
+                format!(
+                    "unsupported schema version {} (expected {SCHEMA_VERSION})",
+                    g.version
+                ),
+            ));
+        }
+        let mut declared: BTreeSet<String> = g.params.keys().cloned().collect();
+        for (name, expr) in &g.params {
+            let value = s.expr(&expr.0, &[f("params"), PathSeg::key(name)]);
+            self.define_param(name, value, 2 * s.depth + 1);
+        }
+        for (i, name) in g.features.iter().enumerate() {
+            let location = s.at(&[f("features"), PathSeg::Index(i)]);
+            self.out.features.push(At {
+                value: name.clone(),
+                location,
+            });
+        }
+        for (i, name) in g.uniforms.iter().enumerate() {
+            let location = s.at(&[f("uniforms"), PathSeg::Index(i)]);
+            self.out.uniforms.push(At {
+                value: name.clone(),
+                location,
+            });
+        }
+        if s.is_root() {
+            for (i, name) in g.imports.iter().enumerate() {
+                let location = s.at(&[f("imports"), PathSeg::Index(i)]);
+                self.out.imports.push(At {
+                    value: name.clone(),
+                    location,
+                });
+            }
+            for (i, name) in g.exports.iter().enumerate() {
+                let location = s.at(&[f("exports"), PathSeg::Index(i)]);
+                self.out.exports.push(At {
+                    value: name.clone(),
+                    location,
+                });
+            }
+        }
+        for (i, t) in g.textures.iter().enumerate() {
+            self.texture(t, &[f("textures"), PathSeg::Index(i)], s);
+        }
+        for (i, b) in g.buffers.iter().enumerate() {
+            self.buffer(b, &[f("buffers"), PathSeg::Index(i)], s);
+        }
+        for (i, sub) in g.subgraphs.iter().enumerate() {
+            let path = [f("subgraphs"), PathSeg::Index(i)];
+            declared.extend(self.subgraph(sub, &path, s));
+        }
+        for (i, p) in g.passes.iter().enumerate() {
+            let pass = pass(p, &[f("passes"), PathSeg::Index(i)], s);
+            self.out.passes.push(pass);
+        }
+        declared
+    }
+
+    fn define_param(&mut self, name: &str, value: ExprAt, rank: usize) {
+        let stronger = self.ranks.get(name).is_none_or(|&r| rank < r);
+        if stronger {
+            self.ranks.insert(name.to_owned(), rank);
+            self.out.params.insert(name.to_owned(), ParamDef { value });
+        }
+    }
+
+    /// A child's declaration of a mapped import is replaced by the parent's resource.
+    fn mapped_import(&mut self, local: &str, format: Option<At<String>>, s: &Scope) -> bool {
+        let Some(site) = s.names.import_sites.get(local) else {
+            return false;
+        };
+        self.out.bindings.push(ImportBinding {
+            expected_format: format,
+            import: local.to_owned(),
+            parent: s.names.full(local),
+            location: site.clone(),
+        });
+        true
+    }
+
+    fn texture(&mut self, t: &TextureDecl, path: &[PathSeg], s: &Scope) {
+        let format = At {
+            value: t.format.clone(),
+            location: s.at(&join(path, &[f("format")])),
+        };
+        if self.mapped_import(&t.name, Some(format.clone()), s) {
+            return;
+        }
+        let e = |field: &str, x: &crate::desc::Expr| s.expr(&x.0, &join(path, &[f(field)]));
+        self.out.textures.push(TextureDef {
+            name: At {
+                value: s.names.full(&t.name),
+                location: s.at(path),
+            },
+            format,
+            extent: TextureExtent {
+                width: e("width", &t.width),
+                height: e("height", &t.height),
+                depth: e("depth", &t.depth),
+                layers: e("layers", &t.layers),
+                mips: e("mips", &t.mips),
+            },
+            dimension: t.dimension,
+            history: t.history,
+        });
+    }
+
+    fn buffer(&mut self, b: &BufferDecl, path: &[PathSeg], s: &Scope) {
+        if self.mapped_import(&b.name, None, s) {
+            return;
+        }
+        self.out.buffers.push(BufferDef {
+            name: At {
+                value: s.names.full(&b.name),
+                location: s.at(path),
+            },
+            size: s.expr(&b.size.0, &join(path, &[f("size")])),
+            history: b.history,
+        });
+    }
+
+    /// Includes one subgraph; returns the parameter names its subtree declares.
+    fn subgraph(&mut self, sub: &SubgraphDecl, path: &[PathSeg], s: &Scope) -> BTreeSet<String> {
+        let here = s.at(path);
+        let fail = |this: &mut Self, message: String| {
+            this.errors.push(GraphError::at(&here, message));
+            BTreeSet::new()
+        };
+        if sub.name.is_empty() || sub.name.contains('/') {
+            return fail(
+                self,
+                format!(
+                    "subgraph name `{}` must be non-empty and contain no `/`",
+                    sub.name
+                ),
+            );
+        }
+        if s.depth + 1 > MAX_NESTING {
+            return fail(
+                self,
+                format!("subgraphs nested deeper than {MAX_NESTING} levels"),
+            );
+        }
+        let child_file = s
+            .file
+            .parent()
+            .unwrap_or_else(|| Path::new(""))
+            .join(&sub.file);
+        let key = canonical(&child_file);
+        if let Some(start) = self.stack.iter().position(|p| *p == key) {
+            let chain: Vec<String> = self.stack[start..]
+                .iter()
+                .chain(std::iter::once(&key))
+                .map(|p| p.display().to_string())
+                .collect();
+            return fail(
+                self,
+                format!("subgraph includes itself: {}", chain.join(" -> ")),
+            );
+        }
+        let src = match read_source(&child_file) {
+            Ok(src) => src,
+            Err(e) => return fail(self, format!("subgraph `{}`: {}", sub.name, e.message)),
+        };
+        let child = match parse_ron::<GraphFile>(&child_file, &src) {
+            Ok(g) => g,
+            Err(e) => {
+                self.errors.push(e);
+                return BTreeSet::new();
+            }
+        };
+        let names = self.child_names(sub, &child, path, s);
+        let map = SourceMap::build(&src);
+        let scope = Scope {
+            file: &child_file,
+            map: &map,
+            names,
+            depth: s.depth + 1,
+        };
+        self.stack.push(key);
+        let declared = self.file(&child, &scope);
+        self.stack.pop();
+        for (name, expr) in &sub.params {
+            let at = join(path, &[f("params"), PathSeg::key(name)]);
+            if !declared.contains(name) {
+                self.errors.push(GraphError::at(
+                    &s.at(&at),
+                    format!(
+                        "subgraph `{}` ({}) has no parameter `{name}`",
+                        sub.name, sub.file
+                    ),
+                ));
+                continue;
+            }
+            self.define_param(name, s.expr(&expr.0, &at), 2 * s.depth);
+        }
+        declared
+    }
+
+    /// Checks the import and export mappings of a subgraph and builds its name table.
+    fn child_names(
+        &mut self,
+        sub: &SubgraphDecl,
+        child: &GraphFile,
+        path: &[PathSeg],
+        s: &Scope,
+    ) -> Names {
+        let mut names = Names {
+            prefix: format!("{}{}/", s.names.prefix, sub.name),
+            ..Names::default()
+        };
+        for (import, parent) in &sub.imports {
+            let at = s.at(&join(path, &[f("imports"), PathSeg::key(import)]));
+            if !child.imports.contains(import) {
+                self.errors.push(GraphError::at(
+                    &at,
+                    format!(
+                        "`{import}` is not an import of {} (it imports: {})",
+                        sub.file,
+                        list_or_none(&child.imports)
+                    ),
+                ));
+                continue;
+            }
+            names.renames.insert(import.clone(), s.names.full(parent));
+            names.import_sites.insert(import.clone(), at);
+        }
+        for (export, parent) in &sub.exports {
+            if !child.exports.contains(export) {
+                let at = s.at(&join(path, &[f("exports"), PathSeg::key(export)]));
+                self.errors.push(GraphError::at(
+                    &at,
+                    format!(
+                        "`{export}` is not an export of {} (it exports: {})",
+                        sub.file,
+                        list_or_none(&child.exports)
+                    ),
+                ));
+                continue;
+            }
+            names.renames.insert(export.clone(), s.names.full(parent));
+        }
+        for import in &child.imports {
+            if !sub.imports.contains_key(import) {
+                self.errors.push(GraphError::at(
+                    &s.at(path),
+                    format!(
+                        "subgraph `{}` leaves its import `{import}` unmapped (add it to `imports`)",
+                        sub.name
+                    ),
+                ));
+            }
+        }
+        names
+    }
+}
+
+fn list_or_none(names: &[String]) -> String {
+    if names.is_empty() {
+        "nothing".to_owned()
+    } else {
+        names.join(", ")
+    }
+}
+
+fn at_string(value: &Option<String>, path: &[PathSeg], s: &Scope) -> Option<At<String>> {
+    value.as_ref().map(|v| At {
+        value: v.clone(),
+        location: s.at(path),
+    })
+}
+
+fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
+    let kind_path = join(path, &[f("kind")]);
+    let kind = match &p.kind {
+        PassKindDecl::Compute { dispatch } => {
+            let d = join(&kind_path, &[f("dispatch")]);
+            let arg =
+                |i: usize, e: &crate::desc::Expr| s.expr(&e.0, &join(&d, &[PathSeg::Index(i)]));
+            PassKindDef::Compute(match dispatch {
+                DispatchDecl::Groups(x, y, z) => {
+                    DispatchDef::Groups([arg(0, x), arg(1, y), arg(2, z)])
+                }
+                DispatchDecl::Threads(x, y, z) => {
+                    DispatchDef::Threads([arg(0, x), arg(1, y), arg(2, z)])
+                }
+                DispatchDecl::Indirect(buffer, offset) => DispatchDef::Indirect(
+                    s.name_ref(buffer, &join(&d, &[PathSeg::Index(0)])),
+                    arg(1, offset),
+                ),
+            })
+        }
+        PassKindDecl::Fullscreen => PassKindDef::Fullscreen,
+        PassKindDecl::Render {
+            vertices,
+            instances,
+        } => PassKindDef::Render {
+            vertices: s.expr(&vertices.0, &join(&kind_path, &[f("vertices")])),
+            instances: s.expr(&instances.0, &join(&kind_path, &[f("instances")])),
+        },
+        PassKindDecl::Copy { from, to } => PassKindDef::Copy {
+            from: s.name_ref(from, &join(&kind_path, &[f("from")])),
+            to: s.name_ref(to, &join(&kind_path, &[f("to")])),
+        },
+    };
+    let uses = p
+        .uses
+        .iter()
+        .enumerate()
+        .map(|(i, u)| use_def(u, &join(path, &[f("uses"), PathSeg::Index(i)]), s))
+        .collect();
+    PassDef {
+        name: At {
+            value: format!("{}{}", s.names.prefix, p.name),
+            location: s.at(path),
+        },
+        kind,
+        shader: at_string(&p.shader, &join(path, &[f("shader")]), s),
+        entry: at_string(&p.entry, &join(path, &[f("entry")]), s),
+        vertex_entry: at_string(&p.vertex_entry, &join(path, &[f("vertex_entry")]), s),
+        uses,
+        enabled_if: p
+            .enabled_if
+            .as_ref()
+            .map(|e| s.expr(&e.0, &join(path, &[f("enabled_if")]))),
+    }
+}
+
+fn use_def(u: &UseDecl, path: &[PathSeg], s: &Scope) -> UseDef {
+    let (kind, name) = match u {
+        UseDecl::Sampled(n) => (UseKind::Sampled, n),
+        UseDecl::Filtered(n) => (UseKind::Filtered, n),
+        UseDecl::StorageRead(n) => (UseKind::StorageRead, n),
+        UseDecl::StorageWrite(n) => (UseKind::StorageWrite, n),
+        UseDecl::StorageReadWrite(n) => (UseKind::StorageReadWrite, n),
+        UseDecl::Color(n, load) => (UseKind::Color(load.clone()), n),
+        UseDecl::Depth(n, load, write) => (UseKind::Depth(load.clone(), *write), n),
+        UseDecl::Uniform(n) => (UseKind::Uniform, n),
+    };
+    let name_path = join(path, &[PathSeg::Index(0)]);
+    let name = if kind == UseKind::Uniform {
+        // Uniform blocks are registered by the host under one global name.
+        NameRef {
+            full: name.clone(),
+            local: name.clone(),
+            location: s.at(&name_path),
+        }
+    } else {
+        s.name_ref(name, &name_path)
+    };
+    UseDef {
+        kind,
+        name,
+        location: s.at(path),
+    }
+}
