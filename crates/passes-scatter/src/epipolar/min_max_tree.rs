@@ -111,6 +111,12 @@ pub fn slice_tree(shadow: &[f32], size: u32, slice_uv: [f32; 4], layout: &TreeLa
         let hi = all.copied().fold(f32::NEG_INFINITY, f32::max);
         row[i as usize] = pack_min_max(lo, hi);
     }
+    build_levels(&mut row, layout);
+    row
+}
+
+/// Fills levels 2..=log2(max_step) of a row whose level 1 is in place.
+pub fn build_levels(row: &mut [u32], layout: &TreeLayout) {
     for level in 2..=layout.levels() {
         let (src, dst) = (layout.offset(level - 1), layout.offset(level));
         for i in 0..layout.width(level) {
@@ -119,7 +125,6 @@ pub fn slice_tree(shadow: &[f32], size: u32, slice_uv: [f32; 4], layout: &TreeLa
             row[(dst + i) as usize] = combine(a, b);
         }
     }
-    row
 }
 
 #[cfg(test)]

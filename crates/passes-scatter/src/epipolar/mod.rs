@@ -16,6 +16,8 @@ pub mod uniforms;
 pub mod work_list;
 
 #[cfg(test)]
+mod gpu_tests;
+#[cfg(test)]
 mod shader_tests;
 
 pub use config::EpipolarConfig;

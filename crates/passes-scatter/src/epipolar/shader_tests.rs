@@ -34,6 +34,9 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
             "mark_ray_march.wgsl",
             &["clear_march_args_main", "mark_ray_march_main"],
         ),
+        ("slice_uv.wgsl", &["slice_uv_main"]),
+        ("min_max_init.wgsl", &["min_max_init_main"]),
+        ("min_max_levels.wgsl", &["min_max_levels_main"]),
     ];
     for (file, entries) in want {
         assert_eq!(entry_points(&load(file)), *entries, "{file}");

@@ -1,0 +1,6 @@
+//! Kernels against their CPU rules on a real adapter, at small sizes for lavapipe.
+
+mod fixture;
+mod harness;
+mod kernels_vs_cpu;
+mod slice_uv_vs_cpu;
