@@ -75,19 +75,27 @@ pub struct Gpu {
 impl Gpu {
     /// Opens a device on the preferred adapter with the requested features.
     pub fn new(request: &GpuRequest) -> Result<Gpu, GpuError> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-            backends: Backends::all(),
-            ..wgpu::InstanceDescriptor::new_without_display_handle()
-        });
-        let adapters = pollster::block_on(instance.enumerate_adapters(Backends::all()));
-        if adapters.is_empty() {
-            return Err(GpuError::NoAdapter);
-        }
         let filter = request
             .adapter
             .clone()
             .or_else(|| std::env::var(ADAPTER_ENV).ok())
             .filter(|f| !f.trim().is_empty());
+        // GL is probed only when asked for or when nothing else exists: its EGL probing is
+        // slow and noisy on headless machines.
+        let wants_gl = filter
+            .as_deref()
+            .is_some_and(|f| f.trim().eq_ignore_ascii_case("gl"));
+        let mut adapters = if wants_gl {
+            Vec::new()
+        } else {
+            enumerate(Backends::PRIMARY)
+        };
+        if adapters.is_empty() {
+            adapters = enumerate(Backends::all());
+        }
+        if adapters.is_empty() {
+            return Err(GpuError::NoAdapter);
+        }
         let adapter = choose(adapters, filter.as_deref())?;
         let info = adapter.get_info();
         let missing = request.features - adapter.features();
@@ -132,6 +140,14 @@ impl fmt::Display for Gpu {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}", describe(&self.info))
     }
+}
+
+fn enumerate(backends: Backends) -> Vec<Adapter> {
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends,
+        ..wgpu::InstanceDescriptor::new_without_display_handle()
+    });
+    pollster::block_on(instance.enumerate_adapters(backends))
 }
 
 /// One line about an adapter: name, backend, device type.

@@ -1,0 +1,12 @@
+#include "lib/ramp.wgsl"
+
+@group(0) @binding(0) var ramp_tex: texture_storage_2d<r32float, write>;
+
+@compute @workgroup_size(8, 8, 1)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let size = textureDimensions(ramp_tex);
+    if (id.x >= size.x || id.y >= size.y) {
+        return;
+    }
+    textureStore(ramp_tex, id.xy, vec4<f32>(ramp(id.xy), 0.0, 0.0, 0.0));
+}
