@@ -377,7 +377,7 @@ fn buffer(
             return None;
         }
     };
-    if size % 4 != 0 {
+    if !size.is_multiple_of(4) {
         errors.push(GraphError::at(
             &b.size.location,
             format!("size of `{name}` is {size} bytes: expected a multiple of 4"),
@@ -797,7 +797,7 @@ impl PassContext<'_> {
         if !enabled || !matches!(r.desc, ResourceDesc::Buffer(_)) {
             return;
         }
-        if offset % 4 != 0 || offset + 12 > r.bytes {
+        if !offset.is_multiple_of(4) || offset + 12 > r.bytes {
             self.err(
                 &at.location,
                 format!(

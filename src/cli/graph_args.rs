@@ -1,0 +1,78 @@
+//! The arguments every graph-compiling subcommand takes: graph, profile, size, overrides.
+
+use clap::Args;
+use epigraph_graph::plan::{Location, Plan};
+use epigraph_graph::{compile, load, Errors, GraphDesc, GraphError, ParamSet};
+use std::path::PathBuf;
+
+/// Which graph to compile and under which parameters.
+#[derive(Args, Debug, Clone)]
+pub struct GraphArgs {
+    /// Graph file (RON), e.g. graphs/epipolar.ron.
+    pub graph: PathBuf,
+    /// Profile whose parameter values to apply (from --profiles).
+    #[arg(long)]
+    pub profile: Option<String>,
+    /// Profile file.
+    #[arg(long, default_value = "graphs/profiles.ron")]
+    pub profiles: PathBuf,
+    /// Screen size WxH (sets screen.w and screen.h).
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<String>,
+    /// Parameter override name=value (repeatable); wins over the profile and --size.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+impl GraphArgs {
+    /// The overrides: profile, then --size, then every --set.
+    pub fn params(&self) -> Result<ParamSet, Errors> {
+        let mut params = match &self.profile {
+            Some(name) => ParamSet::profile(&self.profiles, name)?,
+            None => ParamSet::default(),
+        };
+        if let Some(size) = &self.size {
+            let (w, h) = parse_size(size)?;
+            let origin = Location {
+                file: PathBuf::from("--size"),
+                line: 1,
+                column: 1,
+            };
+            params.set("screen.w", w, origin.clone());
+            params.set("screen.h", h, origin);
+        }
+        let mut errors = Errors::default();
+        for s in &self.set {
+            if let Err(e) = params.parse_set(s) {
+                errors.push(e);
+            }
+        }
+        errors.into_result(params)
+    }
+
+    /// Loads and compiles the graph, keeping the flattened description for callers that draw
+    /// culled passes too.
+    pub fn compile(&self) -> Result<(GraphDesc, Plan), Errors> {
+        let params = self.params()?;
+        let desc = load(&self.graph)?;
+        let plan = compile(&desc, &params)?;
+        Ok((desc, plan))
+    }
+}
+
+fn parse_size(text: &str) -> Result<(f64, f64), GraphError> {
+    let fail = || {
+        GraphError::new(
+            &PathBuf::from("--size"),
+            (1, 1),
+            format!("`{text}`: expected WxH with two positive whole numbers, e.g. 256x144"),
+        )
+    };
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(fail)?;
+    let w: u32 = w.trim().parse().map_err(|_| fail())?;
+    let h: u32 = h.trim().parse().map_err(|_| fail())?;
+    if w == 0 || h == 0 {
+        return Err(fail());
+    }
+    Ok((f64::from(w), f64::from(h)))
+}

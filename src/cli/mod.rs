@@ -1,0 +1,7 @@
+//! Subcommands and what they share.
+
+pub mod describe;
+pub mod dot;
+pub mod graph_args;
+pub mod plan;
+pub mod plan_json;

@@ -1,0 +1,142 @@
+//! `epigraph plan`: pass order, culled passes, a lifetime timeline, slots and memory.
+
+use super::describe;
+use super::graph_args::GraphArgs;
+use super::plan_json::plan_json;
+use clap::Args;
+use epigraph_graph::plan::Plan;
+use std::fmt::Write;
+
+/// Arguments of `epigraph plan`.
+#[derive(Args, Debug)]
+pub struct PlanArgs {
+    #[command(flatten)]
+    pub graph: GraphArgs,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Compiles and prints the plan; the error text lists every problem.
+pub fn run(args: &PlanArgs) -> Result<(), String> {
+    let (_, plan) = args.graph.compile().map_err(|e| e.to_string())?;
+    if args.json {
+        let text = serde_json::to_string_pretty(&plan_json(&plan)).map_err(|e| e.to_string())?;
+        println!("{text}");
+    } else {
+        print!("{}", plan_text(&plan));
+    }
+    Ok(())
+}
+
+/// The text report.
+pub fn plan_text(plan: &Plan) -> String {
+    let mut out = String::new();
+    let width = plan
+        .resources
+        .iter()
+        .map(|r| r.name.len())
+        .chain(plan.passes.iter().map(|p| p.name.len()))
+        .max()
+        .unwrap_or(4);
+    let _ = writeln!(out, "passes ({}):", plan.passes.len());
+    for (i, p) in plan.passes.iter().enumerate() {
+        let shader = p
+            .shader
+            .as_ref()
+            .map(|s| format!("{}:{}", s.path.display(), s.entry))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "  {i:>3} {:<width$}  {:<32} {shader}",
+            p.name,
+            describe::kind(plan, &p.kind)
+        );
+    }
+    let _ = writeln!(out, "culled ({}):", plan.culled.len());
+    for c in &plan.culled {
+        let _ = writeln!(
+            out,
+            "      {:<width$}  {}",
+            c.name,
+            describe::reason(&c.reason)
+        );
+    }
+    let _ = writeln!(out, "timeline (one column per pass; # alive, . idle):");
+    for r in &plan.resources {
+        let Some(l) = r.lifetime else { continue };
+        let row: String = (0..plan.passes.len())
+            .map(|i| {
+                if i >= l.first && i <= l.last {
+                    '#'
+                } else {
+                    '.'
+                }
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "      {:<width$}  {row}  {}",
+            r.name,
+            describe::placement(r.placement)
+        );
+    }
+    let _ = writeln!(out, "texture slots ({}):", plan.texture_slots.len());
+    for (i, s) in plan.texture_slots.iter().enumerate() {
+        let names: Vec<&str> = s
+            .residents
+            .iter()
+            .map(|id| plan.resources[id.0 as usize].name.as_str())
+            .collect();
+        let _ = writeln!(out, "  {i:>3} {:>10} B  {}", s.bytes, names.join(", "));
+    }
+    let _ = writeln!(
+        out,
+        "buffer arena: {} B, alignment {}",
+        plan.arena.size, plan.arena.alignment
+    );
+    let _ = writeln!(out, "memory:");
+    let _ = writeln!(
+        out,
+        "      {:<width$}  {:<10} {:<26} {:>10}  {:<9} placement",
+        "resource", "role", "descriptor", "bytes", "lifetime"
+    );
+    for r in &plan.resources {
+        let life = r
+            .lifetime
+            .map(|l| format!("{}..{}", l.first, l.last))
+            .unwrap_or_else(|| "-".to_owned());
+        let _ = writeln!(
+            out,
+            "      {:<width$}  {:<10} {:<26} {:>10}  {:<9} {}",
+            r.name,
+            describe::role(r.role),
+            describe::descriptor(r),
+            r.bytes,
+            life,
+            describe::placement(r.placement)
+        );
+    }
+    let m = &plan.memory;
+    let _ = writeln!(
+        out,
+        "  requested (no aliasing): {}",
+        describe::bytes(m.requested_bytes)
+    );
+    let _ = writeln!(
+        out,
+        "  allocated (aliased):     {}",
+        describe::bytes(m.allocated_bytes)
+    );
+    let _ = writeln!(
+        out,
+        "  peak live (lower bound): {}",
+        describe::bytes(m.peak_live_bytes)
+    );
+    let _ = writeln!(
+        out,
+        "  imported (host-owned):   {}",
+        describe::bytes(m.imported_bytes)
+    );
+    out
+}
