@@ -133,7 +133,7 @@ impl fmt::Display for Problem {
             ),
             Problem::ViewDimension { resource, found } => write!(
                 f,
-                "a {resource} texture cannot be viewed as texture_{}",
+                "a {resource} cannot be viewed as texture_{}",
                 view_name(*found)
             ),
             Problem::StorageFormat { declared, found } => write!(
@@ -184,7 +184,16 @@ pub fn check_pass(
     };
     for b in bindings {
         let use_index = pass.uses.iter().position(|u| u.local_name == b.name);
-        let checked = if let Some(kind) = sampler_type(&b.name) {
+        let checked = if let BindingKind::Sampler { .. } = b.kind {
+            match sampler_type(&b.name) {
+                Some(kind) => {
+                    check_sampler(&b.name, kind, &b.kind).map(|()| BindingSource::Sampler(kind))
+                }
+                None => Err(Problem::Sampler {
+                    message: format!("not a built-in sampler ({})", sampler_names()),
+                }),
+            }
+        } else if let Some(kind) = sampler_type(&b.name) {
             check_sampler(&b.name, kind, &b.kind).map(|()| BindingSource::Sampler(kind))
         } else if pass.uniforms.contains(&b.name) {
             match b.kind {
@@ -271,6 +280,14 @@ pub fn access_name(access: Access) -> &'static str {
     }
 }
 
+fn sampler_names() -> String {
+    SAMPLERS
+        .iter()
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn check_sampler(
     name: &str,
     kind: wgpu::SamplerBindingType,
@@ -302,15 +319,6 @@ fn check_resource(
         declared: format!("{} access to a {what}", access_name(access)),
         found: found.to_string(),
     };
-    if let BindingKind::Sampler { .. } = found {
-        let names: Vec<_> = SAMPLERS.iter().map(|(n, _)| *n).collect();
-        return Err(Problem::Sampler {
-            message: format!(
-                "samplers bind by name to the built-in set ({}); this name is a resource",
-                names.join(", ")
-            ),
-        });
-    }
     match desc {
         ResourceDesc::Buffer(b) => match (access, found) {
             (
@@ -436,9 +444,9 @@ fn check_view(t: &TextureDesc, view: TextureViewDimension) -> Result<(), Problem
     } else {
         let resource = match t.dimension {
             TextureDimension::D2 if layers > 1 => format!("2d texture with {layers} layers"),
-            TextureDimension::D2 => "2d".to_owned(),
-            TextureDimension::D3 => "3d".to_owned(),
-            TextureDimension::D1 => "1d".to_owned(),
+            TextureDimension::D2 => "2d texture".to_owned(),
+            TextureDimension::D3 => "3d texture".to_owned(),
+            TextureDimension::D1 => "1d texture".to_owned(),
         };
         Err(Problem::ViewDimension {
             resource,

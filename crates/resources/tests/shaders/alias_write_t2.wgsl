@@ -1,0 +1,6 @@
+@group(0) @binding(0) var t2: texture_storage_2d<r32float, write>;
+
+@compute @workgroup_size(8, 8, 1)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    textureStore(t2, id.xy, vec4<f32>(5.0, 0.0, 0.0, 0.0));
+}
