@@ -6,10 +6,12 @@
 struct EpipolarParams {
     // slices S, samples per slice N, initial step, epipole density factor
     counts: vec4<u32>,
-    // min/max resolution R, maximum step (a power of two), 0, 0
+    // min/max resolution R, maximum step (a power of two), fix-up steps, 0
     tree: vec4<u32>,
     // refine threshold, bilateral depth threshold T, fix-up minimum weight, 0
     thresholds: vec4<f32>,
+    // point-light table range D, maximum tracing distance, 0, 0
+    ranges: vec4<f32>,
 }
 
 @group(0) @binding(0) var<uniform> epipolar: EpipolarParams;
@@ -72,4 +74,19 @@ fn sample_valid(z: f32) -> bool {
 // NDC (y up) to texel coordinates of a W x H texture (row 0 on top, centres at i + 0.5).
 fn ndc_to_texel(p: vec2<f32>, size: vec2<f32>) -> vec2<f32> {
     return vec2(p.x * 0.5 + 0.5, 0.5 - p.y * 0.5) * size - vec2(0.5);
+}
+
+struct ViewRay {
+    origin: vec3<f32>,
+    dir: vec3<f32>,
+    length: f32,
+}
+
+// Camera ray through an NDC position, as long as the surface (camera z along the view axis).
+fn view_ray(ndc: vec2<f32>, z: f32) -> ViewRay {
+    let p = camera.inv_view_proj * vec4(ndc, 0.5, 1.0);
+    let origin = camera.position.xyz;
+    let dir = normalize(p.xyz / p.w - origin);
+    let along = max(dot(dir, camera.forward.xyz), 1.0e-6);
+    return ViewRay(origin, dir, min(z / along, epipolar.ranges.y));
 }

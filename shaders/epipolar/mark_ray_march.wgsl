@@ -1,19 +1,22 @@
 // Ray-march sample marking: a compacted list of valid self-sourced samples
-// (slice * N + sample) and the indirect dispatch arguments (groups, 1, 1) followed by the
-// list length. `clear_march_args_main` runs first. Rule: work_list.rs.
+// (slice * N + sample), its length, and the indirect dispatch arguments (groups, 1, 1, 0).
+// The ray march reads the length from its own buffer because a pass may access a resource
+// only once and it dispatches from the arguments. `clear_march_args_main` runs first.
+// Rule: work_list.rs.
 #include "epipolar/common.wgsl"
 
 struct MarchArgs {
     groups: atomic<u32>,
     groups_y: u32,
     groups_z: u32,
-    count: atomic<u32>,
+    unused: u32,
 }
 
 @group(0) @binding(3) var interpolation_source: texture_2d<u32>;
 @group(0) @binding(4) var epipolar_z: texture_2d<f32>;
 @group(0) @binding(5) var<storage, read_write> march_args: MarchArgs;
 @group(0) @binding(6) var<storage, read_write> march_list: array<u32>;
+@group(0) @binding(7) var<storage, read_write> march_count: atomic<u32>;
 
 // Threads per ray-march workgroup (work_list.rs MARCH_GROUP_SIZE).
 const MARCH_GROUP_SIZE: u32 = 64u;
@@ -23,7 +26,8 @@ fn clear_march_args_main() {
     atomicStore(&march_args.groups, 0u);
     march_args.groups_y = 1u;
     march_args.groups_z = 1u;
-    atomicStore(&march_args.count, 0u);
+    march_args.unused = 0u;
+    atomicStore(&march_count, 0u);
 }
 
 @compute @workgroup_size(64, 1)
@@ -37,7 +41,7 @@ fn mark_ray_march_main(@builtin(global_invocation_id) id: vec3<u32>) {
     if !sample_valid(z) || (source & 0xFFFFu) != (source >> 16u) {
         return;
     }
-    let index = atomicAdd(&march_args.count, 1u);
+    let index = atomicAdd(&march_count, 1u);
     march_list[index] = id.y * samples + id.x;
     // The first sample of every group of MARCH_GROUP_SIZE adds that group.
     if index % MARCH_GROUP_SIZE == 0u {

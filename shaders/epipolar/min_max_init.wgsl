@@ -1,6 +1,8 @@
 // First min/max tree level: one thread per node (x < R/2) of a slice (y). A node bounds the
 // eight depths that the 2x2 PCF footprints of its two samples gather, min rounded down and
-// max rounded up to the next f16. Rule: min_max_tree.rs, f16_bounds.rs.
+// max rounded up to the next f16. The PCF (`shadow_compare`) reads an opaque-white border
+// (depth 1) outside the map where gather clamps to the edge, so a footprint reaching outside
+// also counts depth 1. Rule: min_max_tree.rs, f16_bounds.rs.
 #include "epipolar/common.wgsl"
 
 @group(0) @binding(3) var slice_uv: texture_2d<f32>;
@@ -46,6 +48,12 @@ fn f16_round_up(v: f32) -> u32 {
     return h - 1u;
 }
 
+// Whether the 2x2 footprint at uv reaches past the map's edge.
+fn footprint_outside(uv: vec2<f32>, size: f32) -> bool {
+    let t0 = floor(uv * size - vec2(0.5));
+    return any(t0 < vec2(0.0)) || any(t0 + vec2(1.0) > vec2(size - 1.0));
+}
+
 @compute @workgroup_size(64, 1)
 fn min_max_init_main(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.x >= epipolar.tree.x / 2u || id.y >= epipolar.counts.x {
@@ -58,7 +66,12 @@ fn min_max_init_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let b = textureGather(shadow_map, point_clamp, uv1);
     let lo4 = min(a, b);
     let hi4 = max(a, b);
-    let lo = min(min(lo4.x, lo4.y), min(lo4.z, lo4.w));
-    let hi = max(max(hi4.x, hi4.y), max(hi4.z, hi4.w));
+    var lo = min(min(lo4.x, lo4.y), min(lo4.z, lo4.w));
+    var hi = max(max(hi4.x, hi4.y), max(hi4.z, hi4.w));
+    let size = f32(textureDimensions(shadow_map).x);
+    if footprint_outside(uv0, size) || footprint_outside(uv1, size) {
+        lo = min(lo, 1.0);
+        hi = max(hi, 1.0);
+    }
     textureStore(min_max_tree_a, id.xy, vec4(f16_round_down(lo) | (f16_round_up(hi) << 16u)));
 }

@@ -58,30 +58,60 @@ pub fn sample_uv(slice_uv: [f32; 4], k: u32) -> Vec2 {
     Vec2::new(slice_uv[0], slice_uv[1]) + Vec2::new(slice_uv[2], slice_uv[3]) * k as f32
 }
 
-/// The four depths a 2x2 PCF (bilinear comparison) at `uv` reads, clamped to the map's
-/// edge, with the bilinear weights of each: texels (x0, y0), (x1, y0), (x0, y1), (x1, y1).
-pub fn pcf_footprint(shadow: &[f32], size: u32, uv: Vec2) -> ([f32; 4], [f32; 4]) {
+/// Depth the shadow comparison reads outside the map (an opaque-white border: lit).
+pub const BORDER_DEPTH: f32 = 1.0;
+
+/// The 2x2 footprint of a bilinear lookup at `uv`: its first texel and the bilinear weights
+/// of texels (x0, y0), (x1, y0), (x0, y1), (x1, y1).
+fn footprint(size: u32, uv: Vec2) -> ((i64, i64), [f32; 4]) {
     let t = uv * size as f32 - Vec2::splat(0.5);
     let t0 = t.floor();
     let f = t - t0;
-    let at = |x: f32, y: f32| {
-        let xi = (x as i64).clamp(0, size as i64 - 1) as usize;
-        let yi = (y as i64).clamp(0, size as i64 - 1) as usize;
-        shadow[yi * size as usize + xi]
-    };
-    let depths = [
-        at(t0.x, t0.y),
-        at(t0.x + 1.0, t0.y),
-        at(t0.x, t0.y + 1.0),
-        at(t0.x + 1.0, t0.y + 1.0),
-    ];
     let weights = [
         (1.0 - f.x) * (1.0 - f.y),
         f.x * (1.0 - f.y),
         (1.0 - f.x) * f.y,
         f.x * f.y,
     ];
+    ((t0.x as i64, t0.y as i64), weights)
+}
+
+const CORNERS: [(i64, i64); 4] = [(0, 0), (1, 0), (0, 1), (1, 1)];
+
+/// The four depths a 2x2 PCF at `uv` compares against, [`BORDER_DEPTH`] outside the map,
+/// with their bilinear weights.
+pub fn pcf_footprint(shadow: &[f32], size: u32, uv: Vec2) -> ([f32; 4], [f32; 4]) {
+    let ((x0, y0), weights) = footprint(size, uv);
+    let n = size as i64;
+    let depths = CORNERS.map(|(dx, dy)| {
+        let (x, y) = (x0 + dx, y0 + dy);
+        if (0..n).contains(&x) && (0..n).contains(&y) {
+            shadow[(y * n + x) as usize]
+        } else {
+            BORDER_DEPTH
+        }
+    });
     (depths, weights)
+}
+
+/// What the tree kernel reads for one sample: the four depths a clamp-to-edge gather returns,
+/// plus [`BORDER_DEPTH`] when the footprint reaches outside the map (a superset of what the
+/// PCF compares against, so the bounds stay conservative).
+pub fn gathered_depths(shadow: &[f32], size: u32, uv: Vec2) -> Vec<f32> {
+    let ((x0, y0), _) = footprint(size, uv);
+    let n = size as i64;
+    let mut out: Vec<f32> = CORNERS
+        .iter()
+        .map(|(dx, dy)| {
+            let x = (x0 + dx).clamp(0, n - 1);
+            let y = (y0 + dy).clamp(0, n - 1);
+            shadow[(y * n + x) as usize]
+        })
+        .collect();
+    if x0 < 0 || y0 < 0 || x0 + 1 > n - 1 || y0 + 1 > n - 1 {
+        out.push(BORDER_DEPTH);
+    }
+    out
 }
 
 /// PCF visibility of a point at light-space depth `depth` over a footprint: the weight of
@@ -104,11 +134,14 @@ pub fn combine(a: u32, b: u32) -> u32 {
 pub fn slice_tree(shadow: &[f32], size: u32, slice_uv: [f32; 4], layout: &TreeLayout) -> Vec<u32> {
     let mut row = vec![0u32; layout.resolution as usize];
     for i in 0..layout.width(1) {
-        let (a, _) = pcf_footprint(shadow, size, sample_uv(slice_uv, 2 * i));
-        let (b, _) = pcf_footprint(shadow, size, sample_uv(slice_uv, 2 * i + 1));
-        let all = a.iter().chain(b.iter());
-        let lo = all.clone().copied().fold(f32::INFINITY, f32::min);
-        let hi = all.copied().fold(f32::NEG_INFINITY, f32::max);
+        let mut all = gathered_depths(shadow, size, sample_uv(slice_uv, 2 * i));
+        all.extend(gathered_depths(
+            shadow,
+            size,
+            sample_uv(slice_uv, 2 * i + 1),
+        ));
+        let lo = all.iter().copied().fold(f32::INFINITY, f32::min);
+        let hi = all.iter().copied().fold(f32::NEG_INFINITY, f32::max);
         row[i as usize] = pack_min_max(lo, hi);
     }
     build_levels(&mut row, layout);
@@ -158,19 +191,21 @@ mod tests {
             .map(|i| ((i % 8) + 10 * (i / 8)) as f32 / 100.0)
             .collect();
         // Sample k at texel-space (0.75 + k, 3.25): footprint columns k, k+1; rows 2, 3.
+        // Bounds are within one f16 step (2^-12 below 0.5) of the exact depths.
         let uv = [0.75 / 8.0, 3.25 / 8.0, 1.0 / 8.0, 0.0];
         let layout = TreeLayout::new(8, 4).unwrap();
         let row = slice_tree(&shadow, size, uv, &layout);
         // Node 1: samples 2 and 3 read columns 2..=4 of rows 2..=3: min 0.22, max 0.34.
         let (lo, hi) = unpack_min_max(row[1]);
-        assert!(lo <= 0.22 && 0.22 - lo < 2e-4, "{lo}");
-        assert!(hi >= 0.34 && hi - 0.34 < 2e-4, "{hi}");
+        assert!(lo <= 0.22 && 0.22 - lo < 2.5e-4, "{lo}");
+        assert!(hi >= 0.34 && hi - 0.34 < 2.5e-4, "{hi}");
         // Level 2 node 0 (offset 4) spans samples 0..4: columns 0..=4.
         let (lo, hi) = unpack_min_max(row[4]);
-        assert!(lo <= 0.20 && 0.20 - lo < 2e-4, "{lo}");
-        assert!(hi >= 0.34 && hi - 0.34 < 2e-4, "{hi}");
-        // Node 3 of level 1: samples 6, 7 clamp column 8 to the edge (7): max 0.37.
-        let (_, hi) = unpack_min_max(row[3]);
-        assert!(hi >= 0.37 && hi - 0.37 < 2e-4, "{hi}");
+        assert!(lo <= 0.20 && 0.20 - lo < 2.5e-4, "{lo}");
+        assert!(hi >= 0.34 && hi - 0.34 < 2.5e-4, "{hi}");
+        // Node 3 of level 1: sample 7 reaches column 8, outside the map: the border's 1.0.
+        let (lo, hi) = unpack_min_max(row[3]);
+        assert!(lo <= 0.26 && 0.26 - lo < 2.5e-4, "{lo}");
+        assert_eq!(hi, 1.0);
     }
 }

@@ -37,17 +37,59 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         ("slice_uv.wgsl", &["slice_uv_main"]),
         ("min_max_init.wgsl", &["min_max_init_main"]),
         ("min_max_levels.wgsl", &["min_max_levels_main"]),
+        ("reconstruct_z.wgsl", &["reconstruct_z_main"]),
+        ("interpolate.wgsl", &["interpolate_main"]),
+        ("unwarp.wgsl", &["clear_fixup_args_main", "unwarp_main"]),
+        (
+            "ray_march_point.wgsl",
+            &[
+                "ray_march_point_main",
+                "ray_march_point_trees_main",
+                "fixup_point_main",
+            ],
+        ),
+        (
+            "ray_march_directional.wgsl",
+            &[
+                "ray_march_directional_main",
+                "ray_march_directional_trees_main",
+                "fixup_directional_main",
+            ],
+        ),
+        (
+            "ray_march_point_colored.wgsl",
+            &[
+                "ray_march_point_colored_main",
+                "ray_march_point_trees_colored_main",
+                "fixup_point_colored_main",
+            ],
+        ),
+        (
+            "ray_march_directional_colored.wgsl",
+            &[
+                "ray_march_directional_colored_main",
+                "ray_march_directional_trees_colored_main",
+                "fixup_directional_colored_main",
+            ],
+        ),
     ];
     for (file, entries) in want {
         assert_eq!(entry_points(&load(file)), *entries, "{file}");
     }
-    // No file in the folder escapes the list above.
+    // No file in the folder escapes the list above; the fragments are validated inside the
+    // four ray-march variants that include them.
+    let fragments = [
+        "march_core.wgsl",
+        "light_point.wgsl",
+        "light_directional.wgsl",
+    ];
     let mut on_disk: Vec<String> = std::fs::read_dir(shader_root().join("epipolar"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
     on_disk.sort();
     let mut listed: Vec<String> = want.iter().map(|(f, _)| f.to_string()).collect();
+    listed.extend(fragments.iter().map(|f| f.to_string()));
     listed.sort();
     assert_eq!(on_disk, listed);
 }
@@ -81,6 +123,10 @@ fn epipolar_params_layout_matches_wgsl() {
         (
             "thresholds".to_owned(),
             std::mem::offset_of!(EpipolarParams, thresholds) as u32,
+        ),
+        (
+            "ranges".to_owned(),
+            std::mem::offset_of!(EpipolarParams, ranges) as u32,
         ),
     ];
     assert_eq!(offsets, rust);

@@ -10,21 +10,36 @@ use bytemuck::{Pod, Zeroable};
 pub struct EpipolarParams {
     /// Slices S, samples per slice N, initial step, epipole density factor.
     pub counts: [u32; 4],
-    /// Min/max resolution R, maximum step, 0, 0.
+    /// Min/max resolution R, maximum step, fix-up steps, 0.
     pub tree: [u32; 4],
     /// Refine threshold, bilateral depth threshold T, fix-up minimum weight, 0.
     pub thresholds: [f32; 4],
+    /// Point-light table range D, maximum tracing distance, 0, 0.
+    pub ranges: [f32; 4],
+}
+
+/// The tree, filter and range parameters of [`EpipolarParams`] besides the sampling ones.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MarchParams {
+    /// Min/max resolution R.
+    pub min_max_resolution: u32,
+    /// Largest tree step.
+    pub max_step: u32,
+    /// Steps of the fix-up march.
+    pub fixup_steps: u32,
+    /// Depth threshold T of the bilateral weight (T / max(|dz|, T))^4.
+    pub bilateral_threshold: f32,
+    /// Total bilateral weight below which a pixel is fixed up.
+    pub fixup_min_weight: f32,
+    /// Range D of the point-light table.
+    pub table_range: f32,
+    /// Maximum tracing distance.
+    pub max_distance: f32,
 }
 
 impl EpipolarParams {
-    /// The block for a sampling configuration and min/max tree sizes.
-    pub fn new(
-        config: &EpipolarConfig,
-        min_max_resolution: u32,
-        max_step: u32,
-        bilateral_threshold: f32,
-        fixup_min_weight: f32,
-    ) -> Self {
+    /// The block for a sampling configuration and the march parameters.
+    pub fn new(config: &EpipolarConfig, march: &MarchParams) -> Self {
         EpipolarParams {
             counts: [
                 config.slices,
@@ -32,13 +47,19 @@ impl EpipolarParams {
                 config.initial_step,
                 config.epipole_density,
             ],
-            tree: [min_max_resolution, max_step, 0, 0],
+            tree: [
+                march.min_max_resolution,
+                march.max_step,
+                march.fixup_steps,
+                0,
+            ],
             thresholds: [
                 config.refine_threshold,
-                bilateral_threshold,
-                fixup_min_weight,
+                march.bilateral_threshold,
+                march.fixup_min_weight,
                 0.0,
             ],
+            ranges: [march.table_range, march.max_distance, 0.0, 0.0],
         }
     }
 }

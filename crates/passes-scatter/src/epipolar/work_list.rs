@@ -1,5 +1,6 @@
 //! Ray-march sample marking: a compacted list of the valid samples that are their own
-//! interpolation source (u32 = slice * N + sample) and the indirect dispatch arguments.
+//! interpolation source (u32 = slice * N + sample), its length (`march_count`) and the
+//! indirect dispatch arguments (`march_args`).
 
 use super::refine::unpack_source;
 use super::INVALID_Z;
@@ -7,10 +8,10 @@ use super::INVALID_Z;
 /// Threads per ray-march workgroup; the marking kernel counts groups in these units.
 pub const MARCH_GROUP_SIZE: u32 = 64;
 
-/// The indirect dispatch arguments and the list length, as the kernel leaves them in the
-/// 16-byte `march_args` buffer: (groups x, 1, 1, samples).
+/// The indirect dispatch arguments for a list length, as the kernel leaves them in the
+/// 16-byte `march_args` buffer: (groups x, 1, 1, 0).
 pub fn dispatch_args(count: u32) -> [u32; 4] {
-    [count.div_ceil(MARCH_GROUP_SIZE), 1, 1, count]
+    [count.div_ceil(MARCH_GROUP_SIZE), 1, 1, 0]
 }
 
 /// Every valid self-sourced sample, in slice-major order (the kernel's order is arbitrary,
@@ -45,13 +46,13 @@ mod tests {
         let packed: Vec<u32> = sources.iter().map(|(l, r)| pack_source(*l, *r)).collect();
         let list = work_list(&packed, &z);
         assert_eq!(list, vec![0, 8, 16, 19, 20, 28, 31]);
-        assert_eq!(dispatch_args(list.len() as u32), [1, 1, 1, 7]);
+        assert_eq!(dispatch_args(list.len() as u32), [1, 1, 1, 0]);
     }
 
     #[test]
     fn group_count_rounds_up() {
         assert_eq!(dispatch_args(0), [0, 1, 1, 0]);
-        assert_eq!(dispatch_args(64), [1, 1, 1, 64]);
-        assert_eq!(dispatch_args(65), [2, 1, 1, 65]);
+        assert_eq!(dispatch_args(64), [1, 1, 1, 0]);
+        assert_eq!(dispatch_args(65), [2, 1, 1, 0]);
     }
 }

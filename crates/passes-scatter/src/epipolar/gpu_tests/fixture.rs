@@ -4,7 +4,7 @@
 use super::harness::{Bind, Kernel};
 use crate::epipolar::end_points::light_screen_position;
 use crate::epipolar::slice_uv::{ShadowLight, SliceUvInputs};
-use crate::epipolar::uniforms::EpipolarParams;
+use crate::epipolar::uniforms::{EpipolarParams, MarchParams};
 use crate::epipolar::EpipolarConfig;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
@@ -62,7 +62,16 @@ impl Frame {
     /// The `epipolar`, `camera` and `light` blocks, those the kernel uses.
     pub fn uniforms(&self, kernel: &Kernel, names: &[&'static str]) -> Vec<(&'static str, Bind)> {
         let c = &self.config;
-        let params = EpipolarParams::new(c, self.tree[0], self.tree[1], 0.0, 0.0);
+        let march = MarchParams {
+            min_max_resolution: self.tree[0],
+            max_step: self.tree[1],
+            fixup_steps: 16,
+            bilateral_threshold: 0.5,
+            fixup_min_weight: 1e-3,
+            table_range: 200.0,
+            max_distance: 100.0,
+        };
+        let params = EpipolarParams::new(c, &march);
         let (w, h) = (c.width as f32, c.height as f32);
         let mut out = Vec::new();
         for name in names {

@@ -261,6 +261,7 @@ fn mark_kernel_lists_the_cpu_work_list_and_its_dispatch() {
             "march_list",
             Bind::Buffer(vec![0; 4 * (slices * samples) as usize]),
         ),
+        ("march_count", Bind::Buffer(vec![0; 4])),
     ]);
     let out = k.run(
         "mark_ray_march_main",
@@ -270,13 +271,18 @@ fn mark_kernel_lists_the_cpu_work_list_and_its_dispatch() {
     let args = as_u32(&out["march_args"]);
     let want = work_list(&sources, &z);
     assert_eq!(args, dispatch_args(want.len() as u32));
+    assert_eq!(as_u32(&out["march_count"]), vec![want.len() as u32]);
     let mut list = as_u32(&out["march_list"])[..want.len()].to_vec();
     list.sort_unstable();
     assert_eq!(list, want);
 
-    let clear = vec![("march_args", Bind::Buffer(vec![0xAB; 16]))];
+    let clear = vec![
+        ("march_args", Bind::Buffer(vec![0xAB; 16])),
+        ("march_count", Bind::Buffer(vec![0xAB; 4])),
+    ];
     let out = k.run("clear_march_args_main", [1, 1, 1], &clear);
     assert_eq!(as_u32(&out["march_args"]), vec![0, 1, 1, 0]);
+    assert_eq!(as_u32(&out["march_count"]), vec![0]);
 }
 
 #[test]

@@ -1,0 +1,132 @@
+// Unwarp: one thread per pixel finds its epipolar line (through the epipole and the pixel),
+// the two slices either side of it and its position along each, and filters the 2x2
+// neighbourhood bilaterally: bilinear weights times (T / max(|dz|, T))^4. The result is
+// composited over the attenuated scene radiance; pixels whose total weight is below the
+// fix-up minimum are listed for the fix-up pass (list, length, dispatch arguments).
+#include "epipolar/common.wgsl"
+
+struct FixupArgs {
+    groups: atomic<u32>,
+    groups_y: u32,
+    groups_z: u32,
+    unused: u32,
+}
+
+@group(0) @binding(3) var<uniform> medium: Medium;
+@group(0) @binding(4) var camera_z: texture_2d<f32>;
+@group(0) @binding(5) var slice_end_points: texture_2d<f32>;
+@group(0) @binding(6) var epipolar_z: texture_2d<f32>;
+@group(0) @binding(7) var interpolated_inscatter: texture_2d<f32>;
+@group(0) @binding(8) var scene_radiance: texture_2d<f32>;
+@group(0) @binding(9) var scattered: texture_storage_2d<rgba16float, write>;
+@group(0) @binding(10) var<storage, read_write> fixup_args: FixupArgs;
+@group(0) @binding(11) var<storage, read_write> fixup_list: array<u32>;
+@group(0) @binding(12) var<storage, read_write> fixup_count: atomic<u32>;
+
+// Threads per fix-up workgroup (the ray_march_*.wgsl fix-up entries).
+const FIXUP_GROUP_SIZE: u32 = 64u;
+
+@compute @workgroup_size(1)
+fn clear_fixup_args_main() {
+    atomicStore(&fixup_args.groups, 0u);
+    fixup_args.groups_y = 1u;
+    fixup_args.groups_z = 1u;
+    fixup_args.unused = 0u;
+    atomicStore(&fixup_count, 0u);
+}
+
+// Continuous slice index of a point on the border (exits run counter-clockwise from the
+// bottom-left corner, S/4 per side), in [0, S).
+fn border_slice(p: vec2<f32>, border: vec2<f32>, slices: u32) -> f32 {
+    let q = p / border;
+    var side = 0.0;
+    var u = 0.0;
+    if abs(q.y) >= abs(q.x) {
+        if q.y < 0.0 {
+            side = 0.0;
+            u = (q.x + 1.0) * 0.5;
+        } else {
+            side = 2.0;
+            u = (1.0 - q.x) * 0.5;
+        }
+    } else if q.x > 0.0 {
+        side = 1.0;
+        u = (q.y + 1.0) * 0.5;
+    } else {
+        side = 3.0;
+        u = (1.0 - q.y) * 0.5;
+    }
+    let s = (side + clamp(u, 0.0, 1.0)) * f32(slices / 4u);
+    return s - f32(slices) * floor(s / f32(slices));
+}
+
+// Far crossing of the ray from the epipole through p with the border.
+fn border_exit_through(epipole: vec2<f32>, p: vec2<f32>, border: vec2<f32>) -> vec2<f32> {
+    let d = p - epipole;
+    var t_out = 1.0e30;
+    for (var axis = 0u; axis < 2u; axis++) {
+        if d[axis] != 0.0 {
+            let ta = (-border[axis] - epipole[axis]) / d[axis];
+            let tb = (border[axis] - epipole[axis]) / d[axis];
+            t_out = min(t_out, max(ta, tb));
+        }
+    }
+    return epipole + d * t_out;
+}
+
+@compute @workgroup_size(8, 8)
+fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let size = vec2<u32>(camera.screen.xy);
+    if id.x >= size.x || id.y >= size.y {
+        return;
+    }
+    let slices = epipolar.counts.x;
+    let n = epipolar.counts.y;
+    let border = screen_border();
+    let p = (vec2<f32>(id.xy) + vec2(0.5)) * camera.screen.zw * vec2(2.0, -2.0) + vec2(-1.0, 1.0);
+    let z = textureLoad(camera_z, id.xy, 0).x;
+    let epipole = light_screen_position(light_clip());
+    var slice_f = 0.0;
+    if distance(p, epipole) > 0.0 {
+        slice_f = border_slice(border_exit_through(epipole, p, border), border, slices);
+    }
+    let s0 = u32(floor(slice_f)) % slices;
+    let fs = fract(slice_f);
+    let threshold = epipolar.thresholds.y;
+    var total = 0.0;
+    var sum = vec3(0.0);
+    for (var j = 0u; j < 2u; j++) {
+        let slice = (s0 + j) % slices;
+        let ends = textureLoad(slice_end_points, vec2(slice, 0u), 0);
+        if !slice_valid(ends) {
+            continue;
+        }
+        let d = ends.zw - ends.xy;
+        let t = clamp(dot(p - ends.xy, d) / max(dot(d, d), 1.0e-12), 0.0, 1.0);
+        let sample_f = t * f32(n - 1u);
+        let i0 = min(u32(floor(sample_f)), n - 2u);
+        let fi = sample_f - f32(i0);
+        let w_slice = select(1.0 - fs, fs, j == 1u);
+        for (var i = 0u; i < 2u; i++) {
+            let texel = vec2(i0 + i, slice);
+            let dz = abs(z - textureLoad(epipolar_z, texel, 0).x);
+            let w_depth = pow(threshold / max(dz, threshold), 4.0);
+            let w = w_slice * select(1.0 - fi, fi, i == 1u) * w_depth;
+            sum += w * textureLoad(interpolated_inscatter, texel, 0).xyz;
+            total += w;
+        }
+    }
+    let background = textureLoad(scene_radiance, id.xy, 0);
+    let ray = view_ray(p, z);
+    var radiance = background.xyz * exp(-medium.extinction.xyz * ray.length);
+    if total >= epipolar.thresholds.z {
+        radiance += sum / total;
+    } else {
+        let index = atomicAdd(&fixup_count, 1u);
+        fixup_list[index] = id.y * size.x + id.x;
+        if index % FIXUP_GROUP_SIZE == 0u {
+            atomicAdd(&fixup_args.groups, 1u);
+        }
+    }
+    textureStore(scattered, id.xy, vec4(radiance, background.w));
+}
