@@ -61,7 +61,7 @@ pub struct GraphDesc {
     pub imports: Vec<At<String>>,
     /// The root's exports.
     pub exports: Vec<At<String>>,
-    /// Every pass in flattened declaration order (a subgraph's passes at its declaration).
+    /// Every pass in flattened declaration order: a file's own passes, then its subgraphs'.
     pub passes: Vec<PassDef>,
     /// Subgraph imports and the parent resources that feed them, checked by the compiler.
     pub bindings: Vec<ImportBinding>,

@@ -196,13 +196,14 @@ impl Loader {
         for (i, b) in g.buffers.iter().enumerate() {
             self.buffer(b, &[f("buffers"), PathSeg::Index(i)], s);
         }
-        for (i, sub) in g.subgraphs.iter().enumerate() {
-            let path = [f("subgraphs"), PathSeg::Index(i)];
-            declared.extend(self.subgraph(sub, &path, s));
-        }
+        // A file's own passes come before its subgraphs' in declaration order.
         for (i, p) in g.passes.iter().enumerate() {
             let pass = pass(p, &[f("passes"), PathSeg::Index(i)], s);
             self.out.passes.push(pass);
+        }
+        for (i, sub) in g.subgraphs.iter().enumerate() {
+            let path = [f("subgraphs"), PathSeg::Index(i)];
+            declared.extend(self.subgraph(sub, &path, s));
         }
         declared
     }

@@ -2,8 +2,8 @@
 //!
 //! Per resource, each write starts a new version. A read sees the version of the latest
 //! earlier writer in declaration order; with none, an imported or history resource's
-//! initial contents, otherwise the first writer that follows (so passes may be declared in
-//! any order). Each writer waits for every reader of the version it replaces
+//! initial contents, otherwise the frame's final version (its last writer), so a consumer
+//! may be declared before its producers. Each writer waits for every reader of the version it replaces
 //! (write-after-read), and consecutive writers must be ordered by some path.
 
 use crate::error::{Errors, GraphError};
@@ -123,14 +123,18 @@ fn add_resource_edges(
     write_pairs: &mut Vec<(ResourceId, usize, usize)>,
     errors: &mut Errors,
 ) {
+    // One event per pass: whether any of its accesses reads or writes the resource.
     let events: Vec<(usize, bool, bool, &crate::plan::Use)> = passes
         .iter()
         .enumerate()
         .filter_map(|(i, p)| {
-            p.uses
-                .iter()
-                .find(|u| u.resource == id)
-                .map(|u| (i, u.access.reads(), u.access.writes(), u))
+            let mut mine = p.uses.iter().filter(|u| u.resource == id);
+            let first = mine.next()?;
+            let (reads, writes) = mine.fold(
+                (first.access.reads(), first.access.writes()),
+                |(r, w), u| (r || u.access.reads(), w || u.access.writes()),
+            );
+            Some((i, reads, writes, first))
         })
         .collect();
     let writers: Vec<usize> = events.iter().filter(|e| e.2).map(|e| e.0).collect();
@@ -156,8 +160,9 @@ fn add_resource_edges(
                     ),
                 ));
             } else {
-                graph.add_edge(nodes[writers[0]], nodes[p], Edge::Data(id));
-                readers[1].push(p);
+                let last = writers.len();
+                graph.add_edge(nodes[writers[last - 1]], nodes[p], Edge::Data(id));
+                readers[last].push(p);
             }
         }
         if writes {

@@ -15,6 +15,8 @@ use std::path::{Path, PathBuf};
 struct Override {
     value: f64,
     origin: Location,
+    /// From a profile: skipped, not an error, for a graph that lacks the parameter.
+    lenient: bool,
 }
 
 /// Parameter overrides by name; they win over every default of the graph.
@@ -45,8 +47,12 @@ impl ParamSet {
 
     /// Adds (or replaces) an override that came from `origin`.
     pub fn set(&mut self, name: &str, value: f64, origin: Location) {
-        self.values
-            .insert(name.to_owned(), Override { value, origin });
+        let o = Override {
+            value,
+            origin,
+            lenient: false,
+        };
+        self.values.insert(name.to_owned(), o);
     }
 
     /// The override of `name`, if any.
@@ -67,7 +73,8 @@ impl ParamSet {
         self
     }
 
-    /// The overrides of profile `name` in a profile file (`graphs/profiles.ron`).
+    /// The overrides of profile `name` in a profile file (`graphs/profiles.ron`). A graph
+    /// that lacks one of its parameters skips it (one profile file serves several graphs).
     pub fn profile(path: &Path, name: &str) -> Result<ParamSet, Errors> {
         let (file, map) = load_ron::<ProfileFile>(path)?;
         let at = |segs: &[PathSeg]| {
@@ -107,7 +114,12 @@ impl ParamSet {
                 PathSeg::key(name),
                 PathSeg::key(param),
             ];
-            set.set(param, *value, at(&segs));
+            let o = Override {
+                value: *value,
+                origin: at(&segs),
+                lenient: true,
+            };
+            set.values.insert(param.clone(), o);
         }
         Ok(set)
     }
@@ -154,7 +166,7 @@ impl ParamSet {
 pub fn resolve(desc: &GraphDesc, set: &ParamSet) -> Result<BTreeMap<String, f64>, Errors> {
     let mut errors = Errors::default();
     for (name, o) in &set.values {
-        if !desc.params.contains_key(name) {
+        if !desc.params.contains_key(name) && !o.lenient {
             let known: Vec<&str> = desc.params.keys().map(String::as_str).collect();
             errors.push(GraphError::at(
                 &o.origin,

@@ -598,7 +598,17 @@ impl PassContext<'_> {
         let Some(id) = self.lookup(name, pass) else {
             return false;
         };
-        if let Some(previous) = uses.iter().find(|u| u.resource == id) {
+        // An indirect argument buffer may also be read as storage in the same pass.
+        let compatible = |a: &Access, b: &Access| {
+            matches!(
+                (a, b),
+                (Access::Indirect, Access::StorageRead) | (Access::StorageRead, Access::Indirect)
+            )
+        };
+        if let Some(previous) = uses
+            .iter()
+            .find(|u| u.resource == id && !compatible(&u.access, &access))
+        {
             self.err(
                 &name.location,
                 format!(
