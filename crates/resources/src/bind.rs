@@ -18,7 +18,18 @@ pub enum BoundDispatch {
     Direct([u32; 3]),
     /// Arguments in a buffer at an offset.
     Indirect(wgpu::Buffer, u64),
+    /// Arguments in the arena, copied first into a buffer of their own: wgpu tracks usage
+    /// per buffer, and INDIRECT cannot share a dispatch with the arena's storage bindings.
+    ArenaIndirect {
+        /// The arena and the arguments' offset.
+        from: (wgpu::Buffer, u64),
+        /// The 12-byte argument buffer dispatched from.
+        args: wgpu::Buffer,
+    },
 }
+
+/// Bytes of indirect dispatch arguments (three u32 workgroup counts).
+pub const INDIRECT_ARGS_BYTES: u64 = 12;
 
 /// A copy, resolved.
 #[derive(Debug, Clone)]
@@ -256,19 +267,38 @@ fn bind_pass(
                 t[2].div_ceil(w[2].max(1)),
             ]))
         }
-        PassKind::Compute(Dispatch::Indirect { buffer, offset }) => match physical(buffer)? {
-            Physical::Buffer {
-                buffer,
-                offset: base,
-                ..
-            } => BoundWork::Compute(BoundDispatch::Indirect(buffer.clone(), base + offset)),
-            Physical::Texture(_) => {
-                return Err(PoolError::Unplaced {
-                    name: cx.plan.resources[buffer.0 as usize].name.clone(),
+        PassKind::Compute(Dispatch::Indirect { buffer, offset }) => {
+            let in_arena = matches!(
+                cx.plan.resources[buffer.0 as usize].placement,
+                epigraph_graph::plan::Placement::Arena(_)
+            );
+            match physical(buffer)? {
+                Physical::Buffer {
+                    buffer: b,
+                    offset: base,
+                    ..
+                } if in_arena => BoundWork::Compute(BoundDispatch::ArenaIndirect {
+                    from: (b.clone(), base + offset),
+                    args: cx.device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some(&format!("{} indirect args", pass.name)),
+                        size: INDIRECT_ARGS_BYTES,
+                        usage: wgpu::BufferUsages::INDIRECT | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    }),
+                }),
+                Physical::Buffer {
+                    buffer: b,
+                    offset: base,
+                    ..
+                } => BoundWork::Compute(BoundDispatch::Indirect(b.clone(), base + offset)),
+                Physical::Texture(_) => {
+                    return Err(PoolError::Unplaced {
+                        name: cx.plan.resources[buffer.0 as usize].name.clone(),
+                    }
+                    .into())
                 }
-                .into())
             }
-        },
+        }
         PassKind::Fullscreen => BoundWork::Draw {
             vertices: 3,
             instances: 1,

@@ -51,6 +51,8 @@ pub enum Stages {
 pub struct PipelineKey {
     /// Shader path relative to the shader root.
     pub shader: PathBuf,
+    /// Read-only storage globals widened to read-write (see [`widened_globals`]).
+    pub widened: Vec<String>,
     /// Entry points.
     pub stages: Stages,
     /// Layout entries per bind group, in group order.
@@ -79,6 +81,51 @@ pub struct BuiltPipeline {
     pub layouts: Vec<wgpu::BindGroupLayout>,
     /// The pipeline.
     pub pipeline: Pipeline,
+}
+
+/// Read-only storage buffers placed in the arena, used outside the vertex stage.
+///
+/// wgpu tracks usage per buffer, not per range: one dispatch or render pass that reads one
+/// arena range read-only and writes another would mix STORAGE_READ_ONLY with the exclusive
+/// STORAGE_READ_WRITE on the arena. Widening such globals to `read_write` in the IR keeps
+/// every arena binding of a pass in one usage; the shader's reads are unchanged.
+pub fn widened_globals(
+    plan: &epigraph_graph::plan::Plan,
+    pass: &epigraph_graph::plan::Pass,
+    bindings: &mut [ReflectedBinding],
+    sources: &[BindingSource],
+) -> Vec<String> {
+    let mut widened = Vec::new();
+    for (b, source) in bindings.iter_mut().zip(sources) {
+        let BindingSource::Resource { use_index, .. } = source else {
+            continue;
+        };
+        let resource = &plan.resources[pass.uses[*use_index].resource.0 as usize];
+        let in_arena = matches!(
+            resource.placement,
+            epigraph_graph::plan::Placement::Arena(_)
+        );
+        if let BindingKind::Storage { read_only, .. } = &mut b.kind {
+            if *read_only && in_arena && !b.stages.contains(wgpu::ShaderStages::VERTEX) {
+                *read_only = false;
+                widened.push(b.name.clone());
+            }
+        }
+    }
+    widened
+}
+
+/// A copy of `module` with the named read-only storage globals made read-write.
+pub fn widen_module(module: &naga::Module, widened: &[String]) -> naga::Module {
+    let mut module = module.clone();
+    for (_, var) in module.global_variables.iter_mut() {
+        if let naga::AddressSpace::Storage { access } = &mut var.space {
+            if var.name.as_ref().is_some_and(|n| widened.contains(n)) {
+                *access |= naga::StorageAccess::STORE;
+            }
+        }
+    }
+    module
 }
 
 /// Layout entries per group derived from the reflected bindings and what each is bound to.

@@ -3,7 +3,10 @@
 
 use crate::binding_check::{check_pass, BindingSource};
 use crate::error::LoadError;
-use crate::pipelines::{build_pipeline, layout_entries, BuiltPipeline, PipelineKey, Stages};
+use crate::pipelines::{
+    build_pipeline, layout_entries, widen_module, widened_globals, BuiltPipeline, PipelineKey,
+    Stages,
+};
 use crate::reflect::{reflect, BindingKind, ReflectedBinding};
 use crate::shader::{Shader, ShaderLibrary};
 use crate::uniforms::Uniforms;
@@ -30,8 +33,8 @@ pub struct PreparedPass {
 pub struct Cache {
     /// Parsed shaders.
     pub library: ShaderLibrary,
-    /// wgpu modules by shader path.
-    pub modules: HashMap<PathBuf, wgpu::ShaderModule>,
+    /// wgpu modules by shader path and widened globals.
+    pub modules: HashMap<(PathBuf, Vec<String>), wgpu::ShaderModule>,
     /// The built-in fullscreen vertex stage.
     pub fullscreen_vs: wgpu::ShaderModule,
     /// Every pipeline built so far; a plan reuses equal keys.
@@ -138,7 +141,9 @@ fn prepare_pass(
     })?;
     let sources = check_pass(plan, pass, &shader_ref.path, &reflection.bindings, features)
         .map_err(|errors| errors.into_iter().map(LoadError::from).collect::<Vec<_>>())?;
-    for (b, source) in reflection.bindings.iter().zip(&sources) {
+    let mut bindings = reflection.bindings;
+    let widened = widened_globals(plan, pass, &mut bindings, &sources);
+    for (b, source) in bindings.iter().zip(&sources) {
         if let (BindingSource::Uniform(name), BindingKind::Uniform { size }) = (source, &b.kind) {
             uniforms
                 .declare(name, *size, &pass.name)
@@ -147,14 +152,15 @@ fn prepare_pass(
     }
     let key = PipelineKey {
         shader: shader_ref.path.clone(),
+        widened,
         stages,
-        groups: layout_entries(&reflection.bindings, &sources),
+        groups: layout_entries(&bindings, &sources),
         colors: color_formats(plan, pass),
         depth: depth_target(plan, pass),
     };
     let pipeline = pipeline_for(device, cache, &shader, key, pass)?;
     Ok(PreparedPass {
-        bindings: reflection.bindings,
+        bindings,
         sources,
         pipeline: Some(pipeline),
         workgroup_size: reflection.workgroup_size,
@@ -228,18 +234,27 @@ fn pipeline_for(
             message,
         }]
     };
-    if !cache.modules.contains_key(&shader.path) {
+    let module_key = (shader.path.clone(), key.widened.clone());
+    if !cache.modules.contains_key(&module_key) {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let source = if key.widened.is_empty() {
+            wgpu::ShaderSource::Wgsl(shader.composed.text.as_str().into())
+        } else {
+            wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(widen_module(
+                &shader.module,
+                &key.widened,
+            )))
+        };
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(&shader.path.to_string_lossy()),
-            source: wgpu::ShaderSource::Wgsl(shader.composed.text.as_str().into()),
+            source,
         });
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(wgpu_error("shader module", e.to_string()));
         }
-        cache.modules.insert(shader.path.clone(), module);
+        cache.modules.insert(module_key.clone(), module);
     }
-    let module = &cache.modules[&shader.path];
+    let module = &cache.modules[&module_key];
     let built = build_pipeline(device, module, &cache.fullscreen_vs, key, &pass.name)
         .map_err(|m| wgpu_error("pipeline", m))?;
     cache.pipelines.push(built);

@@ -1,7 +1,7 @@
 //! Recording one frame: a labelled compute or render pass per plan pass, copies, and the
 //! timestamp writes around each pass.
 
-use crate::bind::{BoundCopy, BoundDispatch, BoundPass, BoundWork};
+use crate::bind::{BoundCopy, BoundDispatch, BoundPass, BoundWork, INDIRECT_ARGS_BYTES};
 use crate::pipelines::{BuiltPipeline, Pipeline};
 use crate::prepare::PreparedPass;
 use crate::timing::Timestamps;
@@ -39,6 +39,9 @@ pub fn record(cx: &RecordContext) -> (wgpu::CommandBuffer, Vec<f64>) {
         let pipeline = cx.prepared[i].pipeline.map(|p| &cx.pipelines[p].pipeline);
         match (&bound.work, pipeline) {
             (BoundWork::Compute(dispatch), Some(Pipeline::Compute(pipeline))) => {
+                if let BoundDispatch::ArenaIndirect { from, args } = dispatch {
+                    encoder.copy_buffer_to_buffer(&from.0, from.1, args, 0, INDIRECT_ARGS_BYTES);
+                }
                 let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                     label: Some(label),
                     timestamp_writes: queries.map(|(query_set, b, e)| {
@@ -57,6 +60,9 @@ pub fn record(cx: &RecordContext) -> (wgpu::CommandBuffer, Vec<f64>) {
                     BoundDispatch::Direct([x, y, z]) => pass.dispatch_workgroups(*x, *y, *z),
                     BoundDispatch::Indirect(buffer, offset) => {
                         pass.dispatch_workgroups_indirect(buffer, *offset)
+                    }
+                    BoundDispatch::ArenaIndirect { args, .. } => {
+                        pass.dispatch_workgroups_indirect(args, 0)
                     }
                 }
             }

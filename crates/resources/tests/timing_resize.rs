@@ -1,0 +1,87 @@
+//! GPU timestamps are read back, positive and ordered; a resize reallocates and still renders.
+
+mod common;
+
+use bytemuck::{Pod, Zeroable};
+use common::{executor, plan, ramp};
+
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+struct Shade {
+    scale: f32,
+    offset: f32,
+    pad: [f32; 2],
+}
+
+const SHADE: Shade = Shade {
+    scale: 1.0,
+    offset: 0.0,
+    pad: [0.0; 2],
+};
+
+#[test]
+fn timestamps_are_positive_and_ordered() {
+    let plan = plan("known.ron", &[]);
+    let mut ex = executor(&plan);
+    assert!(
+        ex.has_timestamps(),
+        "the test adapter should offer TIMESTAMP_QUERY"
+    );
+    ex.set_uniform("shade", &SHADE).unwrap();
+    let stats = ex.run_frame().unwrap();
+    assert!(stats.timestamps);
+    let names: Vec<&str> = stats.passes.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["fill", "shade", "row_sums", "copy_out"]);
+    let spans: Vec<_> = stats.passes[..3].iter().map(|p| p.gpu.unwrap()).collect();
+    assert!(stats.passes[3].gpu.is_none(), "copies are not timed");
+    for (i, s) in spans.iter().enumerate() {
+        assert!(s.end_ns > s.begin_ns, "pass {i}: {s:?}");
+        assert!(s.begin_ns >= 0.0);
+        if i > 0 {
+            assert!(
+                s.begin_ns >= spans[i - 1].end_ns,
+                "pass {i} starts before {} ends",
+                i - 1
+            );
+        }
+    }
+    assert!(stats.gpu_ms().unwrap() > 0.0);
+    assert!(stats.cpu_record_us > 0.0);
+    let table = stats.to_string();
+    assert!(
+        table.lines().count() == 6 && table.contains("row_sums"),
+        "{table}"
+    );
+}
+
+#[test]
+fn resize_reallocates_what_changed_and_still_renders() {
+    let small = plan("known.ron", &[]);
+    let mut ex = executor(&small);
+    ex.set_uniform("shade", &SHADE).unwrap();
+    ex.run_frame().unwrap();
+    let textures = ex.texture_count();
+
+    let large = plan("known.ron", &[("w", 32.0), ("h", 16.0)]);
+    let stats = ex.rebuild(&large).unwrap();
+    assert_eq!(stats.textures_created, textures);
+    assert_eq!(stats.textures_reused, 0);
+    assert_eq!(stats.arena_created, small.arena.size != large.arena.size);
+    assert_eq!(ex.allocated_bytes(), large.memory.allocated_bytes);
+    // The uniform value survives the rebuild.
+    ex.run_frame().unwrap();
+    let out = ex.read_f32("final").unwrap();
+    assert_eq!((out.width, out.height), (32, 16));
+    assert_eq!(out.texel(31, 15), [ramp(31, 15), 31.5, 15.5, 1.0]);
+    let sums = ex.read_f32("row_sums").unwrap();
+    assert_eq!(sums.data.len(), 16);
+    assert_eq!(sums.data[15], (0..32).map(|x| ramp(x, 15)).sum::<f32>());
+
+    // The same plan again creates nothing.
+    let stats = ex.rebuild(&large).unwrap();
+    assert_eq!(
+        (stats.textures_created, stats.textures_reused),
+        (0, textures)
+    );
+    assert!(!stats.arena_created);
+}
