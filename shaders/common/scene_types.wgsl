@@ -30,10 +30,12 @@ struct Light {
     direction: vec4<f32>,
     // rgb intensity or irradiance times colour, w = shadow-map size
     radiance: vec4<f32>,
-    // shadow near, shadow far, 1 / shadow size, maximum tracing distance
+    // shadow near, shadow far, 1 / shadow size, point-light table range D
     params: vec4<f32>,
     // x = LIGHT_*, y = 1 with stained glass
     kind: vec4<u32>,
+    // x = tan(half field of view) (perspective) or half extent (orthographic)
+    frustum: vec4<f32>,
 }
 
 const PHASE_ISOTROPIC: u32 = 0u;

@@ -1,3 +1,9 @@
-//! placeholder
+//! The light-scattering technique: medium and light math in f64 (the CPU reference), the
+//! point-light table, and the reference integrators the GPU passes are checked against.
 
+pub mod directional;
 pub mod epipolar;
+pub mod phase;
+pub mod point;
+pub mod quadrature;
+pub mod table;

@@ -46,10 +46,12 @@ pub struct LightUniform {
     pub direction: Vec4,
     /// rgb intensity (or irradiance) times colour, w = shadow-map size in texels.
     pub radiance: Vec4,
-    /// near, far of the shadow projection, 1 / shadow size, maximum tracing distance.
+    /// near, far of the shadow projection, 1 / shadow size, point-light table range D.
     pub params: Vec4,
     /// x = kind (0 point, 1 spot, 2 directional), y = 1 with stained glass, z, w = 0.
     pub kind: UVec4,
+    /// x = tan(half field of view) (perspective) or half extent (orthographic), y, z, w = 0.
+    pub frustum: Vec4,
 }
 
 /// WGSL `Medium`.
@@ -140,12 +142,12 @@ pub fn light_uniform(scene: &Scene) -> LightUniform {
     let l = &scene.light;
     let vp = l.view_projection();
     let eye = l.view().inverse().transform_point3(DVec3::ZERO);
-    let (w, cos_cone) = match l.kind {
+    let (w, cos_cone, frustum) = match l.kind {
         LightKind::Spot {
             cone_half_angle, ..
-        } => (1.0, cone_half_angle.cos()),
-        LightKind::Point { .. } => (1.0, -1.0),
-        LightKind::Directional { .. } => (0.0, -1.0),
+        } => (1.0, cone_half_angle.cos(), cone_half_angle.tan()),
+        LightKind::Point { shadow_fov, .. } => (1.0, -1.0, (0.5 * shadow_fov).tan()),
+        LightKind::Directional { shadow_extent, .. } => (0.0, -1.0, shadow_extent),
     };
     let size = f64::from(scene.shadow_size);
     LightUniform {
@@ -159,9 +161,10 @@ pub fn light_uniform(scene: &Scene) -> LightUniform {
             l.near as f32,
             l.far as f32,
             (1.0 / size) as f32,
-            scene.max_distance() as f32,
+            scene.table_range() as f32,
         ),
         kind: UVec4::new(l.kind.code(), u32::from(scene.glass.is_some()), 0, 0),
+        frustum: Vec4::new(frustum as f32, 0.0, 0.0, 0.0),
     }
 }
 

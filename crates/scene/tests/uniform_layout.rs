@@ -71,10 +71,11 @@ fn light_matches() {
             direction,
             radiance,
             params,
-            kind
+            kind,
+            frustum
         ]
     );
-    assert_eq!(size_of::<LightUniform>(), 272);
+    assert_eq!(size_of::<LightUniform>(), 288);
 }
 
 #[test]
