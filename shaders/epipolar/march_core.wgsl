@@ -208,15 +208,22 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
     var level = 0u;
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
+    // Climb only after advancing, never straight back up a node just descended from.
+    var descended = false;
     // Every iteration advances or descends; descents are bounded by the levels.
     for (var guard = 0u; k <= last && guard < 4u * u32(r) + 64u; guard++) {
         loop {
-            let span = 2i << level;
-            if level < levels && k >= 0 && k % span == 0 && k + span - 1 <= last && k + span <= r {
+            let up = 2i << level;
+            if !descended && level < levels && k >= 0 && k % up == 0 && k + up - 1 <= last && k + up <= r {
                 level++;
             } else {
                 break;
             }
+        }
+        descended = false;
+        // A node kept from the previous step may reach past the ray's end or the row.
+        while level > 0u && (k + (1i << level) - 1 > last || k + (1i << level) > r) {
+            level--;
         }
         let span = 1i << level;
         var v = vec3(0.0);
@@ -230,6 +237,7 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
                 v = vec3(0.0);
             } else {
                 level--;
+                descended = true;
                 continue;
             }
         } else {

@@ -1,7 +1,8 @@
-// Coarser min/max levels: one workgroup per slice copies level 1 from min_max_tree_a and
+// Coarser min/max levels: one workgroup per slice reads level 1 from min_max_tree_a and
 // builds levels 2..=log2(max_step) in workgroup memory (ping-pong between two arrays),
-// writing every level to min_max_tree_b at x-offset R * (1 - 2^(1-l)). Min of mins and max
-// of maxes of f16 values repack exactly. Rule: min_max_tree.rs.
+// writing them to min_max_tree_b at x-offset R * (1 - 2^(1-l)); the ray march reads level 1
+// from tree a. Min of mins and max of maxes of f16 values repack exactly.
+// Rule: min_max_tree.rs.
 #include "epipolar/common.wgsl"
 
 @group(0) @binding(3) var min_max_tree_a: texture_2d<u32>;
@@ -34,10 +35,6 @@ fn min_max_levels_main(
     let levels = firstTrailingBit(max(epipolar.tree.y, 2u));
     if slice >= epipolar.counts.x {
         return;
-    }
-    for (var i = thread; i < r / 2u; i += LEVEL_THREADS) {
-        let node = textureLoad(min_max_tree_a, vec2(i, slice), 0).x;
-        textureStore(min_max_tree_b, vec2(i, slice), vec4(node));
     }
     if levels >= 2u {
         for (var i = thread; i < r / 4u; i += LEVEL_THREADS) {

@@ -12,6 +12,7 @@ pub mod f16_bounds;
 pub mod min_max_tree;
 pub mod refine;
 pub mod slice_uv;
+pub mod traversal;
 pub mod uniforms;
 pub mod work_list;
 

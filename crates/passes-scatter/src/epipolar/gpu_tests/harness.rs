@@ -27,7 +27,31 @@ pub enum Bind {
     Buffer(Vec<u8>),
     /// A nearest, clamp-to-edge sampler.
     PointClamp,
+    /// A square `depth32float` texture with the given depths (drawn, since depth formats
+    /// take no copies in).
+    Depth {
+        /// Width and height in texels.
+        size: u32,
+        /// Row-major depths.
+        depths: Vec<f32>,
+    },
 }
+
+/// Writes a depth texture from an `r32float` one, texel for texel.
+const DEPTH_FILL: &str = "
+@group(0) @binding(0) var source: texture_2d<f32>;
+
+@vertex
+fn vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32> {
+    let uv = vec2<f32>(f32((i << 1u) & 2u), f32(i & 2u));
+    return vec4(uv * 2.0 - vec2(1.0), 0.0, 1.0);
+}
+
+@fragment
+fn fs(@builtin(position) p: vec4<f32>) -> @builtin(frag_depth) f32 {
+    return textureLoad(source, vec2<i32>(p.xy), 0).x;
+}
+";
 
 /// The device, opened once per test.
 pub struct Harness {
@@ -61,6 +85,103 @@ impl Harness {
             harness: self,
             shader,
         }
+    }
+}
+
+impl Harness {
+    fn depth_texture(&self, size: u32, depths: &[f32]) -> wgpu::Texture {
+        let device = &self.gpu.device;
+        let queue = &self.gpu.queue;
+        let extent = wgpu::Extent3d {
+            width: size,
+            height: size,
+            depth_or_array_layers: 1,
+        };
+        let texture = |format, usage| wgpu::TextureDescriptor {
+            label: Some("depth fill"),
+            size: extent,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        };
+        let source = device.create_texture_with_data(
+            queue,
+            &texture(
+                wgpu::TextureFormat::R32Float,
+                wgpu::TextureUsages::TEXTURE_BINDING,
+            ),
+            wgpu::util::TextureDataOrder::LayerMajor,
+            bytemuck::cast_slice(depths),
+        );
+        let depth = device.create_texture(&texture(
+            wgpu::TextureFormat::Depth32Float,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        ));
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("depth fill"),
+            source: wgpu::ShaderSource::Wgsl(DEPTH_FILL.into()),
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("depth fill"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: Default::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: wgpu::TextureFormat::Depth32Float,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Always),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                compilation_options: Default::default(),
+                targets: &[],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let view = source.create_view(&Default::default());
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("depth fill"),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(&view),
+            }],
+        });
+        let target = depth.create_view(&Default::default());
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("depth fill"),
+                color_attachments: &[],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &target,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                ..Default::default()
+            });
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &group, &[]);
+            pass.draw(0..3, 0..1);
+        }
+        queue.submit([encoder.finish()]);
+        depth
     }
 }
 
@@ -172,6 +293,10 @@ impl Kernel<'_> {
                 }
                 Bind::PointClamp => {
                     samplers.push((*name, device.create_sampler(&Default::default())));
+                }
+                Bind::Depth { size, depths } => {
+                    let texture = self.harness.depth_texture(*size, depths);
+                    views.push((*name, texture.create_view(&Default::default())));
                 }
             }
         }

@@ -5,7 +5,7 @@ use super::harness::{as_f32, as_u32, f32_texture, output_texture, u32_texture, B
 use crate::epipolar::coordinates::epipolar_samples;
 use crate::epipolar::end_points::{all_slice_ends, light_on_screen, SliceEnds};
 use crate::epipolar::f16_bounds::pack_min_max;
-use crate::epipolar::min_max_tree::{build_levels, TreeLayout};
+use crate::epipolar::min_max_tree::{build_levels, slice_tree, TreeLayout};
 use crate::epipolar::refine::{interpolation_sources, pack_source, RefineRule};
 use crate::epipolar::work_list::{dispatch_args, work_list};
 use crate::epipolar::{EpipolarConfig, INVALID_Z};
@@ -316,7 +316,65 @@ fn min_max_levels_kernel_matches_cpu_levels() {
     for s in 0..slices as usize {
         let mut row = level1[s * resolution as usize..(s + 1) * resolution as usize].to_vec();
         build_levels(&mut row, &layout);
-        // Texels 0..60 hold levels 1..=4; the last four are unused.
-        assert_eq!(gpu[s * 64..s * 64 + 60], row[..60], "slice {s}");
+        // Texels 32..60 hold levels 2..=4 (level 1 stays in tree a; the last four are unused).
+        assert_eq!(gpu[s * 64 + 32..s * 64 + 60], row[32..60], "slice {s}");
+    }
+}
+
+#[test]
+fn min_max_init_kernel_matches_cpu_first_level() {
+    let (size, resolution, slices) = (64u32, 64u32, 6u32);
+    let layout = TreeLayout::new(resolution, 16).unwrap();
+    let h = Harness::new();
+    let k = h.kernel("min_max_init.wgsl");
+    let mut rng = Rng::new(9);
+    // Occluder blocks over a far background, with a little noise everywhere.
+    let shadow: Vec<f32> = (0..size * size)
+        .map(|i| {
+            let (x, y) = (i % size, i / size);
+            let base = if (x / 8 + y / 8) % 3 == 0 { 0.35 } else { 0.9 };
+            base + 0.05 * rng.next()
+        })
+        .collect();
+    // Origins and one-texel steps in several directions; the last two leave the map.
+    let texel = 1.0 / size as f32;
+    let slice_uv: Vec<[f32; 4]> = vec![
+        [3.37 * texel, 5.21 * texel, texel, 0.0],
+        [60.63 * texel, 2.29 * texel, -texel, 0.43 * texel],
+        [10.41 * texel, 61.17 * texel, 0.31 * texel, -texel],
+        [1.13 * texel, 1.77 * texel, 0.71 * texel, texel],
+        [40.27 * texel, 30.39 * texel, texel, 0.13 * texel],
+        [-5.33 * texel, 20.61 * texel, texel, -0.27 * texel],
+    ];
+    let texels: Vec<f32> = slice_uv.iter().flatten().copied().collect();
+    let frame = Frame {
+        tree: [resolution, 16],
+        ..Frame::screen_space(CONFIG, Vec4::W)
+    };
+    let mut binds = frame.uniforms(&k, &["epipolar"]);
+    binds.extend([
+        (
+            "slice_uv",
+            f32_texture(TextureFormat::Rgba32Float, slices, 1, &texels),
+        ),
+        (
+            "shadow_map",
+            Bind::Depth {
+                size,
+                depths: shadow.clone(),
+            },
+        ),
+        ("point_clamp", Bind::PointClamp),
+        (
+            "min_max_tree_a",
+            output_texture(TextureFormat::R32Uint, resolution, slices),
+        ),
+    ]);
+    let out = k.run("min_max_init_main", [1, slices, 1], &binds);
+    let gpu = as_u32(&out["min_max_tree_a"]);
+    for (s, uv) in slice_uv.iter().enumerate() {
+        let row = slice_tree(&shadow, size, *uv, &layout);
+        let got = &gpu[s * 64..s * 64 + 32];
+        assert_eq!(got, &row[..32], "slice {s}");
     }
 }
