@@ -1,0 +1,249 @@
+//! The technique graph: memory figures against a hand computation, variants, truncation.
+
+use epigraph_graph::plan::{Placement, Plan, Role};
+use epigraph_graph::{load, load_and_compile, load_str, ParamSet};
+use std::path::{Path, PathBuf};
+
+fn graph(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../graphs")
+        .join(name)
+}
+
+/// W = 256, H = 144, S = 128, N = 64, shadow map 256 (so R = 256), table 512.
+fn small() -> ParamSet {
+    ParamSet::default()
+        .with("screen.w", 256.0)
+        .with("screen.h", 144.0)
+        .with("slices", 128.0)
+        .with("samples", 64.0)
+        .with("shadow.size", 256.0)
+}
+
+fn bytes_of(plan: &Plan, name: &str) -> u64 {
+    plan.resources
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("no resource `{name}`"))
+        .bytes
+}
+
+#[test]
+fn memory_report_matches_a_hand_computation() {
+    let plan = load_and_compile(&graph("epipolar.ron"), &small()).expect("compiles");
+    let (w, h, s, n, r) = (256u64, 144u64, 128u64, 64u64, 256u64);
+    // Bytes per texel: rgba16float 8, r32float 4, rgba32float 16, rg32float 8, r32uint 4.
+    let textures = [
+        ("scattered", w * h * 8),
+        ("camera_z", w * h * 4),
+        ("slice_end_points", s * 16),
+        ("coordinates", n * s * 8),
+        ("epipolar_z", n * s * 4),
+        ("interpolation_source", n * s * 4),
+        ("slice_uv", s * 16),
+        ("min_max_tree_a", r * s * 4),
+        ("min_max_tree_b", r * s * 4),
+        ("initial_inscatter", n * s * 8),
+        ("interpolated_inscatter", n * s * 8),
+    ];
+    let buffers = [
+        ("march_args", 16),
+        ("march_count", 4),
+        ("march_list", n * s * 4),
+        ("fixup_args", 16),
+        ("fixup_count", 4),
+        ("fixup_list", w * h * 4),
+    ];
+    for (name, bytes) in textures.iter().chain(&buffers) {
+        assert_eq!(bytes_of(&plan, name), *bytes, "{name}");
+    }
+    let texture_sum: u64 = textures.iter().map(|t| t.1).sum();
+    let buffer_sum: u64 = buffers.iter().map(|b| b.1).sum();
+    assert_eq!(plan.memory.requested_bytes, texture_sum + buffer_sum);
+    // No two textures share a descriptor and a free interval, so each has its own slot. The
+    // march buffers (args@0, count@256, list@512) die at the ray march; the fix-up buffers
+    // reuse those offsets, so the arena is 512 + the larger list.
+    assert_eq!(plan.texture_slots.len(), textures.len());
+    assert_eq!(plan.arena.size, 512 + w * h * 4);
+    assert_eq!(plan.memory.allocated_bytes, texture_sum + 512 + w * h * 4);
+    // Peak at the ray march: the export (whole frame), camera_z, end points, coordinates,
+    // epipolar z, sources, slice UV, both trees, initial inscattering and the march buffers.
+    let at_ray_march = w * h * 8
+        + w * h * 4
+        + s * 16
+        + n * s * 8
+        + n * s * 4
+        + n * s * 4
+        + s * 16
+        + 2 * r * s * 4
+        + n * s * 8
+        + 16
+        + 4
+        + n * s * 4;
+    assert_eq!(plan.memory.peak_live_bytes, at_ray_march);
+    // Camera depth (depth32float counted 4), shadow map, radiance and the table; the
+    // light-colour texture is unused without stained glass.
+    let imported = w * h * 4 + 256 * 256 * 4 + w * h * 8 + 512 * 512 * 16;
+    assert_eq!(plan.memory.imported_bytes, imported);
+}
+
+#[test]
+fn directional_scene_has_no_point_light_table_and_no_light_colour() {
+    let plan =
+        load_and_compile(&graph("frame.ron"), &small().with("point_light", 0.0)).expect("compiles");
+    for name in ["point_light_table", "light_color"] {
+        let r = plan.resources.iter().find(|r| r.name == name).expect(name);
+        assert_eq!(r.placement, Placement::Unused, "{name}");
+        assert_eq!(r.lifetime, None, "{name}");
+    }
+    let names: Vec<&str> = plan.passes.iter().map(|p| p.name.as_str()).collect();
+    assert!(
+        names.contains(&"scatter/ray_march_directional_trees"),
+        "{names:?}"
+    );
+    let point = ["point_light_table", "ray_march_point", "fixup_point"];
+    assert!(
+        !names.iter().any(|n| point.iter().any(|p| n.contains(p))),
+        "{names:?}"
+    );
+    // With stained glass the light-colour texture gets a slot.
+    let glass = load_and_compile(&graph("frame.ron"), &small().with("colored_shafts", 1.0))
+        .expect("compiles");
+    let lc = glass
+        .resources
+        .iter()
+        .find(|r| r.name == "light_color")
+        .expect("light_color");
+    assert!(matches!(lc.placement, Placement::TextureSlot(_)));
+}
+
+#[test]
+fn trees_off_removes_their_passes_and_textures() {
+    let plan = load_and_compile(&graph("epipolar.ron"), &small().with("use_trees", 0.0))
+        .expect("compiles");
+    for name in ["slice_uv", "min_max_tree_a", "min_max_tree_b"] {
+        assert_eq!(bytes_of(&plan, name) > 0, true);
+        let r = plan.resources.iter().find(|r| r.name == name).expect(name);
+        assert_eq!(r.placement, Placement::Unused, "{name}");
+    }
+    let with = load_and_compile(&graph("epipolar.ron"), &small()).expect("compiles");
+    assert_eq!(
+        with.memory.requested_bytes - plan.memory.requested_bytes,
+        128 * 16 + 2 * 256 * 128 * 4
+    );
+}
+
+#[test]
+fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
+    let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");
+    let names: Vec<&str> = plan.passes.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names.first(), Some(&"shadow_map"));
+    assert_eq!(names.last(), Some(&"tonemap"));
+    assert!(names.contains(&"scatter/unwarp"));
+    let culled: Vec<&str> = plan.culled.iter().map(|c| c.name.as_str()).collect();
+    assert!(culled.contains(&"brute/brute_force_point"), "{culled:?}");
+    // The child's resources are prefixed; its bindings keep the child's names.
+    let unwarp = plan
+        .passes
+        .iter()
+        .find(|p| p.name == "scatter/unwarp")
+        .expect("unwarp");
+    let scattered = unwarp
+        .uses
+        .iter()
+        .find(|u| u.local_name == "scattered")
+        .expect("scattered");
+    assert_eq!(
+        plan.resources[scattered.resource.0 as usize].name,
+        "scattered_epipolar"
+    );
+    let z = unwarp
+        .uses
+        .iter()
+        .find(|u| u.local_name == "camera_z")
+        .expect("camera_z");
+    assert_eq!(
+        plan.resources[z.resource.0 as usize].name,
+        "scatter/camera_z"
+    );
+    let bb = plan
+        .resources
+        .iter()
+        .find(|r| r.name == "back_buffer")
+        .expect("back buffer");
+    assert_eq!(bb.role, Role::Import);
+    // The reference variant swaps the subgraph without touching the scene passes.
+    let brute =
+        load_and_compile(&graph("frame.ron"), &small().with("brute_force", 1.0)).expect("compiles");
+    let names: Vec<&str> = brute.passes.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "shadow_map",
+            "camera",
+            "point_light_table",
+            "brute/brute_force_point",
+            "tonemap_brute_force"
+        ]
+    );
+}
+
+#[test]
+fn every_profile_compiles_every_graph() {
+    let profiles = graph("profiles.ron");
+    for profile in [
+        "high_quality",
+        "balanced",
+        "high_performance",
+        "gdc2013_high",
+        "lavapipe",
+    ] {
+        let set = ParamSet::profile(&profiles, profile).expect("profile");
+        for g in ["epipolar.ron", "brute_force.ron", "frame.ron"] {
+            if let Err(e) = load_and_compile(&graph(g), &set) {
+                panic!("{g} with {profile}:\n{e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn gdc_profile_reproduces_the_per_sample_figures() {
+    let set = ParamSet::profile(&graph("profiles.ron"), "gdc2013_high").expect("profile");
+    let plan = load_and_compile(&graph("epipolar.ron"), &set).expect("compiles");
+    let (s, n, r) = (1024u64, 1024u64, 4096u64);
+    // Min/max pair at 4 bytes per node: 2 x 4 x R x S = 32 MiB, as in TECHNIQUE.md.
+    assert_eq!(
+        bytes_of(&plan, "min_max_tree_a") + bytes_of(&plan, "min_max_tree_b"),
+        2 * 4 * r * s
+    );
+    assert_eq!(2 * 4 * r * s, 32 << 20);
+    // Epipolar samples here: coordinates 8 + z 4 + source 4 + two inscattering 8 + 8 bytes.
+    let per_sample = [
+        "coordinates",
+        "epipolar_z",
+        "interpolation_source",
+        "initial_inscatter",
+        "interpolated_inscatter",
+    ]
+    .iter()
+    .map(|name| bytes_of(&plan, name))
+    .sum::<u64>();
+    assert_eq!(per_sample, 32 * n * s);
+}
+
+#[test]
+fn truncating_the_graph_at_every_byte_gives_an_error_never_a_panic() {
+    let path = graph("epipolar.ron");
+    let src = std::fs::read_to_string(&path).expect("read");
+    let mut cut = 0usize;
+    // Cutting only the trailing newline leaves a complete file.
+    let complete = src.trim_end().len();
+    for end in (0..complete).filter(|&i| src.is_char_boundary(i)) {
+        let result = load_str(&path, &src[..end]);
+        assert!(result.is_err(), "truncated at byte {end} still loads");
+        cut += 1;
+    }
+    assert!(cut > 1000);
+    assert!(load(&path).is_ok());
+}
