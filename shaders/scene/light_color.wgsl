@@ -8,7 +8,7 @@ struct FullscreenIn {
 }
 
 @fragment
-fn light_color_fs(in: FullscreenIn) -> @location(0) vec4<f32> {
+fn light_color_main(in: FullscreenIn) -> @location(0) vec4<f32> {
     let ndc = vec2(in.uv.x * 2.0 - 1.0, 1.0 - in.uv.y * 2.0);
     let ray = light_ray(ndc);
     let far = ray[0] + ray[1] * light.params.y * 4.0;

@@ -8,7 +8,7 @@ struct FullscreenIn {
 }
 
 @fragment
-fn shadow_fs(in: FullscreenIn) -> @builtin(frag_depth) f32 {
+fn shadow_map_main(in: FullscreenIn) -> @builtin(frag_depth) f32 {
     let ndc = vec2(in.uv.x * 2.0 - 1.0, 1.0 - in.uv.y * 2.0);
     let ray = light_ray(ndc);
     let hit = cast_scene(ray[0], ray[1], 0.0);

@@ -12,7 +12,7 @@
 use crate::phase::p_sigma;
 use epigraph_scene::medium::Medium;
 use glam::DVec3;
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Table width and height in texels (the GDC sample's 512).
 pub const TABLE_SIZE: usize = 512;
@@ -42,16 +42,24 @@ pub struct PointLightTable {
     pub texels: Vec<DVec3>,
 }
 
-/// The row integrand exp(-beta h (tan theta + sec theta)) P_sigma(-sin theta).
-fn row_integrand(medium: &Medium, beta: DVec3, h: f64, theta: f64) -> DVec3 {
-    let (sin, cos) = theta.sin_cos();
-    let k = if cos > 0.0 {
-        h * (1.0 + sin) / cos
+/// The row integrand exp(-beta h (tan theta + sec theta)) P_sigma(-sin theta) times
+/// dtheta/dpsi, at psi, with theta = pi/2 sin(psi pi/2). Cells uniform in psi shrink
+/// quadratically towards theta = +-pi/2, where x = h tan(theta) runs off to infinity. Near the
+/// poles everything is computed from the pole distance delta (theta = +-(pi/2 - delta)), which
+/// f32 keeps accurate where pi/2 - theta would cancel.
+fn row_integrand(medium: &Medium, beta: DVec3, h: f64, psi: f64) -> DVec3 {
+    let q = (1.0 - psi.abs()) * FRAC_PI_2 * 0.5;
+    let delta = PI * q.sin() * q.sin();
+    let half_tan = (0.5 * delta).tan();
+    // tan + sec = (1 + sin) / cos: cot(delta / 2) near +pi/2, tan(delta / 2) near -pi/2.
+    let (sin_theta, k) = if psi >= 0.0 {
+        (delta.cos(), if half_tan > 0.0 { h / half_tan } else { f64::INFINITY })
     } else {
-        f64::INFINITY
+        (-delta.cos(), h * half_tan)
     };
     let attenuation = DVec3::new(decay(beta.x * k), decay(beta.y * k), decay(beta.z * k));
-    attenuation * p_sigma(medium, -sin)
+    let jacobian = FRAC_PI_2 * FRAC_PI_2 * (2.0 * q).sin();
+    attenuation * p_sigma(medium, -sin_theta) * jacobian
 }
 
 /// exp(-x) with exp(-0 * inf) = 1 (no extinction means no decay even at theta = pi/2).
@@ -63,28 +71,25 @@ fn decay(x: f64) -> f64 {
     }
 }
 
-/// theta(psi) = pi/2 sin(psi pi/2): cells uniform in psi in [-1, 1] shrink quadratically
-/// towards theta = +-pi/2, where x = h tan(theta) runs off to infinity.
-fn theta_of(psi: f64) -> f64 {
-    FRAC_PI_2 * (psi * FRAC_PI_2).sin()
+/// psi of theta_a = atan(a / h), from the pole distance delta = atan2(h, |a|) so a >> h
+/// keeps its precision: 1 - |psi| = (4 / pi) asin(sqrt(delta / pi)).
+fn psi_of(h: f64, a: f64) -> f64 {
+    let delta = h.atan2(a.abs());
+    let magnitude = 1.0 - (delta / PI).sqrt().asin() / (0.25 * PI);
+    if a >= 0.0 {
+        magnitude
+    } else {
+        -magnitude
+    }
 }
 
-/// The inverse of [`theta_of`].
-fn psi_of(theta: f64) -> f64 {
-    (theta / FRAC_PI_2).clamp(-1.0, 1.0).asin() / FRAC_PI_2
-}
-
-/// 3-point Gauss-Legendre integral over psi in [p0, p1] of the row integrand times dtheta/dpsi.
+/// 3-point Gauss-Legendre integral over psi in [p0, p1] of [`row_integrand`].
 fn cell(medium: &Medium, beta: DVec3, h: f64, p0: f64, p1: f64) -> DVec3 {
     let mid = 0.5 * (p0 + p1);
     let half = 0.5 * (p1 - p0);
     GAUSS3
         .iter()
-        .map(|&(x, w)| {
-            let psi = mid + half * x;
-            let jacobian = FRAC_PI_2 * FRAC_PI_2 * (psi * FRAC_PI_2).cos();
-            row_integrand(medium, beta, h, theta_of(psi)) * (w * jacobian)
-        })
+        .map(|&(x, w)| row_integrand(medium, beta, h, mid + half * x) * w)
         .sum::<DVec3>()
         * half
 }
@@ -124,7 +129,7 @@ impl PointLightTable {
             }
             for j in 0..size {
                 let a = table.column_a(j);
-                let psi_a = psi_of((a / h).atan());
+                let psi_a = psi_of(h, a);
                 let k = (((psi_a + 1.0) / dp) as usize).min(CELLS - 1);
                 let step = (psi(k + 1) - psi_a) / PARTIAL_STEPS as f64;
                 let partial: DVec3 = (0..PARTIAL_STEPS)

@@ -18,7 +18,7 @@ fn entry_points(path: &str) -> Vec<(String, naga::ShaderStage)> {
 fn shadow_map_pass() {
     assert_eq!(
         entry_points("scene/shadow_map.wgsl"),
-        vec![("shadow_fs".to_owned(), naga::ShaderStage::Fragment)]
+        vec![("shadow_map_main".to_owned(), naga::ShaderStage::Fragment)]
     );
 }
 
@@ -26,15 +26,22 @@ fn shadow_map_pass() {
 fn light_colour_pass() {
     assert_eq!(
         entry_points("scene/light_color.wgsl"),
-        vec![("light_color_fs".to_owned(), naga::ShaderStage::Fragment)]
+        vec![("light_color_main".to_owned(), naga::ShaderStage::Fragment)]
     );
 }
 
 #[test]
-fn shade_pass() {
-    let names: Vec<String> = entry_points("scene/shade.wgsl")
-        .into_iter()
-        .map(|e| e.0)
-        .collect();
-    assert_eq!(names, vec!["shade_fs", "shade_colored_fs"]);
+fn camera_pass() {
+    assert_eq!(
+        entry_points("scene/camera.wgsl"),
+        vec![("camera_main".to_owned(), naga::ShaderStage::Fragment)]
+    );
+}
+
+#[test]
+fn point_light_table_pass() {
+    assert_eq!(
+        entry_points("point_light_table.wgsl"),
+        vec![("point_light_table_main".to_owned(), naga::ShaderStage::Compute)]
+    );
 }

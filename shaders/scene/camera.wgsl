@@ -1,13 +1,11 @@
 // Camera pass: ray-casts the primitives per pixel, writes camera depth (frag_depth, 0 near,
 // 1 far or sky) and linear surface radiance (rgba16float): diffuse albedo / pi times the
 // light's irradiance (inverse square and medium extinction from a point or spot light),
-// times PCF visibility, plus albedo times the ambient factor. The sky is black.
+// times PCF visibility and the stained glass's colour, plus albedo times the ambient factor.
+// The sky is black.
 #include "scene/raycast.wgsl"
 #include "scene/shadow.wgsl"
 #include "common/medium.wgsl"
-
-@group(0) @binding(7) var light_color: texture_2d<f32>;
-@group(0) @binding(8) var linear_clamp: sampler;
 
 struct FullscreenIn {
     @builtin(position) position: vec4<f32>,
@@ -67,11 +65,20 @@ fn irradiance_at(p: vec3<f32>) -> array<vec3<f32>, 2> {
     return array(light.radiance.xyz * transmittance(medium, r) / (r * r), to_light / r);
 }
 
-fn shade(s: Surface, tint: vec3<f32>) -> Shaded {
+// Where the light comes from as seen from p: its position, or far up the sun's direction.
+fn light_source_from(p: vec3<f32>) -> vec3<f32> {
+    if light.kind.x == LIGHT_DIRECTIONAL {
+        return p - light.direction.xyz * (4.0 * light.frustum.x);
+    }
+    return light.position.xyz;
+}
+
+fn shade(s: Surface) -> Shaded {
     if !s.hit {
         return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
     }
     let e = irradiance_at(s.p);
+    let tint = glass_transmittance(light_source_from(s.p), s.p);
     let cos_n = max(dot(s.n, e[1]), 0.0);
     let v = surface_visibility(s.p, s.n);
     let direct = s.albedo / PI * e[0] * tint * (cos_n * v);
@@ -80,18 +87,6 @@ fn shade(s: Surface, tint: vec3<f32>) -> Shaded {
 }
 
 @fragment
-fn shade_fs(in: FullscreenIn) -> Shaded {
-    return shade(camera_surface(in.uv), vec3(1.0));
-}
-
-// The same with the stained glass's light-colour texture.
-@fragment
-fn shade_colored_fs(in: FullscreenIn) -> Shaded {
-    let s = camera_surface(in.uv);
-    var tint = vec3(1.0);
-    if s.hit {
-        let c = shadow_coords(s.p);
-        tint = textureSampleLevel(light_color, linear_clamp, c.xy, 0.0).xyz;
-    }
-    return shade(s, tint);
+fn camera_main(in: FullscreenIn) -> Shaded {
+    return shade(camera_surface(in.uv));
 }
