@@ -28,7 +28,7 @@ pub struct EpipolarConfig {
 impl EpipolarConfig {
     /// Checks every parameter against what the kernels can hold.
     pub fn validate(&self) -> Result<(), EpipolarError> {
-        if self.slices == 0 || self.slices % 4 != 0 {
+        if self.slices == 0 || !self.slices.is_multiple_of(4) {
             return Err(EpipolarError::SliceCount {
                 slices: self.slices,
             });

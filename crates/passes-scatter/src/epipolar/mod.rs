@@ -14,6 +14,7 @@ pub mod refine;
 pub mod slice_uv;
 pub mod traversal;
 pub mod uniforms;
+pub mod unwarp;
 pub mod work_list;
 
 #[cfg(test)]

@@ -41,7 +41,7 @@ impl RefineRule {
     /// Whether sample `i` of `n` is an initial ray-marching sample (the last always is).
     pub fn is_initial(&self, i: u32, n: u32) -> bool {
         let segment = i / self.initial_step;
-        i == n - 1 || (i % self.initial_step) % self.local_step(segment) == 0
+        i == n - 1 || (i % self.initial_step).is_multiple_of(self.local_step(segment))
     }
 }
 

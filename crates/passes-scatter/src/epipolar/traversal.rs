@@ -60,12 +60,14 @@ pub fn tree_sections(
     let mut descended = false;
     while k <= last && iterations < 4 * r as usize + 64 {
         iterations += 1;
-        while !descended {
-            let up = 2i64 << level;
-            if level < levels && k >= 0 && k % up == 0 && k + up - 1 <= last && k + up <= r {
-                level += 1;
-            } else {
-                break;
+        if !descended {
+            loop {
+                let up = 2i64 << level;
+                if level < levels && k >= 0 && k % up == 0 && k + up - 1 <= last && k + up <= r {
+                    level += 1;
+                } else {
+                    break;
+                }
             }
         }
         descended = false;
