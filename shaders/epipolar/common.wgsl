@@ -18,6 +18,14 @@ struct EpipolarParams {
 @group(0) @binding(1) var<uniform> camera: Camera;
 @group(0) @binding(2) var<uniform> light: Light;
 
+// Indirect dispatch arguments of a compacted list: groups counted as the list grows.
+struct IndirectArgs {
+    groups: atomic<u32>,
+    groups_y: u32,
+    groups_z: u32,
+    unused: u32,
+}
+
 const INVALID_NDC: f32 = -1.0e4;
 const INVALID_Z: f32 = -1.0e30;
 const MAX_LIGHT_NDC: f32 = 100.0;

@@ -5,16 +5,9 @@
 // Rule: work_list.rs.
 #include "epipolar/common.wgsl"
 
-struct MarchArgs {
-    groups: atomic<u32>,
-    groups_y: u32,
-    groups_z: u32,
-    unused: u32,
-}
-
 @group(0) @binding(3) var interpolation_source: texture_2d<u32>;
 @group(0) @binding(4) var epipolar_z: texture_2d<f32>;
-@group(0) @binding(5) var<storage, read_write> march_args: MarchArgs;
+@group(0) @binding(5) var<storage, read_write> march_args: IndirectArgs;
 @group(0) @binding(6) var<storage, read_write> march_list: array<u32>;
 @group(0) @binding(7) var<storage, read_write> march_count: atomic<u32>;
 

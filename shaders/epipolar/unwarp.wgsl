@@ -5,13 +5,6 @@
 // fix-up minimum are listed for the fix-up pass (list, length, dispatch arguments).
 #include "epipolar/common.wgsl"
 
-struct FixupArgs {
-    groups: atomic<u32>,
-    groups_y: u32,
-    groups_z: u32,
-    unused: u32,
-}
-
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var camera_z: texture_2d<f32>;
 @group(0) @binding(5) var slice_end_points: texture_2d<f32>;
@@ -19,7 +12,7 @@ struct FixupArgs {
 @group(0) @binding(7) var interpolated_inscatter: texture_2d<f32>;
 @group(0) @binding(8) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(9) var scattered: texture_storage_2d<rgba16float, write>;
-@group(0) @binding(10) var<storage, read_write> fixup_args: FixupArgs;
+@group(0) @binding(10) var<storage, read_write> fixup_args: IndirectArgs;
 @group(0) @binding(11) var<storage, read_write> fixup_list: array<u32>;
 @group(0) @binding(12) var<storage, read_write> fixup_count: atomic<u32>;
 

@@ -123,15 +123,7 @@ pub fn all_slice_ends(light_ndc: Vec2, config: &EpipolarConfig) -> Vec<Option<Sl
 mod tests {
     use super::*;
 
-    const CONFIG: EpipolarConfig = EpipolarConfig {
-        width: 256,
-        height: 144,
-        slices: 64,
-        samples: 128,
-        initial_step: 16,
-        epipole_density: 4,
-        refine_threshold: 0.5,
-    };
+    use crate::epipolar::config::TEST_CONFIG as CONFIG;
 
     fn valid_count(light: Vec2) -> usize {
         all_slice_ends(light, &CONFIG).iter().flatten().count()

@@ -12,14 +12,14 @@ use crate::epipolar::{EpipolarConfig, INVALID_Z};
 use glam::{Mat4, Vec4};
 use wgpu::TextureFormat;
 
-const CONFIG: EpipolarConfig = EpipolarConfig {
-    width: 256,
-    height: 144,
-    slices: 64,
-    samples: 128,
-    initial_step: 16,
-    epipole_density: 4,
-    refine_threshold: 0.5,
+use crate::epipolar::config::TEST_CONFIG as CONFIG;
+
+/// Short rows for the refine and mark kernels: 8 slices of 200 samples (not a multiple of
+/// the step, so the last segment is short).
+const ROWS: EpipolarConfig = EpipolarConfig {
+    slices: 8,
+    samples: 200,
+    ..CONFIG
 };
 
 fn close(a: f32, b: f32, tol: f32) -> bool {
@@ -178,12 +178,7 @@ fn random_depth_rows(rng: &mut Rng, slices: usize, samples: usize) -> Vec<f32> {
 
 #[test]
 fn refine_kernel_matches_cpu_sample_for_sample() {
-    let (slices, samples) = (8u32, 200u32);
-    let config = EpipolarConfig {
-        slices,
-        samples,
-        ..CONFIG
-    };
+    let (config, slices, samples) = (ROWS, ROWS.slices, ROWS.samples);
     let h = Harness::new();
     let k = h.kernel("refine.wgsl");
     let mut rng = Rng::new(11);
@@ -226,12 +221,7 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
 
 #[test]
 fn mark_kernel_lists_the_cpu_work_list_and_its_dispatch() {
-    let (slices, samples) = (8u32, 200u32);
-    let config = EpipolarConfig {
-        slices,
-        samples,
-        ..CONFIG
-    };
+    let (config, slices, samples) = (ROWS, ROWS.slices, ROWS.samples);
     let h = Harness::new();
     let k = h.kernel("mark_ray_march.wgsl");
     let mut rng = Rng::new(5);
