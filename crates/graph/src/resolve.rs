@@ -564,7 +564,7 @@ impl PassContext<'_> {
             ok &= self.push_use(&mut uses, &u.name, access, &name);
         }
         let kind = self.kind(p, &mut uses, enabled, &mut ok);
-        self.check_kind(p, &uses);
+        self.check_kind(p);
         self.check_attachment_sizes(p, &uses);
         let shader = match (&p.shader, &p.entry) {
             (Some(path), Some(entry)) => Some(ShaderRef {
@@ -854,11 +854,13 @@ impl PassContext<'_> {
         }
     }
 
-    fn check_kind(&mut self, p: &PassDef, uses: &[Use]) {
+    fn check_kind(&mut self, p: &PassDef) {
         let pass = &p.name.value;
-        let attachments = uses
+        // Counted as declared, so an unknown attachment name is reported once.
+        let attachments = p
+            .uses
             .iter()
-            .filter(|u| matches!(u.access, Access::Color { .. } | Access::Depth { .. }))
+            .filter(|u| matches!(u.kind, UseKind::Color(_) | UseKind::Depth(..)))
             .count();
         let needs_shader = !matches!(p.kind, PassKindDef::Copy { .. });
         if needs_shader {
