@@ -10,7 +10,7 @@ struct EpipolarParams {
     tree: vec4<u32>,
     // refine threshold, bilateral depth threshold T, fix-up minimum weight, 0
     thresholds: vec4<f32>,
-    // point-light table range D, maximum tracing distance, 0, 0
+    // maximum tracing distance, 0, 0, 0
     ranges: vec4<f32>,
 }
 
@@ -96,5 +96,5 @@ fn view_ray(ndc: vec2<f32>, z: f32) -> ViewRay {
     let origin = camera.position.xyz;
     let dir = normalize(p.xyz / p.w - origin);
     let along = max(dot(dir, camera.forward.xyz), 1.0e-6);
-    return ViewRay(origin, dir, min(z / along, epipolar.ranges.y));
+    return ViewRay(origin, dir, min(z / along, epipolar.ranges.x));
 }

@@ -6,7 +6,8 @@ fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
     let to_light = light.position.xyz - ray.origin;
     let t_light = dot(to_light, ray.dir);
     let h = length(to_light - ray.dir * t_light);
-    let d = epipolar.ranges.x;
+    // The table's range D is the scene's (Light.params.w).
+    let d = light.params.w;
     let uv = vec2((s - t_light + d) / (2.0 * d), h / d);
     let g = textureSampleLevel(point_light_table, linear_clamp, uv, 0.0).xyz;
     return exp(-medium.extinction.xyz * s) * g;

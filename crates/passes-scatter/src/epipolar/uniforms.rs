@@ -14,7 +14,8 @@ pub struct EpipolarParams {
     pub tree: [u32; 4],
     /// Refine threshold, bilateral depth threshold T, fix-up minimum weight, 0.
     pub thresholds: [f32; 4],
-    /// Point-light table range D, maximum tracing distance, 0, 0.
+    /// Maximum tracing distance, 0, 0, 0 (the point-light table's range is the scene's
+    /// `Light.params.w`).
     pub ranges: [f32; 4],
 }
 
@@ -31,8 +32,6 @@ pub struct MarchParams {
     pub bilateral_threshold: f32,
     /// Total bilateral weight below which a pixel is fixed up.
     pub fixup_min_weight: f32,
-    /// Range D of the point-light table.
-    pub table_range: f32,
     /// Maximum tracing distance.
     pub max_distance: f32,
 }
@@ -59,7 +58,7 @@ impl EpipolarParams {
                 march.fixup_min_weight,
                 0.0,
             ],
-            ranges: [march.table_range, march.max_distance, 0.0, 0.0],
+            ranges: [march.max_distance, 0.0, 0.0, 0.0],
         }
     }
 }

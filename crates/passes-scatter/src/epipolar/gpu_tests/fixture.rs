@@ -68,7 +68,6 @@ impl Frame {
             fixup_steps: 16,
             bilateral_threshold: 0.5,
             fixup_min_weight: 1e-3,
-            table_range: 200.0,
             max_distance: 100.0,
         };
         let params = EpipolarParams::new(c, &march);

@@ -76,6 +76,11 @@ impl Harness {
         Harness { gpu }
     }
 
+    /// A harness on an open device (shared with an executor).
+    pub fn with_gpu(gpu: Gpu) -> Harness {
+        Harness { gpu }
+    }
+
     /// Loads `shaders/epipolar/<file>` through the include scheme.
     pub fn kernel(&self, file: &str) -> Kernel<'_> {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
@@ -89,12 +94,13 @@ impl Harness {
 }
 
 impl Harness {
-    fn depth_texture(&self, size: u32, depths: &[f32]) -> wgpu::Texture {
+    /// A `depth32float` texture holding `depths` (row-major), drawn from an `r32float` copy.
+    pub fn depth_texture(&self, width: u32, height: u32, depths: &[f32]) -> wgpu::Texture {
         let device = &self.gpu.device;
         let queue = &self.gpu.queue;
         let extent = wgpu::Extent3d {
-            width: size,
-            height: size,
+            width,
+            height,
             depth_or_array_layers: 1,
         };
         let texture = |format, usage| wgpu::TextureDescriptor {
@@ -118,7 +124,9 @@ impl Harness {
         );
         let depth = device.create_texture(&texture(
             wgpu::TextureFormat::Depth32Float,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_SRC,
         ));
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("depth fill"),
@@ -295,7 +303,7 @@ impl Kernel<'_> {
                     samplers.push((*name, device.create_sampler(&Default::default())));
                 }
                 Bind::Depth { size, depths } => {
-                    let texture = self.harness.depth_texture(*size, depths);
+                    let texture = self.harness.depth_texture(*size, *size, depths);
                     views.push((*name, texture.create_view(&Default::default())));
                 }
             }

@@ -1,0 +1,187 @@
+//! A whole epipolar frame through the executor against the closed form: a directional light
+//! whose shadow map is empty lights every ray fully, so the inscattering of a pixel whose
+//! view ray has length S is E P_sigma(cos) / beta (1 - exp(-beta S)) exactly.
+
+use super::harness::Harness;
+use crate::epipolar::uniforms::{EpipolarParams, MarchParams};
+use crate::epipolar::EpipolarConfig;
+use crate::phase::p_sigma;
+use epigraph_graph::{load_and_compile, ParamSet};
+use epigraph_resources::{Executor, Gpu, GpuRequest};
+use epigraph_scene::medium::{Medium, Phase};
+use epigraph_scene::uniforms::{CameraUniform, LightUniform, MediumUniform};
+use glam::{DVec3, Mat4, UVec4, Vec3, Vec4};
+use std::path::Path;
+
+const W: u32 = 64;
+const H: u32 = 36;
+const SHADOW: u32 = 64;
+const NEAR: f32 = 0.1;
+const FAR: f32 = 100.0;
+/// Camera z of every pixel.
+const SURFACE_Z: f32 = 20.0;
+
+fn medium() -> Medium {
+    Medium {
+        rayleigh: DVec3::new(0.01, 0.02, 0.04),
+        mie: 0.01,
+        mie_absorption: 0.0,
+        mie_phase: Phase::CornetteShanks(0.5),
+    }
+}
+
+fn uniforms(direction: Vec3) -> (CameraUniform, LightUniform, MediumUniform) {
+    let view = Mat4::look_to_rh(Vec3::ZERO, Vec3::NEG_Z, Vec3::Y);
+    let proj = Mat4::perspective_rh(1.0, W as f32 / H as f32, NEAR, FAR);
+    let view_proj = proj * view;
+    let camera = CameraUniform {
+        view,
+        proj,
+        view_proj,
+        inv_view_proj: view_proj.inverse(),
+        position: Vec4::new(0.0, 0.0, 0.0, 1.0),
+        forward: Vec4::new(0.0, 0.0, -1.0, 0.0),
+        clip: Vec4::new(NEAR, FAR, 0.5f32.tan(), W as f32 / H as f32),
+        screen: Vec4::new(W as f32, H as f32, 1.0 / W as f32, 1.0 / H as f32),
+    };
+    let light_view = Mat4::look_to_rh(-direction * 50.0, direction, Vec3::Z);
+    let light_proj = Mat4::orthographic_rh(-60.0, 60.0, -60.0, 60.0, 0.0, 100.0);
+    let light = LightUniform {
+        view_proj: light_proj * light_view,
+        view: light_view,
+        inv_view_proj: (light_proj * light_view).inverse(),
+        position: (-direction * 50.0).extend(0.0),
+        direction: direction.extend(-1.0),
+        radiance: Vec4::new(1.0, 1.0, 1.0, SHADOW as f32),
+        params: Vec4::new(0.0, 100.0, 1.0 / SHADOW as f32, FAR),
+        kind: UVec4::new(2, 0, 0, 0),
+        frustum: Vec4::new(60.0, 0.0, 0.0, 0.0),
+    };
+    let m = medium();
+    let medium = MediumUniform {
+        rayleigh: m.rayleigh.as_vec3().extend(0.0),
+        mie: Vec4::new(m.mie as f32, 0.0, 0.5, 0.0),
+        extinction: m.extinction().as_vec3().extend(0.0),
+        phase: UVec4::new(2, 0, 0, 0),
+    };
+    (camera, light, medium)
+}
+
+fn texture(gpu: &Gpu, format: wgpu::TextureFormat, width: u32, height: u32) -> wgpu::Texture {
+    gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("import"),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    })
+}
+
+/// Largest relative error of `scattered` against the closed form, for one tree setting.
+fn frame_error(use_trees: bool) -> f64 {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let params = ParamSet::default()
+        .with("screen.w", W as f64)
+        .with("screen.h", H as f64)
+        .with("slices", 64.0)
+        .with("samples", 64.0)
+        .with("shadow.size", SHADOW as f64)
+        .with("max_step", 8.0)
+        .with("point_light", 0.0)
+        .with("spot_light", 0.0)
+        .with("use_trees", use_trees as u32 as f64)
+        .with("colored_shafts", 0.0);
+    let plan = load_and_compile(&root.join("graphs/epipolar.ron"), &params)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let gpu = Gpu::new(&GpuRequest {
+        features: plan.features,
+        no_timestamps: true,
+        ..Default::default()
+    })
+    .unwrap_or_else(|e| panic!("this GPU test needs a wgpu adapter: {e}"));
+    let mut exec =
+        Executor::new(&gpu, &plan, &root.join("shaders")).unwrap_or_else(|e| panic!("{e}"));
+    let harness = Harness::with_gpu(gpu.clone());
+    // Depth of camera z = 20 under the [0, 1] perspective: d = (far - near far / z) / (far - near).
+    let d = (FAR - NEAR * FAR / SURFACE_Z) / (FAR - NEAR);
+    let depth = harness.depth_texture(W, H, &vec![d; (W * H) as usize]);
+    let shadow = harness.depth_texture(SHADOW, SHADOW, &vec![1.0; (SHADOW * SHADOW) as usize]);
+    exec.import_texture("camera_depth", depth).unwrap();
+    exec.import_texture("shadow_map", shadow).unwrap();
+    exec.import_texture(
+        "scene_radiance",
+        texture(&gpu, wgpu::TextureFormat::Rgba16Float, W, H),
+    )
+    .unwrap();
+    exec.import_texture(
+        "light_color",
+        texture(&gpu, wgpu::TextureFormat::Rgba8Unorm, SHADOW, SHADOW),
+    )
+    .unwrap();
+    let direction = Vec3::new(0.3, -0.4, -0.8).normalize();
+    let (camera, light, medium_block) = uniforms(direction);
+    let config = EpipolarConfig {
+        width: W,
+        height: H,
+        slices: 64,
+        samples: 64,
+        initial_step: 16,
+        epipole_density: 4,
+        refine_threshold: 0.5,
+    };
+    let march = MarchParams {
+        min_max_resolution: SHADOW,
+        max_step: 8,
+        fixup_steps: 16,
+        bilateral_threshold: 0.5,
+        fixup_min_weight: 1e-3,
+        max_distance: FAR,
+    };
+    exec.set_uniform("camera", &camera).unwrap();
+    exec.set_uniform("light", &light).unwrap();
+    exec.set_uniform("medium", &medium_block).unwrap();
+    exec.set_uniform("epipolar", &EpipolarParams::new(&config, &march))
+        .unwrap();
+    exec.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    let out = exec.read_f32("scattered").unwrap_or_else(|e| panic!("{e}"));
+
+    let m = medium();
+    let beta = m.extinction();
+    let inv = camera.inv_view_proj.as_dmat4();
+    let mut worst = 0.0f64;
+    for y in 0..H {
+        for x in 0..W {
+            let ndc = glam::DVec2::new(
+                (x as f64 + 0.5) / W as f64 * 2.0 - 1.0,
+                1.0 - (y as f64 + 0.5) / H as f64 * 2.0,
+            );
+            let p = inv * glam::DVec4::new(ndc.x, ndc.y, 0.5, 1.0);
+            let v = (p.truncate() / p.w).normalize();
+            let length = SURFACE_Z as f64 / -v.z;
+            let cos = v.dot(-direction.as_dvec3());
+            let attenuated = (DVec3::ONE - (-beta * length).exp()) / beta;
+            let want = p_sigma(&m, cos) * attenuated;
+            let got = &out.data[((y * W + x) * out.channels) as usize..];
+            for c in 0..3 {
+                worst = worst.max((got[c] as f64 - want[c]).abs() / want[c]);
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn fully_lit_directional_frame_matches_the_closed_form() {
+    for trees in [false, true] {
+        let err = frame_error(trees);
+        println!("trees {trees}: largest relative error {err:.2e}");
+        assert!(err < 2e-2, "trees {trees}: relative error {err}");
+    }
+}
