@@ -2,12 +2,12 @@
 // integral to infinity is exp(-beta s) and E P_sigma(cos) / beta is applied once.
 
 fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
-    return exp(-medium.extinction.xyz * s);
+    return transmittance(medium, s);
 }
 
 fn light_factor(ray: ViewRay) -> vec3<f32> {
     let cos_theta = dot(ray.dir, -light.direction.xyz);
     // As beta -> 0, (exp(-beta a) - exp(-beta b)) / beta -> b - a.
     let beta = max(medium.extinction.xyz, vec3(1.0e-6));
-    return light.radiance.xyz * phase_sigma(cos_theta) / beta;
+    return light.radiance.xyz * p_sigma(medium, cos_theta) / beta;
 }

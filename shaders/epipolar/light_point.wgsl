@@ -10,7 +10,7 @@ fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
     let d = light.params.w;
     let uv = vec2((s - t_light + d) / (2.0 * d), h / d);
     let g = textureSampleLevel(point_light_table, linear_clamp, uv, 0.0).xyz;
-    return exp(-medium.extinction.xyz * s) * g;
+    return transmittance(medium, s) * g;
 }
 
 fn light_factor(ray: ViewRay) -> vec3<f32> {

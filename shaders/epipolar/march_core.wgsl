@@ -10,6 +10,7 @@
 //   fn shaft_color(uv: vec2<f32>) -> vec3<f32>          stained-glass colour (1 without)
 //   const SKIP_LIT: bool                                 whether lit tree nodes may be skipped
 #include "epipolar/common.wgsl"
+#include "common/medium.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var shadow_map: texture_depth_2d;
@@ -31,8 +32,6 @@
 @group(0) @binding(20) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(21) var scattered: texture_storage_2d<rgba16float, write>;
 
-const PI: f32 = 3.14159265358979;
-
 // The part of the ray inside the light's frustum (and cone): ray distances, shadow-map UV,
 // light NDC depth and 1 / w at both ends.
 struct LightSegment {
@@ -42,19 +41,6 @@ struct LightSegment {
     uv_b: vec2<f32>,
     depth: vec2<f32>,
     inv_w: vec2<f32>,
-}
-
-fn phase_sigma(cos_theta: f32) -> vec3<f32> {
-    let rayleigh = 3.0 / (16.0 * PI) * (1.0 + cos_theta * cos_theta);
-    let g = medium.mie.z;
-    let denom = pow(max(1.0 + g * g - 2.0 * g * cos_theta, 1.0e-6), 1.5);
-    var mie = 1.0 / (4.0 * PI);
-    if medium.phase.x == PHASE_HENYEY_GREENSTEIN {
-        mie = (1.0 - g * g) / (4.0 * PI * denom);
-    } else if medium.phase.x == PHASE_CORNETTE_SHANKS {
-        mie = 3.0 * (1.0 - g * g) / (8.0 * PI * (2.0 + g * g)) * (1.0 + cos_theta * cos_theta) / denom;
-    }
-    return medium.rayleigh.xyz * rayleigh + vec3(medium.mie.x * mie);
 }
 
 // Radius of the spot cone's footprint in shadow-map UV (the cone at unit distance).
@@ -314,7 +300,7 @@ fn fixup(id: u32) {
         sum += march_plain(ray, seg, epipolar.tree.z);
     }
     let background = textureLoad(scene_radiance, pixel, 0);
-    let transmittance = exp(-medium.extinction.xyz * ray.length);
-    let radiance = background.xyz * transmittance + light_factor(ray) * sum;
+    let attenuation = transmittance(medium, ray.length);
+    let radiance = background.xyz * attenuation + light_factor(ray) * sum;
     textureStore(scattered, pixel, vec4(radiance, background.w));
 }

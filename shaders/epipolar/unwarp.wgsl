@@ -4,6 +4,7 @@
 // composited over the attenuated scene radiance; pixels whose total weight is below the
 // fix-up minimum are listed for the fix-up pass (list, length, dispatch arguments).
 #include "epipolar/common.wgsl"
+#include "common/medium.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var camera_z: texture_2d<f32>;
@@ -111,7 +112,7 @@ fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
     }
     let background = textureLoad(scene_radiance, id.xy, 0);
     let ray = view_ray(p, z);
-    var radiance = background.xyz * exp(-medium.extinction.xyz * ray.length);
+    var radiance = background.xyz * transmittance(medium, ray.length);
     if total >= epipolar.thresholds.z {
         radiance += sum / total;
     } else {
