@@ -152,9 +152,10 @@ fn march_plain(ray: ViewRay, seg: LightSegment, max_steps: u32) -> vec3<f32> {
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
     for (var j = 0u; j < n; j++) {
-        let tau0 = f32(j) / f32(n);
-        let uv = mix(seg.uv_a, seg.uv_b, tau0);
-        let v = pcf(uv, mix(seg.depth.x, seg.depth.y, tau0)) * shaft_color(uv);
+        // Visibility at the step's midpoint.
+        let tau = (f32(j) + 0.5) / f32(n);
+        let uv = mix(seg.uv_a, seg.uv_b, tau);
+        let v = pcf(uv, mix(seg.depth.x, seg.depth.y, tau)) * shaft_color(uv);
         let cur = to_infinity(ray, distance_at(seg, f32(j + 1u) / f32(n)));
         sum += (prev - cur) * v;
         prev = cur;
@@ -189,8 +190,9 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
     }
     let r = i32(epipolar.tree.x);
     let levels = firstTrailingBit(max(epipolar.tree.y, 2u));
-    let last = i32(floor(k_b));
-    var k = i32(floor(k_a));
+    // Sample k stands for the section [k - 1/2, k + 1/2] (the midpoint rule).
+    let last = i32(floor(k_b + 0.5));
+    var k = i32(floor(k_a + 0.5));
     var level = 0u;
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
@@ -231,7 +233,7 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
             let d = mix(seg.depth.x, seg.depth.y, (f32(k) - k_a) / (k_b - k_a));
             v = pcf(uv, d) * shaft_color(uv);
         }
-        let end = min(f32(k + span), k_b);
+        let end = min(f32(k + span) - 0.5, k_b);
         let cur = to_infinity(ray, distance_at(seg, (end - k_a) / (k_b - k_a)));
         sum += (prev - cur) * v;
         prev = cur;

@@ -28,7 +28,8 @@ impl RaySpan {
     }
 }
 
-/// A run of samples [first, first + len) with one visibility.
+/// A run of samples [first, first + len) with one visibility; sample k stands for the ray
+/// between slice coordinates k - 1/2 and k + 1/2.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Section {
     /// First sample.
@@ -51,8 +52,9 @@ pub fn tree_sections(
 ) -> (Vec<Section>, usize) {
     let r = layout.resolution as i64;
     let levels = layout.levels();
-    let last = span.k_b.floor() as i64;
-    let mut k = span.k_a.floor() as i64;
+    // Sample k stands for the section [k - 1/2, k + 1/2] (the midpoint rule).
+    let last = (span.k_b + 0.5).floor() as i64;
+    let mut k = (span.k_a + 0.5).floor() as i64;
     let mut level = 0u32;
     let mut out = Vec::new();
     let mut iterations = 0;
@@ -105,7 +107,8 @@ pub fn tree_sections(
 
 /// Every slice sample the ray covers, one PCF each.
 pub fn plain_sections(span: &RaySpan, pcf: impl Fn(i64, f32) -> f32) -> Vec<Section> {
-    let (first, last) = (span.k_a.floor() as i64, span.k_b.floor() as i64);
+    let first = (span.k_a + 0.5).floor() as i64;
+    let last = (span.k_b + 0.5).floor() as i64;
     (first..=last)
         .map(|k| Section {
             first: k,
@@ -185,7 +188,7 @@ mod tests {
         }
         // The walks really cross shadow edges (PCF between 0 and 1 somewhere) ...
         assert!(mixed >= 4, "{mixed} partly lit samples");
-        // ... and the tree needs far fewer steps: 214 samples (61 + 56 + 2 + 64 + 31) in 88
+        // ... and the tree needs far fewer steps: 214 samples (62 + 56 + 1 + 65 + 30) in 88
         // iterations.
         assert_eq!((total_plain, total_tree), (214, 88));
     }
@@ -198,7 +201,7 @@ mod tests {
         let row = slice_tree(&shadow, SIZE, slice, &layout);
         let span = RaySpan {
             k_a: 0.0,
-            k_b: 63.5,
+            k_b: 63.4,
             depth_a: 0.2,
             depth_b: 0.8,
         };

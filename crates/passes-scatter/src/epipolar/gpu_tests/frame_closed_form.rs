@@ -1,6 +1,8 @@
-//! A whole epipolar frame through the executor against the closed form: a directional light
-//! whose shadow map is empty lights every ray fully, so the inscattering of a pixel whose
-//! view ray has length S is E P_sigma(cos) / beta (1 - exp(-beta S)) exactly.
+//! Whole epipolar frames through the executor against integrals computed here. A directional
+//! light whose shadow map is empty lights every ray fully, so the inscattering of a pixel
+//! whose view ray has length S is E P_sigma(cos) / beta (1 - exp(-beta S)) exactly; with the
+//! left half of the map an occluder at depth 0, a ray is lit where its shadow-map u is past
+//! the middle (PCF ramps over one texel), integrated numerically per pixel.
 
 use super::harness::Harness;
 use crate::epipolar::uniforms::{EpipolarParams, MarchParams};
@@ -84,8 +86,10 @@ fn texture(gpu: &Gpu, format: wgpu::TextureFormat, width: u32, height: u32) -> w
     })
 }
 
-/// Largest relative error of `scattered` against the closed form, for one tree setting.
-fn frame_error(use_trees: bool) -> f64 {
+const DIRECTION: Vec3 = Vec3::new(0.3, -0.4, -0.8);
+
+/// Renders one frame and returns `scattered` (RGBA per pixel).
+fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let params = ParamSet::default()
         .with("screen.w", W as f64)
@@ -112,21 +116,14 @@ fn frame_error(use_trees: bool) -> f64 {
     // Depth of camera z = 20 under the [0, 1] perspective: d = (far - near far / z) / (far - near).
     let d = (FAR - NEAR * FAR / SURFACE_Z) / (FAR - NEAR);
     let depth = harness.depth_texture(W, H, &vec![d; (W * H) as usize]);
-    let shadow = harness.depth_texture(SHADOW, SHADOW, &vec![1.0; (SHADOW * SHADOW) as usize]);
+    let shadow = harness.depth_texture(SHADOW, SHADOW, shadow_depths);
     exec.import_texture("camera_depth", depth).unwrap();
     exec.import_texture("shadow_map", shadow).unwrap();
-    exec.import_texture(
-        "scene_radiance",
-        texture(&gpu, wgpu::TextureFormat::Rgba16Float, W, H),
-    )
-    .unwrap();
-    exec.import_texture(
-        "light_color",
-        texture(&gpu, wgpu::TextureFormat::Rgba8Unorm, SHADOW, SHADOW),
-    )
-    .unwrap();
-    let direction = Vec3::new(0.3, -0.4, -0.8).normalize();
-    let (camera, light, medium_block) = uniforms(direction);
+    let radiance = texture(&gpu, wgpu::TextureFormat::Rgba16Float, W, H);
+    exec.import_texture("scene_radiance", radiance).unwrap();
+    let glass = texture(&gpu, wgpu::TextureFormat::Rgba8Unorm, SHADOW, SHADOW);
+    exec.import_texture("light_color", glass).unwrap();
+    let (camera, light, medium_block) = uniforms(DIRECTION.normalize());
     let config = EpipolarConfig {
         width: W,
         height: H,
@@ -151,37 +148,93 @@ fn frame_error(use_trees: bool) -> f64 {
         .unwrap();
     exec.run_frame().unwrap_or_else(|e| panic!("{e}"));
     let out = exec.read_f32("scattered").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(out.channels, 4);
+    out.data
+}
 
-    let m = medium();
-    let beta = m.extinction();
-    let inv = camera.inv_view_proj.as_dmat4();
-    let mut worst = 0.0f64;
+/// The view direction of pixel (x, y) and the length of its ray to the z = 20 plane.
+fn pixel_ray(x: u32, y: u32) -> (DVec3, f64) {
+    let (camera, _, _) = uniforms(DIRECTION.normalize());
+    let ndc = glam::DVec2::new(
+        (x as f64 + 0.5) / W as f64 * 2.0 - 1.0,
+        1.0 - (y as f64 + 0.5) / H as f64 * 2.0,
+    );
+    let p = camera.inv_view_proj.as_dmat4() * glam::DVec4::new(ndc.x, ndc.y, 0.5, 1.0);
+    let v = (p.truncate() / p.w).normalize();
+    (v, SURFACE_Z as f64 / -v.z)
+}
+
+/// Largest error of a frame against `want`, relative to the largest wanted value.
+fn frame_error(frame: &[f32], want: impl Fn(u32, u32) -> DVec3) -> f64 {
+    let (mut worst, mut peak) = (0.0f64, 0.0f64);
     for y in 0..H {
         for x in 0..W {
-            let ndc = glam::DVec2::new(
-                (x as f64 + 0.5) / W as f64 * 2.0 - 1.0,
-                1.0 - (y as f64 + 0.5) / H as f64 * 2.0,
-            );
-            let p = inv * glam::DVec4::new(ndc.x, ndc.y, 0.5, 1.0);
-            let v = (p.truncate() / p.w).normalize();
-            let length = SURFACE_Z as f64 / -v.z;
-            let cos = v.dot(-direction.as_dvec3());
-            let attenuated = (DVec3::ONE - (-beta * length).exp()) / beta;
-            let want = p_sigma(&m, cos) * attenuated;
-            let got = &out.data[((y * W + x) * out.channels) as usize..];
+            let w = want(x, y);
+            let got = &frame[((y * W + x) * 4) as usize..];
             for c in 0..3 {
-                worst = worst.max((got[c] as f64 - want[c]).abs() / want[c]);
+                worst = worst.max((got[c] as f64 - w[c]).abs());
+                peak = peak.max(w[c]);
             }
         }
     }
-    worst
+    worst / peak
 }
 
 #[test]
 fn fully_lit_directional_frame_matches_the_closed_form() {
+    let m = medium();
+    let beta = m.extinction();
+    let closed_form = |x, y| {
+        let (v, length) = pixel_ray(x, y);
+        let cos = v.dot(-DIRECTION.normalize().as_dvec3());
+        p_sigma(&m, cos) * (DVec3::ONE - (-beta * length).exp()) / beta
+    };
+    let lit = vec![1.0; (SHADOW * SHADOW) as usize];
     for trees in [false, true] {
-        let err = frame_error(trees);
-        println!("trees {trees}: largest relative error {err:.2e}");
-        assert!(err < 2e-2, "trees {trees}: relative error {err}");
+        let err = frame_error(&render(trees, &lit), closed_form);
+        println!("fully lit, trees {trees}: largest error {err:.2e} of the peak");
+        assert!(err < 1e-2, "trees {trees}: error {err}");
     }
+}
+
+#[test]
+fn half_shadowed_directional_frame_matches_the_lit_integral() {
+    let m = medium();
+    let beta = m.extinction();
+    let (_, light, _) = uniforms(DIRECTION.normalize());
+    let light_vp = light.view_proj.as_dmat4();
+    // PCF visibility at u of the map whose texels x < 29 hold depth 0 (the camera, at u = 0.5,
+    // is lit).
+    let visibility = |u: f64| (u * SHADOW as f64 - 28.5).clamp(0.0, 1.0);
+    let integral = |x, y| {
+        let (v, length) = pixel_ray(x, y);
+        let cos = v.dot(-DIRECTION.normalize().as_dvec3());
+        let steps = 4000;
+        let ds = length / steps as f64;
+        let mut sum = DVec3::ZERO;
+        for i in 0..steps {
+            let s = (i as f64 + 0.5) * ds;
+            let clip = light_vp * (v * s).extend(1.0);
+            let u = clip.x / clip.w * 0.5 + 0.5;
+            sum += (-beta * s).exp() * visibility(u) * ds;
+        }
+        p_sigma(&m, cos) * sum
+    };
+    let half: Vec<f32> = (0..SHADOW * SHADOW)
+        .map(|i| if i % SHADOW < 29 { 0.0 } else { 1.0 })
+        .collect();
+    let plain = render(false, &half);
+    let trees = render(true, &half);
+    let (e_plain, e_trees) = (frame_error(&plain, integral), frame_error(&trees, integral));
+    let lit = |x: u32, y: u32| {
+        let i = ((y * W + x) * 4) as usize;
+        DVec3::new(plain[i] as f64, plain[i + 1] as f64, plain[i + 2] as f64)
+    };
+    let e_between = frame_error(&trees, lit);
+    println!(
+        "half shadowed: plain {e_plain:.2e}, trees {e_trees:.2e} of the peak; \
+         trees vs plain {e_between:.2e}"
+    );
+    assert!(e_plain < 5e-2 && e_trees < 5e-2, "{e_plain} {e_trees}");
+    assert!(e_between < 5e-2, "{e_between}");
 }
