@@ -434,7 +434,7 @@ fn check_view(t: &TextureDesc, view: TextureViewDimension) -> Result<(), Problem
         (TextureDimension::D2, TextureViewDimension::D2) => layers == 1,
         (TextureDimension::D2, TextureViewDimension::D2Array) => true,
         (TextureDimension::D2, TextureViewDimension::Cube) => layers == 6,
-        (TextureDimension::D2, TextureViewDimension::CubeArray) => layers % 6 == 0,
+        (TextureDimension::D2, TextureViewDimension::CubeArray) => layers.is_multiple_of(6),
         (TextureDimension::D3, TextureViewDimension::D3) => true,
         (TextureDimension::D1, TextureViewDimension::D1) => true,
         _ => false,

@@ -26,6 +26,7 @@ pub struct Executor {
     prepared: Vec<PreparedPass>,
     bound: Option<Vec<BoundPass>>,
     timestamps: Option<Timestamps>,
+    timing: bool,
     last_rebuild: RebuildStats,
 }
 
@@ -43,6 +44,7 @@ impl Executor {
             prepared: Vec::new(),
             bound: None,
             timestamps: None,
+            timing: true,
             last_rebuild: RebuildStats::default(),
         };
         executor.rebuild(plan)?;
@@ -104,7 +106,17 @@ impl Executor {
 
     /// Whether frames report per-pass GPU times.
     pub fn has_timestamps(&self) -> bool {
-        self.timestamps.is_some()
+        self.timing && self.timestamps.is_some()
+    }
+
+    /// Turns per-pass GPU timing on or off (on by default where the device has
+    /// TIMESTAMP_QUERY); off, a frame records no queries and does not wait for the GPU.
+    pub fn set_timing(&mut self, enabled: bool) {
+        self.timing = enabled;
+    }
+
+    fn active_timestamps(&self) -> Option<&Timestamps> {
+        self.timestamps.as_ref().filter(|_| self.timing)
     }
 
     /// Whether `shadow_compare` clamps to a white border (else to the edge).
@@ -196,7 +208,7 @@ impl Executor {
             prepared: &self.prepared,
             bound: self.bound.as_deref().unwrap_or_default(),
             pipelines: &self.cache.pipelines,
-            timestamps: self.timestamps.as_ref(),
+            timestamps: self.active_timestamps(),
         };
         Ok(record(&cx))
     }
@@ -226,7 +238,7 @@ impl Executor {
                 message: e.to_string(),
             });
         }
-        let spans = match &self.timestamps {
+        let spans = match self.active_timestamps() {
             Some(t) => t
                 .read(&self.gpu.device)
                 .map_err(|message| ExecError::Wgpu {
@@ -249,7 +261,7 @@ impl Executor {
                 })
                 .collect(),
             cpu_record_us,
-            timestamps: self.timestamps.is_some(),
+            timestamps: self.has_timestamps(),
         })
     }
 

@@ -89,7 +89,7 @@ fn prepare_pass(
     uniforms: &mut Uniforms,
 ) -> Result<PreparedPass, Vec<LoadError>> {
     let Some(shader_ref) = &pass.shader else {
-        return prepare_copy(plan, pass).map_err(|e| vec![e]);
+        return prepare_copy(plan, pass);
     };
     let unsupported = |message: String| LoadError::Unsupported {
         origin: pass.origin.clone(),
@@ -167,7 +167,7 @@ fn prepare_pass(
     })
 }
 
-fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, LoadError> {
+fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, Vec<LoadError>> {
     if let PassKind::Copy { from, to } = pass.kind {
         let desc = |id: epigraph_graph::plan::ResourceId| &plan.resources[id.0 as usize].desc;
         let same_kind = matches!(
@@ -176,11 +176,11 @@ fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, LoadError> {
                 | (ResourceDesc::Buffer(_), ResourceDesc::Buffer(_))
         );
         if !same_kind {
-            return Err(LoadError::Unsupported {
+            return Err(vec![LoadError::Unsupported {
                 origin: pass.origin.clone(),
                 pass: pass.name.clone(),
                 message: "copies go texture to texture or buffer to buffer".into(),
-            });
+            }]);
         }
     }
     Ok(PreparedPass {

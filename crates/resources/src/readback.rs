@@ -26,8 +26,11 @@ impl Readback {
     }
 }
 
+/// Turns tightly packed texels into f32 values.
+pub type Decode = fn(&[u8]) -> Vec<f32>;
+
 /// Channel count and decoder of a readable format; `None` if not supported.
-pub fn decoder(format: TextureFormat) -> Option<(u32, fn(&[u8]) -> Vec<f32>)> {
+pub fn decoder(format: TextureFormat) -> Option<(u32, Decode)> {
     use TextureFormat as F;
     Some(match format {
         F::R32Float | F::Depth32Float => (1, decode_f32),

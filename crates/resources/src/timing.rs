@@ -85,7 +85,10 @@ impl fmt::Display for FrameStats {
             "total", gpu, self.cpu_record_us
         )?;
         if !self.timestamps {
-            write!(f, "\n(no GPU times: the device lacks TIMESTAMP_QUERY)")?;
+            write!(
+                f,
+                "\n(no GPU times: timing is off or the device lacks TIMESTAMP_QUERY)"
+            )?;
         }
         Ok(())
     }

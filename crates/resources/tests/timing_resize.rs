@@ -85,3 +85,17 @@ fn resize_reallocates_what_changed_and_still_renders() {
     );
     assert!(!stats.arena_created);
 }
+
+#[test]
+fn timing_can_be_turned_off() {
+    let plan = plan("known.ron", &[]);
+    let mut ex = executor(&plan);
+    ex.set_uniform("shade", &SHADE).unwrap();
+    ex.set_timing(false);
+    let stats = ex.run_frame().unwrap();
+    assert!(!stats.timestamps && stats.passes.iter().all(|p| p.gpu.is_none()));
+    assert_eq!(stats.gpu_ms(), None);
+    assert!(stats
+        .to_string()
+        .ends_with("(no GPU times: timing is off or the device lacks TIMESTAMP_QUERY)"));
+}
