@@ -6,7 +6,6 @@
 
 use crate::error::GraphError;
 use serde::de::DeserializeOwned;
-use std::collections::HashMap;
 use std::fmt;
 use std::path::Path;
 
@@ -50,9 +49,25 @@ impl fmt::Display for PathDisplay<'_> {
 }
 
 /// 1-based line and column (in characters) of every value of a RON document, by path.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct SourceMap {
-    positions: HashMap<Vec<PathSeg>, Start>,
+    /// A tree of path segments; node 0 is the root value.
+    nodes: Vec<Node>,
+}
+
+/// One value: where it starts and its nested values.
+#[derive(Debug, Clone, Default)]
+struct Node {
+    start: Option<Start>,
+    children: Vec<(PathSeg, u32)>,
+}
+
+impl Default for SourceMap {
+    fn default() -> Self {
+        SourceMap {
+            nodes: vec![Node::default()],
+        }
+    }
 }
 
 /// Where a value starts and whether it is a quoted string.
@@ -73,7 +88,7 @@ impl SourceMap {
             pos: 0,
             line: 1,
             column: 1,
-            path: Vec::new(),
+            stack: vec![0],
             map: SourceMap::default(),
         };
         walker.skip_trivia();
@@ -87,14 +102,27 @@ impl SourceMap {
 
     /// Where the value at `path` starts, if the text has it.
     pub fn locate(&self, path: &[PathSeg]) -> Option<(u32, u32)> {
-        self.positions.get(path).map(|s| (s.line, s.column))
+        self.start(path).map(|s| (s.line, s.column))
+    }
+
+    fn start(&self, path: &[PathSeg]) -> Option<Start> {
+        let mut node = 0usize;
+        for seg in path {
+            // The last of duplicate keys wins, as in deserialisation.
+            let (_, child) = self.nodes[node]
+                .children
+                .iter()
+                .rev()
+                .find(|(s, _)| s == seg)?;
+            node = *child as usize;
+        }
+        self.nodes[node].start
     }
 
     /// Where the text of the value at `path` starts: inside the quotes of a string, so that
     /// a character offset into the string adds to the column.
     pub fn locate_text(&self, path: &[PathSeg]) -> Option<(u32, u32)> {
-        self.positions
-            .get(path)
+        self.start(path)
             .map(|s| (s.line, s.column + u32::from(s.quoted)))
     }
 
@@ -109,12 +137,12 @@ impl SourceMap {
 
     /// Number of recorded values.
     pub fn len(&self) -> usize {
-        self.positions.len()
+        self.nodes.iter().filter(|n| n.start.is_some()).count()
     }
 
     /// Whether nothing was recorded.
     pub fn is_empty(&self) -> bool {
-        self.positions.is_empty()
+        self.len() == 0
     }
 }
 
@@ -126,7 +154,8 @@ struct Walker {
     pos: usize,
     line: u32,
     column: u32,
-    path: Vec<PathSeg>,
+    /// Node of the value being walked and its ancestors.
+    stack: Vec<u32>,
     map: SourceMap,
 }
 
@@ -217,7 +246,21 @@ impl Walker {
             column: self.column,
             quoted: self.peek() == Some('"'),
         };
-        self.map.positions.insert(self.path.clone(), start);
+        let node = self.stack.last().copied().unwrap_or(0) as usize;
+        self.map.nodes[node].start = Some(start);
+    }
+
+    /// Descends into a nested value.
+    fn push(&mut self, seg: PathSeg) {
+        let child = self.map.nodes.len() as u32;
+        self.map.nodes.push(Node::default());
+        let parent = self.stack.last().copied().unwrap_or(0) as usize;
+        self.map.nodes[parent].children.push((seg, child));
+        self.stack.push(child);
+    }
+
+    fn pop(&mut self) {
+        self.stack.pop();
     }
 
     fn value(&mut self, depth: usize) {
@@ -394,13 +437,13 @@ impl Walker {
             }
             let start = self.pos;
             if let Some(field) = self.field_name_ahead() {
-                self.path.push(PathSeg::Field(field));
+                self.push(PathSeg::Field(field));
             } else {
-                self.path.push(PathSeg::Index(index));
+                self.push(PathSeg::Index(index));
                 index += 1;
             }
             self.value(depth + 1);
-            self.path.pop();
+            self.pop();
             if self.separator(')') {
                 return;
             }
@@ -457,10 +500,10 @@ impl Walker {
                 _ => {}
             }
             let start = self.pos;
-            self.path.push(PathSeg::Index(index));
+            self.push(PathSeg::Index(index));
             index += 1;
             self.value(depth + 1);
-            self.path.pop();
+            self.pop();
             if self.separator(']') {
                 return;
             }
@@ -497,9 +540,9 @@ impl Walker {
             if self.peek() == Some(':') {
                 self.bump();
             }
-            self.path.push(PathSeg::Key(key));
+            self.push(PathSeg::Key(key));
             self.value(depth + 1);
-            self.path.pop();
+            self.pop();
             if self.separator('}') {
                 return;
             }

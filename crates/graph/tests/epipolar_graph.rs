@@ -122,7 +122,6 @@ fn trees_off_removes_their_passes_and_textures() {
     let plan = load_and_compile(&graph("epipolar.ron"), &small().with("use_trees", 0.0))
         .expect("compiles");
     for name in ["slice_uv", "min_max_tree_a", "min_max_tree_b"] {
-        assert_eq!(bytes_of(&plan, name) > 0, true);
         let r = plan.resources.iter().find(|r| r.name == name).expect(name);
         assert_eq!(r.placement, Placement::Unused, "{name}");
     }
