@@ -13,30 +13,28 @@ const THREADS: u32 = 256u;
 // Two cells per thread.
 const CELLS: u32 = 512u;
 const PARTIAL_STEPS: u32 = 8u;
-const HALF_PI: f32 = 1.5707963267949;
 
 // suffix[k] = integral from cell k to the end of the row; suffix[CELLS] = 0.
 var<workgroup> suffix: array<vec4<f32>, 513>;
 var<workgroup> partial_sums: array<vec4<f32>, 256>;
 
-// exp(-beta h (tan + sec)) P_sigma(-sin) dtheta/dpsi at psi, theta = pi/2 sin(psi pi/2),
-// computed from the pole distance delta so that f32 keeps its precision near +-pi/2.
+// Q(psi): 1 - sin(theta) = (1 - psi)^4 Q(psi) / 16, 1 + sin(theta) = (1 + psi)^4 Q(-psi) / 16.
+fn q_poly(psi: f32) -> f32 {
+    return 16.0 + psi * (29.0 + psi * (20.0 + psi * 5.0));
+}
+
+// exp(-beta h (tan + sec)) P_sigma(-sin) dtheta/dpsi at psi, with sin(theta) the 7th-degree
+// smooth step of psi; algebraic only, because GPU trigonometry is too coarse for this table.
 fn row_integrand(beta: vec3<f32>, h: f32, psi: f32) -> vec3<f32> {
-    let q = (1.0 - abs(psi)) * HALF_PI * 0.5;
-    let sq = sin(q);
-    let delta = PI * sq * sq;
-    let half_tan = tan(0.5 * delta);
-    var sin_theta = cos(delta);
-    var k = h * half_tan;
-    if psi >= 0.0 {
-        k = h / max(half_tan, 1e-30);
-    } else {
-        sin_theta = -sin_theta;
-    }
-    let jacobian = HALF_PI * HALF_PI * sin(2.0 * q);
-    // beta = 0 must not decay: 0 * k stays finite because k is clamped above.
-    let attenuation = exp(-beta * min(k, 1e30));
-    return attenuation * p_sigma(medium, -sin_theta) * jacobian;
+    let qp = q_poly(psi);
+    let qm = q_poly(-psi);
+    let ratio = (1.0 + psi) / max(1.0 - psi, 1e-30);
+    let k = min(h * ratio * ratio * sqrt(qm / qp), 1e30);
+    let p2 = psi * psi;
+    let sin_theta = psi * (35.0 + p2 * (-35.0 + p2 * (21.0 - 5.0 * p2))) / 16.0;
+    let jacobian = 35.0 * (1.0 - p2) / sqrt(qp * qm);
+    // beta = 0 must not decay: k is clamped so that 0 * k stays 0.
+    return exp(-beta * k) * p_sigma(medium, -sin_theta) * jacobian;
 }
 
 // 3-point Gauss-Legendre over [p0, p1].
@@ -54,10 +52,25 @@ fn psi_at(k: u32) -> f32 {
     return -1.0 + f32(k) * (2.0 / f32(CELLS));
 }
 
-// psi of theta_a = atan(a / h) from the pole distance atan2(h, |a|).
+const PSI_BISECTIONS: u32 = 24u;
+
+// psi with sin(theta(psi)) = a / r, by bisection on w = 1 - |psi| of w^4 Q(1 - w) / 16 =
+// h^2 / (r (r + |a|)).
 fn psi_of(h: f32, a: f32) -> f32 {
-    let delta = atan2(h, abs(a));
-    let magnitude = 1.0 - asin(sqrt(delta / PI)) / (0.25 * PI);
+    let r = sqrt(a * a + h * h);
+    let goal = h * h / (r * (r + abs(a)));
+    var lo = 0.0;
+    var hi = 1.0;
+    for (var i = 0u; i < PSI_BISECTIONS; i++) {
+        let w = 0.5 * (lo + hi);
+        let w2 = w * w;
+        if w2 * w2 * q_poly(1.0 - w) / 16.0 < goal {
+            lo = w;
+        } else {
+            hi = w;
+        }
+    }
+    let magnitude = 1.0 - 0.5 * (lo + hi);
     return select(-magnitude, magnitude, a >= 0.0);
 }
 

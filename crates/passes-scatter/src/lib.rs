@@ -6,4 +6,5 @@ pub mod epipolar;
 pub mod phase;
 pub mod point;
 pub mod quadrature;
+pub mod reference;
 pub mod table;

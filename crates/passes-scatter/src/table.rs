@@ -4,15 +4,14 @@
 //! Layout: `size` x `size` texels; column j holds a_j = -D + (j + 1/2) 2D / size (texture u),
 //! row i holds h_i = (i + 1/2) D / size (texture v). Each row integrates
 //! F(h, theta) = integral_theta^{pi/2} exp(-beta h (tan + sec)) P_sigma(-sin) dtheta over
-//! `CELLS` cells, equal in psi where theta = pi/2 sin(psi pi/2) (finer towards +-pi/2;
-//! 3-point Gauss-Legendre each), sums them from
+//! `CELLS` cells, equal in psi where sin(theta) is a 7th-degree smooth step of psi (finer
+//! towards +-pi/2; 3-point Gauss-Legendre each), sums them from
 //! the far end (every texel of a row shares those sums) and adds the partial cell from
 //! theta_a = atan(a / h) in `PARTIAL_STEPS` sub-cells; then G = exp(beta a + ln F) / h.
 
 use crate::phase::p_sigma;
 use epigraph_scene::medium::Medium;
 use glam::DVec3;
-use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Table width and height in texels (the GDC sample's 512).
 pub const TABLE_SIZE: usize = 512;
@@ -42,23 +41,27 @@ pub struct PointLightTable {
     pub texels: Vec<DVec3>,
 }
 
-/// The row integrand exp(-beta h (tan theta + sec theta)) P_sigma(-sin theta) times
-/// dtheta/dpsi, at psi, with theta = pi/2 sin(psi pi/2). Cells uniform in psi shrink
-/// quadratically towards theta = +-pi/2, where x = h tan(theta) runs off to infinity. Near the
-/// poles everything is computed from the pole distance delta (theta = +-(pi/2 - delta)), which
-/// f32 keeps accurate where pi/2 - theta would cancel.
+/// Q(psi) = 16 + 29 psi + 20 psi^2 + 5 psi^3: 1 - sin(theta) = (1 - psi)^4 Q(psi) / 16 and
+/// 1 + sin(theta) = (1 + psi)^4 Q(-psi) / 16 for the map below, so neither cancels.
+fn q(psi: f64) -> f64 {
+    16.0 + psi * (29.0 + psi * (20.0 + psi * 5.0))
+}
+
+/// The row integrand exp(-beta h (tan theta + sec theta)) P_sigma(-sin theta) dtheta/dpsi at
+/// psi, where sin(theta) = (35 psi - 35 psi^3 + 21 psi^5 - 5 psi^7) / 16 (the 7th-degree
+/// smooth step): cells uniform in psi shrink as (1 -+ psi)^4 towards theta = +-pi/2, where
+/// x = h tan(theta) runs off to infinity, and everything is algebraic (GPU trigonometry is
+/// only accurate to about 1e-4 by the Vulkan rules, too coarse for this table):
+/// tan + sec = ((1 + psi) / (1 - psi))^2 sqrt(Q(-psi) / Q(psi)),
+/// dtheta/dpsi = 35 (1 - psi^2) / sqrt(Q(psi) Q(-psi)).
 fn row_integrand(medium: &Medium, beta: DVec3, h: f64, psi: f64) -> DVec3 {
-    let q = (1.0 - psi.abs()) * FRAC_PI_2 * 0.5;
-    let delta = PI * q.sin() * q.sin();
-    let half_tan = (0.5 * delta).tan();
-    // tan + sec = (1 + sin) / cos: cot(delta / 2) near +pi/2, tan(delta / 2) near -pi/2.
-    let (sin_theta, k) = if psi >= 0.0 {
-        (delta.cos(), if half_tan > 0.0 { h / half_tan } else { f64::INFINITY })
-    } else {
-        (-delta.cos(), h * half_tan)
-    };
+    let (qp, qm) = (q(psi), q(-psi));
+    let ratio = (1.0 + psi) / (1.0 - psi);
+    let k = h * ratio * ratio * (qm / qp).sqrt();
+    let p2 = psi * psi;
+    let sin_theta = psi * (35.0 + p2 * (-35.0 + p2 * (21.0 - 5.0 * p2))) / 16.0;
+    let jacobian = 35.0 * (1.0 - p2) / (qp * qm).sqrt();
     let attenuation = DVec3::new(decay(beta.x * k), decay(beta.y * k), decay(beta.z * k));
-    let jacobian = FRAC_PI_2 * FRAC_PI_2 * (2.0 * q).sin();
     attenuation * p_sigma(medium, -sin_theta) * jacobian
 }
 
@@ -71,11 +74,25 @@ fn decay(x: f64) -> f64 {
     }
 }
 
-/// psi of theta_a = atan(a / h), from the pole distance delta = atan2(h, |a|) so a >> h
-/// keeps its precision: 1 - |psi| = (4 / pi) asin(sqrt(delta / pi)).
+/// Bisection steps of [`psi_of`] (the GPU runs the same count).
+pub const PSI_BISECTIONS: u32 = 40;
+
+/// psi with sin(theta(psi)) = a / sqrt(a^2 + h^2), by bisection on w = 1 - |psi| of
+/// w^4 Q(1 - w) / 16 = 1 - |sin| = h^2 / (r (r + |a|)), increasing in w.
 fn psi_of(h: f64, a: f64) -> f64 {
-    let delta = h.atan2(a.abs());
-    let magnitude = 1.0 - (delta / PI).sqrt().asin() / (0.25 * PI);
+    let r = (a * a + h * h).sqrt();
+    let target = h * h / (r * (r + a.abs()));
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for _ in 0..PSI_BISECTIONS {
+        let w = 0.5 * (lo + hi);
+        let w2 = w * w;
+        if w2 * w2 * q(1.0 - w) / 16.0 < target {
+            lo = w;
+        } else {
+            hi = w;
+        }
+    }
+    let magnitude = 1.0 - 0.5 * (lo + hi);
     if a >= 0.0 {
         magnitude
     } else {

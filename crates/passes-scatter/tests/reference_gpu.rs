@@ -1,0 +1,179 @@
+//! The scene passes, the GPU point-light table and the brute-force reference on a real adapter
+//! (lavapipe without a GPU; no adapter fails loudly), checked against the CPU f64 reference.
+
+use epigraph_graph::{load_and_compile, ParamSet};
+use epigraph_passes_scatter::reference::{inscatter, pixel_ray, ShadowMap};
+use epigraph_passes_scatter::table::PointLightTable;
+use epigraph_resources::{Executor, Gpu, GpuRequest};
+use epigraph_scene::params::graph_params;
+use epigraph_scene::uniforms::{
+    camera_uniform, light_uniform, medium_uniform, primitives_gpu, surfaces_uniform,
+};
+use epigraph_scene::Scene;
+use glam::DVec3;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+use wgpu::util::DeviceExt;
+
+const SCREEN: [u32; 2] = [64, 36];
+
+fn repo(path: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(path)
+}
+
+fn gpu() -> &'static Gpu {
+    static GPU: OnceLock<Gpu> = OnceLock::new();
+    GPU.get_or_init(|| {
+        let request = GpuRequest {
+            features: wgpu::Features::FLOAT32_FILTERABLE,
+            ..Default::default()
+        };
+        Gpu::new(&request).unwrap_or_else(|e| {
+            panic!("GPU tests need an adapter (install mesa-vulkan-drivers for lavapipe): {e}")
+        })
+    })
+}
+
+/// Everything one frame produced, read back.
+struct Frame {
+    scene: Scene,
+    shadow: ShadowMap,
+    radiance: Vec<f32>,
+    scattered: Vec<f32>,
+    table: Vec<f32>,
+}
+
+fn render(scene_file: &str) -> Frame {
+    let scene = epigraph_scene::load(&repo(&format!("graphs/scenes/{scene_file}")))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let prims = primitives_gpu(&scene);
+    let mut params = ParamSet::default()
+        .with("screen.w", f64::from(SCREEN[0]))
+        .with("screen.h", f64::from(SCREEN[1]))
+        .with("primitives.bytes", (prims.len() * 64) as f64);
+    for (name, value) in graph_params(&scene) {
+        params = params.with(&name, value);
+    }
+    let plan = load_and_compile(
+        &repo("crates/passes-scatter/tests/graphs/reference.ron"),
+        &params,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let gpu = gpu();
+    let mut ex = Executor::new(gpu, &plan, &repo("shaders")).unwrap_or_else(|e| panic!("{e}"));
+    ex.set_uniform("camera", &camera_uniform(&scene, SCREEN))
+        .unwrap();
+    ex.set_uniform("light", &light_uniform(&scene)).unwrap();
+    ex.set_uniform("medium", &medium_uniform(&scene)).unwrap();
+    ex.set_uniform("surfaces", &surfaces_uniform(&scene))
+        .unwrap();
+    let buffer = gpu
+        .device
+        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("primitives"),
+            contents: bytemuck::cast_slice(&prims),
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+        });
+    ex.import_buffer("primitives", buffer)
+        .unwrap_or_else(|e| panic!("{e}"));
+    ex.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    let read = |name: &str| ex.read_f32(name).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let shadow = read("shadow_map");
+    Frame {
+        shadow: ShadowMap {
+            size: shadow.width,
+            depth: shadow.data.clone(),
+        },
+        radiance: read("scene_radiance").data,
+        scattered: read("scattered").data,
+        table: read("point_light_table").data,
+        scene,
+    }
+}
+
+fn rgb(data: &[f32], index: usize) -> DVec3 {
+    DVec3::new(
+        f64::from(data[index * 4]),
+        f64::from(data[index * 4 + 1]),
+        f64::from(data[index * 4 + 2]),
+    )
+}
+
+/// Largest relative difference over the sampled pixels between the GPU's inscattering
+/// (scattered minus attenuated surface radiance) and the CPU reference.
+fn worst_inscatter_error(frame: &Frame, shadowed: bool) -> (f64, [u32; 2]) {
+    let mut worst = (0.0, [0, 0]);
+    for y in (2..SCREEN[1]).step_by(5) {
+        for x in (3..SCREEN[0]).step_by(7) {
+            let i = (y * SCREEN[0] + x) as usize;
+            let ray = pixel_ray(&frame.scene, [x, y], SCREEN);
+            let t = (-frame.scene.medium.extinction() * ray.length).exp();
+            let gpu = rgb(&frame.scattered, i) - rgb(&frame.radiance, i) * t;
+            let cpu = inscatter(&frame.scene, shadowed.then_some(&frame.shadow), &ray, 1e-7);
+            let rel = ((gpu - cpu).abs() / cpu.abs().max(DVec3::splat(1e-12))).max_element();
+            if rel > worst.0 {
+                worst = (rel, [x, y]);
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn gpu_table_matches_the_cpu_table() {
+    let frame = render("unshadowed_point.ron");
+    let cpu = PointLightTable::build(&frame.scene.medium, frame.scene.table_range(), 512);
+    let max = cpu
+        .texels
+        .iter()
+        .map(|t| t.max_element())
+        .fold(0.0, f64::max);
+    let mut worst = (0.0, 0);
+    for (k, texel) in cpu.texels.iter().enumerate() {
+        let g = rgb(&frame.table, k);
+        for c in 0..3 {
+            if texel[c] > 1e-6 * max {
+                let rel = ((g[c] - texel[c]) / texel[c]).abs();
+                if rel > worst.0 {
+                    worst = (rel, k);
+                }
+            }
+        }
+    }
+    println!(
+        "GPU table vs CPU table: max relative error {:.3e} at texel {}",
+        worst.0, worst.1
+    );
+    assert!(
+        worst.0 < 1e-3,
+        "GPU table relative error {:e} at texel {}",
+        worst.0,
+        worst.1
+    );
+}
+
+#[test]
+fn unshadowed_point_light_within_one_percent() {
+    let frame = render("unshadowed_point.ron");
+    let (err, at) = worst_inscatter_error(&frame, false);
+    println!("unshadowed point: max relative error {err:.3e} at {at:?}");
+    assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+}
+
+#[test]
+fn unshadowed_spot_light_within_one_percent() {
+    let frame = render("unshadowed_spot.ron");
+    let (err, at) = worst_inscatter_error(&frame, false);
+    println!("unshadowed spot: max relative error {err:.3e} at {at:?}");
+    assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+}
+
+#[test]
+fn unshadowed_directional_light_within_one_percent() {
+    let frame = render("unshadowed_directional.ron");
+    let (err, at) = worst_inscatter_error(&frame, false);
+    println!("unshadowed directional: max relative error {err:.3e} at {at:?}");
+    assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+}
