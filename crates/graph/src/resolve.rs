@@ -662,14 +662,14 @@ impl PassContext<'_> {
             }
         };
         let f = texture.format;
-        let fname = format_name(f);
         let ff = f.guaranteed_format_features(self.features);
         let fail = |this: &mut Self, why: String| {
             this.err(
                 &name.location,
                 format!(
-                    "pass `{pass}`: {what} access to `{}` ({fname}): {why}",
-                    r.name
+                    "pass `{pass}`: {what} access to `{}` ({}): {why}",
+                    r.name,
+                    format_name(f)
                 ),
             );
             false
