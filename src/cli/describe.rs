@@ -31,11 +31,6 @@ pub fn access(a: &Access) -> String {
     };
     let store = |s: bool| if s { "store" } else { "discard" };
     match a {
-        Access::Sampled => "Sampled".to_owned(),
-        Access::Filtered => "Filtered".to_owned(),
-        Access::StorageRead => "StorageRead".to_owned(),
-        Access::StorageWrite => "StorageWrite".to_owned(),
-        Access::StorageReadWrite => "StorageReadWrite".to_owned(),
         Access::Color { load: l, store: s } => format!("Color({}, {})", load(l), store(*s)),
         Access::Depth {
             load: l,
@@ -47,9 +42,7 @@ pub fn access(a: &Access) -> String {
             if *write { "write" } else { "read-only" },
             store(*s)
         ),
-        Access::Indirect => "Indirect".to_owned(),
-        Access::CopySrc => "CopySrc".to_owned(),
-        Access::CopyDst => "CopyDst".to_owned(),
+        other => other.ron_name().to_owned(),
     }
 }
 

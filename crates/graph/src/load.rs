@@ -160,35 +160,15 @@ impl Loader {
             let value = s.expr(&expr.0, &[f("params"), PathSeg::key(name)]);
             self.define_param(name, value, 2 * s.depth + 1);
         }
-        for (i, name) in g.features.iter().enumerate() {
-            let location = s.at(&[f("features"), PathSeg::Index(i)]);
-            self.out.features.push(At {
-                value: name.clone(),
-                location,
-            });
-        }
-        for (i, name) in g.uniforms.iter().enumerate() {
-            let location = s.at(&[f("uniforms"), PathSeg::Index(i)]);
-            self.out.uniforms.push(At {
-                value: name.clone(),
-                location,
-            });
-        }
+        self.out
+            .features
+            .extend(located(&g.features, "features", s));
+        self.out
+            .uniforms
+            .extend(located(&g.uniforms, "uniforms", s));
         if s.is_root() {
-            for (i, name) in g.imports.iter().enumerate() {
-                let location = s.at(&[f("imports"), PathSeg::Index(i)]);
-                self.out.imports.push(At {
-                    value: name.clone(),
-                    location,
-                });
-            }
-            for (i, name) in g.exports.iter().enumerate() {
-                let location = s.at(&[f("exports"), PathSeg::Index(i)]);
-                self.out.exports.push(At {
-                    value: name.clone(),
-                    location,
-                });
-            }
+            self.out.imports.extend(located(&g.imports, "imports", s));
+            self.out.exports.extend(located(&g.exports, "exports", s));
         }
         for (i, t) in g.textures.iter().enumerate() {
             self.texture(t, &[f("textures"), PathSeg::Index(i)], s);
@@ -405,6 +385,18 @@ impl Loader {
         }
         names
     }
+}
+
+/// The names of a list field with the position of each.
+fn located(names: &[String], field: &str, s: &Scope) -> Vec<At<String>> {
+    names
+        .iter()
+        .enumerate()
+        .map(|(i, name)| At {
+            value: name.clone(),
+            location: s.at(&[f(field), PathSeg::Index(i)]),
+        })
+        .collect()
 }
 
 fn list_or_none(names: &[String]) -> String {

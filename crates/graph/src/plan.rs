@@ -205,6 +205,23 @@ pub enum Access {
 }
 
 impl Access {
+    /// The RON spelling of the access (`"Sampled"`, `"Color"`); implicit accesses read
+    /// `"Indirect"`, `"copy source"`, `"copy destination"`.
+    pub fn ron_name(&self) -> &'static str {
+        match self {
+            Access::Sampled => "Sampled",
+            Access::Filtered => "Filtered",
+            Access::StorageRead => "StorageRead",
+            Access::StorageWrite => "StorageWrite",
+            Access::StorageReadWrite => "StorageReadWrite",
+            Access::Color { .. } => "Color",
+            Access::Depth { .. } => "Depth",
+            Access::Indirect => "Indirect",
+            Access::CopySrc => "copy source",
+            Access::CopyDst => "copy destination",
+        }
+    }
+
     /// Whether the access may modify the resource.
     pub fn writes(&self) -> bool {
         match self {

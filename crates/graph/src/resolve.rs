@@ -477,21 +477,6 @@ fn load_op_depth(load: &DepthLoad) -> LoadOp {
     }
 }
 
-fn access_name(a: &Access) -> &'static str {
-    match a {
-        Access::Sampled => "Sampled",
-        Access::Filtered => "Filtered",
-        Access::StorageRead => "StorageRead",
-        Access::StorageWrite => "StorageWrite",
-        Access::StorageReadWrite => "StorageReadWrite",
-        Access::Color { .. } => "Color",
-        Access::Depth { .. } => "Depth",
-        Access::Indirect => "indirect dispatch",
-        Access::CopySrc => "copy source",
-        Access::CopyDst => "copy destination",
-    }
-}
-
 impl PassContext<'_> {
     fn err(&mut self, at: &Location, message: String) {
         self.errors.push(GraphError::at(at, message));
@@ -636,7 +621,7 @@ impl PassContext<'_> {
         pass: &str,
     ) -> bool {
         let r = &self.resources[id.0 as usize];
-        let what = access_name(access);
+        let what = access.ron_name();
         let texture = match &r.desc {
             ResourceDesc::Texture(t) => t,
             ResourceDesc::Buffer(_) => {
