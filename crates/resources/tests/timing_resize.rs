@@ -99,3 +99,15 @@ fn timing_can_be_turned_off() {
         .to_string()
         .ends_with("(no GPU times: timing is off or the device lacks TIMESTAMP_QUERY)"));
 }
+
+#[test]
+fn a_parameter_change_recreates_only_the_textures_it_touches() {
+    let mut ex = executor(&plan("partial.ron", &[]));
+    let wider = plan("partial.ron", &[("w", 24.0)]);
+    let stats = ex.rebuild(&wider).unwrap();
+    assert_eq!((stats.textures_created, stats.textures_reused), (1, 1));
+    assert_eq!(ex.allocated_bytes(), (24 + 16) * 8 * 4);
+    ex.run_frame().unwrap();
+    assert_eq!(ex.read_f32("t1").unwrap().texel(23, 7), [ramp(23, 7)]);
+    assert_eq!(ex.read_f32("t2").unwrap().texel(15, 7), [5.0]);
+}
