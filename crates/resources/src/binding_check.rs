@@ -227,7 +227,7 @@ pub fn check_pass(
     let used = |name: &str| bindings.iter().any(|b| b.name == name);
     for u in &pass.uses {
         if is_binding(u.access) && !used(&u.local_name) {
-            let access = format!("{} access", access_name(u.access));
+            let access = format!("{} access", u.access.ron_name());
             errors.push(error(
                 &u.origin,
                 &u.local_name,
@@ -262,22 +262,6 @@ pub fn is_binding(access: Access) -> bool {
             | Access::StorageWrite
             | Access::StorageReadWrite
     )
-}
-
-/// The RON spelling of an access.
-pub fn access_name(access: Access) -> &'static str {
-    match access {
-        Access::Sampled => "Sampled",
-        Access::Filtered => "Filtered",
-        Access::StorageRead => "StorageRead",
-        Access::StorageWrite => "StorageWrite",
-        Access::StorageReadWrite => "StorageReadWrite",
-        Access::Color { .. } => "Color",
-        Access::Depth { .. } => "Depth",
-        Access::Indirect => "Indirect",
-        Access::CopySrc => "copy source",
-        Access::CopyDst => "copy destination",
-    }
 }
 
 fn sampler_names() -> String {
@@ -316,7 +300,7 @@ fn check_resource(
     features: Features,
 ) -> Result<(), Problem> {
     let mismatch = |what: &str| Problem::Access {
-        declared: format!("{} access to a {what}", access_name(access)),
+        declared: format!("{} access to a {what}", access.ron_name()),
         found: found.to_string(),
     };
     match desc {
