@@ -37,7 +37,7 @@ impl Executor {
         let mut executor = Executor {
             gpu: gpu.clone(),
             plan: plan.clone(),
-            cache: Cache::new(&gpu.device, shader_root),
+            cache: Cache::new(&gpu.adapter, &gpu.device, shader_root),
             samplers: Samplers::new(&gpu.device),
             pool: Pool::default(),
             uniforms: Uniforms::default(),

@@ -42,14 +42,21 @@ pub struct Cache {
 }
 
 impl Cache {
-    /// An empty cache reading shaders from `root`.
-    pub fn new(device: &wgpu::Device, root: &std::path::Path) -> Self {
+    /// An empty cache reading shaders from `root`, validated against what `adapter` and
+    /// `device` offer.
+    pub fn new(adapter: &wgpu::Adapter, device: &wgpu::Device, root: &std::path::Path) -> Self {
         let fullscreen_vs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("fullscreen_vs"),
             source: wgpu::ShaderSource::Wgsl(crate::pipelines::FULLSCREEN_VS.into()),
         });
         Cache {
-            library: ShaderLibrary::new(root),
+            library: ShaderLibrary::with_capabilities(
+                root,
+                wgpu_naga_bridge::features_to_naga_capabilities(
+                    device.features(),
+                    adapter.get_downlevel_capabilities().flags,
+                ),
+            ),
             modules: HashMap::new(),
             fullscreen_vs,
             pipelines: Vec::new(),

@@ -62,14 +62,22 @@ pub struct Shader {
 #[derive(Debug)]
 pub struct ShaderLibrary {
     root: PathBuf,
+    capabilities: naga::valid::Capabilities,
     loaded: HashMap<PathBuf, Arc<Shader>>,
 }
 
 impl ShaderLibrary {
     /// A library reading from `root` (usually the repository's `shaders/`).
     pub fn new(root: &Path) -> Self {
+        Self::with_capabilities(root, naga::valid::Capabilities::all())
+    }
+
+    /// A library validating against a device's capabilities, so that a shader using what the
+    /// device lacks fails with its source position rather than inside wgpu.
+    pub fn with_capabilities(root: &Path, capabilities: naga::valid::Capabilities) -> Self {
         ShaderLibrary {
             root: root.to_owned(),
+            capabilities,
             loaded: HashMap::new(),
         }
     }
@@ -84,23 +92,30 @@ impl ShaderLibrary {
         if let Some(shader) = self.loaded.get(path) {
             return Ok(shader.clone());
         }
-        let shader = Arc::new(load_shader(&self.root, path)?);
+        let shader = Arc::new(load_shader_with(&self.root, path, self.capabilities)?);
         self.loaded.insert(path.to_owned(), shader.clone());
         Ok(shader)
     }
 }
 
-/// Composes, parses and validates one shader file.
+/// Composes, parses and validates one shader file against every naga capability.
 pub fn load_shader(root: &Path, path: &Path) -> Result<Shader, ShaderError> {
+    load_shader_with(root, path, naga::valid::Capabilities::all())
+}
+
+/// Composes, parses and validates one shader file against the given capabilities.
+pub fn load_shader_with(
+    root: &Path,
+    path: &Path,
+    capabilities: naga::valid::Capabilities,
+) -> Result<Shader, ShaderError> {
     let composed = include::compose(root, path)?;
     let module = naga::front::wgsl::parse_str(&composed.text).map_err(|e| {
         let at = e.location(&composed.text);
         located(&composed, path, at, e.message().to_owned())
     })?;
-    let mut validator = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::all(),
-    );
+    let mut validator =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities);
     let info = validator.validate(&module).map_err(|e| {
         let at = e.location(&composed.text);
         located(&composed, path, at, error_chain(e.as_inner()))
@@ -196,6 +211,17 @@ mod tests {
             }
             other => panic!("unexpected {other}"),
         }
+    }
+
+    #[test]
+    fn capabilities_the_device_lacks_fail_at_the_source_position() {
+        let text =
+            "\n@compute @workgroup_size(64)\nfn main() {\n    let b = subgroupBallot(true);\n}\n";
+        let root = root_with("caps", &[("ballot.wgsl", text)]);
+        assert!(load_shader(&root, Path::new("ballot.wgsl")).is_ok());
+        let none = naga::valid::Capabilities::empty();
+        let err = load_shader_with(&root, Path::new("ballot.wgsl"), none).unwrap_err();
+        assert!(err.to_string().starts_with("ballot.wgsl:4:"), "{err}");
     }
 
     #[test]
