@@ -4,6 +4,7 @@
 //! Conventions shared with the kernels: NDC has y up, texture row 0 is the top of the screen;
 //! invalid slices and samples carry the sentinels [`INVALID_NDC`] and [`INVALID_Z`].
 
+pub mod cone;
 pub mod config;
 pub mod coordinates;
 pub mod end_points;

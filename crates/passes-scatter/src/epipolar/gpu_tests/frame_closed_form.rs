@@ -8,6 +8,8 @@ use super::harness::Harness;
 use crate::epipolar::uniforms::{EpipolarParams, MarchParams};
 use crate::epipolar::EpipolarConfig;
 use crate::phase::p_sigma;
+use crate::point::{inscatter_quadrature, inscatter_segments, RayGeometry};
+use crate::table::PointLightTable;
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_resources::{Executor, Gpu, GpuRequest};
 use epigraph_scene::medium::{Medium, Phase};
@@ -88,8 +90,23 @@ fn texture(gpu: &Gpu, format: wgpu::TextureFormat, width: u32, height: u32) -> w
 
 const DIRECTION: Vec3 = Vec3::new(0.3, -0.4, -0.8);
 
+/// What differs between the frames of these tests.
+struct Setup {
+    use_trees: bool,
+    /// Samples between initial ray-marching samples.
+    initial_step: u32,
+    light: LightUniform,
+    shadow_depths: Vec<f32>,
+    /// The point-light table (RGBA per texel, TABLE x TABLE) for point and spot lights.
+    table: Option<Vec<f32>>,
+}
+
+/// Table texels per side for the spot-light frame.
+const TABLE: u32 = 256;
+
 /// Renders one frame and returns `scattered` (RGBA per pixel).
-fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
+fn render_with(setup: &Setup) -> Vec<f32> {
+    let point = setup.table.is_some();
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let params = ParamSet::default()
         .with("screen.w", W as f64)
@@ -98,9 +115,11 @@ fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
         .with("samples", 64.0)
         .with("shadow.size", SHADOW as f64)
         .with("max_step", 8.0)
-        .with("point_light", 0.0)
-        .with("spot_light", 0.0)
-        .with("use_trees", use_trees as u32 as f64)
+        .with("point_light", point as u32 as f64)
+        .with("spot_light", point as u32 as f64)
+        .with("table.size", TABLE as f64)
+        .with("use_trees", setup.use_trees as u32 as f64)
+        .with("initial_step", setup.initial_step as f64)
         .with("colored_shafts", 0.0);
     let plan = load_and_compile(&root.join("graphs/epipolar.ron"), &params)
         .unwrap_or_else(|e| panic!("{e}"));
@@ -116,20 +135,35 @@ fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
     // Depth of camera z = 20 under the [0, 1] perspective: d = (far - near far / z) / (far - near).
     let d = (FAR - NEAR * FAR / SURFACE_Z) / (FAR - NEAR);
     let depth = harness.depth_texture(W, H, &vec![d; (W * H) as usize]);
-    let shadow = harness.depth_texture(SHADOW, SHADOW, shadow_depths);
+    let shadow = harness.depth_texture(SHADOW, SHADOW, &setup.shadow_depths);
     exec.import_texture("camera_depth", depth).unwrap();
     exec.import_texture("shadow_map", shadow).unwrap();
     let radiance = texture(&gpu, wgpu::TextureFormat::Rgba16Float, W, H);
     exec.import_texture("scene_radiance", radiance).unwrap();
     let glass = texture(&gpu, wgpu::TextureFormat::Rgba8Unorm, SHADOW, SHADOW);
     exec.import_texture("light_color", glass).unwrap();
-    let (camera, light, medium_block) = uniforms(DIRECTION.normalize());
+    if let Some(table) = &setup.table {
+        let texture = texture(&gpu, wgpu::TextureFormat::Rgba32Float, TABLE, TABLE);
+        gpu.queue.write_texture(
+            texture.as_image_copy(),
+            bytemuck::cast_slice(table),
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(TABLE * 16),
+                rows_per_image: None,
+            },
+            texture.size(),
+        );
+        exec.import_texture("point_light_table", texture).unwrap();
+    }
+    let (camera, _, medium_block) = uniforms(DIRECTION.normalize());
+    let light = setup.light;
     let config = EpipolarConfig {
         width: W,
         height: H,
         slices: 64,
         samples: 64,
-        initial_step: 16,
+        initial_step: setup.initial_step,
         epipole_density: 4,
         refine_threshold: 0.5,
     };
@@ -150,6 +184,17 @@ fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
     let out = exec.read_f32("scattered").unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(out.channels, 4);
     out.data
+}
+
+/// A directional-light frame.
+fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
+    render_with(&Setup {
+        use_trees,
+        initial_step: 16,
+        light: uniforms(DIRECTION.normalize()).1,
+        shadow_depths: shadow_depths.to_vec(),
+        table: None,
+    })
 }
 
 /// The view direction of pixel (x, y) and the length of its ray to the z = 20 plane.
@@ -237,4 +282,113 @@ fn half_shadowed_directional_frame_matches_the_lit_integral() {
     );
     assert!(e_plain < 5e-2 && e_trees < 5e-2, "{e_plain} {e_trees}");
     assert!(e_between < 5e-2, "{e_between}");
+}
+
+/// A spot light above the view (apex (0, 9, -12), off screen, pointing down, 30 degree
+/// half-angle): the epipole is off screen, so no pixel sits at the apex's singular glow.
+fn spot_light() -> LightUniform {
+    let position = Vec3::new(0.0, 9.0, -12.0);
+    let axis = Vec3::NEG_Y;
+    let half = std::f32::consts::FRAC_PI_6;
+    let view = Mat4::look_to_rh(position, axis, Vec3::Z);
+    let proj = Mat4::perspective_rh(2.0 * half, 1.0, 0.5, 50.0);
+    LightUniform {
+        view_proj: proj * view,
+        view,
+        inv_view_proj: (proj * view).inverse(),
+        position: position.extend(1.0),
+        direction: axis.extend(half.cos()),
+        radiance: Vec4::new(40.0, 40.0, 40.0, SHADOW as f32),
+        params: Vec4::new(0.5, 50.0, 1.0 / SHADOW as f32, 60.0),
+        kind: UVec4::new(1, 0, 0, 0),
+        frustum: Vec4::new(half.tan(), 0.0, 0.0, 0.0),
+    }
+}
+
+#[test]
+fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
+    let m = medium();
+    let light = spot_light();
+    let apex = light.position.truncate().as_dvec3();
+    let axis = light.direction.truncate().as_dvec3();
+    let cos_half = light.direction.w as f64;
+    let table = PointLightTable::build(&m, light.params.w as f64, TABLE as usize);
+    let texels: Vec<f32> = table
+        .texels
+        .iter()
+        .flat_map(|g| [g.x as f32, g.y as f32, g.z as f32, 1.0])
+        .collect();
+    let inside = |p: DVec3| {
+        let w = p - apex;
+        w.dot(axis) >= w.length() * cos_half
+    };
+    let reference = |x, y| {
+        let (v, length) = pixel_ray(x, y);
+        // Where the ray crosses the cone, found by scanning and bisection.
+        let steps = 2000;
+        let mut breaks = Vec::new();
+        for i in 0..steps {
+            let (mut a, mut b) = (
+                length * i as f64 / steps as f64,
+                length * (i + 1) as f64 / steps as f64,
+            );
+            if inside(v * a) != inside(v * b) {
+                for _ in 0..50 {
+                    let mid = 0.5 * (a + b);
+                    if inside(v * mid) == inside(v * a) {
+                        a = mid;
+                    } else {
+                        b = mid;
+                    }
+                }
+                breaks.push(0.5 * (a + b));
+            }
+        }
+        let intensity = light.radiance.truncate().as_dvec3();
+        let exact = {
+            let lit = |p: DVec3| if inside(p) { DVec3::ONE } else { DVec3::ZERO };
+            inscatter_quadrature(
+                &m,
+                intensity,
+                apex,
+                DVec3::ZERO,
+                v,
+                length,
+                lit,
+                &breaks,
+                1e-7,
+            )
+        };
+        // The same lit interval through the table as the kernels sample it.
+        let mut ends = vec![0.0];
+        ends.extend(&breaks);
+        ends.push(length);
+        let segments: Vec<(f64, f64)> = ends
+            .windows(2)
+            .filter(|w| inside(v * (0.5 * (w[0] + w[1]))))
+            .map(|w| (w[0], w[1]))
+            .collect();
+        let geometry = RayGeometry::new(DVec3::ZERO, v, apex);
+        let tabled = inscatter_segments(&m, intensity, geometry, &segments, |h, a| {
+            table.sample(h, a)
+        });
+        (exact, tabled)
+    };
+    let (mut table_err, mut exact_err) = (Vec::new(), Vec::new());
+    for use_trees in [false, true] {
+        // Every other sample is ray marched: the cone's inscattering falls off steeply along
+        // the slices, and sparser initial samples would measure interpolation, not the march.
+        let frame = render_with(&Setup {
+            use_trees,
+            initial_step: 2,
+            light,
+            shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
+            table: Some(texels.clone()),
+        });
+        table_err.push(frame_error(&frame, |x, y| reference(x, y).1));
+        exact_err.push(frame_error(&frame, |x, y| reference(x, y).0));
+    }
+    println!("spot (plain, trees): against the same table {table_err:.2?}, against quadrature {exact_err:.2?}");
+    assert!(table_err.iter().all(|e| *e < 6e-2), "{table_err:?}");
+    assert!(exact_err.iter().all(|e| *e < 8e-2), "{exact_err:?}");
 }
