@@ -65,12 +65,15 @@ fn irradiance_at(p: vec3<f32>) -> array<vec3<f32>, 2> {
     return array(light.radiance.xyz * transmittance(medium, r) / (r * r), to_light / r);
 }
 
-// Where the light comes from as seen from p: its position, or far up the sun's direction.
-fn light_source_from(p: vec3<f32>) -> vec3<f32> {
+// Colour of the glass tile on the light's whole ray through p (the pane acts as a gobo, as
+// the light-colour texture does).
+fn glass_tint(p: vec3<f32>) -> vec3<f32> {
+    let reach = 4.0 * camera.clip.y;
     if light.kind.x == LIGHT_DIRECTIONAL {
-        return p - light.direction.xyz * (4.0 * light.frustum.x);
+        return glass_transmittance(p - light.direction.xyz * reach, p + light.direction.xyz * reach);
     }
-    return light.position.xyz;
+    let source = light.position.xyz;
+    return glass_transmittance(source, source + normalize(p - source) * reach);
 }
 
 fn shade(s: Surface) -> Shaded {
@@ -78,7 +81,7 @@ fn shade(s: Surface) -> Shaded {
         return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
     }
     let e = irradiance_at(s.p);
-    let tint = glass_transmittance(light_source_from(s.p), s.p);
+    let tint = glass_tint(s.p);
     let cos_n = max(dot(s.n, e[1]), 0.0);
     let v = surface_visibility(s.p, s.n);
     let direct = s.albedo / PI * e[0] * tint * (cos_n * v);

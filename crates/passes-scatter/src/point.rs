@@ -75,15 +75,8 @@ pub fn inscatter_quadrature(
     breaks: &[f64],
     tol: f64,
 ) -> DVec3 {
-    let beta = medium.extinction();
-    let integrand = |s: f64| {
-        let p = origin + dir * s;
-        let to_light = light - p;
-        let r2 = to_light.length_squared();
-        let r = r2.sqrt();
-        let cos = dir.dot(to_light) / r;
-        intensity * visibility(p) * (-beta * (r + s)).exp() * p_sigma(medium, cos) / r2
-    };
+    let integrand =
+        |s: f64| visibility(origin + dir * s) * integrand(medium, intensity, light, origin, dir, s);
     // The integrand peaks where the ray passes the light: split there so the peak is an end.
     let t0 = (light - origin).dot(dir);
     let mut pieces = vec![0.0];
@@ -97,6 +90,23 @@ pub fn inscatter_quadrature(
     pieces.sort_by(f64::total_cmp);
     pieces.push(length);
     integrate_pieces(integrand, &pieces, tol)
+}
+
+/// The unshadowed integrand I exp(-beta (r + s)) P_sigma(cos) / r^2 at distance s along
+/// `origin + s dir`, for a point light at `light`.
+pub fn integrand(
+    medium: &Medium,
+    intensity: DVec3,
+    light: DVec3,
+    origin: DVec3,
+    dir: DVec3,
+    s: f64,
+) -> DVec3 {
+    let to_light = light - (origin + dir * s);
+    let r2 = to_light.length_squared();
+    let r = r2.sqrt();
+    let cos = dir.dot(to_light) / r;
+    intensity * (-medium.extinction() * (r + s)).exp() * p_sigma(medium, cos) / r2
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! visibility from a (read-back) shadow map with the hardware's 2x2 PCF, the spot cone, the
 //! frustum rules and the stained glass, and the inscattering by adaptive quadrature.
 
-use crate::{directional, point};
+use crate::point;
 use epigraph_scene::light::LightKind;
 use epigraph_scene::primitive::cast;
 use epigraph_scene::Scene;
@@ -109,7 +109,7 @@ fn in_cone(scene: &Scene, p: DVec3) -> bool {
 
 /// Light reaching a medium point per channel (1 = unobstructed white light): PCF inside the
 /// frustum (1 without a shadow map), outside it lit for point and sun and dark for a spot, the
-/// cone, and the glass's colour on the way from the light.
+/// cone, and the colour of the glass tile the light's ray through p crosses.
 pub fn visibility(scene: &Scene, shadow: Option<&ShadowMap>, p: DVec3) -> DVec3 {
     let spot = matches!(scene.light.kind, LightKind::Spot { .. });
     let v = if !in_frustum(scene, p) {
@@ -126,11 +126,17 @@ pub fn visibility(scene: &Scene, shadow: Option<&ShadowMap>, p: DVec3) -> DVec3 
             _ => 1.0,
         }
     };
+    // The pane tints the light's whole ray through p, in front of the pane and behind it,
+    // as the light-colour texture seen from the light does (a gobo).
+    let reach = 4.0 * scene.camera.far;
     let glass = match (&scene.glass, scene.light.kind) {
         (Some(g), LightKind::Directional { direction, .. }) => {
-            g.transmittance(p - direction * 4.0 * scene.camera.far, p)
+            g.transmittance(p - direction * reach, p + direction * reach)
         }
-        (Some(g), kind) => g.transmittance(kind.position().unwrap_or(p), p),
+        (Some(g), kind) => {
+            let from = kind.position().unwrap_or(p);
+            g.transmittance(from, from + (p - from).normalize_or_zero() * reach)
+        }
         (None, _) => DVec3::ONE,
     };
     glass * v
@@ -167,25 +173,164 @@ fn jumps(scene: &Scene, ray: &PixelRay, samples: usize) -> Vec<f64> {
 }
 
 /// Inscattered radiance along `ray` by f64 adaptive quadrature, to about `rel_tol` of a
-/// rough first estimate.
+/// rough first estimate. The ray is cut at the frustum and cone boundaries, at the point
+/// nearest a point light, and (with a shadow map) at every quarter texel crossed, so each
+/// piece holds only a few of the PCF's depth-comparison jumps.
 pub fn inscatter(scene: &Scene, shadow: Option<&ShadowMap>, ray: &PixelRay, rel_tol: f64) -> DVec3 {
-    let breaks = jumps(scene, ray, 2048);
+    let mut ends: Vec<f64> = vec![0.0];
+    ends.extend(jumps(scene, ray, 2048));
+    if let Some(light) = scene.light.kind.position() {
+        ends.push((light - ray.origin).dot(ray.dir).clamp(0.0, ray.length));
+    }
+    ends.push(ray.length);
+    ends.sort_by(f64::total_cmp);
+    let mut breaks = ends.clone();
+    if let Some(map) = shadow {
+        for w in ends.windows(2) {
+            let mid = ray.origin + ray.dir * (0.5 * (w[0] + w[1]));
+            if w[1] > w[0] && in_frustum(scene, mid) {
+                breaks.extend(texel_steps(scene, map.size * 4, ray, w[0], w[1]));
+            }
+        }
+        breaks.retain(|s| (0.0..=ray.length).contains(s));
+        breaks.sort_by(f64::total_cmp);
+        breaks.dedup();
+    }
+    let f = |s: f64| visibility(scene, shadow, ray.origin + ray.dir * s) * unlit(scene, ray, s);
+    let rough = crate::quadrature::integrate_pieces(f, &breaks, f64::INFINITY);
+    crate::quadrature::integrate_pieces(f, &breaks, rel_tol * rough.max_element().max(1e-30))
+}
+
+/// The unshadowed integrand at distance s along the ray (point, spot or sun).
+fn unlit(scene: &Scene, ray: &PixelRay, s: f64) -> DVec3 {
     let medium = &scene.medium;
     let radiance = scene.light.radiance;
-    let run = |tol: f64| match scene.light.kind {
+    match scene.light.kind {
         LightKind::Directional { direction, .. } => {
-            let v = |s: f64| visibility(scene, shadow, ray.origin + ray.dir * s);
-            let cos = ray.dir.dot(-direction);
-            directional::inscatter_quadrature(medium, radiance, cos, ray.length, v, &breaks, tol)
+            radiance
+                * crate::phase::p_sigma(medium, ray.dir.dot(-direction))
+                * (-medium.extinction() * s).exp()
         }
-        kind => {
-            let light = kind.position().unwrap_or(DVec3::ZERO);
-            let v = |p: DVec3| visibility(scene, shadow, p);
-            point::inscatter_quadrature(
-                medium, radiance, light, ray.origin, ray.dir, ray.length, v, &breaks, tol,
-            )
-        }
+        kind => point::integrand(
+            medium,
+            radiance,
+            kind.position().unwrap_or(DVec3::ZERO),
+            ray.origin,
+            ray.dir,
+            s,
+        ),
+    }
+}
+
+/// Visibility samples per step when bounding its variation.
+const BOUND_SAMPLES: usize = 9;
+
+/// Bound on how far a march that takes one visibility sample per shadow-map texel step (at
+/// the step's middle, as the brute force does) can differ from the continuous PCF integral:
+/// the sum over the steps inside the light frustum of (largest - smallest visibility sampled
+/// in the step) x (unshadowed integral over the step), per channel. Steps are laid out as
+/// the GPU lays them out: one per texel crossed, equal in shadow-map space.
+pub fn step_visibility_bound(scene: &Scene, shadow: &ShadowMap, ray: &PixelRay) -> DVec3 {
+    let inside = |s: f64| {
+        let p = ray.origin + ray.dir * s;
+        in_frustum(scene, p) && in_cone(scene, p)
     };
-    let rough = run(1e-3);
-    run(rel_tol * rough.max_element().max(1e-30))
+    let mut ends: Vec<f64> = vec![0.0];
+    ends.extend(jumps(scene, ray, 2048));
+    ends.push(ray.length);
+    let spans: Vec<(f64, f64)> = ends
+        .windows(2)
+        .filter(|w| w[1] > w[0] && inside(0.5 * (w[0] + w[1])))
+        .map(|w| (w[0], w[1]))
+        .collect();
+    let (Some(&(lo, _)), Some(&(_, hi))) = (spans.first(), spans.last()) else {
+        return DVec3::ZERO;
+    };
+    let steps = texel_steps(scene, shadow.size, ray, lo, hi);
+    let mut bound = DVec3::ZERO;
+    for w in steps.windows(2) {
+        let (s0, s1) = (w[0], w[1]);
+        let mut vmin = DVec3::splat(f64::INFINITY);
+        let mut vmax = DVec3::splat(f64::NEG_INFINITY);
+        for m in 0..BOUND_SAMPLES {
+            let s = s0 + (s1 - s0) * m as f64 / (BOUND_SAMPLES - 1) as f64;
+            let v = visibility(scene, Some(shadow), ray.origin + ray.dir * s);
+            vmin = vmin.min(v);
+            vmax = vmax.max(v);
+        }
+        let spread = vmax - vmin;
+        if spread.max_element() > 0.0 {
+            // One 15-point Kronrod panel: the integrand is smooth over one texel step.
+            let weight =
+                crate::quadrature::integrate(|s| unlit(scene, ray, s), s0, s1, f64::INFINITY);
+            bound += spread * weight;
+        }
+    }
+    bound
+}
+
+/// Ends of the brute force's steps over [lo, hi]: one per shadow-map texel crossed, equal in
+/// shadow-map space, so distances follow perspective-correct interpolation (s / w and 1 / w
+/// are linear there).
+pub fn texel_steps(scene: &Scene, size: u32, ray: &PixelRay, lo: f64, hi: f64) -> Vec<f64> {
+    let clip = |s: f64| scene.light.view_projection() * (ray.origin + ray.dir * s).extend(1.0);
+    let (c_lo, c_hi) = (clip(lo), clip(hi));
+    let ndc = |c: glam::DVec4| DVec2::new(c.x / c.w, c.y / c.w);
+    let texels = ((ndc(c_hi) - ndc(c_lo)) * 0.5 * f64::from(size)).length();
+    let n = (texels.ceil() as usize).clamp(1, 16384);
+    (0..=n)
+        .map(|k| {
+            let t = k as f64 / n as f64;
+            let inv_w = (1.0 - t) / c_lo.w + t / c_hi.w;
+            ((1.0 - t) * lo / c_lo.w + t * hi / c_hi.w) / inv_w
+        })
+        .collect()
+}
+
+/// The brute force's algorithm in f64 with exact integrals: visibility sampled once per
+/// texel step at the step's middle (in shadow-map space) inside the frustum, exact outside.
+/// Tells a difference of the algorithm from one of its GPU arithmetic.
+pub fn midpoint_march(scene: &Scene, shadow: &ShadowMap, ray: &PixelRay) -> DVec3 {
+    let mut ends: Vec<f64> = vec![0.0];
+    ends.extend(jumps(scene, ray, 2048));
+    ends.push(ray.length);
+    let inside = |s: f64| {
+        let p = ray.origin + ray.dir * s;
+        in_frustum(scene, p) && in_cone(scene, p)
+    };
+    let mut total = DVec3::ZERO;
+    let exact = |a: f64, b: f64| {
+        crate::quadrature::integrate(
+            |s| visibility(scene, None, ray.origin + ray.dir * s) * unlit(scene, ray, s),
+            a,
+            b,
+            1e-14,
+        )
+    };
+    for w in ends.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b <= a {
+            continue;
+        }
+        if !inside(0.5 * (a + b)) {
+            total += exact(a, b);
+            continue;
+        }
+        let steps = texel_steps(scene, shadow.size, ray, a, b);
+        let clip = |s: f64| scene.light.view_projection() * (ray.origin + ray.dir * s).extend(1.0);
+        let (wa, wb) = (clip(a).w, clip(b).w);
+        let n = steps.len() - 1;
+        for k in 0..n {
+            let t = (k as f64 + 0.5) / n as f64;
+            let mid = ((1.0 - t) * a / wa + t * b / wb) / ((1.0 - t) / wa + t / wb);
+            let v = visibility(scene, Some(shadow), ray.origin + ray.dir * mid);
+            total += v * crate::quadrature::integrate(
+                |s| unlit(scene, ray, s),
+                steps[k],
+                steps[k + 1],
+                1e-14,
+            );
+        }
+    }
+    total
 }

@@ -2,7 +2,9 @@
 //! (lavapipe without a GPU; no adapter fails loudly), checked against the CPU f64 reference.
 
 use epigraph_graph::{load_and_compile, ParamSet};
-use epigraph_passes_scatter::reference::{inscatter, pixel_ray, ShadowMap};
+use epigraph_passes_scatter::reference::{
+    inscatter, midpoint_march, pixel_ray, step_visibility_bound, ShadowMap,
+};
 use epigraph_passes_scatter::table::PointLightTable;
 use epigraph_resources::{Executor, Gpu, GpuRequest};
 use epigraph_scene::params::graph_params;
@@ -176,4 +178,89 @@ fn unshadowed_directional_light_within_one_percent() {
     let (err, at) = worst_inscatter_error(&frame, false);
     println!("unshadowed directional: max relative error {err:.3e} at {at:?}");
     assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+}
+
+/// Shadowed scenes: the GPU march samples PCF visibility once per texel step, the reference
+/// integrates the continuous PCF; they may differ by `step_visibility_bound` (visibility
+/// spread within each step times the step's unshadowed integral), plus 1% and two f16
+/// roundings (2^-11 each: radiance and composite) of what the inscattering is recovered from.
+fn shadowed_within_pcf_bound(scene_file: &str) {
+    let frame = render(scene_file);
+    let mut worst_excess: (f64, [u32; 2]) = (f64::NEG_INFINITY, [0, 0]);
+    let (mut worst_rel, mut worst_bound, mut worst_march) = (0.0f64, 0.0f64, 0.0f64);
+    let mut lit = 0;
+    for y in (2..SCREEN[1]).step_by(5) {
+        for x in (3..SCREEN[0]).step_by(7) {
+            let i = (y * SCREEN[0] + x) as usize;
+            let ray = pixel_ray(&frame.scene, [x, y], SCREEN);
+            let t = (-frame.scene.medium.extinction() * ray.length).exp();
+            let surface = rgb(&frame.radiance, i) * t;
+            let gpu = rgb(&frame.scattered, i) - surface;
+            let cpu = inscatter(&frame.scene, Some(&frame.shadow), &ray, 1e-6);
+            let bound = step_visibility_bound(&frame.scene, &frame.shadow, &ray);
+            let allowed = cpu.abs() * 0.01
+                + bound
+                + (surface + cpu).abs() * 2f64.powi(-10)
+                + DVec3::splat(1e-7);
+            let excess = ((gpu - cpu).abs() - allowed).max_element();
+            if excess > worst_excess.0 {
+                worst_excess = (excess, [x, y]);
+            }
+            // The same algorithm in f64: what is left is the GPU's arithmetic (f32, table, 8-bit
+            // filtering weights), held to 1%; 2% with stained glass, whose colour the GPU reads
+            // bilinearly from an 8-bit texture while the f64 march takes each tile's exact colour.
+            let march = midpoint_march(&frame.scene, &frame.shadow, &ray);
+            let share = if frame.scene.glass.is_some() {
+                0.02
+            } else {
+                0.01
+            };
+            let march_allowed =
+                march.abs() * share + (surface + march).abs() * 2f64.powi(-10) + DVec3::splat(1e-7);
+            assert!(
+                ((gpu - march).abs() - march_allowed).max_element() <= 0.0,
+                "{scene_file} [{x}, {y}]: GPU {gpu} vs the f64 midpoint march {march}"
+            );
+            if cpu.min_element() > 1e-4 {
+                lit += 1;
+                worst_march = worst_march.max(((gpu - march).abs() / march).max_element());
+                worst_rel = worst_rel.max(((gpu - cpu).abs() / cpu).max_element());
+                worst_bound = worst_bound.max((bound / cpu).max_element());
+            }
+        }
+    }
+    println!(
+        "{scene_file}: max relative error {worst_rel:.3e}, max PCF step bound {worst_bound:.3e} (relative), GPU vs f64 march {worst_march:.3e}, over {lit} lit pixels; worst excess {:.3e} at {:?}",
+        worst_excess.0, worst_excess.1
+    );
+    assert!(
+        lit >= 10,
+        "{scene_file}: only {lit} sampled pixels see light"
+    );
+    assert!(
+        worst_excess.0 <= 0.0,
+        "{scene_file}: error exceeds the bound by {:e} at pixel {:?}",
+        worst_excess.0,
+        worst_excess.1
+    );
+}
+
+#[test]
+fn spot_colonnade_within_the_pcf_bound() {
+    shadowed_within_pcf_bound("spot_colonnade.ron");
+}
+
+#[test]
+fn sun_through_occluders_within_the_pcf_bound() {
+    shadowed_within_pcf_bound("sun_occluders.ron");
+}
+
+#[test]
+fn point_light_room_within_the_pcf_bound() {
+    shadowed_within_pcf_bound("point_room.ron");
+}
+
+#[test]
+fn stained_glass_within_the_pcf_bound() {
+    shadowed_within_pcf_bound("stained_glass.ron");
 }

@@ -5,7 +5,8 @@ use glam::DVec3;
 /// Maximum number of distinct glass colours (the uniform block holds a fixed array).
 pub const MAX_GLASS_COLORS: usize = 8;
 
-/// A rectangular pane of coloured tiles; light passing through it is multiplied by the tile colour.
+/// A rectangular pane of coloured tiles. Renderers tint the light's whole ray through the pane
+/// by the tile colour (a gobo: the light-colour texture is rendered from the light).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Glass {
     /// Centre of the pane.
