@@ -342,15 +342,18 @@ fn memory_report(
             continue;
         };
         if r.role == Role::Import {
-            report.imported_bytes += r.bytes;
+            report.imported_bytes = report.imported_bytes.saturating_add(r.bytes);
             continue;
         }
-        report.requested_bytes += r.bytes;
+        report.requested_bytes = report.requested_bytes.saturating_add(r.bytes);
         for bytes in &mut live_at[live.first..=live.last] {
-            *bytes += r.bytes;
+            *bytes = bytes.saturating_add(r.bytes);
         }
     }
-    report.allocated_bytes = slots.iter().map(|s| s.bytes).sum::<u64>() + arena.size;
+    report.allocated_bytes = slots
+        .iter()
+        .map(|s| s.bytes)
+        .fold(arena.size, u64::saturating_add);
     report.peak_live_bytes = live_at.into_iter().max().unwrap_or(0);
     report
 }

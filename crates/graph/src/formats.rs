@@ -57,9 +57,12 @@ pub fn texture_bytes(
                 _ => size[2],
             };
             let blocks = u64::from(w.div_ceil(bw)) * u64::from(h.div_ceil(bh));
-            blocks * u64::from(d) * block_bytes(format)
+            // Saturates rather than overflowing on absurd extents (reported elsewhere).
+            blocks
+                .saturating_mul(u64::from(d))
+                .saturating_mul(block_bytes(format))
         })
-        .sum()
+        .fold(0u64, u64::saturating_add)
 }
 
 #[cfg(test)]

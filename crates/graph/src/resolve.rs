@@ -334,6 +334,7 @@ fn texture(
                 "`{name}` has {mips} mips but a {largest}-texel extent allows at most {max_mips}"
             ),
         ));
+        return None;
     }
     let required = format.required_features();
     if !features.contains(required) {

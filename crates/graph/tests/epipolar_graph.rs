@@ -229,6 +229,24 @@ fn gdc_profile_reproduces_the_per_sample_figures() {
     .map(|name| bytes_of(&plan, name))
     .sum::<u64>();
     assert_eq!(per_sample, 32 * n * s);
+    // The slides' 88 MB: 36 bytes per epipolar sample (the ray-march list's 4 bytes stand in
+    // for the stencil), the min/max pair, the 512^2 x 16-byte table and 4 bytes per pixel for
+    // the fix-up list (the screen stencil): 36 + 32 + 4 + 15.625 MiB.
+    let table = plan
+        .resources
+        .iter()
+        .find(|r| r.name == "point_light_table")
+        .expect("table");
+    let counted = per_sample
+        + bytes_of(&plan, "march_list")
+        + 2 * 4 * r * s
+        + table.bytes
+        + bytes_of(&plan, "fixup_list");
+    assert_eq!(
+        counted,
+        36 * n * s + 2 * 4 * r * s + 512 * 512 * 16 + 2560 * 1600 * 4
+    );
+    assert_eq!(counted as f64 / (1u64 << 20) as f64, 87.625);
 }
 
 #[test]

@@ -176,3 +176,35 @@ proptest! {
         prop_assert!(plan.memory.peak_live_bytes <= plan.memory.requested_bytes);
     }
 }
+
+/// Characters a mutation may insert: RON punctuation, digits, letters and quotes.
+const NOISE: &[char] = &[
+    '(', ')', '[', ']', '{', '}', ',', ':', '"', '0', '9', '-', '.', 'x', '/', '*', ' ', '\n', '#',
+];
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn mutated_graph_files_never_panic(
+        edits in proptest::collection::vec((0usize..100_000, 0usize..NOISE.len(), any::<bool>()), 1..4),
+        graph in 0usize..3,
+    ) {
+        let name = ["epipolar.ron", "frame.ron", "profiles.ron"][graph];
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../graphs").join(name);
+        let mut chars: Vec<char> = std::fs::read_to_string(&path).expect("read").chars().collect();
+        for (at, c, replace) in edits {
+            let at = at % chars.len();
+            if replace {
+                chars[at] = NOISE[c];
+            } else {
+                chars.insert(at, NOISE[c]);
+            }
+        }
+        let text: String = chars.into_iter().collect();
+        // Either outcome is fine; reaching here without a panic is the property.
+        if let Ok(desc) = load_str(&path, &text) {
+            let _ = compile(&desc, &ParamSet::default());
+        }
+    }
+}

@@ -488,3 +488,173 @@ fn every_error_is_reported_at_once() {
         .replacen("format: \"rgba16float\"", "format: \"rgba16flaot\"", 1);
     assert_eq!(errors(&src).len(), 3);
 }
+
+#[test]
+fn expression_that_is_not_finite() {
+    let src = edit(
+        "height: \"h\"),\n        (name: \"out\"",
+        "height: \"log2(w - 64)\"),\n        (name: \"out\"",
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "log2(w - 64)", 0),
+        "height of `a` `log2(w - 64)` gives -inf: expected a finite number",
+    );
+}
+
+#[test]
+fn unknown_parameter_in_a_condition() {
+    let src = edit(
+        "uses: [Sampled(\"a\"), StorageWrite(\"out\")]",
+        "uses: [Sampled(\"a\"), StorageWrite(\"out\")], enabled_if: \"use_tres\"",
+    );
+    let found = errors(&src);
+    assert!(
+        found.iter().any(
+            |e| (e.0, e.1) == pos(&src, "use_tres", 0) && e.2 == "unknown parameter `use_tres`"
+        ),
+        "{found:#?}"
+    );
+}
+
+#[test]
+fn too_many_mips() {
+    let src = edit(
+        "width: \"w\", height: \"h\"),\n        (name: \"out\"",
+        "width: \"w\", height: \"h\", mips: 8),\n        (name: \"out\"",
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "8),", 0),
+        "`a` has 8 mips but a 64-texel extent allows at most 7",
+    );
+}
+
+#[test]
+fn two_dimensional_texture_with_depth() {
+    let src = edit(
+        "width: \"w\", height: \"h\"),\n        (name: \"out\"",
+        "width: \"w\", height: \"h\", depth: 4),\n        (name: \"out\"",
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "4),", 0),
+        "`a` is 2D: depth must be 1 (use `layers` or `dimension: D3`)",
+    );
+}
+
+#[test]
+fn listed_twice_in_exports() {
+    let src = edit("exports: [\"out\"]", "exports: [\"out\", \"out\"]");
+    assert_one(
+        &errors(&src),
+        pos(&src, "\"out\"]", 0),
+        "`out` is listed twice in exports",
+    );
+}
+
+#[test]
+fn attachments_of_one_pass_must_have_one_size() {
+    let src = edit(
+        "(name: \"p2\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1))",
+        "(name: \"p2\", kind: Fullscreen",
+    )
+    .replacen(
+        "StorageWrite(\"out\")",
+        "Color(\"out\", Load), Color(\"a\", Load)",
+        1,
+    )
+    .replacen("Sampled(\"a\"), ", "", 1)
+    .replacen(
+        "(name: \"a\", format: \"rgba16float\", width: \"w\"",
+        "(name: \"a\", format: \"rgba16float\", width: \"w / 2\"",
+        1,
+    )
+    .replacen(
+        "StorageWrite(\"a\")",
+        "StorageWrite(\"a\"), StorageWrite(\"out\")",
+        1,
+    );
+    let found = errors(&src);
+    assert!(
+        found.iter().any(|e| (e.0, e.1) == pos(&src, "\"a\", Load", 0)
+            && e.2 == "pass `p2`: attachment `a` is 32x32 but `out` is 64x32; attachments of a pass must have one size"),
+        "{found:#?}"
+    );
+}
+
+#[test]
+fn copy_between_different_formats() {
+    let src = edit(
+        "(name: \"p2\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1)), shader: \"s.wgsl\", entry: \"main\",\n         uses: [Sampled(\"a\"), StorageWrite(\"out\")]),",
+        "(name: \"p2\", kind: Copy(from: \"a\", to: \"out\")),",
+    )
+    .replacen("(name: \"out\", format: \"rgba16float\"", "(name: \"out\", format: \"rgba32float\"", 1);
+    assert_one(
+        &errors(&src),
+        pos(&src, "\"out\"))", 0),
+        "copy from `a` (rgba16float [64, 32, 1]) to `out` (rgba32float [64, 32, 1]): expected the same format and extent",
+    );
+}
+
+#[test]
+fn shader_kinds_and_entries() {
+    let src = edit(
+        "shader: \"s.wgsl\", entry: \"main\",\n         uses: [Uniform",
+        "shader: \"s.glsl\",\n         uses: [Uniform",
+    );
+    let found = errors(&src);
+    assert_eq!(found.len(), 2, "{found:#?}");
+    assert_eq!(
+        (found[0].0, found[0].1, found[0].2.as_str()),
+        (12, 9, "pass `p1` needs an `entry` point")
+    );
+    assert_eq!((found[1].0, found[1].1), pos(&src, "\"s.glsl\"", 0));
+    assert_eq!(
+        found[1].2,
+        "shader `s.glsl` of pass `p1`: expected a .wgsl file"
+    );
+    let render = edit(
+        "(name: \"p2\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1))",
+        "(name: \"p2\", kind: Render(vertices: 3)",
+    )
+    .replacen("StorageWrite(\"out\")", "Color(\"out\", Load)", 1);
+    assert_one(
+        &errors(&render),
+        pos(&render, "(name: \"p2\"", 0),
+        "pass `p2` is a Render pass: it needs a `vertex_entry`",
+    );
+}
+
+#[test]
+fn imported_history_resource() {
+    let src = edit(
+        "(name: \"a\", format: \"rgba16float\", width: \"w\", height: \"h\")",
+        "(name: \"a\", format: \"rgba16float\", width: \"w\", height: \"h\", history: true)",
+    )
+    .replacen("exports:", "imports: [\"a\"],\n    exports:", 1);
+    let found = errors(&src);
+    assert!(
+        found.iter().any(|e| (e.0, e.1) == (6, 9)
+            && e.2 == "`a` is imported and so cannot be a history resource"),
+        "{found:#?}"
+    );
+}
+
+#[test]
+fn missing_subgraph_file() {
+    let src = edit(
+        "passes: [",
+        "subgraphs: [(name: \"s\", file: \"missing_child.ron\")],\n    passes: [",
+    );
+    let found = errors(&src);
+    assert_eq!(found.len(), 1, "{found:#?}");
+    assert_eq!((found[0].0, found[0].1), pos(&src, "(name: \"s\"", 0));
+    assert!(
+        found[0]
+            .2
+            .starts_with("subgraph `s`: cannot read the file: "),
+        "{}",
+        found[0].2
+    );
+}
