@@ -264,3 +264,40 @@ fn truncating_the_graph_at_every_byte_gives_an_error_never_a_panic() {
     assert!(cut > 1000);
     assert!(load(&path).is_ok());
 }
+
+#[test]
+fn unknown_profile_lists_the_known_ones_at_the_profiles_field() {
+    let path = graph("profiles.ron");
+    let e = ParamSet::profile(&path, "ultra").expect_err("unknown");
+    let src = std::fs::read_to_string(&path).expect("read");
+    let line = src
+        .lines()
+        .position(|l| l.contains("profiles: {"))
+        .expect("field") as u32
+        + 1;
+    let column = src
+        .lines()
+        .nth(line as usize - 1)
+        .and_then(|l| l.find('{'))
+        .expect("brace") as u32
+        + 1;
+    assert_eq!(
+        (e.list()[0].location.line, e.list()[0].location.column),
+        (line, column)
+    );
+    assert_eq!(
+        e.list()[0].message,
+        "no profile `ultra` (expected one of: balanced, gdc2013_high, high_performance, high_quality, lavapipe)"
+    );
+    // A profile value for a parameter the graph lacks is skipped; an override is not.
+    let set = ParamSet::profile(&path, "balanced").expect("profile");
+    assert!(load_and_compile(&graph("brute_force.ron"), &set).is_ok());
+    let strict = set.with("slices", 64.0);
+    let e = load_and_compile(&graph("brute_force.ron"), &strict).expect_err("unknown");
+    assert!(
+        e.list()[0]
+            .message
+            .starts_with("unknown parameter `slices`"),
+        "{e}"
+    );
+}
