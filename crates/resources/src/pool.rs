@@ -135,11 +135,9 @@ impl Pool {
                 (plan.arena.size, usage, buffer)
             });
         }
-        self.imports.retain(|name, _| {
-            plan.resources
-                .iter()
-                .any(|r| r.name == *name && r.role == Role::Import)
-        });
+        // An import that no longer matches (a resize) must be bound again.
+        self.imports
+            .retain(|name, resource| check_import(plan, name, resource).is_ok());
         stats
     }
 
@@ -162,62 +160,7 @@ impl Pool {
     /// Binds a host texture or buffer to an import of the plan, checked against its
     /// declaration.
     pub fn import(&mut self, plan: &Plan, name: &str, resource: Imported) -> Result<(), PoolError> {
-        let r = plan
-            .resources
-            .iter()
-            .find(|r| r.name == name)
-            .ok_or_else(|| PoolError::Unknown { name: name.into() })?;
-        if r.role != Role::Import {
-            let imports: Vec<_> = plan
-                .resources
-                .iter()
-                .filter(|r| r.role == Role::Import)
-                .map(|r| r.name.as_str())
-                .collect();
-            return Err(PoolError::NotImport {
-                name: name.into(),
-                imports: imports.join(", "),
-            });
-        }
-        let mismatch = |expected: String, found: String| PoolError::ImportMismatch {
-            name: name.into(),
-            expected,
-            found,
-        };
-        match (&r.desc, &resource) {
-            (ResourceDesc::Texture(d), Imported::Texture(t)) => {
-                let found =
-                    describe_texture(t.format(), t.dimension(), t.size(), t.mip_level_count());
-                let expected =
-                    describe_texture(d.format, d.dimension, extent(d), d.mip_level_count);
-                if found != expected {
-                    return Err(mismatch(expected, found));
-                }
-                if !t.usage().contains(d.usage) {
-                    return Err(mismatch(
-                        format!("usage {:?}", d.usage),
-                        format!("usage {:?}", t.usage()),
-                    ));
-                }
-            }
-            (ResourceDesc::Buffer(d), Imported::Buffer(b)) => {
-                if b.size() < d.size || !b.usage().contains(d.usage) {
-                    return Err(mismatch(
-                        format!(
-                            "a buffer of at least {} bytes with usage {:?}",
-                            d.size, d.usage
-                        ),
-                        format!("{} bytes with usage {:?}", b.size(), b.usage()),
-                    ));
-                }
-            }
-            (ResourceDesc::Texture(_), Imported::Buffer(_)) => {
-                return Err(mismatch("a texture".into(), "a buffer".into()))
-            }
-            (ResourceDesc::Buffer(_), Imported::Texture(_)) => {
-                return Err(mismatch("a buffer".into(), "a texture".into()))
-            }
-        }
+        check_import(plan, name, &resource)?;
         self.imports.insert(name.to_owned(), resource);
         Ok(())
     }
@@ -269,6 +212,65 @@ impl Pool {
             .map(|r| r.name.clone())
             .collect()
     }
+}
+
+/// Checks a host resource against the plan's declaration of import `name`.
+pub fn check_import(plan: &Plan, name: &str, resource: &Imported) -> Result<(), PoolError> {
+    let r = plan
+        .resources
+        .iter()
+        .find(|r| r.name == name)
+        .ok_or_else(|| PoolError::Unknown { name: name.into() })?;
+    if r.role != Role::Import {
+        let imports: Vec<_> = plan
+            .resources
+            .iter()
+            .filter(|r| r.role == Role::Import)
+            .map(|r| r.name.as_str())
+            .collect();
+        return Err(PoolError::NotImport {
+            name: name.into(),
+            imports: imports.join(", "),
+        });
+    }
+    let mismatch = |expected: String, found: String| PoolError::ImportMismatch {
+        name: name.into(),
+        expected,
+        found,
+    };
+    match (&r.desc, resource) {
+        (ResourceDesc::Texture(d), Imported::Texture(t)) => {
+            let found = describe_texture(t.format(), t.dimension(), t.size(), t.mip_level_count());
+            let expected = describe_texture(d.format, d.dimension, extent(d), d.mip_level_count);
+            if found != expected {
+                return Err(mismatch(expected, found));
+            }
+            if !t.usage().contains(d.usage) {
+                return Err(mismatch(
+                    format!("usage {:?}", d.usage),
+                    format!("usage {:?}", t.usage()),
+                ));
+            }
+        }
+        (ResourceDesc::Buffer(d), Imported::Buffer(b)) => {
+            if b.size() < d.size || !b.usage().contains(d.usage) {
+                return Err(mismatch(
+                    format!(
+                        "a buffer of at least {} bytes with usage {:?}",
+                        d.size, d.usage
+                    ),
+                    format!("{} bytes with usage {:?}", b.size(), b.usage()),
+                ));
+            }
+        }
+        (ResourceDesc::Texture(_), Imported::Buffer(_)) => {
+            return Err(mismatch("a texture".into(), "a buffer".into()))
+        }
+        (ResourceDesc::Buffer(_), Imported::Texture(_)) => {
+            return Err(mismatch("a buffer".into(), "a texture".into()))
+        }
+    }
+    Ok(())
 }
 
 fn extent(d: &TextureDesc) -> Extent3d {

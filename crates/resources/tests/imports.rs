@@ -83,4 +83,15 @@ fn imports_are_checked_and_bound_by_name() {
         .filter(|&(x, y)| out.texel(x, y)[0] != ramp(x, y) + x as f32 * 0.5)
         .count();
     assert_eq!(wrong, 0);
+
+    // The same plan keeps the imports; a resize drops the texture that no longer fits.
+    ex.rebuild(&plan).unwrap();
+    ex.run_frame().unwrap();
+    ex.rebuild(&common::plan("imports.ron", &[("w", 24.0)]))
+        .unwrap();
+    let err = ex.run_frame().unwrap_err().to_string();
+    assert_eq!(
+        err,
+        "import `host_in` has not been bound (call import_texture / import_buffer)"
+    );
 }
