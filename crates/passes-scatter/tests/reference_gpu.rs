@@ -156,28 +156,30 @@ fn gpu_table_matches_the_cpu_table() {
     );
 }
 
+/// Unshadowed scenes: the brute force against the quadrature within 1% at every sampled pixel.
+fn unshadowed_within_one_percent(scene_file: &str) {
+    let frame = render(scene_file);
+    let (err, at) = worst_inscatter_error(&frame, false);
+    println!("{scene_file}: max relative error {err:.3e} at {at:?}");
+    assert!(
+        err < 0.01,
+        "{scene_file}: relative error {err:e} at pixel {at:?}"
+    );
+}
+
 #[test]
 fn unshadowed_point_light_within_one_percent() {
-    let frame = render("unshadowed_point.ron");
-    let (err, at) = worst_inscatter_error(&frame, false);
-    println!("unshadowed point: max relative error {err:.3e} at {at:?}");
-    assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+    unshadowed_within_one_percent("unshadowed_point.ron");
 }
 
 #[test]
 fn unshadowed_spot_light_within_one_percent() {
-    let frame = render("unshadowed_spot.ron");
-    let (err, at) = worst_inscatter_error(&frame, false);
-    println!("unshadowed spot: max relative error {err:.3e} at {at:?}");
-    assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+    unshadowed_within_one_percent("unshadowed_spot.ron");
 }
 
 #[test]
 fn unshadowed_directional_light_within_one_percent() {
-    let frame = render("unshadowed_directional.ron");
-    let (err, at) = worst_inscatter_error(&frame, false);
-    println!("unshadowed directional: max relative error {err:.3e} at {at:?}");
-    assert!(err < 0.01, "relative error {err:e} at pixel {at:?}");
+    unshadowed_within_one_percent("unshadowed_directional.ron");
 }
 
 /// Shadowed scenes: the GPU march samples PCF visibility once per texel step, the reference
