@@ -42,6 +42,17 @@ pub enum EpipolarError {
         /// The value given.
         value: u32,
     },
+    /// The levels kernel keeps level 2 in workgroup memory.
+    #[error(
+        "min/max resolution = {resolution} exceeds {max}, what the levels kernel holds in \
+         workgroup memory"
+    )]
+    TreeResolution {
+        /// Row width asked for.
+        resolution: u32,
+        /// The largest the kernel holds.
+        max: u32,
+    },
     /// The coarsest level must fit in the row.
     #[error("min/max max_step = {max_step} exceeds resolution = {resolution}")]
     TreeStep {

@@ -7,6 +7,9 @@ use super::f16_bounds::{pack_min_max, unpack_min_max};
 use super::EpipolarError;
 use glam::Vec2;
 
+/// Largest R the levels kernel holds: level 2 (R / 4 nodes) in workgroup memory.
+pub const MAX_TREE_RESOLUTION: u32 = 8192;
+
 /// Row width and depth of the trees.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TreeLayout {
@@ -23,6 +26,12 @@ impl TreeLayout {
             if value < 2 || !value.is_power_of_two() {
                 return Err(EpipolarError::TreeSize { what, value });
             }
+        }
+        if resolution > MAX_TREE_RESOLUTION {
+            return Err(EpipolarError::TreeResolution {
+                resolution,
+                max: MAX_TREE_RESOLUTION,
+            });
         }
         if max_step > resolution {
             return Err(EpipolarError::TreeStep {
@@ -180,6 +189,11 @@ mod tests {
         assert_eq!(
             TreeLayout::new(48, 4).unwrap_err().to_string(),
             "min/max resolution = 48: expected a power of two >= 2"
+        );
+        assert_eq!(
+            TreeLayout::new(16384, 512).unwrap_err().to_string(),
+            "min/max resolution = 16384 exceeds 8192, what the levels kernel holds in \
+             workgroup memory"
         );
     }
 
