@@ -30,6 +30,12 @@ fn plan_prints_order_culled_timeline_and_memory() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
     assert!(stdout.contains("passes (14):"), "{stdout}");
+    let params = stdout.lines().next().unwrap_or_default();
+    assert!(params.starts_with("params: "), "{params}");
+    assert!(
+        params.contains(" screen.w=256 ") && params.contains(" max_step=8 "),
+        "{params}"
+    );
     assert!(
         stdout
             .lines()

@@ -39,6 +39,12 @@ pub fn plan_text(plan: &Plan) -> String {
         .chain(plan.passes.iter().map(|p| p.name.len()))
         .max()
         .unwrap_or(4);
+    let params: Vec<String> = plan
+        .params
+        .iter()
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect();
+    let _ = writeln!(out, "params: {}", params.join(" "));
     let _ = writeln!(out, "passes ({}):", plan.passes.len());
     for (i, p) in plan.passes.iter().enumerate() {
         let shader = p
