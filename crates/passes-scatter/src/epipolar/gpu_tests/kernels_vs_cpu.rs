@@ -178,12 +178,23 @@ fn random_depth_rows(rng: &mut Rng, slices: usize, samples: usize) -> Vec<f32> {
 
 #[test]
 fn refine_kernel_matches_cpu_sample_for_sample() {
-    let (config, slices, samples) = (ROWS, ROWS.slices, ROWS.samples);
+    let (slices, samples) = (ROWS.slices, ROWS.samples);
     let h = Harness::new();
     let k = h.kernel("refine.wgsl");
     let mut rng = Rng::new(11);
     let z = random_depth_rows(&mut rng, slices as usize, samples as usize);
-    for light in [Vec4::new(0.1, 0.2, 0.5, 1.0), Vec4::new(3.0, 0.2, 0.5, 1.0)] {
+    // Steps below, at and above the 64 threads of a workgroup (256: one segment, 7 words).
+    let steps = [(16, 4), (3, 1), (128, 2), (256, 8)];
+    let lights = [Vec4::new(0.1, 0.2, 0.5, 1.0), Vec4::new(3.0, 0.2, 0.5, 1.0)];
+    for ((initial_step, epipole_density), light) in steps
+        .into_iter()
+        .flat_map(|s| lights.into_iter().map(move |l| (s, l)))
+    {
+        let config = EpipolarConfig {
+            initial_step,
+            epipole_density,
+            ..ROWS
+        };
         let frame = Frame::screen_space(config, light);
         let on_screen = light_on_screen(frame.light_ndc(), config.border());
         let mut binds = frame.uniforms(&k, &["epipolar", "camera", "light"]);
@@ -208,7 +219,8 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
                 assert_eq!(
                     got,
                     pack_source(l, r),
-                    "on screen {on_screen}, slice {s}, sample {i}: ({}, {}) vs ({l}, {r})",
+                    "step {initial_step}, on screen {on_screen}, slice {s}, sample {i}: \
+                     ({}, {}) vs ({l}, {r})",
                     got & 0xFFFF,
                     got >> 16
                 );
