@@ -105,7 +105,10 @@ impl Gpu {
                 missing: feature_names(missing),
             });
         }
-        let mut features = request.features;
+        // Besides the plan's features, the executor's own optional ones: GPU timing and the
+        // white border of `shadow_compare`.
+        let mut features =
+            request.features | (adapter.features() & Features::ADDRESS_MODE_CLAMP_TO_BORDER);
         if !request.no_timestamps {
             features |= adapter.features() & Features::TIMESTAMP_QUERY;
         }

@@ -1,0 +1,3 @@
+// Depth only: the attachment's clear to 0 is the whole point.
+@fragment
+fn main() {}
