@@ -155,6 +155,13 @@ impl Loader {
                 ),
             ));
         }
+        self.duplicate_keys(s, &[f("params")], "parameter");
+        for (i, _) in g.subgraphs.iter().enumerate() {
+            for field in ["params", "imports", "exports"] {
+                let path = [f("subgraphs"), PathSeg::Index(i), f(field)];
+                self.duplicate_keys(s, &path, "mapping");
+            }
+        }
         let mut declared: BTreeSet<String> = g.params.keys().cloned().collect();
         for (name, expr) in &g.params {
             let value = s.expr(&expr.0, &[f("params"), PathSeg::key(name)]);
@@ -186,6 +193,21 @@ impl Loader {
             declared.extend(self.subgraph(sub, &path, s));
         }
         declared
+    }
+
+    /// A key written twice in one map would silently keep the last value.
+    fn duplicate_keys(&mut self, s: &Scope, path: &[PathSeg], what: &str) {
+        for (key, (l0, c0), again) in s.map.duplicate_keys(path) {
+            let at = Location {
+                file: s.file.to_path_buf(),
+                line: again.0,
+                column: again.1,
+            };
+            self.errors.push(GraphError::at(
+                &at,
+                format!("duplicate {what} `{key}` (first written at {l0}:{c0})"),
+            ));
+        }
     }
 
     fn define_param(&mut self, name: &str, value: ExprAt, rank: usize) {

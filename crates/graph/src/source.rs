@@ -119,6 +119,37 @@ impl SourceMap {
         self.nodes[node].start
     }
 
+    /// Map keys written twice in the map at `path`: the key, where it was first written and
+    /// where again (deserialisation silently keeps the last).
+    pub fn duplicate_keys(&self, path: &[PathSeg]) -> Vec<(String, (u32, u32), (u32, u32))> {
+        let mut node = 0usize;
+        for seg in path {
+            match self.nodes[node]
+                .children
+                .iter()
+                .rev()
+                .find(|(s, _)| s == seg)
+            {
+                Some((_, child)) => node = *child as usize,
+                None => return Vec::new(),
+            }
+        }
+        let children = &self.nodes[node].children;
+        let at = |i: u32| {
+            self.nodes[i as usize]
+                .start
+                .map_or((1, 1), |s| (s.line, s.column))
+        };
+        let mut out = Vec::new();
+        for (k, (seg, child)) in children.iter().enumerate() {
+            let PathSeg::Key(key) = seg else { continue };
+            if let Some((_, first)) = children[..k].iter().find(|(s, _)| s == seg) {
+                out.push((key.clone(), at(*first), at(*child)));
+            }
+        }
+        out
+    }
+
     /// Where the text of the value at `path` starts: inside the quotes of a string, so that
     /// a character offset into the string adds to the column.
     pub fn locate_text(&self, path: &[PathSeg]) -> Option<(u32, u32)> {
@@ -682,6 +713,17 @@ mod tests {
         assert_eq!(m.locate(&[f("tuple"), I(2)]), Some((15, 22)));
         assert_eq!(m.locate(&[f("tuple"), I(3)]), Some((15, 27)));
         assert_eq!(m.locate(&[f("tuple"), I(4)]), None);
+    }
+
+    #[test]
+    fn duplicate_map_keys_are_listed() {
+        let m = SourceMap::build("(p: {\"a\": 1, \"b\": 2,\n \"a\": 3})");
+        assert_eq!(
+            m.duplicate_keys(&[f("p")]),
+            vec![("a".to_owned(), (1, 11), (2, 7))]
+        );
+        assert_eq!(m.locate(&[f("p"), k("a")]), Some((2, 7)));
+        assert!(m.duplicate_keys(&[f("q")]).is_empty());
     }
 
     #[test]

@@ -658,3 +658,13 @@ fn missing_subgraph_file() {
         found[0].2
     );
 }
+
+#[test]
+fn duplicate_parameter() {
+    let src = edit("\"w\": 64, \"h\": 32", "\"w\": 64, \"h\": 32, \"w\": 128");
+    assert_one(
+        &errors(&src),
+        pos(&src, "128", 0),
+        "duplicate parameter `w` (first written at 3:20)",
+    );
+}
