@@ -37,8 +37,15 @@ pub enum LoadError {
     #[error(transparent)]
     Binding(#[from] BindingError),
     /// Uniform sizes disagree between passes.
-    #[error(transparent)]
-    Uniform(#[from] UniformError),
+    #[error("{}:{}:{}: pass `{pass}`: {source}", origin.file.display(), origin.line, origin.column)]
+    Uniform {
+        /// The later pass's declaration.
+        origin: Location,
+        /// Pass name.
+        pass: String,
+        /// The disagreement.
+        source: UniformError,
+    },
     /// wgpu rejected a shader module or pipeline.
     #[error("{}:{}:{}: pass `{pass}`: wgpu rejected the {what}: {message}", origin.file.display(), origin.line, origin.column)]
     Wgpu {

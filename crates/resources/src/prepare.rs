@@ -154,7 +154,13 @@ fn prepare_pass(
         if let (BindingSource::Uniform(name), BindingKind::Uniform { size }) = (source, &b.kind) {
             uniforms
                 .declare(name, *size, &pass.name)
-                .map_err(|e| vec![LoadError::from(e)])?;
+                .map_err(|source| {
+                    vec![LoadError::Uniform {
+                        origin: pass.origin.clone(),
+                        pass: pass.name.clone(),
+                        source,
+                    }]
+                })?;
         }
     }
     let key = PipelineKey {

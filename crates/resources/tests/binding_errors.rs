@@ -83,7 +83,13 @@ fn every_binding_mismatch_is_reported_with_its_names() {
                 .contains("pass `parse`: mm_parse.wgsl:4:18: expected expression, found \";\"")),
         "{text}"
     );
-    assert_eq!(errors.len(), 14, "{text}");
+    assert!(
+        errors.iter().any(|e| e.contains(
+            "pass `conflict_b`: uniform block `blk2` is 16 bytes in `conflict_a` but 32 bytes in `conflict_b`"
+        )),
+        "{text}"
+    );
+    assert_eq!(errors.len(), 15, "{text}");
     // The position is the use's: where the compiler located the name in `Sampled("src")`.
     let ron = std::fs::read_to_string(common::graph_path("mismatch.ron")).unwrap();
     let (line, src) = ron
