@@ -99,6 +99,8 @@ struct Setup {
     shadow_depths: Vec<f32>,
     /// The point-light table (RGBA per texel, TABLE x TABLE) for point and spot lights.
     table: Option<Vec<f32>>,
+    /// A uniform stained-glass colour (RGBA8) for the coloured variants.
+    glass: Option<[u8; 4]>,
 }
 
 /// Table texels per side for the spot-light frame.
@@ -120,7 +122,7 @@ fn render_with(setup: &Setup) -> Vec<f32> {
         .with("table.size", TABLE as f64)
         .with("use_trees", setup.use_trees as u32 as f64)
         .with("initial_step", setup.initial_step as f64)
-        .with("colored_shafts", 0.0);
+        .with("colored_shafts", setup.glass.is_some() as u32 as f64);
     let plan = load_and_compile(&root.join("graphs/epipolar.ron"), &params)
         .unwrap_or_else(|e| panic!("{e}"));
     let gpu = Gpu::new(&GpuRequest {
@@ -141,6 +143,19 @@ fn render_with(setup: &Setup) -> Vec<f32> {
     let radiance = texture(&gpu, wgpu::TextureFormat::Rgba16Float, W, H);
     exec.import_texture("scene_radiance", radiance).unwrap();
     let glass = texture(&gpu, wgpu::TextureFormat::Rgba8Unorm, SHADOW, SHADOW);
+    if let Some(color) = setup.glass {
+        let texels: Vec<u8> = (0..SHADOW * SHADOW).flat_map(|_| color).collect();
+        gpu.queue.write_texture(
+            glass.as_image_copy(),
+            &texels,
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(SHADOW * 4),
+                rows_per_image: None,
+            },
+            glass.size(),
+        );
+    }
     exec.import_texture("light_color", glass).unwrap();
     if let Some(table) = &setup.table {
         let texture = texture(&gpu, wgpu::TextureFormat::Rgba32Float, TABLE, TABLE);
@@ -194,6 +209,7 @@ fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
         light: uniforms(DIRECTION.normalize()).1,
         shadow_depths: shadow_depths.to_vec(),
         table: None,
+        glass: None,
     })
 }
 
@@ -239,6 +255,32 @@ fn fully_lit_directional_frame_matches_the_closed_form() {
         let err = frame_error(&render(trees, &lit), closed_form);
         println!("fully lit, trees {trees}: largest error {err:.2e} of the peak");
         assert!(err < 1e-2, "trees {trees}: error {err}");
+    }
+}
+
+#[test]
+fn stained_glass_tints_the_lit_frame_channel_by_channel() {
+    let m = medium();
+    let beta = m.extinction();
+    // RGBA8 (255, 128, 64): the glass passes 1, 128/255 and 64/255 of the light.
+    let tint = DVec3::new(1.0, 128.0 / 255.0, 64.0 / 255.0);
+    let tinted = |x, y| {
+        let (v, length) = pixel_ray(x, y);
+        let cos = v.dot(-DIRECTION.normalize().as_dvec3());
+        p_sigma(&m, cos) * (DVec3::ONE - (-beta * length).exp()) / beta * tint
+    };
+    for use_trees in [false, true] {
+        let frame = render_with(&Setup {
+            use_trees,
+            initial_step: 16,
+            light: uniforms(DIRECTION.normalize()).1,
+            shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
+            table: None,
+            glass: Some([255, 128, 64, 255]),
+        });
+        let err = frame_error(&frame, tinted);
+        println!("stained glass, trees {use_trees}: largest error {err:.2e} of the peak");
+        assert!(err < 1.5e-2, "trees {use_trees}: error {err}");
     }
 }
 
@@ -384,6 +426,7 @@ fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
             light,
             shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
             table: Some(texels.clone()),
+            glass: None,
         });
         table_err.push(frame_error(&frame, |x, y| reference(x, y).1));
         exact_err.push(frame_error(&frame, |x, y| reference(x, y).0));
