@@ -197,15 +197,19 @@ impl Loader {
 
     /// A key written twice in one map would silently keep the last value.
     fn duplicate_keys(&mut self, s: &Scope, path: &[PathSeg], what: &str) {
-        for (key, (l0, c0), again) in s.map.duplicate_keys(path) {
+        for d in s.map.duplicate_keys(path) {
             let at = Location {
                 file: s.file.to_path_buf(),
-                line: again.0,
-                column: again.1,
+                line: d.again.0,
+                column: d.again.1,
             };
+            let (line, column) = d.first;
             self.errors.push(GraphError::at(
                 &at,
-                format!("duplicate {what} `{key}` (first written at {l0}:{c0})"),
+                format!(
+                    "duplicate {what} `{}` (first written at {line}:{column})",
+                    d.key
+                ),
             ));
         }
     }

@@ -55,6 +55,17 @@ pub struct SourceMap {
     nodes: Vec<Node>,
 }
 
+/// A map key written twice: its text and the line and column of both values.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct DuplicateKey {
+    /// The key.
+    pub key: String,
+    /// Where its first value starts.
+    pub first: (u32, u32),
+    /// Where the value written again starts.
+    pub again: (u32, u32),
+}
+
 /// One value: where it starts and its nested values.
 #[derive(Debug, Clone, Default)]
 struct Node {
@@ -121,7 +132,7 @@ impl SourceMap {
 
     /// Map keys written twice in the map at `path`: the key, where it was first written and
     /// where again (deserialisation silently keeps the last).
-    pub fn duplicate_keys(&self, path: &[PathSeg]) -> Vec<(String, (u32, u32), (u32, u32))> {
+    pub fn duplicate_keys(&self, path: &[PathSeg]) -> Vec<DuplicateKey> {
         let mut node = 0usize;
         for seg in path {
             match self.nodes[node]
@@ -144,7 +155,11 @@ impl SourceMap {
         for (k, (seg, child)) in children.iter().enumerate() {
             let PathSeg::Key(key) = seg else { continue };
             if let Some((_, first)) = children[..k].iter().find(|(s, _)| s == seg) {
-                out.push((key.clone(), at(*first), at(*child)));
+                out.push(DuplicateKey {
+                    key: key.clone(),
+                    first: at(*first),
+                    again: at(*child),
+                });
             }
         }
         out
@@ -720,7 +735,11 @@ mod tests {
         let m = SourceMap::build("(p: {\"a\": 1, \"b\": 2,\n \"a\": 3})");
         assert_eq!(
             m.duplicate_keys(&[f("p")]),
-            vec![("a".to_owned(), (1, 11), (2, 7))]
+            vec![DuplicateKey {
+                key: "a".to_owned(),
+                first: (1, 11),
+                again: (2, 7)
+            }]
         );
         assert_eq!(m.locate(&[f("p"), k("a")]), Some((2, 7)));
         assert!(m.duplicate_keys(&[f("q")]).is_empty());
