@@ -275,6 +275,9 @@ impl Executor {
         let (device, queue) = (&self.gpu.device, &self.gpu.queue);
         match self.physical(name)? {
             Physical::Texture(t) => {
+                if !t.usage().contains(wgpu::TextureUsages::COPY_SRC) {
+                    return Err(fail("the imported texture lacks COPY_SRC usage".into()));
+                }
                 let format = t.format();
                 let (channels, decode) = decoder(format)
                     .ok_or_else(|| fail(format!("format {format:?} is not readable")))?;

@@ -83,6 +83,11 @@ fn imports_are_checked_and_bound_by_name() {
         .filter(|&(x, y)| out.texel(x, y)[0] != ramp(x, y) + x as f32 * 0.5)
         .count();
     assert_eq!(wrong, 0);
+    let err = ex.read_f32("host_in").unwrap_err().to_string();
+    assert_eq!(
+        err,
+        "cannot read back `host_in`: the imported texture lacks COPY_SRC usage"
+    );
 
     // The same plan keeps the imports; a resize drops the texture that no longer fits.
     ex.rebuild(&plan).unwrap();
