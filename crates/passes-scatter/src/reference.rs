@@ -334,3 +334,38 @@ pub fn midpoint_march(scene: &Scene, shadow: &ShadowMap, ray: &PixelRay) -> DVec
     }
     total
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 2 x 2 map: left column at depth 0.25 (occluders), right column empty (1).
+    fn map() -> ShadowMap {
+        ShadowMap {
+            size: 2,
+            depth: vec![0.25, 1.0, 0.25, 1.0],
+        }
+    }
+
+    #[test]
+    fn pcf_blends_the_four_comparisons_bilinearly() {
+        let m = map();
+        // At texel centres PCF is the plain comparison.
+        assert_eq!(m.pcf(DVec2::new(0.25, 0.25), 0.5), 0.0);
+        assert_eq!(m.pcf(DVec2::new(0.75, 0.25), 0.5), 1.0);
+        // Between the columns, weights follow the distance to the texel centres.
+        assert!((m.pcf(DVec2::new(0.375, 0.5), 0.5) - 0.25).abs() < 1e-12);
+        assert!((m.pcf(DVec2::new(0.5, 0.5), 0.5) - 0.5).abs() < 1e-12);
+        // In front of the occluders everything is lit; exactly at a stored depth counts as lit.
+        assert_eq!(m.pcf(DVec2::new(0.4, 0.6), 0.2), 1.0);
+        assert_eq!(m.pcf(DVec2::new(0.25, 0.25), 0.25), 1.0);
+    }
+
+    #[test]
+    fn outside_the_map_counts_as_lit() {
+        let m = map();
+        // Half a texel beyond the left edge: half border (lit), half occluded column.
+        assert!((m.pcf(DVec2::new(0.0, 0.25), 0.5) - 0.5).abs() < 1e-12);
+        assert_eq!(m.pcf(DVec2::new(-1.0, 0.5), 0.9), 1.0);
+    }
+}

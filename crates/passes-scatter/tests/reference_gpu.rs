@@ -43,6 +43,7 @@ struct Frame {
     scene: Scene,
     shadow: ShadowMap,
     radiance: Vec<f32>,
+    depth: Vec<f32>,
     scattered: Vec<f32>,
     table: Vec<f32>,
 }
@@ -89,6 +90,7 @@ fn render(scene_file: &str) -> Frame {
             depth: shadow.data.clone(),
         },
         radiance: read("scene_radiance").data,
+        depth: read("camera_depth").data,
         scattered: read("scattered").data,
         table: read("point_light_table").data,
         scene,
@@ -265,4 +267,104 @@ fn point_light_room_within_the_pcf_bound() {
 #[test]
 fn stained_glass_within_the_pcf_bound() {
     shadowed_within_pcf_bound("stained_glass.ron");
+}
+
+/// The WGSL ray caster and the Rust one agree: every pixel's camera depth, turned back into a
+/// distance, against the CPU cast of the same pixel ray. Pixels whose centre ray grazes a
+/// silhouette may flip between hit and miss in f32; they are counted, not failed.
+fn camera_depth_matches_the_cpu_cast(scene_file: &str) -> (usize, f64) {
+    let frame = render(scene_file);
+    let vp = frame
+        .scene
+        .camera
+        .view_projection(f64::from(SCREEN[0]) / f64::from(SCREEN[1]));
+    let inverse = vp.inverse();
+    let (mut flips, mut worst) = (0, 0.0f64);
+    for y in 0..SCREEN[1] {
+        for x in 0..SCREEN[0] {
+            let d = f64::from(frame.depth[(y * SCREEN[0] + x) as usize]);
+            let ray = pixel_ray(&frame.scene, [x, y], SCREEN);
+            if (d < 1.0) != ray.hit {
+                flips += 1;
+                continue;
+            }
+            if ray.hit {
+                let ndc_x = (f64::from(x) + 0.5) / f64::from(SCREEN[0]) * 2.0 - 1.0;
+                let ndc_y = 1.0 - (f64::from(y) + 0.5) / f64::from(SCREEN[1]) * 2.0;
+                let p = inverse.project_point3(DVec3::new(ndc_x, ndc_y, d));
+                // Both trace at most the far-plane distance.
+                let gpu = (p - ray.origin).length().min(frame.scene.camera.far);
+                worst = worst.max((gpu - ray.length).abs() / ray.length);
+            }
+        }
+    }
+    println!("{scene_file}: camera depth vs CPU cast: {flips} hit/miss flips, max relative distance error {worst:.3e}");
+    (flips, worst)
+}
+
+#[test]
+fn colonnade_camera_depth_matches_the_cpu_cast() {
+    let (flips, worst) = camera_depth_matches_the_cpu_cast("spot_colonnade.ron");
+    assert!(
+        flips <= 12,
+        "{flips} of 2304 pixels flip between hit and miss"
+    );
+    assert!(worst < 1e-3, "distance error {worst:e}");
+}
+
+#[test]
+fn room_camera_depth_matches_the_cpu_cast() {
+    let (flips, worst) = camera_depth_matches_the_cpu_cast("point_room.ron");
+    assert!(
+        flips <= 12,
+        "{flips} of 2304 pixels flip between hit and miss"
+    );
+    assert!(worst < 1e-3, "distance error {worst:e}");
+}
+
+/// Every 4th shadow-map texel's depth against the CPU cast of the light ray through its centre:
+/// at most 0.5% of texels (silhouettes, where f32 and f64 pick different primitives) may
+/// disagree on what is hit; the rest agree to 1e-5 in depth.
+#[test]
+fn shadow_map_matches_the_cpu_light_rays() {
+    for scene_file in ["spot_colonnade.ron", "sun_occluders.ron", "point_room.ron"] {
+        let frame = render(scene_file);
+        let light = &frame.scene.light;
+        let inverse = light.view_projection().inverse();
+        let n = frame.shadow.size;
+        let (mut flips, mut worst, mut hits) = (0, 0.0f64, 0);
+        for ty in (0..n).step_by(4) {
+            for tx in (0..n).step_by(4) {
+                let ndc_x = (f64::from(tx) + 0.5) / f64::from(n) * 2.0 - 1.0;
+                let ndc_y = 1.0 - (f64::from(ty) + 0.5) / f64::from(n) * 2.0;
+                let a = inverse.project_point3(DVec3::new(ndc_x, ndc_y, 0.0));
+                let b = inverse.project_point3(DVec3::new(ndc_x, ndc_y, 1.0));
+                let dir = (b - a).normalize();
+                let cpu = epigraph_scene::primitive::cast(&frame.scene.primitives, a, dir, 0.0)
+                    .and_then(|(_, h)| light.shadow_coords(a + dir * h.t))
+                    .map(|c| c.z)
+                    .filter(|&z| z <= 1.0);
+                let gpu = f64::from(frame.shadow.depth[(ty * n + tx) as usize]);
+                match cpu {
+                    // Beyond 1e-5 the two casters hit different primitives at a silhouette.
+                    Some(z) if gpu < 1.0 && (gpu - z).abs() <= 1e-5 => {
+                        hits += 1;
+                        worst = worst.max((gpu - z).abs());
+                    }
+                    None if gpu >= 1.0 => {}
+                    _ => flips += 1,
+                }
+            }
+        }
+        let texels = (n / 4) * (n / 4);
+        println!("{scene_file}: shadow map vs CPU: {hits} hits, {flips} flips of {texels}, max depth error {worst:.3e}");
+        assert!(
+            hits > texels as usize / 10,
+            "{scene_file}: only {hits} texels see geometry"
+        );
+        assert!(
+            flips * 200 <= texels as usize,
+            "{scene_file}: {flips} of {texels} texels flip"
+        );
+    }
 }
