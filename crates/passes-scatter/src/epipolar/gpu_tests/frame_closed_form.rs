@@ -5,6 +5,7 @@
 //! the middle (PCF ramps over one texel), integrated numerically per pixel.
 
 use super::harness::Harness;
+use crate::epipolar::min_max_tree::{pcf, pcf_footprint};
 use crate::epipolar::uniforms::{EpipolarParams, MarchParams};
 use crate::epipolar::EpipolarConfig;
 use crate::phase::p_sigma;
@@ -434,4 +435,92 @@ fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
     println!("spot (plain, trees): against the same table {table_err:.2?}, against quadrature {exact_err:.2?}");
     assert!(table_err.iter().all(|e| *e < 6e-2), "{table_err:?}");
     assert!(exact_err.iter().all(|e| *e < 8e-2), "{exact_err:?}");
+}
+
+#[test]
+fn shadowed_spot_frame_matches_quadrature_with_and_without_trees() {
+    let m = medium();
+    let light = spot_light();
+    let apex = light.position.truncate().as_dvec3();
+    let axis = light.direction.truncate().as_dvec3();
+    let cos_half = light.direction.w as f64;
+    let light_vp = light.view_proj.as_dmat4();
+    let table = PointLightTable::build(&m, light.params.w as f64, TABLE as usize);
+    let texels: Vec<f32> = table
+        .texels
+        .iter()
+        .flat_map(|g| [g.x as f32, g.y as f32, g.z as f32, 1.0])
+        .collect();
+    // An occluder across the middle of the map, 3 units below the apex: a dark column.
+    let occluder_depth = {
+        let c = light_vp * (apex + axis * 3.0).extend(1.0);
+        (c.z / c.w) as f32
+    };
+    let shadow: Vec<f32> = (0..SHADOW * SHADOW)
+        .map(|i| {
+            let x = i % SHADOW;
+            if (26..38).contains(&x) {
+                occluder_depth
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let visibility = |p: DVec3| {
+        let w = p - apex;
+        if w.dot(axis) < w.length() * cos_half {
+            return DVec3::ZERO;
+        }
+        let c = light_vp * p.extend(1.0);
+        let uv = glam::Vec2::new(
+            (c.x / c.w * 0.5 + 0.5) as f32,
+            (0.5 - c.y / c.w * 0.5) as f32,
+        );
+        let (d, wts) = pcf_footprint(&shadow, SHADOW, uv);
+        DVec3::splat(pcf(&d, &wts, (c.z / c.w) as f32) as f64)
+    };
+    let reference = |x, y| {
+        let (v, length) = pixel_ray(x, y);
+        let intensity = light.radiance.truncate().as_dvec3();
+        inscatter_quadrature(
+            &m,
+            intensity,
+            apex,
+            DVec3::ZERO,
+            v,
+            length,
+            visibility,
+            &[],
+            1e-6,
+        )
+    };
+    let mut frames = Vec::new();
+    for use_trees in [false, true] {
+        frames.push(render_with(&Setup {
+            use_trees,
+            initial_step: 2,
+            light,
+            shadow_depths: shadow.clone(),
+            table: Some(texels.clone()),
+            glass: None,
+        }));
+    }
+    let plain = frame_error(&frames[0], reference);
+    let trees = frame_error(&frames[1], reference);
+    let between = frame_error(&frames[1], |x, y| {
+        let i = ((y * W + x) * 4) as usize;
+        DVec3::new(
+            frames[0][i] as f64,
+            frames[0][i + 1] as f64,
+            frames[0][i + 2] as f64,
+        )
+    });
+    println!(
+        "shadowed spot: plain {plain:.2e}, trees {trees:.2e} of the peak; between {between:.2e}"
+    );
+    // Against the reference the shadow column's edges dominate: 64 slices round a 64 x 36
+    // screen blend across them (1.1e-1 here, 6.9e-2 with 256 slices). The two marches
+    // see the same shadow map through different samples and agree far closer.
+    assert!(plain < 1.5e-1 && trees < 1.5e-1, "{plain} {trees}");
+    assert!(between < 2e-2, "{between}");
 }
