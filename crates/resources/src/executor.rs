@@ -8,6 +8,7 @@ use crate::prepare::{prepare, Cache, PreparedPass};
 use crate::readback::{decode_f32, decoder, read_buffer, read_texture, Readback};
 use crate::record::{record, RecordContext};
 use crate::samplers::Samplers;
+use crate::shader::ShaderLibrary;
 use crate::timing::{FrameStats, PassStats, Timestamps};
 use crate::uniforms::Uniforms;
 use epigraph_graph::plan::{PassKind, Plan, ResourceDesc};
@@ -81,6 +82,27 @@ impl Executor {
             None
         };
         Ok(self.last_rebuild)
+    }
+
+    /// Reads every shader file again and rebuilds with `plan` (shader hot reload). On error
+    /// the previous pipelines stay in use.
+    pub fn reload(&mut self, plan: &Plan) -> Result<RebuildStats, ExecError> {
+        let fresh = ShaderLibrary::with_capabilities(
+            self.cache.library.root(),
+            self.cache.library.capabilities(),
+        );
+        let library = std::mem::replace(&mut self.cache.library, fresh);
+        let kept = std::mem::take(&mut self.cache.pipelines);
+        let modules = std::mem::take(&mut self.cache.modules);
+        match self.rebuild(plan) {
+            Ok(stats) => Ok(stats),
+            Err(e) => {
+                self.cache.pipelines = kept;
+                self.cache.modules = modules;
+                self.cache.library = library;
+                Err(e)
+            }
+        }
     }
 
     /// The plan being run.

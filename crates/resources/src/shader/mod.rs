@@ -87,6 +87,11 @@ impl ShaderLibrary {
         &self.root
     }
 
+    /// The naga capabilities shaders are validated against.
+    pub fn capabilities(&self) -> naga::valid::Capabilities {
+        self.capabilities
+    }
+
     /// Loads (or returns the cached) shader at `path`, relative to the root.
     pub fn load(&mut self, path: &Path) -> Result<Arc<Shader>, ShaderError> {
         if let Some(shader) = self.loaded.get(path) {
