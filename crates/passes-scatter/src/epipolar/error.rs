@@ -61,6 +61,20 @@ pub enum EpipolarError {
         /// Row width.
         resolution: u32,
     },
+    /// A graph parameter the block needs is not in the plan.
+    #[error("graph parameter `{name}` is missing")]
+    MissingParam {
+        /// Parameter name.
+        name: &'static str,
+    },
+    /// A count that is not a whole non-negative number.
+    #[error("graph parameter `{name}` = {value}: expected a whole count")]
+    NotACount {
+        /// Parameter name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// An input array of the wrong size.
     #[error("{what} has {got} elements, expected {expected}")]
     Length {

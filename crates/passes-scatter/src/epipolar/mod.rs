@@ -11,6 +11,7 @@ pub mod end_points;
 pub mod error;
 pub mod f16_bounds;
 pub mod min_max_tree;
+pub mod plan_params;
 pub mod refine;
 pub mod slice_uv;
 pub mod traversal;

@@ -1,0 +1,102 @@
+//! The `epipolar` uniform block from a compiled plan's parameters, so the host fills it from
+//! the same numbers that sized the graph's textures.
+
+use super::min_max_tree::TreeLayout;
+use super::uniforms::{EpipolarParams, MarchParams};
+use super::{EpipolarConfig, EpipolarError};
+use std::collections::BTreeMap;
+
+/// Total bilateral weight below which unwarp hands a pixel to the fix-up pass: every
+/// neighbour is more than about 3.2 T away in depth ((1 / 3.2)^4 = 0.0095).
+pub const FIXUP_MIN_WEIGHT: f32 = 0.01;
+
+fn get(params: &BTreeMap<String, f64>, name: &'static str) -> Result<f64, EpipolarError> {
+    params
+        .get(name)
+        .copied()
+        .ok_or(EpipolarError::MissingParam { name })
+}
+
+fn count(params: &BTreeMap<String, f64>, name: &'static str) -> Result<u32, EpipolarError> {
+    let value = get(params, name)?;
+    if value.fract() != 0.0 || !(0.0..=u32::MAX as f64).contains(&value) {
+        return Err(EpipolarError::NotACount { name, value });
+    }
+    Ok(value as u32)
+}
+
+/// The sampling configuration and the uniform block. `refine_threshold` is a fraction of
+/// `scene_extent`; the bilateral threshold T is the same depth difference.
+pub fn from_plan_params(
+    params: &BTreeMap<String, f64>,
+    scene_extent: f64,
+) -> Result<(EpipolarConfig, EpipolarParams), EpipolarError> {
+    let threshold = (get(params, "refine_threshold")? * scene_extent) as f32;
+    let config = EpipolarConfig {
+        width: count(params, "screen.w")?,
+        height: count(params, "screen.h")?,
+        slices: count(params, "slices")?,
+        samples: count(params, "samples")?,
+        initial_step: count(params, "initial_step")?,
+        epipole_density: count(params, "epipole_density")?,
+        refine_threshold: threshold,
+    };
+    config.validate()?;
+    let layout = TreeLayout::new(count(params, "minmax_res")?, count(params, "max_step")?)?;
+    let march = MarchParams {
+        min_max_resolution: layout.resolution,
+        max_step: layout.max_step,
+        fixup_steps: count(params, "fixup_steps")?,
+        bilateral_threshold: threshold,
+        fixup_min_weight: FIXUP_MIN_WEIGHT,
+        max_distance: get(params, "max_distance")? as f32,
+    };
+    Ok((config, EpipolarParams::new(&config, &march)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use epigraph_graph::{load_and_compile, ParamSet};
+    use std::path::Path;
+
+    fn graph_params() -> BTreeMap<String, f64> {
+        let graph = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../graphs/epipolar.ron");
+        load_and_compile(&graph, &ParamSet::default())
+            .unwrap_or_else(|e| panic!("{e}"))
+            .params
+    }
+
+    #[test]
+    fn the_graph_defaults_fill_the_block() {
+        let (config, block) = from_plan_params(&graph_params(), 50.0).unwrap();
+        assert_eq!(block.counts, [config.slices, config.samples, 16, 4]);
+        assert_eq!((config.width, config.height), (1280, 720));
+        // shadow.size 1024: R = 1024, max step 1024 / 32, fix-up steps min(1024 / 4, 256).
+        assert_eq!(block.tree, [1024, 32, 256, 0]);
+        // 0.02 of a 50-unit scene.
+        assert_eq!(block.thresholds, [1.0, 1.0, FIXUP_MIN_WEIGHT, 0.0]);
+        assert_eq!(block.ranges, [100.0, 0.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn missing_and_fractional_parameters_are_named() {
+        let mut params = graph_params();
+        params.remove("epipole_density");
+        assert_eq!(
+            from_plan_params(&params, 1.0).unwrap_err().to_string(),
+            "graph parameter `epipole_density` is missing"
+        );
+        let mut params = graph_params();
+        params.insert("slices".into(), 1000.5);
+        assert_eq!(
+            from_plan_params(&params, 1.0).unwrap_err().to_string(),
+            "graph parameter `slices` = 1000.5: expected a whole count"
+        );
+        params.insert("slices".into(), 1022.0);
+        assert_eq!(
+            from_plan_params(&params, 1.0).unwrap_err(),
+            EpipolarError::SliceCount { slices: 1022 }
+        );
+    }
+}
