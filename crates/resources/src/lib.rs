@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! epigraph's GPU side: realises a compiled [`epigraph_graph::plan::Plan`] on a wgpu device
 //! and records it.
 //!
