@@ -136,4 +136,13 @@ fn dot_draws_passes_resources_and_greys_culled_passes() {
         .lines()
         .any(|l| l.contains("\"r:scatter/camera_z\"") && l.contains("slot ")));
     assert!(dot.contains("\"p:scatter/unwarp\" -> \"r:scattered_epipolar\";"));
+    // Unused without stained glass: no slot, no lifetime; one escaped line break per line.
+    let light_color = dot
+        .lines()
+        .find(|l| l.contains("\"r:light_color\""))
+        .expect("light_color node");
+    assert!(
+        light_color.contains("light_color\\nrgba8unorm 256x256\\n262144 B, unused, passes -"),
+        "{light_color}"
+    );
 }

@@ -50,8 +50,13 @@ const PALETTE: [&str; 12] = [
     "peachpuff",
 ];
 
+/// A DOT string: backslashes and quotes escaped, line breaks as `\n`.
 fn quote(s: &str) -> String {
-    format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
+    let escaped = s
+        .replace('\\', "\\\\")
+        .replace('"', "\\\"")
+        .replace('\n', "\\n");
+    format!("\"{escaped}\"")
 }
 
 /// The DOT text.
@@ -64,8 +69,11 @@ pub fn dot(desc: &GraphDesc, plan: &Plan) -> String {
             Placement::Imported => ("white", "imported".to_owned()),
             Placement::Unused => ("grey90", "unused".to_owned()),
         };
+        let life = r
+            .lifetime
+            .map_or("-".to_owned(), |l| format!("{}..{}", l.first, l.last));
         let label = format!(
-            "{}\\n{}\\n{} B, {slot}",
+            "{}\n{}\n{} B, {slot}, passes {life}",
             r.name,
             describe::descriptor(r),
             r.bytes
@@ -78,7 +86,7 @@ pub fn dot(desc: &GraphDesc, plan: &Plan) -> String {
         );
     }
     for (i, p) in plan.passes.iter().enumerate() {
-        let label = format!("{i}: {}\\n{}", p.name, describe::kind(plan, &p.kind));
+        let label = format!("{i}: {}\n{}", p.name, describe::kind(plan, &p.kind));
         let node = quote(&format!("p:{}", p.name));
         let _ = writeln!(out, "  {node} [shape=box, label={}];", quote(&label));
         for u in &p.uses {
@@ -93,11 +101,7 @@ pub fn dot(desc: &GraphDesc, plan: &Plan) -> String {
     }
     for c in &plan.culled {
         let node = quote(&format!("p:{}", c.name));
-        let label = format!(
-            "{}\\n{}",
-            c.name,
-            describe::reason(&c.reason).replace('"', "'")
-        );
+        let label = format!("{}\n{}", c.name, describe::reason(&c.reason));
         let _ = writeln!(
             out,
             "  {node} [shape=box, style=\"filled,dashed\", fillcolor=grey85, fontcolor=grey40, label={}];",
