@@ -91,6 +91,20 @@ fn texture(gpu: &Gpu, format: wgpu::TextureFormat, width: u32, height: u32) -> w
 
 const DIRECTION: Vec3 = Vec3::new(0.3, -0.4, -0.8);
 
+/// Writes a whole texture from tightly packed rows.
+fn fill(gpu: &Gpu, texture: &wgpu::Texture, bytes: &[u8], texel_bytes: u32) {
+    gpu.queue.write_texture(
+        texture.as_image_copy(),
+        bytes,
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(texture.width() * texel_bytes),
+            rows_per_image: None,
+        },
+        texture.size(),
+    );
+}
+
 /// What differs between the frames of these tests.
 struct Setup {
     use_trees: bool,
@@ -146,30 +160,12 @@ fn render_with(setup: &Setup) -> Vec<f32> {
     let glass = texture(&gpu, wgpu::TextureFormat::Rgba8Unorm, SHADOW, SHADOW);
     if let Some(color) = setup.glass {
         let texels: Vec<u8> = (0..SHADOW * SHADOW).flat_map(|_| color).collect();
-        gpu.queue.write_texture(
-            glass.as_image_copy(),
-            &texels,
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(SHADOW * 4),
-                rows_per_image: None,
-            },
-            glass.size(),
-        );
+        fill(&gpu, &glass, &texels, 4);
     }
     exec.import_texture("light_color", glass).unwrap();
     if let Some(table) = &setup.table {
         let texture = texture(&gpu, wgpu::TextureFormat::Rgba32Float, TABLE, TABLE);
-        gpu.queue.write_texture(
-            texture.as_image_copy(),
-            bytemuck::cast_slice(table),
-            wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(TABLE * 16),
-                rows_per_image: None,
-            },
-            texture.size(),
-        );
+        fill(&gpu, &texture, bytemuck::cast_slice(table), 16);
         exec.import_texture("point_light_table", texture).unwrap();
     }
     let (camera, _, medium_block) = uniforms(DIRECTION.normalize());
