@@ -304,3 +304,80 @@ fn render_pipeline(
         cache: None,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use epigraph_graph::plan::Access;
+    use wgpu::{SamplerBindingType, ShaderStages, TextureSampleType, TextureViewDimension};
+
+    fn binding(name: &str, group: u32, binding: u32, kind: BindingKind) -> ReflectedBinding {
+        ReflectedBinding {
+            name: name.into(),
+            group,
+            binding,
+            kind,
+            stages: ShaderStages::FRAGMENT,
+            declared_at: (PathBuf::from("s.wgsl"), 1),
+        }
+    }
+
+    #[test]
+    fn layouts_follow_reflection_and_access() {
+        let texture = BindingKind::Texture {
+            sample: SampleKind::Float,
+            view: TextureViewDimension::D2,
+            multisampled: false,
+        };
+        let bindings = [
+            binding("a", 0, 0, texture.clone()),
+            binding("b", 0, 3, texture),
+            binding(
+                "linear_clamp",
+                0,
+                1,
+                BindingKind::Sampler { comparison: false },
+            ),
+            binding("u", 2, 0, BindingKind::Uniform { size: 48 }),
+        ];
+        let resource = |access| BindingSource::Resource {
+            use_index: 0,
+            access,
+        };
+        let sources = [
+            resource(Access::Filtered),
+            resource(Access::Sampled),
+            BindingSource::Sampler(SamplerBindingType::Filtering),
+            BindingSource::Uniform("u".into()),
+        ];
+        let groups = layout_entries(&bindings, &sources);
+        assert_eq!(groups.len(), 3, "group 1 is empty but present");
+        assert!(groups[1].is_empty());
+        let sample = |e: &BindGroupLayoutEntry| match e.ty {
+            BindingType::Texture { sample_type, .. } => sample_type,
+            _ => panic!("not a texture"),
+        };
+        assert_eq!(
+            sample(&groups[0][0]),
+            TextureSampleType::Float { filterable: true }
+        );
+        assert_eq!(
+            sample(&groups[0][1]),
+            TextureSampleType::Float { filterable: false }
+        );
+        assert_eq!(groups[0][1].binding, 3);
+        assert_eq!(
+            groups[0][2].ty,
+            BindingType::Sampler(SamplerBindingType::Filtering)
+        );
+        assert_eq!(
+            groups[2][0].ty,
+            BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: NonZeroU64::new(48),
+            }
+        );
+        assert_eq!(groups[2][0].visibility, ShaderStages::FRAGMENT);
+    }
+}
