@@ -141,7 +141,7 @@ pub(crate) fn resolve(
             passes.push(r);
         }
     }
-    check_bindings(desc, &resources, &index, &mut errors);
+    check_bindings(desc, &resources, &index, &failed, &mut errors);
     errors.into_result(Resolution {
         features,
         resources,
@@ -403,9 +403,14 @@ fn check_bindings(
     desc: &GraphDesc,
     resources: &[Declared],
     index: &HashMap<String, ResourceId>,
+    failed: &HashSet<&str>,
     errors: &mut Errors,
 ) {
     for b in &desc.bindings {
+        if failed.contains(b.parent.as_str()) {
+            // Its own error was reported where it was declared.
+            continue;
+        }
         let Some(id) = index.get(&b.parent) else {
             errors.push(GraphError::at(
                 &b.location,
