@@ -28,8 +28,9 @@ fn in_cone(p: vec3<f32>) -> f32 {
 fn pcf(s: vec4<f32>, bias: f32) -> f32 {
     let outside = s.w == 0.0 || any(s.xy < vec2(0.0)) || any(s.xy > vec2(1.0)) || s.z > 1.0;
     if outside {
-        // Point lights light what their frustum does not see; spot and sun have no light there.
-        return select(0.0, 1.0, light.kind.x == LIGHT_POINT);
+        // Beyond the shadow frustum (or box) point lights and the sun light everything, as
+        // they light the medium there; a spot light has no light outside its cone anyway.
+        return select(1.0, 0.0, light.kind.x == LIGHT_SPOT);
     }
     return textureSampleCompareLevel(shadow_map, shadow_compare, s.xy, s.z - bias);
 }

@@ -126,10 +126,14 @@ pub fn visibility(scene: &Scene, shadow: Option<&ShadowMap>, p: DVec3) -> DVec3 
             _ => 1.0,
         }
     };
-    // The pane tints the light's whole ray through p, in front of the pane and behind it,
-    // as the light-colour texture seen from the light does (a gobo).
+    glass_tint(scene, p) * v
+}
+
+/// The pane tints the light's whole ray through p, in front of the pane and behind it, as the
+/// light-colour texture seen from the light does (a gobo).
+fn glass_tint(scene: &Scene, p: DVec3) -> DVec3 {
     let reach = 4.0 * scene.camera.far;
-    let glass = match (&scene.glass, scene.light.kind) {
+    match (&scene.glass, scene.light.kind) {
         (Some(g), LightKind::Directional { direction, .. }) => {
             g.transmittance(p - direction * reach, p + direction * reach)
         }
@@ -138,8 +142,7 @@ pub fn visibility(scene: &Scene, shadow: Option<&ShadowMap>, p: DVec3) -> DVec3 
             g.transmittance(from, from + (p - from).normalize_or_zero() * reach)
         }
         (None, _) => DVec3::ONE,
-    };
-    glass * v
+    }
 }
 
 /// Distances along the ray where visibility may jump (frustum and cone boundaries), found by
@@ -333,6 +336,66 @@ pub fn midpoint_march(scene: &Scene, shadow: &ShadowMap, ray: &PixelRay) -> DVec
         }
     }
     total
+}
+
+/// Radiance the camera pass shades a surface hit with: albedo / pi times the light's
+/// irradiance (inverse square and extinction from a point or spot light), the cosine, the
+/// visibility at the point pushed 1.5 shadow-map texels along the normal (PCF, frustum rule,
+/// glass) and the cone at the point itself, plus albedo times ambient. Also returns that
+/// visibility. `None` for the sky.
+pub fn surface_radiance(scene: &Scene, shadow: &ShadowMap, ray: &PixelRay) -> Option<(DVec3, f64)> {
+    if !ray.hit {
+        return None;
+    }
+    let (index, hit) = cast(&scene.primitives, ray.origin, ray.dir, 0.0)?;
+    let p = ray.origin + ray.dir * hit.t;
+    let n = if hit.normal.dot(ray.dir) > 0.0 {
+        -hit.normal
+    } else {
+        hit.normal
+    };
+    let light = &scene.light;
+    let size = f64::from(shadow.size);
+    let (irradiance, to_light, texel) = match light.kind {
+        LightKind::Directional {
+            direction,
+            shadow_extent,
+            ..
+        } => (light.radiance, -direction, 2.0 * shadow_extent / size),
+        kind => {
+            let position = kind.position().unwrap_or(p);
+            let r = (position - p).length();
+            let tan_half = match kind {
+                LightKind::Spot {
+                    cone_half_angle, ..
+                } => cone_half_angle.tan(),
+                LightKind::Point { shadow_fov, .. } => (0.5 * shadow_fov).tan(),
+                LightKind::Directional { .. } => 0.0,
+            };
+            let dist = (-(light.view().transform_point3(p)).z).max(1e-4);
+            let e = light.radiance * (-scene.medium.extinction() * r).exp() / (r * r);
+            (e, (position - p) / r, 2.0 * dist * tan_half / size)
+        }
+    };
+    let q = p + n * (1.5 * texel);
+    let cone = if in_cone(scene, p) { 1.0 } else { 0.0 };
+    let v = visibility_without_cone(scene, shadow, q) * cone;
+    let tint = glass_tint(scene, p);
+    let albedo = scene.primitives[index].albedo;
+    let direct = albedo / std::f64::consts::PI * irradiance * tint * (n.dot(to_light).max(0.0) * v);
+    Some((direct + albedo * scene.ambient, v))
+}
+
+/// PCF inside the frustum, the frustum rule outside (lit, dark for a spot).
+fn visibility_without_cone(scene: &Scene, shadow: &ShadowMap, p: DVec3) -> f64 {
+    let spot = matches!(scene.light.kind, LightKind::Spot { .. });
+    match scene.light.shadow_coords(p) {
+        Some(s) if (0.0..=1.0).contains(&s.x) && (0.0..=1.0).contains(&s.y) && s.z <= 1.0 => {
+            shadow.pcf(DVec2::new(s.x, s.y), s.z)
+        }
+        _ if spot => 0.0,
+        _ => 1.0,
+    }
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_passes_scatter::reference::{
-    inscatter, midpoint_march, pixel_ray, step_visibility_bound, ShadowMap,
+    inscatter, midpoint_march, pixel_ray, step_visibility_bound, surface_radiance, ShadowMap,
 };
 use epigraph_passes_scatter::table::PointLightTable;
 use epigraph_resources::{Executor, Gpu, GpuRequest};
@@ -365,6 +365,48 @@ fn shadow_map_matches_the_cpu_light_rays() {
         assert!(
             flips * 200 <= texels as usize,
             "{scene_file}: {flips} of {texels} texels flip"
+        );
+    }
+}
+
+/// The camera pass's shading against the CPU's, on every surface pixel whose PCF is saturated
+/// (fully lit or fully shadowed: 8-bit filtering weights cannot matter there), within 0.2%:
+/// the f16 rounding of the output (2^-11) and f32 hit points and normals, which at grazing
+/// angles move the cosine by about 1e-3.
+#[test]
+fn camera_pass_shading_matches_the_cpu() {
+    for scene_file in [
+        "spot_colonnade.ron",
+        "sun_occluders.ron",
+        "point_room.ron",
+        "stained_glass.ron",
+    ] {
+        let frame = render(scene_file);
+        let (mut checked, mut surfaces, mut worst) = (0, 0, 0.0f64);
+        for y in 0..SCREEN[1] {
+            for x in 0..SCREEN[0] {
+                let ray = pixel_ray(&frame.scene, [x, y], SCREEN);
+                let Some((cpu, v)) = surface_radiance(&frame.scene, &frame.shadow, &ray) else {
+                    continue;
+                };
+                surfaces += 1;
+                if v != 0.0 && v != 1.0 {
+                    continue;
+                }
+                checked += 1;
+                let gpu = rgb(&frame.radiance, (y * SCREEN[0] + x) as usize);
+                let rel = ((gpu - cpu).abs() / cpu.abs().max(DVec3::splat(1e-6))).max_element();
+                assert!(
+                    rel < 2e-3,
+                    "{scene_file} [{x}, {y}]: GPU {gpu} vs CPU {cpu}"
+                );
+                worst = worst.max(rel);
+            }
+        }
+        println!("{scene_file}: camera pass vs CPU shading on {checked} of {surfaces} surface pixels: max relative error {worst:.3e}");
+        assert!(
+            checked * 2 >= surfaces,
+            "{scene_file}: only {checked} of {surfaces} pixels saturated"
         );
     }
 }
