@@ -124,25 +124,14 @@ pub fn plan_text(plan: &Plan) -> String {
         );
     }
     let m = &plan.memory;
-    let _ = writeln!(
-        out,
-        "  requested (no aliasing): {}",
-        describe::bytes(m.requested_bytes)
-    );
-    let _ = writeln!(
-        out,
-        "  allocated (aliased):     {}",
-        describe::bytes(m.allocated_bytes)
-    );
-    let _ = writeln!(
-        out,
-        "  peak live (lower bound): {}",
-        describe::bytes(m.peak_live_bytes)
-    );
-    let _ = writeln!(
-        out,
-        "  imported (host-owned):   {}",
-        describe::bytes(m.imported_bytes)
-    );
+    let figures = [
+        ("requested (no aliasing):", m.requested_bytes),
+        ("allocated (aliased):    ", m.allocated_bytes),
+        ("peak live (lower bound):", m.peak_live_bytes),
+        ("imported (host-owned):  ", m.imported_bytes),
+    ];
+    for (label, bytes) in figures {
+        let _ = writeln!(out, "  {label} {}", describe::bytes(bytes));
+    }
     out
 }

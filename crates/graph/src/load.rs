@@ -195,6 +195,28 @@ impl Loader {
         declared
     }
 
+    /// Whether a subgraph mapping names one of the child's imports or exports (`what`).
+    fn mapped(
+        &mut self,
+        name: &str,
+        list: &[String],
+        what: &str,
+        file: &str,
+        at: &Location,
+    ) -> bool {
+        let known = list.iter().any(|n| n == name);
+        if !known {
+            self.errors.push(GraphError::at(
+                at,
+                format!(
+                    "`{name}` is not an {what} of {file} (it {what}s: {})",
+                    list_or_none(list)
+                ),
+            ));
+        }
+        known
+    }
+
     /// A key written twice in one map would silently keep the last value.
     fn duplicate_keys(&mut self, s: &Scope, path: &[PathSeg], what: &str) {
         for d in s.map.duplicate_keys(path) {
@@ -369,34 +391,16 @@ impl Loader {
         };
         for (import, parent) in &sub.imports {
             let at = s.at(&join(path, &[f("imports"), PathSeg::key(import)]));
-            if !child.imports.contains(import) {
-                self.errors.push(GraphError::at(
-                    &at,
-                    format!(
-                        "`{import}` is not an import of {} (it imports: {})",
-                        sub.file,
-                        list_or_none(&child.imports)
-                    ),
-                ));
-                continue;
+            if self.mapped(import, &child.imports, "import", &sub.file, &at) {
+                names.renames.insert(import.clone(), s.names.full(parent));
+                names.import_sites.insert(import.clone(), at);
             }
-            names.renames.insert(import.clone(), s.names.full(parent));
-            names.import_sites.insert(import.clone(), at);
         }
         for (export, parent) in &sub.exports {
-            if !child.exports.contains(export) {
-                let at = s.at(&join(path, &[f("exports"), PathSeg::key(export)]));
-                self.errors.push(GraphError::at(
-                    &at,
-                    format!(
-                        "`{export}` is not an export of {} (it exports: {})",
-                        sub.file,
-                        list_or_none(&child.exports)
-                    ),
-                ));
-                continue;
+            let at = s.at(&join(path, &[f("exports"), PathSeg::key(export)]));
+            if self.mapped(export, &child.exports, "export", &sub.file, &at) {
+                names.renames.insert(export.clone(), s.names.full(parent));
             }
-            names.renames.insert(export.clone(), s.names.full(parent));
         }
         for import in &child.imports {
             if !sub.imports.contains_key(import) {
