@@ -79,11 +79,6 @@ fn sample_valid(z: f32) -> bool {
     return z != INVALID_Z;
 }
 
-// NDC (y up) to texel coordinates of a W x H texture (row 0 on top, centres at i + 0.5).
-fn ndc_to_texel(p: vec2<f32>, size: vec2<f32>) -> vec2<f32> {
-    return vec2(p.x * 0.5 + 0.5, 0.5 - p.y * 0.5) * size - vec2(0.5);
-}
-
 struct ViewRay {
     origin: vec3<f32>,
     dir: vec3<f32>,

@@ -8,23 +8,11 @@
 @group(0) @binding(5) var coordinates: texture_storage_2d<rg32float, write>;
 @group(0) @binding(6) var epipolar_z: texture_storage_2d<r32float, write>;
 
-// Bilinear from four loads, clamped at the edges, so the CPU reference matches exactly.
+// Camera z of the pixel containing p (nearest: no in-between depth at an edge).
 fn camera_z_at(p: vec2<f32>) -> f32 {
     let size = vec2<i32>(textureDimensions(camera_z));
-    let t = ndc_to_texel(p, vec2<f32>(size));
-    let t0 = floor(t);
-    let f = t - t0;
-    let i0 = vec2<i32>(t0);
-    let hi = size - vec2(1);
-    let a = clamp(i0, vec2(0), hi);
-    let b = clamp(i0 + vec2(1), vec2(0), hi);
-    let z00 = textureLoad(camera_z, vec2(a.x, a.y), 0).x;
-    let z10 = textureLoad(camera_z, vec2(b.x, a.y), 0).x;
-    let z01 = textureLoad(camera_z, vec2(a.x, b.y), 0).x;
-    let z11 = textureLoad(camera_z, vec2(b.x, b.y), 0).x;
-    let top = z00 * (1.0 - f.x) + z10 * f.x;
-    let bottom = z01 * (1.0 - f.x) + z11 * f.x;
-    return top * (1.0 - f.y) + bottom * f.y;
+    let t = vec2<i32>(floor(vec2(p.x * 0.5 + 0.5, 0.5 - p.y * 0.5) * vec2<f32>(size)));
+    return textureLoad(camera_z, clamp(t, vec2(0), size - vec2(1)), 0).x;
 }
 
 @compute @workgroup_size(64, 1)

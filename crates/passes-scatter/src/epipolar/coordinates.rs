@@ -16,21 +16,15 @@ pub fn on_screen(p: Vec2) -> bool {
     p.x.abs() <= 1.0 && p.y.abs() <= 1.0
 }
 
-/// Bilinear camera z at an NDC position (texel centres at (i + 0.5) / W, row 0 on top,
-/// clamped at the edges), as the kernel computes it from four loads.
+/// Camera z of the pixel containing an NDC position (row 0 on top, clamped at the edges).
+/// Nearest, not bilinear: a sample straddling a depth edge takes one side's depth instead of
+/// a depth in between that no surface has, which the bilateral unwarp would then trust.
 pub fn camera_z_at(camera_z: &[f32], width: u32, height: u32, p: Vec2) -> f32 {
-    let tx = (p.x * 0.5 + 0.5) * width as f32 - 0.5;
-    let ty = (0.5 - p.y * 0.5) * height as f32 - 0.5;
-    let (x0, y0) = (tx.floor(), ty.floor());
-    let (fx, fy) = (tx - x0, ty - y0);
-    let at = |x: f32, y: f32| {
-        let xi = (x as i64).clamp(0, width as i64 - 1) as usize;
-        let yi = (y as i64).clamp(0, height as i64 - 1) as usize;
-        camera_z[yi * width as usize + xi]
-    };
-    let top = at(x0, y0) * (1.0 - fx) + at(x0 + 1.0, y0) * fx;
-    let bottom = at(x0, y0 + 1.0) * (1.0 - fx) + at(x0 + 1.0, y0 + 1.0) * fx;
-    top * (1.0 - fy) + bottom * fy
+    let x = ((p.x * 0.5 + 0.5) * width as f32).floor() as i64;
+    let y = ((0.5 - p.y * 0.5) * height as f32).floor() as i64;
+    let xi = x.clamp(0, width as i64 - 1) as usize;
+    let yi = y.clamp(0, height as i64 - 1) as usize;
+    camera_z[yi * width as usize + xi]
 }
 
 /// The two N x S textures, row-major by slice.
@@ -130,16 +124,16 @@ mod tests {
     }
 
     #[test]
-    fn camera_z_is_bilinear_between_pixel_centres() {
+    fn camera_z_is_the_containing_pixels() {
         let z = ramp();
-        // Centre of pixel column 3: x = (3.5 / 32) * 2 - 1.
-        let c3 = 3.5 / 16.0 - 1.0;
+        // Column 3 spans x in [3/16 - 1, 4/16 - 1).
+        let c3 = 3.0 / 16.0 - 1.0;
         assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3, 0.0)), 3.0);
-        // A quarter pixel to the right of it.
-        let q = c3 + 0.25 * 2.0 / 32.0;
-        assert!((camera_z_at(&z, 32, 16, Vec2::new(q, 0.3)) - 3.25).abs() < 1e-5);
-        // Clamped at the left edge.
+        assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3 + 0.06, 0.3)), 3.0);
+        assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3 + 0.0626, 0.3)), 4.0);
+        // Clamped at the edges.
         assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(-1.0, 0.0)), 0.0);
+        assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(1.0, 0.0)), 31.0);
     }
 
     #[test]
@@ -152,11 +146,10 @@ mod tests {
         assert_eq!(valid, (0..=17).collect::<Vec<u32>>());
         assert_eq!(s.coords[18], Vec2::splat(INVALID_NDC));
         assert_eq!(s.z[18], INVALID_Z);
-        // Sample 17 sits at x = -2.2504 * 17 / 39 = -0.98093, between pixel centres 0 and 1.
+        // Sample 17 sits at x = -2.2504 * 17 / 39 = -0.98093, in pixel column 0.
         let p = s.coords[17];
         assert!((p.x + 0.98093).abs() < 1e-4, "{p}");
-        let want = ((p.x * 0.5 + 0.5) * 32.0 - 0.5).max(0.0);
-        assert!((s.z[17] - want).abs() < 1e-5, "{} vs {want}", s.z[17]);
+        assert_eq!(s.z[17], 0.0);
     }
 
     #[test]

@@ -116,6 +116,21 @@ struct Setup {
     table: Option<Vec<f32>>,
     /// A uniform stained-glass colour (RGBA8) for the coloured variants.
     glass: Option<[u8; 4]>,
+    /// A pixel column nearer than the rest (at camera z = THIN_Z): thinner than the
+    /// sampling, so unwarp finds no neighbour of its depth and the fix-up pass takes it.
+    thin_column: Option<u32>,
+}
+
+/// Camera z of the thin column.
+const THIN_Z: f32 = 5.0;
+
+/// Camera z of pixel (x, y) in a frame.
+fn surface_z(x: u32, thin_column: Option<u32>) -> f32 {
+    if thin_column == Some(x) {
+        THIN_Z
+    } else {
+        SURFACE_Z
+    }
 }
 
 /// Table texels per side for the spot-light frame.
@@ -149,9 +164,11 @@ fn render_with(setup: &Setup) -> Vec<f32> {
     let mut exec =
         Executor::new(&gpu, &plan, &root.join("shaders")).unwrap_or_else(|e| panic!("{e}"));
     let harness = Harness::with_gpu(gpu.clone());
-    // Depth of camera z = 20 under the [0, 1] perspective: d = (far - near far / z) / (far - near).
-    let d = (FAR - NEAR * FAR / SURFACE_Z) / (FAR - NEAR);
-    let depth = harness.depth_texture(W, H, &vec![d; (W * H) as usize]);
+    // Depth of camera z under the [0, 1] perspective: d = (far - near far / z) / (far - near).
+    let depths: Vec<f32> = (0..W * H)
+        .map(|i| (FAR - NEAR * FAR / surface_z(i % W, setup.thin_column)) / (FAR - NEAR))
+        .collect();
+    let depth = harness.depth_texture(W, H, &depths);
     let shadow = harness.depth_texture(SHADOW, SHADOW, &setup.shadow_depths);
     exec.import_texture("camera_depth", depth).unwrap();
     exec.import_texture("shadow_map", shadow).unwrap();
@@ -207,11 +224,17 @@ fn render(use_trees: bool, shadow_depths: &[f32]) -> Vec<f32> {
         shadow_depths: shadow_depths.to_vec(),
         table: None,
         glass: None,
+        thin_column: None,
     })
 }
 
 /// The view direction of pixel (x, y) and the length of its ray to the z = 20 plane.
 fn pixel_ray(x: u32, y: u32) -> (DVec3, f64) {
+    pixel_ray_to(x, y, SURFACE_Z)
+}
+
+/// The same to a surface at camera z `z`.
+fn pixel_ray_to(x: u32, y: u32, z: f32) -> (DVec3, f64) {
     let (camera, _, _) = uniforms(DIRECTION.normalize());
     let ndc = glam::DVec2::new(
         (x as f64 + 0.5) / W as f64 * 2.0 - 1.0,
@@ -219,7 +242,7 @@ fn pixel_ray(x: u32, y: u32) -> (DVec3, f64) {
     );
     let p = camera.inv_view_proj.as_dmat4() * glam::DVec4::new(ndc.x, ndc.y, 0.5, 1.0);
     let v = (p.truncate() / p.w).normalize();
-    (v, SURFACE_Z as f64 / -v.z)
+    (v, z as f64 / -v.z)
 }
 
 /// Largest error of a frame against `want`, relative to the largest wanted value.
@@ -274,6 +297,7 @@ fn stained_glass_tints_the_lit_frame_channel_by_channel() {
             shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
             table: None,
             glass: Some([255, 128, 64, 255]),
+            thin_column: None,
         });
         let err = frame_error(&frame, tinted);
         println!("stained glass, trees {use_trees}: largest error {err:.2e} of the peak");
@@ -424,6 +448,7 @@ fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
             shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
             table: Some(texels.clone()),
             glass: None,
+            thin_column: None,
         });
         table_err.push(frame_error(&frame, |x, y| reference(x, y).1));
         exact_err.push(frame_error(&frame, |x, y| reference(x, y).0));
@@ -499,6 +524,7 @@ fn shadowed_spot_frame_matches_quadrature_with_and_without_trees() {
             shadow_depths: shadow.clone(),
             table: Some(texels.clone()),
             glass: None,
+            thin_column: None,
         }));
     }
     let plain = frame_error(&frames[0], reference);
@@ -519,4 +545,43 @@ fn shadowed_spot_frame_matches_quadrature_with_and_without_trees() {
     // see the same shadow map through different samples and agree far closer.
     assert!(plain < 1.5e-1 && trees < 1.5e-1, "{plain} {trees}");
     assert!(between < 2e-2, "{between}");
+}
+
+#[test]
+fn a_column_thinner_than_the_sampling_is_fixed_up() {
+    let m = medium();
+    let beta = m.extinction();
+    let column = 41;
+    let closed_form = |x, y| {
+        let (v, length) = pixel_ray_to(x, y, surface_z(x, Some(column)));
+        let cos = v.dot(-DIRECTION.normalize().as_dvec3());
+        p_sigma(&m, cos) * (DVec3::ONE - (-beta * length).exp()) / beta
+    };
+    let frame = render_with(&Setup {
+        use_trees: true,
+        initial_step: 16,
+        light: uniforms(DIRECTION.normalize()).1,
+        shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
+        table: None,
+        glass: None,
+        thin_column: Some(column),
+    });
+    // Only the column: its rays are a quarter as long, so it is far darker than its
+    // neighbours; interpolated from them it would be several times too bright.
+    let (mut worst, mut ratio) = (0.0f64, 0.0f64);
+    for y in 0..H {
+        let want = closed_form(column, y);
+        let got = &frame[((y * W + column) * 4) as usize..];
+        let beside = closed_form(column + 1, y);
+        ratio = ratio.max(beside.y / want.y);
+        for c in 0..3 {
+            worst = worst.max((got[c] as f64 - want[c]).abs() / want[c]);
+        }
+    }
+    println!(
+        "thin column: largest relative error {worst:.2e}, neighbours up to {ratio:.1}x brighter"
+    );
+    assert!(ratio > 2.0, "{ratio}");
+    assert!(worst < 2e-2, "{worst}");
+    assert!(frame_error(&frame, closed_form) < 2e-2);
 }
