@@ -7,4 +7,5 @@ pub mod phase;
 pub mod point;
 pub mod quadrature;
 pub mod reference;
+pub mod scene_inputs;
 pub mod table;

@@ -5,17 +5,13 @@ use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_passes_scatter::reference::{
     inscatter, midpoint_march, pixel_ray, step_visibility_bound, surface_radiance, ShadowMap,
 };
+use epigraph_passes_scatter::scene_inputs::{bind_scene, scene_params};
 use epigraph_passes_scatter::table::PointLightTable;
 use epigraph_resources::{Executor, Gpu, GpuRequest};
-use epigraph_scene::params::graph_params;
-use epigraph_scene::uniforms::{
-    camera_uniform, light_uniform, medium_uniform, primitives_gpu, surfaces_uniform,
-};
 use epigraph_scene::Scene;
 use glam::DVec3;
 use std::path::PathBuf;
 use std::sync::OnceLock;
-use wgpu::util::DeviceExt;
 
 const SCREEN: [u32; 2] = [64, 36];
 
@@ -51,14 +47,7 @@ struct Frame {
 fn render(scene_file: &str) -> Frame {
     let scene = epigraph_scene::load(&repo(&format!("graphs/scenes/{scene_file}")))
         .unwrap_or_else(|e| panic!("{e}"));
-    let prims = primitives_gpu(&scene);
-    let mut params = ParamSet::default()
-        .with("screen.w", f64::from(SCREEN[0]))
-        .with("screen.h", f64::from(SCREEN[1]))
-        .with("primitives.bytes", (prims.len() * 64) as f64);
-    for (name, value) in graph_params(&scene) {
-        params = params.with(&name, value);
-    }
+    let params = scene_params(&scene, SCREEN, ParamSet::default());
     let plan = load_and_compile(
         &repo("crates/passes-scatter/tests/graphs/reference.ron"),
         &params,
@@ -66,21 +55,7 @@ fn render(scene_file: &str) -> Frame {
     .unwrap_or_else(|e| panic!("{e}"));
     let gpu = gpu();
     let mut ex = Executor::new(gpu, &plan, &repo("shaders")).unwrap_or_else(|e| panic!("{e}"));
-    ex.set_uniform("camera", &camera_uniform(&scene, SCREEN))
-        .unwrap();
-    ex.set_uniform("light", &light_uniform(&scene)).unwrap();
-    ex.set_uniform("medium", &medium_uniform(&scene)).unwrap();
-    ex.set_uniform("surfaces", &surfaces_uniform(&scene))
-        .unwrap();
-    let buffer = gpu
-        .device
-        .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("primitives"),
-            contents: bytemuck::cast_slice(&prims),
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
-        });
-    ex.import_buffer("primitives", buffer)
-        .unwrap_or_else(|e| panic!("{e}"));
+    bind_scene(&mut ex, gpu, &scene, SCREEN).unwrap_or_else(|e| panic!("{e}"));
     ex.run_frame().unwrap_or_else(|e| panic!("{e}"));
     let read = |name: &str| ex.read_f32(name).unwrap_or_else(|e| panic!("{name}: {e}"));
     let shadow = read("shadow_map");

@@ -1,0 +1,65 @@
+//! Feeding a scene to a graph: the parameter overrides it implies and, on an executor, its
+//! uniform blocks and primitive buffer.
+
+use epigraph_graph::plan::Role;
+use epigraph_graph::ParamSet;
+use epigraph_resources::{ExecError, Executor, Gpu};
+use epigraph_scene::params::graph_params;
+use epigraph_scene::uniforms::{
+    camera_uniform, light_uniform, medium_uniform, primitives_gpu, surfaces_uniform, PrimitiveGpu,
+};
+use epigraph_scene::Scene;
+use wgpu::util::DeviceExt;
+
+/// The scene's graph parameters (`point_light`, `shadow.size`, ...), the screen size and
+/// `primitives.bytes` as overrides on top of `base`.
+pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet {
+    let bytes = primitives_gpu(scene).len() * std::mem::size_of::<PrimitiveGpu>();
+    let mut set = base
+        .with("screen.w", f64::from(screen[0]))
+        .with("screen.h", f64::from(screen[1]))
+        .with("primitives.bytes", bytes as f64);
+    for (name, value) in graph_params(scene) {
+        set = set.with(&name, value);
+    }
+    set
+}
+
+/// Sets every scene uniform block some pass of the executor's plan binds (`camera`, `light`,
+/// `medium`, `surfaces`) and, when the plan imports `primitives`, creates and imports the
+/// primitive storage buffer.
+pub fn bind_scene(
+    ex: &mut Executor,
+    gpu: &Gpu,
+    scene: &Scene,
+    screen: [u32; 2],
+) -> Result<(), ExecError> {
+    if ex.uniform_size("camera").is_some() {
+        ex.set_uniform("camera", &camera_uniform(scene, screen))?;
+    }
+    if ex.uniform_size("light").is_some() {
+        ex.set_uniform("light", &light_uniform(scene))?;
+    }
+    if ex.uniform_size("medium").is_some() {
+        ex.set_uniform("medium", &medium_uniform(scene))?;
+    }
+    if ex.uniform_size("surfaces").is_some() {
+        ex.set_uniform("surfaces", &surfaces_uniform(scene))?;
+    }
+    let imports_primitives = ex
+        .plan()
+        .resources
+        .iter()
+        .any(|r| r.name == "primitives" && r.role == Role::Import);
+    if imports_primitives {
+        let buffer = gpu
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("primitives"),
+                contents: bytemuck::cast_slice(&primitives_gpu(scene)),
+                usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+            });
+        ex.import_buffer("primitives", buffer)?;
+    }
+    Ok(())
+}
