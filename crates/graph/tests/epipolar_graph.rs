@@ -301,3 +301,36 @@ fn unknown_profile_lists_the_known_ones_at_the_profiles_field() {
         "{e}"
     );
 }
+
+/// Requested and allocated bytes of `epipolar.ron` from its formulas, per resource class.
+fn formula(w: u64, h: u64, s: u64, n: u64, r: u64) -> (u64, u64) {
+    let textures = w * h * 8 // scattered
+        + w * h * 4 // camera_z
+        + 2 * s * 16 // slice end points, slice UV
+        + n * s * (8 + 4 + 4 + 8 + 8) // coordinates, z, sources, two inscattering
+        + 2 * r * s * 4; // min/max pair
+    let march = 16 + 4 + n * s * 4;
+    let fixup = 16 + 4 + w * h * 4;
+    // Lists at offset 512 after the args and count; the fix-up phase reuses the march bytes.
+    let arena = 512 + (n * s * 4).max(w * h * 4);
+    (textures + march + fixup, textures + arena)
+}
+
+#[test]
+fn every_profile_meets_its_formula() {
+    let profiles = graph("profiles.ron");
+    let cases = [
+        ("high_quality", (1280, 720, 2048, 1024, 2048)),
+        ("balanced", (1280, 720, 1024, 1024, 1024)),
+        ("high_performance", (1280, 720, 1024, 512, 1024)),
+        ("gdc2013_high", (2560, 1600, 1024, 1024, 4096)),
+        ("lavapipe", (256, 144, 128, 128, 256)),
+    ];
+    for (profile, (w, h, s, n, r)) in cases {
+        let set = ParamSet::profile(&profiles, profile).expect("profile");
+        let plan = load_and_compile(&graph("epipolar.ron"), &set).expect("compiles");
+        let (requested, allocated) = formula(w, h, s, n, r);
+        assert_eq!(plan.memory.requested_bytes, requested, "{profile}");
+        assert_eq!(plan.memory.allocated_bytes, allocated, "{profile}");
+    }
+}
