@@ -246,8 +246,8 @@ fn stained_glass_within_the_pcf_bound() {
 
 /// The WGSL ray caster and the Rust one agree: every pixel's camera depth, turned back into a
 /// distance, against the CPU cast of the same pixel ray. Pixels whose centre ray grazes a
-/// silhouette may flip between hit and miss in f32; they are counted, not failed.
-fn camera_depth_matches_the_cpu_cast(scene_file: &str) -> (usize, f64) {
+/// silhouette may flip between hit and miss in f32: at most 12 of 2304; the rest agree to 1e-3.
+fn camera_depth_matches_the_cpu_cast(scene_file: &str) {
     let frame = render(scene_file);
     let vp = frame
         .scene
@@ -274,27 +274,21 @@ fn camera_depth_matches_the_cpu_cast(scene_file: &str) -> (usize, f64) {
         }
     }
     println!("{scene_file}: camera depth vs CPU cast: {flips} hit/miss flips, max relative distance error {worst:.3e}");
-    (flips, worst)
+    assert!(
+        flips <= 12,
+        "{scene_file}: {flips} of 2304 pixels flip between hit and miss"
+    );
+    assert!(worst < 1e-3, "{scene_file}: distance error {worst:e}");
 }
 
 #[test]
 fn colonnade_camera_depth_matches_the_cpu_cast() {
-    let (flips, worst) = camera_depth_matches_the_cpu_cast("spot_colonnade.ron");
-    assert!(
-        flips <= 12,
-        "{flips} of 2304 pixels flip between hit and miss"
-    );
-    assert!(worst < 1e-3, "distance error {worst:e}");
+    camera_depth_matches_the_cpu_cast("spot_colonnade.ron");
 }
 
 #[test]
 fn room_camera_depth_matches_the_cpu_cast() {
-    let (flips, worst) = camera_depth_matches_the_cpu_cast("point_room.ron");
-    assert!(
-        flips <= 12,
-        "{flips} of 2304 pixels flip between hit and miss"
-    );
-    assert!(worst < 1e-3, "distance error {worst:e}");
+    camera_depth_matches_the_cpu_cast("point_room.ron");
 }
 
 /// Every 4th shadow-map texel's depth against the CPU cast of the light ray through its centre:
