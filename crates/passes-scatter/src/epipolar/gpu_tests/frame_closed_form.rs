@@ -265,16 +265,33 @@ fn frame_error(frame: &[f32], want: impl Fn(u32, u32) -> DVec3) -> f64 {
 fn fully_lit_directional_frame_matches_the_closed_form() {
     let m = medium();
     let beta = m.extinction();
-    let closed_form = |x, y| {
-        let (v, length) = pixel_ray(x, y);
-        let cos = v.dot(-DIRECTION.normalize().as_dvec3());
-        p_sigma(&m, cos) * (DVec3::ONE - (-beta * length).exp()) / beta
-    };
     let lit = vec![1.0; (SHADOW * SHADOW) as usize];
-    for trees in [false, true] {
-        let err = frame_error(&render(trees, &lit), closed_form);
-        println!("fully lit, trees {trees}: largest error {err:.2e} of the peak");
-        assert!(err < 1e-2, "trees {trees}: error {err}");
+    // The sun behind the camera (the epipole is where the shafts converge, on screen) and
+    // in front of it, low on the screen (the epipole is the sun itself, with its glow).
+    let behind = DIRECTION.normalize();
+    let in_front = Vec3::new(-0.2, 0.1, 1.0).normalize();
+    for (what, direction) in [("behind", behind), ("in front", in_front)] {
+        let closed_form = |x, y| {
+            let (v, length) = pixel_ray(x, y);
+            let cos = v.dot(-direction.as_dvec3());
+            p_sigma(&m, cos) * (DVec3::ONE - (-beta * length).exp()) / beta
+        };
+        for use_trees in [false, true] {
+            let frame = render_with(&Setup {
+                use_trees,
+                initial_step: 16,
+                light: uniforms(direction).1,
+                shadow_depths: lit.clone(),
+                table: None,
+                glass: None,
+                thin_column: None,
+            });
+            let err = frame_error(&frame, closed_form);
+            println!(
+                "fully lit, sun {what}, trees {use_trees}: largest error {err:.2e} of the peak"
+            );
+            assert!(err < 1e-2, "sun {what}, trees {use_trees}: error {err}");
+        }
     }
 }
 
