@@ -80,23 +80,19 @@ impl Gpu {
             .clone()
             .or_else(|| std::env::var(ADAPTER_ENV).ok())
             .filter(|f| !f.trim().is_empty());
-        // GL is probed only when asked for or when nothing else exists: its EGL probing is
-        // slow and noisy on headless machines.
-        let wants_gl = filter
-            .as_deref()
-            .is_some_and(|f| f.trim().eq_ignore_ascii_case("gl"));
-        let mut adapters = if wants_gl {
-            Vec::new()
-        } else {
-            enumerate(Backends::PRIMARY)
+        // GL is probed only when nothing else matches: its EGL probing is slow and noisy on
+        // headless machines.
+        let primary = enumerate(Backends::PRIMARY);
+        let adapter = match choose(primary, filter.as_deref()) {
+            Ok(adapter) => adapter,
+            Err(_) => {
+                let all = enumerate(Backends::all());
+                if all.is_empty() {
+                    return Err(GpuError::NoAdapter);
+                }
+                choose(all, filter.as_deref())?
+            }
         };
-        if adapters.is_empty() {
-            adapters = enumerate(Backends::all());
-        }
-        if adapters.is_empty() {
-            return Err(GpuError::NoAdapter);
-        }
-        let adapter = choose(adapters, filter.as_deref())?;
         let info = adapter.get_info();
         let missing = request.features - adapter.features();
         if !missing.is_empty() {
