@@ -267,10 +267,21 @@ fn fully_lit_directional_frame_matches_the_closed_form() {
     let beta = m.extinction();
     let lit = vec![1.0; (SHADOW * SHADOW) as usize];
     // The sun behind the camera (the epipole is where the shafts converge, on screen) and
-    // in front of it, low on the screen (the epipole is the sun itself, with its glow).
+    // in front of it, on screen (the epipole is the sun itself, with its glow).
     let behind = DIRECTION.normalize();
     let in_front = Vec3::new(-0.2, 0.1, 1.0).normalize();
-    for (what, direction) in [("behind", behind), ("in front", in_front)] {
+    // Beside: the direction to the sun has no view-z component, clip w = 0, and the
+    // epipole is clamped 100 NDC units out along its direction.
+    let beside = Vec3::new(1.0, -0.3, 0.0).normalize();
+    // Beside, the slices are nearly parallel lines across the whole screen and the phase
+    // function bends along them between initial samples 16 pixels apart: the linear
+    // interpolation along slices costs 4.8e-2 there.
+    let cases = [
+        ("behind", behind, 1e-2),
+        ("in front", in_front, 1e-2),
+        ("beside", beside, 6e-2),
+    ];
+    for (what, direction, bound) in cases {
         let closed_form = |x, y| {
             let (v, length) = pixel_ray(x, y);
             let cos = v.dot(-direction.as_dvec3());
@@ -290,7 +301,7 @@ fn fully_lit_directional_frame_matches_the_closed_form() {
             println!(
                 "fully lit, sun {what}, trees {use_trees}: largest error {err:.2e} of the peak"
             );
-            assert!(err < 1e-2, "sun {what}, trees {use_trees}: error {err}");
+            assert!(err < bound, "sun {what}, trees {use_trees}: error {err}");
         }
     }
 }
