@@ -87,8 +87,8 @@ fn point_room_has_windows_in_its_front_wall() {
     assert!(t > 6.0, "{t}");
     let (i, t) = cast(DVec3::new(1.25, 2.0, 4.0)).expect("pier");
     assert_eq!(i, 5);
-    // The pier's inner face is at z = 3.9, 5.4 of the 5.5 m the ray travels along z.
-    let expected = DVec3::new(1.25, -0.5, 5.5).length() * 5.4 / 5.5;
+    // The pier's inner face is at z = 3.9, 7.4 of the 7.5 m the ray travels along z.
+    let expected = DVec3::new(1.25, -0.5, 7.5).length() * 7.4 / 7.5;
     assert!((t - expected).abs() < 1e-9, "{t} vs {expected}");
 }
 
