@@ -50,8 +50,8 @@ fn q(psi: f64) -> f64 {
 /// The row integrand exp(-beta h (tan theta + sec theta)) P_sigma(-sin theta) dtheta/dpsi at
 /// psi, where sin(theta) = (35 psi - 35 psi^3 + 21 psi^5 - 5 psi^7) / 16 (the 7th-degree
 /// smooth step): cells uniform in psi shrink as (1 -+ psi)^4 towards theta = +-pi/2, where
-/// x = h tan(theta) runs off to infinity, and everything is algebraic (GPU trigonometry is
-/// only accurate to about 1e-4 by the Vulkan rules, too coarse for this table):
+/// x = h tan(theta) runs off to infinity, and everything is algebraic (Vulkan only requires
+/// sin and cos to 2^-11 absolute, too coarse for this table):
 /// tan + sec = ((1 + psi) / (1 - psi))^2 sqrt(Q(-psi) / Q(psi)),
 /// dtheta/dpsi = 35 (1 - psi^2) / sqrt(Q(psi) Q(-psi)).
 fn row_integrand(medium: &Medium, beta: DVec3, h: f64, psi: f64) -> DVec3 {
