@@ -396,19 +396,32 @@ fn spot_light() -> LightUniform {
     }
 }
 
-#[test]
-fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
-    let m = medium();
-    let light = spot_light();
-    let apex = light.position.truncate().as_dvec3();
-    let axis = light.direction.truncate().as_dvec3();
-    let cos_half = light.direction.w as f64;
-    let table = PointLightTable::build(&m, light.params.w as f64, TABLE as usize);
-    let texels: Vec<f32> = table
+/// Apex, axis and cosine of the half-angle of a spot light block, in f64.
+fn spot_cone(light: &LightUniform) -> (DVec3, DVec3, f64) {
+    (
+        light.position.truncate().as_dvec3(),
+        light.direction.truncate().as_dvec3(),
+        light.direction.w as f64,
+    )
+}
+
+/// The CPU point-light table over the light's range and its RGBA texels.
+fn spot_table(m: &Medium, light: &LightUniform) -> (PointLightTable, Vec<f32>) {
+    let table = PointLightTable::build(m, light.params.w as f64, TABLE as usize);
+    let texels = table
         .texels
         .iter()
         .flat_map(|g| [g.x as f32, g.y as f32, g.z as f32, 1.0])
         .collect();
+    (table, texels)
+}
+
+#[test]
+fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
+    let m = medium();
+    let light = spot_light();
+    let (apex, axis, cos_half) = spot_cone(&light);
+    let (table, texels) = spot_table(&m, &light);
     let inside = |p: DVec3| {
         let w = p - apex;
         w.dot(axis) >= w.length() * cos_half
@@ -490,16 +503,9 @@ fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
 fn shadowed_spot_frame_matches_quadrature_with_and_without_trees() {
     let m = medium();
     let light = spot_light();
-    let apex = light.position.truncate().as_dvec3();
-    let axis = light.direction.truncate().as_dvec3();
-    let cos_half = light.direction.w as f64;
+    let (apex, axis, cos_half) = spot_cone(&light);
     let light_vp = light.view_proj.as_dmat4();
-    let table = PointLightTable::build(&m, light.params.w as f64, TABLE as usize);
-    let texels: Vec<f32> = table
-        .texels
-        .iter()
-        .flat_map(|g| [g.x as f32, g.y as f32, g.z as f32, 1.0])
-        .collect();
+    let (_, texels) = spot_table(&m, &light);
     // An occluder across the middle of the map, 3 units below the apex: a dark column.
     let occluder_depth = {
         let c = light_vp * (apex + axis * 3.0).extend(1.0);
