@@ -42,7 +42,10 @@ fn camera_pass() {
 fn point_light_table_pass() {
     assert_eq!(
         entry_points("point_light_table.wgsl"),
-        vec![("point_light_table_main".to_owned(), naga::ShaderStage::Compute)]
+        vec![(
+            "point_light_table_main".to_owned(),
+            naga::ShaderStage::Compute
+        )]
     );
 }
 
@@ -50,10 +53,23 @@ fn point_light_table_pass() {
 fn brute_force_variants() {
     for (file, entry) in [
         ("brute_force/point.wgsl", "brute_force_point_main"),
-        ("brute_force/point_colored.wgsl", "brute_force_point_colored_main"),
-        ("brute_force/directional.wgsl", "brute_force_directional_main"),
-        ("brute_force/directional_colored.wgsl", "brute_force_directional_colored_main"),
+        (
+            "brute_force/point_colored.wgsl",
+            "brute_force_point_colored_main",
+        ),
+        (
+            "brute_force/directional.wgsl",
+            "brute_force_directional_main",
+        ),
+        (
+            "brute_force/directional_colored.wgsl",
+            "brute_force_directional_colored_main",
+        ),
     ] {
-        assert_eq!(entry_points(file), vec![(entry.to_owned(), naga::ShaderStage::Compute)], "{file}");
+        assert_eq!(
+            entry_points(file),
+            vec![(entry.to_owned(), naga::ShaderStage::Compute)],
+            "{file}"
+        );
     }
 }
