@@ -6,6 +6,7 @@
 //! load/store, aliasing and a memory report. Every error is a [`GraphError`] at
 //! `file:line:column`.
 
+pub mod accounting;
 pub mod alias;
 mod compile;
 pub mod desc;

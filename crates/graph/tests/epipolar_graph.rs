@@ -194,6 +194,7 @@ fn every_profile_compiles_every_graph() {
         "high_quality",
         "balanced",
         "high_performance",
+        "low",
         "gdc2013_high",
         "lavapipe",
     ] {
@@ -287,7 +288,7 @@ fn unknown_profile_lists_the_known_ones_at_the_profiles_field() {
     );
     assert_eq!(
         e.list()[0].message,
-        "no profile `ultra` (expected one of: balanced, gdc2013_high, high_performance, high_quality, lavapipe)"
+        "no profile `ultra` (expected one of: balanced, gdc2013_high, high_performance, high_quality, lavapipe, low)"
     );
     // A profile value for a parameter the graph lacks is skipped; an override is not.
     let set = ParamSet::profile(&path, "balanced").expect("profile");
@@ -320,9 +321,10 @@ fn formula(w: u64, h: u64, s: u64, n: u64, r: u64) -> (u64, u64) {
 fn every_profile_meets_its_formula() {
     let profiles = graph("profiles.ron");
     let cases = [
-        ("high_quality", (1280, 720, 2048, 1024, 2048)),
-        ("balanced", (1280, 720, 1024, 1024, 1024)),
-        ("high_performance", (1280, 720, 1024, 512, 1024)),
+        ("high_quality", (1280, 720, 1024, 1024, 4096)),
+        ("balanced", (1280, 720, 1024, 512, 2048)),
+        ("high_performance", (1280, 720, 512, 512, 1024)),
+        ("low", (1280, 720, 128, 128, 1024)),
         ("gdc2013_high", (2560, 1600, 1024, 1024, 4096)),
         ("lavapipe", (256, 144, 128, 128, 256)),
     ];

@@ -1,0 +1,84 @@
+//! Technique memory as the GDC 2013 slides count it: the technique's own data, without the
+//! frame's back buffer, depth buffer, shadow map and camera-space z.
+
+use crate::plan::{Placement, Plan, Resource, ResourceId};
+use std::collections::BTreeSet;
+
+/// Which resources of a plan count as technique memory.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Accounting {
+    /// Local names (after the last `/`) of the frame's own resources, left out.
+    pub scene: Vec<String>,
+}
+
+/// The technique's share of a plan's memory.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TechniqueMemory {
+    /// Every counted live resource with its exact bytes, in plan order.
+    pub resources: Vec<(ResourceId, u64)>,
+    /// Sum of the counted resources, each on its own.
+    pub requested_bytes: u64,
+    /// What holds them with aliasing: each texture slot with a counted resident once, the
+    /// arena bytes counted buffers cover (whole aligned blocks), imports at their size.
+    pub allocated_bytes: u64,
+}
+
+impl Accounting {
+    /// The slides' rule: the back buffer (here also the radiance the technique reads and the
+    /// `scattered` output it writes in place of adding to the back buffer), the depth buffer,
+    /// the shadow map, the light-colour texture (scene data like the shadow map) and
+    /// camera-space z (counted with the scene's buffers) are left out. The point-light table,
+    /// the epipolar textures, the min/max trees and the fix-up list (the screen stencil)
+    /// count, whether the graph allocates or imports them.
+    pub fn slides() -> Self {
+        let scene = [
+            "back_buffer",
+            "camera_depth",
+            "shadow_map",
+            "scene_radiance",
+            "light_color",
+            "camera_z",
+            "scattered",
+            "scattered_epipolar",
+            "scattered_brute",
+        ];
+        Accounting {
+            scene: scene.iter().map(|s| (*s).to_owned()).collect(),
+        }
+    }
+
+    /// Whether `resource` is live and technique data under this rule.
+    pub fn counts(&self, resource: &Resource) -> bool {
+        let local = resource.name.rsplit('/').next().unwrap_or(&resource.name);
+        resource.lifetime.is_some() && !self.scene.iter().any(|s| s == local)
+    }
+
+    /// The counted resources of `plan` and their bytes with and without aliasing.
+    pub fn technique(&self, plan: &Plan) -> TechniqueMemory {
+        let counted: Vec<&Resource> = plan.resources.iter().filter(|r| self.counts(r)).collect();
+        let mut slots = BTreeSet::new();
+        let mut arena_blocks = BTreeSet::new();
+        let mut imported = 0;
+        let align = plan.arena.alignment.max(1);
+        for r in &counted {
+            match r.placement {
+                Placement::TextureSlot(slot) => {
+                    slots.insert(slot);
+                }
+                // Blocks of the alignment: buffers sharing bytes over time count them once.
+                Placement::Arena(offset) => {
+                    arena_blocks.extend(offset / align..(offset + r.bytes).div_ceil(align));
+                }
+                Placement::Imported => imported += r.bytes,
+                Placement::Unused => {}
+            }
+        }
+        let slot_bytes: u64 = slots.iter().map(|&s| plan.texture_slots[s].bytes).sum();
+        let arena_bytes = (arena_blocks.len() as u64 * align).min(plan.arena.size);
+        TechniqueMemory {
+            resources: counted.iter().map(|r| (r.id, r.bytes)).collect(),
+            requested_bytes: counted.iter().map(|r| r.bytes).sum(),
+            allocated_bytes: slot_bytes + arena_bytes + imported,
+        }
+    }
+}

@@ -1,0 +1,158 @@
+//! Technique memory per quality profile against the slides' budgets (88 MB at 2560 x 1600,
+//! 5.5 MB on a small GPU), in MiB as the slides' MB are, and against per-resource arithmetic.
+
+use epigraph_graph::accounting::Accounting;
+use epigraph_graph::plan::Plan;
+use epigraph_graph::{load_and_compile, ParamSet};
+use std::path::{Path, PathBuf};
+
+const MIB: f64 = (1u64 << 20) as f64;
+
+fn root(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+}
+
+fn compile(graph: &str, set: &ParamSet) -> Plan {
+    load_and_compile(&root(graph), set).unwrap_or_else(|e| panic!("{graph}:\n{e}"))
+}
+
+fn profile(name: &str) -> ParamSet {
+    ParamSet::profile(&root("../../graphs/profiles.ron"), name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn param(plan: &Plan, name: &str) -> u64 {
+    plan.params[name] as u64
+}
+
+fn bytes_of(plan: &Plan, name: &str) -> u64 {
+    plan.resources
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("no resource `{name}`"))
+        .bytes
+}
+
+#[test]
+fn gdc_sample_formats_reproduce_the_slides_88_mb() {
+    let plan = compile("tests/graphs/gdc2013_formats.ron", &ParamSet::default());
+    let (w, h, s, n, r) = (2560u64, 1600u64, 1024u64, 1024u64, 4096u64);
+    // D24S8 stencils count 4 bytes, RG16UINT sources 4, RG16F min/max 4, RGBA16F 8.
+    let per_sample = 8 + 4 + 4 + 4 + 8 + 8;
+    let slides_sum = per_sample * n * s + 2 * 4 * r * s + 512 * 512 * 16 + w * h * 4;
+    assert_eq!(slides_sum as f64 / MIB, 87.625);
+    // The slice end points and slice UV (S x 16 bytes each) are in the report too.
+    let report = plan.memory.requested_bytes;
+    assert_eq!(report, slides_sum + 2 * s * 16);
+    assert_eq!((report as f64 / MIB).round(), 88.0);
+    // Nothing here shares a descriptor and a free interval: aliasing saves nothing.
+    assert_eq!(plan.memory.allocated_bytes, report);
+    // The host's side: back buffer + depth 31.25 MiB, shadow map 64 MiB, camera z 15.625.
+    let host = bytes_of(&plan, "back_buffer") + bytes_of(&plan, "camera_depth");
+    assert_eq!(host as f64 / MIB, 31.25);
+    assert_eq!(bytes_of(&plan, "shadow_map") as f64 / MIB, 64.0);
+    // No pass here reads the depth buffer, so only back buffer, shadow map and z are bound.
+    let bound = bytes_of(&plan, "back_buffer") + (64 << 20) + w * h * 4;
+    assert_eq!(plan.memory.imported_bytes, bound);
+    // The accounting rule finds the same figure in this graph.
+    let technique = Accounting::slides().technique(&plan);
+    assert_eq!(technique.requested_bytes, report);
+}
+
+#[test]
+fn high_quality_at_2560x1600_fits_the_slides_88_mb() {
+    let set = profile("high_quality")
+        .with("screen.w", 2560.0)
+        .with("screen.h", 1600.0);
+    let plan = compile("../../graphs/epipolar.ron", &set);
+    assert_eq!(param(&plan, "shadow.size"), 4096);
+    let t = Accounting::slides().technique(&plan);
+    let mib = t.requested_bytes as f64 / MIB;
+    println!(
+        "high_quality 2560x1600: {mib:.3} MiB, {:.3} MiB aliased",
+        t.allocated_bytes as f64 / MIB
+    );
+    assert!(mib <= 88.0, "{mib} MiB");
+    assert!(t.allocated_bytes <= t.requested_bytes);
+}
+
+#[test]
+fn low_at_1280x720_fits_the_slides_mobile_5_5_mb() {
+    let set = profile("low")
+        .with("screen.w", 1280.0)
+        .with("screen.h", 720.0);
+    let plan = compile("../../graphs/epipolar.ron", &set);
+    assert_eq!(param(&plan, "shadow.size"), 1024);
+    let t = Accounting::slides().technique(&plan);
+    let mib = t.requested_bytes as f64 / MIB;
+    println!(
+        "low 1280x720: {mib:.3} MiB, {:.3} MiB aliased",
+        t.allocated_bytes as f64 / MIB
+    );
+    assert!(mib <= 5.5, "{mib} MiB");
+}
+
+/// The counted resources of `epipolar.ron` with their bytes from the formats, per name.
+fn expected_resources(plan: &Plan) -> Vec<(&'static str, u64)> {
+    let (w, h) = (param(plan, "screen.w"), param(plan, "screen.h"));
+    let (s, n) = (param(plan, "slices"), param(plan, "samples"));
+    let (r, t) = (param(plan, "minmax_res"), param(plan, "table.size"));
+    // rgba32float 16, rg32float 8, r32float 4, r32uint 4, rgba16float 8 bytes per texel.
+    vec![
+        ("point_light_table", t * t * 16),
+        ("slice_end_points", s * 16),
+        ("coordinates", n * s * 8),
+        ("epipolar_z", n * s * 4),
+        ("interpolation_source", n * s * 4),
+        ("slice_uv", s * 16),
+        ("min_max_tree_a", r * s * 4),
+        ("min_max_tree_b", r * s * 4),
+        ("initial_inscatter", n * s * 8),
+        ("interpolated_inscatter", n * s * 8),
+        ("march_args", 16),
+        ("march_count", 4),
+        ("march_list", n * s * 4),
+        ("fixup_args", 16),
+        ("fixup_count", 4),
+        ("fixup_list", w * h * 4),
+    ]
+}
+
+#[test]
+fn every_profile_equals_an_independent_byte_sum_with_and_without_aliasing() {
+    let profiles = [
+        "high_quality",
+        "balanced",
+        "high_performance",
+        "low",
+        "gdc2013_high",
+        "lavapipe",
+    ];
+    let rule = Accounting::slides();
+    for name in profiles {
+        let plan = compile("../../graphs/epipolar.ron", &profile(name));
+        let t = rule.technique(&plan);
+        let got: Vec<(&str, u64)> = t
+            .resources
+            .iter()
+            .map(|(id, bytes)| (plan.resources[id.0 as usize].name.as_str(), *bytes))
+            .collect();
+        let mut want = expected_resources(&plan);
+        want.sort();
+        let mut got_sorted = got.clone();
+        got_sorted.sort();
+        assert_eq!(got_sorted, want, "{name}");
+        let requested: u64 = want.iter().map(|r| r.1).sum();
+        assert_eq!(t.requested_bytes, requested, "{name}");
+        // With aliasing: each counted texture in its own slot, the table imported, and the
+        // arena's args (0), count (256) and list (512) blocks shared by the march and fix-up
+        // phases: 512 + the larger list.
+        let size = |n: &str| want.iter().find(|r| r.0 == n).expect(n).1;
+        let textures: u64 = want
+            .iter()
+            .filter(|r| !r.0.starts_with("march_") && !r.0.starts_with("fixup_"))
+            .map(|r| r.1)
+            .sum();
+        let arena = 512 + size("march_list").max(size("fixup_list"));
+        assert_eq!(t.allocated_bytes, textures + arena, "{name}");
+    }
+}
