@@ -3,5 +3,6 @@
 pub mod describe;
 pub mod dot;
 pub mod graph_args;
+pub mod memory_table;
 pub mod plan;
 pub mod plan_json;

@@ -2,6 +2,7 @@
 
 use super::describe;
 use super::graph_args::GraphArgs;
+use super::memory_table::memory_table;
 use super::plan_json::plan_json;
 use clap::Args;
 use epigraph_graph::plan::Plan;
@@ -15,10 +16,19 @@ pub struct PlanArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Print only the technique-memory table: one row per profile (or --profile's), bytes
+    /// per counted resource, the total and what aliasing allocates.
+    #[arg(long, conflicts_with = "json")]
+    pub memory_table: bool,
 }
 
 /// Compiles and prints the plan; the error text lists every problem.
 pub fn run(args: &PlanArgs) -> Result<(), String> {
+    if args.memory_table {
+        let table = memory_table(&args.graph).map_err(|e| e.to_string())?;
+        print!("{table}");
+        return Ok(());
+    }
     let (_, plan) = args.graph.compile().map_err(|e| e.to_string())?;
     if args.json {
         let text = serde_json::to_string_pretty(&plan_json(&plan)).map_err(|e| e.to_string())?;

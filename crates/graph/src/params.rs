@@ -124,6 +124,12 @@ impl ParamSet {
         Ok(set)
     }
 
+    /// The profile names of a profile file, sorted.
+    pub fn profile_names(path: &Path) -> Result<Vec<String>, Errors> {
+        let (file, _) = load_ron::<ProfileFile>(path)?;
+        Ok(file.profiles.into_keys().collect())
+    }
+
     /// Adds a `name=value` override from the command line; the value is a constant
     /// expression (`1024`, `2*512`).
     pub fn parse_set(&mut self, arg: &str) -> Result<(), GraphError> {

@@ -1,0 +1,100 @@
+//! `epigraph plan --memory-table`: one row per profile with the technique's bytes.
+
+use std::process::{Command, Output};
+
+fn epigraph(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_epigraph"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs")
+}
+
+/// The cells of the row that starts with `profile`.
+fn row(stdout: &str, profile: &str) -> Vec<String> {
+    stdout
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some(profile))
+        .unwrap_or_else(|| panic!("no row `{profile}` in\n{stdout}"))
+        .split_whitespace()
+        .map(str::to_owned)
+        .collect()
+}
+
+#[test]
+fn one_row_per_profile_with_totals_and_aliasing() {
+    let out = epigraph(&["plan", "graphs/epipolar.ron", "--memory-table"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let profiles = [
+        "balanced",
+        "gdc2013_high",
+        "high_performance",
+        "high_quality",
+        "lavapipe",
+        "low",
+    ];
+    // A title, a header and one row per profile.
+    assert_eq!(stdout.lines().count(), 2 + profiles.len(), "{stdout}");
+    // gdc2013_high: 36 B per sample x 1024^2, the 32 MiB min/max pair, the 4 MiB table, the
+    // 2560 x 1600 x 4 fix-up list, 2 x 1024 x 16 per-slice bytes and 40 B of arguments.
+    let gdc = row(&stdout, "gdc2013_high");
+    let total = 36 * (1 << 20) + (32 << 20) + (4 << 20) + 2560 * 1600 * 4 + 2 * 1024 * 16 + 40;
+    assert_eq!(gdc[1], "2560x1600");
+    let n = gdc.len();
+    assert_eq!(gdc[n - 3], total.to_string());
+    // Aliased: the fix-up phase reuses the march list's arena bytes (4 MiB + 40 B of
+    // arguments become one 512-byte block pair).
+    let aliased = total - 4 * (1 << 20) - 40 + 512;
+    assert_eq!(gdc[n - 1], aliased.to_string());
+    // The header names the counted resources, and camera z is not among them.
+    let header = stdout.lines().nth(1).expect("header");
+    assert!(
+        header.contains("min_max_tree_a") && header.contains("fixup_list"),
+        "{header}"
+    );
+    assert!(
+        !header.contains("camera_z") && !header.contains("scattered"),
+        "{header}"
+    );
+}
+
+#[test]
+fn profile_and_size_select_one_row() {
+    let args = [
+        "plan",
+        "graphs/epipolar.ron",
+        "--profile",
+        "low",
+        "--size",
+        "1280x720",
+        "--memory-table",
+    ];
+    let out = epigraph(&args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(stdout.lines().count(), 3, "{stdout}");
+    let low = row(&stdout, "low");
+    let n = low.len();
+    assert_eq!(low[n - 4], "5.332", "{stdout}");
+    let bad = epigraph(&[
+        "plan",
+        "graphs/epipolar.ron",
+        "--profile",
+        "ultra",
+        "--memory-table",
+    ]);
+    assert_eq!(bad.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    assert!(stderr.contains("no profile `ultra`"), "{stderr}");
+}
