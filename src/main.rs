@@ -2,7 +2,7 @@
 
 mod cli;
 
-use clap::{CommandFactory, Parser, Subcommand};
+use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 /// epigraph: a data-oriented render graph on wgpu, with epipolar light scattering.
@@ -20,6 +20,21 @@ enum Command {
     Plan(cli::plan::PlanArgs),
     /// Compile a graph and write Graphviz DOT: passes, resources, physical slots.
     Dot(cli::dot::DotArgs),
+    /// Render a scene through the frame graph to a PNG (and linear EXRs) with a timing table.
+    Render(cli::render::RenderArgs),
+}
+
+/// `epigraph render` with no arguments.
+fn default_render() -> cli::render::RenderArgs {
+    let args = RenderCommand::parse_from(["render"]);
+    args.args
+}
+
+/// Parses `render`'s arguments alone, for the defaults.
+#[derive(Parser)]
+struct RenderCommand {
+    #[command(flatten)]
+    args: cli::render::RenderArgs,
 }
 
 fn main() -> ExitCode {
@@ -27,11 +42,9 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Plan(args)) => cli::plan::run(&args),
         Some(Command::Dot(args)) => cli::dot::run(&args),
-        None => {
-            // The default (rendering) is not wired yet: show what exists.
-            let _ = Cli::command().print_help();
-            return ExitCode::SUCCESS;
-        }
+        Some(Command::Render(args)) => cli::render::run(&args),
+        // No subcommand renders the default scene with every default.
+        None => cli::render::run(&default_render()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -3,6 +3,7 @@
 
 pub mod directional;
 pub mod epipolar;
+pub mod frame;
 pub mod phase;
 pub mod point;
 pub mod quadrature;

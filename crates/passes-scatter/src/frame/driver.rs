@@ -1,0 +1,235 @@
+//! Compiles a host graph for a scene and a variant, binds the scene on an executor, runs
+//! frames and reads the results back.
+
+use super::error::FrameError;
+use super::inscatter::inscatter;
+use super::variant::Variant;
+use crate::epipolar::plan_params::from_plan_params;
+use crate::scene_inputs::{bind_scene, scene_params};
+use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
+use epigraph_graph::{load_and_compile, ParamSet};
+use epigraph_resources::{Executor, FrameStats, Gpu, GpuRequest, Readback};
+use epigraph_scene::Scene;
+use std::path::{Path, PathBuf};
+
+/// The host graph every variant runs in, relative to the repository root.
+pub const DEFAULT_GRAPH: &str = "graphs/frame.ron";
+
+/// The screen when the parameters name none: the host graph's default.
+pub const DEFAULT_SCREEN: [u32; 2] = [1280, 720];
+
+/// The host graph's final image, tone-mapped.
+const BACK_BUFFER: &str = "back_buffer";
+
+/// What to render: graph, shader directory, variant and parameter overrides (profile, size,
+/// `--set`), which win over the scene's own parameters.
+#[derive(Debug, Clone)]
+pub struct FrameSpec {
+    /// Host graph file.
+    pub graph: PathBuf,
+    /// Directory the graph's shader paths are relative to.
+    pub shader_root: PathBuf,
+    /// The variant.
+    pub variant: &'static Variant,
+    /// Overrides on top of the scene's parameters.
+    pub params: ParamSet,
+}
+
+impl FrameSpec {
+    /// `graphs/frame.ron` and `shaders/` under `root`, no overrides.
+    pub fn new(root: &Path, variant: &'static Variant) -> FrameSpec {
+        FrameSpec {
+            graph: root.join(DEFAULT_GRAPH),
+            shader_root: root.join("shaders"),
+            variant,
+            params: ParamSet::default(),
+        }
+    }
+
+    /// The screen size the overrides ask for, else [`DEFAULT_SCREEN`].
+    pub fn screen(&self) -> [u32; 2] {
+        let get = |name, default| self.params.get(name).map_or(default, |v| v as u32);
+        [
+            get("screen.w", DEFAULT_SCREEN[0]),
+            get("screen.h", DEFAULT_SCREEN[1]),
+        ]
+    }
+
+    /// Scene parameters, then the overrides, then the variant's switches.
+    pub fn param_set(&self, scene: &Scene) -> ParamSet {
+        scene_params(scene, self.screen(), ParamSet::default())
+            .merged(&self.params)
+            .merged(&self.variant.overrides())
+    }
+
+    /// The compiled plan for `scene`.
+    pub fn compile(&self, scene: &Scene) -> Result<Plan, FrameError> {
+        Ok(load_and_compile(&self.graph, &self.param_set(scene))?)
+    }
+}
+
+/// Opens the preferred adapter with `features` (a plan's `features`).
+pub fn open_gpu(features: wgpu::Features) -> Result<Gpu, FrameError> {
+    Ok(Gpu::new(&GpuRequest {
+        features,
+        ..Default::default()
+    })?)
+}
+
+/// An executor with a scene bound, ready to run frames of one variant.
+pub struct FrameDriver {
+    executor: Executor,
+    scene: Scene,
+    screen: [u32; 2],
+    variant: &'static Variant,
+    graph: PathBuf,
+}
+
+impl FrameDriver {
+    /// Compiles `spec` for `scene`, builds the executor and binds the scene: uniforms,
+    /// primitives, the `epipolar` block when a pass reads it, and the back buffer.
+    pub fn new(gpu: &Gpu, scene: &Scene, spec: &FrameSpec) -> Result<FrameDriver, FrameError> {
+        let plan = spec.compile(scene)?;
+        let screen = [
+            param(&plan, "screen.w", spec)?,
+            param(&plan, "screen.h", spec)?,
+        ];
+        let mut executor = Executor::new(gpu, &plan, &spec.shader_root)?;
+        bind_scene(&mut executor, gpu, scene, screen)?;
+        if executor.uniform_size("epipolar").is_some() {
+            let (_, block) = from_plan_params(&plan.params, scene.max_distance())?;
+            executor.set_uniform("epipolar", &block)?;
+        }
+        if let Some(texture) = back_buffer(gpu, &plan) {
+            executor.import_texture(BACK_BUFFER, texture)?;
+        }
+        Ok(FrameDriver {
+            executor,
+            scene: scene.clone(),
+            screen,
+            variant: spec.variant,
+            graph: spec.graph.clone(),
+        })
+    }
+
+    /// The compiled plan.
+    pub fn plan(&self) -> &Plan {
+        self.executor.plan()
+    }
+
+    /// Width and height rendered.
+    pub fn screen(&self) -> [u32; 2] {
+        self.screen
+    }
+
+    /// The variant rendered.
+    pub fn variant(&self) -> &'static Variant {
+        self.variant
+    }
+
+    /// Bytes of every texture and buffer the executor allocated (imports excluded).
+    pub fn allocated_bytes(&self) -> u64 {
+        self.executor.allocated_bytes()
+    }
+
+    /// Runs one frame.
+    pub fn run_frame(&mut self) -> Result<FrameStats, FrameError> {
+        Ok(self.executor.run_frame()?)
+    }
+
+    /// Runs `count` frames, calling `after` with each frame's index, and returns their stats.
+    pub fn run_frames(
+        &mut self,
+        count: usize,
+        mut after: impl FnMut(usize),
+    ) -> Result<Vec<FrameStats>, FrameError> {
+        let mut stats = Vec::with_capacity(count);
+        for i in 0..count {
+            stats.push(self.run_frame()?);
+            after(i);
+        }
+        Ok(stats)
+    }
+
+    /// Reads a resource of the last frame; an error if a later resident of its texture
+    /// slot overwrote it.
+    pub fn read(&self, name: &str) -> Result<Readback, FrameError> {
+        let plan = self.plan();
+        let Some(resource) = plan.resources.iter().find(|r| r.name == name) else {
+            return Err(self.missing("resource", name));
+        };
+        if let Placement::TextureSlot(slot) = resource.placement {
+            let last = plan.texture_slots[slot].residents.last();
+            if let Some(&later) = last.filter(|&&id| id != resource.id) {
+                return Err(FrameError::Overwritten {
+                    name: name.to_owned(),
+                    by: plan.resources[later.0 as usize].name.clone(),
+                });
+            }
+        }
+        Ok(self.executor.read_f32(name)?)
+    }
+
+    /// The tone-mapped back buffer (linear 8-bit values in [0, 1]).
+    pub fn final_image(&self) -> Result<Readback, FrameError> {
+        self.read(BACK_BUFFER)
+    }
+
+    /// The linear radiance with inscattering added, before tone mapping.
+    pub fn radiance(&self) -> Result<Readback, FrameError> {
+        self.read(self.variant.scattered())
+    }
+
+    /// The inscattering alone: the radiance minus the attenuated surface radiance.
+    pub fn inscatter(&self) -> Result<Readback, FrameError> {
+        let scattered = self.radiance()?;
+        let surface = self.read("scene_radiance")?;
+        let depth = self.read("camera_depth")?;
+        Ok(inscatter(&self.scene, &scattered, &surface, &depth))
+    }
+
+    fn missing(&self, what: &'static str, name: &str) -> FrameError {
+        FrameError::MissingInGraph {
+            graph: self.graph.display().to_string(),
+            what,
+            name: name.to_owned(),
+        }
+    }
+}
+
+fn param(plan: &Plan, name: &str, spec: &FrameSpec) -> Result<u32, FrameError> {
+    plan.params
+        .get(name)
+        .map(|&v| v as u32)
+        .ok_or_else(|| FrameError::MissingInGraph {
+            graph: spec.graph.display().to_string(),
+            what: "parameter",
+            name: name.to_owned(),
+        })
+}
+
+/// A texture for the imported back buffer, readable after the frame; `None` when the plan
+/// imports none.
+fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
+    let resource = plan
+        .resources
+        .iter()
+        .find(|r| r.name == BACK_BUFFER && r.role == Role::Import)?;
+    let ResourceDesc::Texture(desc) = &resource.desc else {
+        return None;
+    };
+    Some(gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(BACK_BUFFER),
+        size: wgpu::Extent3d {
+            width: desc.size[0],
+            height: desc.size[1],
+            depth_or_array_layers: desc.size[2],
+        },
+        mip_level_count: desc.mip_level_count,
+        sample_count: 1,
+        dimension: desc.dimension,
+        format: desc.format,
+        usage: desc.usage | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    }))
+}

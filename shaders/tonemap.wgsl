@@ -1,0 +1,26 @@
+// Tone map: linear HDR radiance to the 8-bit back buffer (Reinhard per channel, exposure 1).
+// The back buffer stays linear; encoders (PNG) apply the sRGB curve on the way out. One entry
+// point per source, because bindings match resources by name.
+
+@group(0) @binding(0) var scattered_epipolar: texture_2d<f32>;
+@group(0) @binding(1) var scattered_brute: texture_2d<f32>;
+
+struct FullscreenIn {
+    @builtin(position) position: vec4<f32>,
+    @location(0) uv: vec2<f32>,
+}
+
+fn reinhard(hdr: vec3<f32>) -> vec4<f32> {
+    let x = max(hdr, vec3(0.0));
+    return vec4(x / (vec3(1.0) + x), 1.0);
+}
+
+@fragment
+fn tonemap_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(scattered_epipolar, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_brute_force_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(scattered_brute, vec2<i32>(in.position.xy), 0).rgb);
+}

@@ -1,0 +1,158 @@
+//! `epigraph render`: one scene through the frame graph to a PNG (and linear EXRs), with a
+//! per-pass timing and memory table.
+
+use super::frame_setup::{load_scene, param_set, timing_table};
+use clap::Args;
+use epigraph_passes_scatter::frame::timing::pass_medians;
+use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
+use epigraph_resources::gpu::describe;
+use epigraph_resources::{save_exr, save_png, Gpu, ToneMap};
+use epigraph_scene::Scene;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `epigraph render`; every one has a default, so no argument renders the
+/// spot-light colonnade.
+#[derive(Args, Debug, Clone)]
+pub struct RenderArgs {
+    /// Scene file (RON).
+    #[arg(long, default_value = "graphs/scenes/spot_colonnade.ron")]
+    pub scene: PathBuf,
+    /// Host graph file.
+    #[arg(long, default_value = "graphs/frame.ron")]
+    pub graph: PathBuf,
+    /// Directory the graph's shader paths are relative to.
+    #[arg(long, default_value = "shaders")]
+    pub shaders: PathBuf,
+    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored); default epipolar,
+    /// brute_force where it does not run.
+    #[arg(long)]
+    pub variant: Option<String>,
+    /// Profile whose parameter values to apply.
+    #[arg(long)]
+    pub profile: Option<String>,
+    /// Profile file.
+    #[arg(long, default_value = "graphs/profiles.ron")]
+    pub profiles: PathBuf,
+    /// Screen size WxH (default: the profile's, else 640x360).
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<String>,
+    /// Parameter override name=value (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Tone-mapped PNG of the back buffer.
+    #[arg(long, default_value = "out/render.png")]
+    pub out: PathBuf,
+    /// Linear float EXRs: FILE.exr the final radiance, FILE.inscatter.exr the inscattering.
+    #[arg(long, value_name = "FILE.exr")]
+    pub exr: Option<PathBuf>,
+    /// Frames to run (the images are the last one's; the table gives medians).
+    #[arg(long, default_value_t = 1)]
+    pub frames: usize,
+}
+
+/// Renders and writes the images; the error text is positioned where the input is at fault.
+pub fn run(args: &RenderArgs) -> Result<(), String> {
+    let scene = load_scene(&args.scene)?;
+    let params = param_set(
+        args.profile.as_deref(),
+        &args.profiles,
+        args.size.as_deref(),
+        &args.set,
+    )?;
+    let variant = match &args.variant {
+        Some(name) => Variant::by_name(name).map_err(|e| e.to_string())?,
+        None => Variant::by_name("epipolar").map_err(|e| e.to_string())?,
+    };
+    let spec = FrameSpec {
+        graph: args.graph.clone(),
+        shader_root: args.shaders.clone(),
+        variant,
+        params,
+    };
+    let plan = spec.compile(&scene).map_err(|e| e.to_string())?;
+    let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
+    let mut driver = match (FrameDriver::new(&gpu, &scene, &spec), &args.variant) {
+        (Ok(d), _) => d,
+        (Err(FrameError::Exec(e)), None) => fallback(&gpu, &scene, &spec, &e.to_string())?,
+        (Err(e), _) => return Err(e.to_string()),
+    };
+    let frames = args.frames.max(1);
+    let bar = progress(frames as u64);
+    let stats = driver
+        .run_frames(frames, |_| bar.inc(1))
+        .map_err(|e| e.to_string())?;
+    bar.finish_and_clear();
+    write_outputs(&driver, args)?;
+    let [w, h] = driver.screen();
+    println!(
+        "rendered {} with {} ({}x{}, {frames} frame{}) on {}",
+        args.scene.display(),
+        driver.variant().name,
+        w,
+        h,
+        if frames == 1 { "" } else { "s" },
+        describe(&gpu.info)
+    );
+    print!(
+        "{}",
+        timing_table(driver.plan(), &pass_medians(&stats), frames)
+    );
+    Ok(())
+}
+
+/// The default variant did not build: say why and render the reference instead.
+fn fallback(gpu: &Gpu, scene: &Scene, spec: &FrameSpec, why: &str) -> Result<FrameDriver, String> {
+    eprintln!("the epipolar variant does not run here ({why}); rendering brute_force");
+    let spec = FrameSpec {
+        variant: Variant::by_name("brute_force").map_err(|e| e.to_string())?,
+        ..spec.clone()
+    };
+    FrameDriver::new(gpu, scene, &spec).map_err(|e| e.to_string())
+}
+
+/// A bar on a terminal for more than one frame; hidden otherwise.
+fn progress(frames: u64) -> ProgressBar {
+    if frames < 2 {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(frames);
+    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} frames {elapsed}") {
+        bar.set_style(style);
+    }
+    bar
+}
+
+fn write_outputs(driver: &FrameDriver, args: &RenderArgs) -> Result<(), String> {
+    let image = driver.final_image().map_err(|e| e.to_string())?;
+    create_parent(&args.out)?;
+    save_png(&image, &args.out, ToneMap::Clamp { exposure: 1.0 }).map_err(|e| e.to_string())?;
+    println!("wrote {}", args.out.display());
+    if let Some(exr) = &args.exr {
+        create_parent(exr)?;
+        let radiance = driver.radiance().map_err(|e| e.to_string())?;
+        save_exr(&radiance, exr).map_err(|e| e.to_string())?;
+        let inscatter_path = inscatter_path(exr);
+        let inscatter = driver.inscatter().map_err(|e| e.to_string())?;
+        save_exr(&inscatter, &inscatter_path).map_err(|e| e.to_string())?;
+        println!("wrote {} and {}", exr.display(), inscatter_path.display());
+    }
+    Ok(())
+}
+
+/// `a/b.exr` -> `a/b.inscatter.exr`.
+pub fn inscatter_path(exr: &Path) -> PathBuf {
+    let stem = exr
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    exr.with_file_name(format!("{stem}.inscatter.exr"))
+}
+
+fn create_parent(path: &Path) -> Result<(), String> {
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() => std::fs::create_dir_all(dir)
+            .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display())),
+        _ => Ok(()),
+    }
+}
