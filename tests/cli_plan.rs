@@ -16,8 +16,8 @@ fn text(bytes: &[u8]) -> String {
 }
 
 #[test]
-fn no_subcommand_prints_help_and_succeeds() {
-    let out = epigraph(&[]);
+fn help_lists_the_subcommands_and_succeeds() {
+    let out = epigraph(&["--help"]);
     assert_eq!(out.status.code(), Some(0));
     let stdout = text(&out.stdout);
     assert!(stdout.contains("plan"), "{stdout}");
