@@ -10,6 +10,7 @@ pub mod coordinates;
 pub mod end_points;
 pub mod error;
 pub mod f16_bounds;
+pub mod interpolate;
 pub mod min_max_tree;
 pub mod plan_params;
 pub mod refine;

@@ -25,13 +25,27 @@ fn count(params: &BTreeMap<String, f64>, name: &'static str) -> Result<u32, Epip
     Ok(value as u32)
 }
 
-/// The sampling configuration and the uniform block. `refine_threshold` is a fraction of
-/// `scene_extent`; the bilateral threshold T is the same depth difference.
+/// Maximum tracing distance over scene extent (TECHNIQUE.md section 6): 10 for point and
+/// spot lights, 1.5 for a directional light.
+pub fn tracing_distance_over_extent(point_light: bool) -> f64 {
+    if point_light {
+        10.0
+    } else {
+        1.5
+    }
+}
+
+/// The sampling configuration and the uniform block. `refine_threshold` is a fraction of the
+/// scene extent, which is `max_distance` (the maximum tracing distance, the camera's far
+/// plane) over [`tracing_distance_over_extent`] for the plan's `point_light`; the bilateral
+/// threshold T is the same depth difference.
 pub fn from_plan_params(
     params: &BTreeMap<String, f64>,
-    scene_extent: f64,
+    max_distance: f64,
 ) -> Result<(EpipolarConfig, EpipolarParams), EpipolarError> {
-    let threshold = (get(params, "refine_threshold")? * scene_extent) as f32;
+    let point_light = get(params, "point_light")? != 0.0;
+    let extent = max_distance / tracing_distance_over_extent(point_light);
+    let threshold = (get(params, "refine_threshold")? * extent) as f32;
     let config = EpipolarConfig {
         width: count(params, "screen.w")?,
         height: count(params, "screen.h")?,
@@ -69,7 +83,8 @@ mod tests {
 
     #[test]
     fn the_graph_defaults_fill_the_block() {
-        let (config, block) = from_plan_params(&graph_params(), 50.0).unwrap();
+        // A point light 500 units deep: a 50-unit scene.
+        let (config, block) = from_plan_params(&graph_params(), 500.0).unwrap();
         assert_eq!(block.counts, [config.slices, config.samples, 16, 4]);
         assert_eq!((config.width, config.height), (1280, 720));
         // shadow.size 1024: R = 1024, max step 1024 / 32, fix-up steps min(1024 / 4, 256).
@@ -77,6 +92,15 @@ mod tests {
         // 0.02 of a 50-unit scene.
         assert_eq!(block.thresholds, [1.0, 1.0, FIXUP_MIN_WEIGHT, 0.0]);
         assert_eq!(block.ranges, [100.0, 0.0, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn a_directional_scene_extends_two_thirds_of_the_tracing_distance() {
+        let mut params = graph_params();
+        params.insert("point_light".into(), 0.0);
+        // 75 units traced: a 50-unit scene, threshold 1.
+        let (_, block) = from_plan_params(&params, 75.0).unwrap();
+        assert_eq!(block.thresholds[..2], [1.0, 1.0]);
     }
 
     #[test]
