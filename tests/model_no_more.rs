@@ -144,15 +144,15 @@ fn without_trees_no_tree_is_built_or_allocated() {
         &scene("spot_colonnade"),
         &ParamSet::default().with("use_trees", 0.0),
     );
+    // The plain march steps the same slice texels, so the slice UV stays.
+    assert!(live(&p).contains(&"scatter/slice_uv"));
     for pass in [
-        "scatter/slice_uv",
         "scatter/min_max_init",
         "scatter/min_max_levels",
     ] {
         assert!(culled_disabled(&p, pass), "{pass} is not culled");
     }
     for texture in [
-        "scatter/slice_uv",
         "scatter/min_max_tree_a",
         "scatter/min_max_tree_b",
     ] {

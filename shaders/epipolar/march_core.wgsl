@@ -1,7 +1,8 @@
 // The ray-march core shared by the ray_march_*.wgsl variants (ray marching samples and the
 // fix-up pass): the view ray of a sample, its part inside the light's frustum (and spot cone)
 // in shadow-map space with perspective-correct interpolation, PCF visibility, the plain march
-// (one shadow-map texel per step) and the min/max tree traversal.
+// (one shadow-map texel per step; epipolar samples step their slice's texels, the fix-up the
+// ray's own) and the min/max tree traversal over the same slice texels.
 //
 // Each including file defines the light-specific pieces, so that every entry point binds
 // only what its variant reads:
@@ -236,26 +237,77 @@ fn tree_node(level: u32, index: i32, slice: u32) -> vec2<f32> {
     return unpack2x16float(textureLoad(min_max_tree_b, vec2(offset + index, i32(slice)), 0).x);
 }
 
-// Walks the slice's samples k (origin + k * step in UV) that the segment covers: climbs to
-// coarser nodes when aligned, skips nodes the segment's end depths are wholly in front of
-// (lit) or behind (shadowed), descends otherwise, and takes one PCF sample at the finest.
-fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
+// The segment's span over the slice's shadow-map samples k (origin + k * step in UV):
+// k_a, k_b at its ends; `valid` false when the slice has no step or the span is empty.
+struct SliceSpan {
+    valid: bool,
+    origin: vec2<f32>,
+    dir: vec2<f32>,
+    k_a: f32,
+    k_b: f32,
+}
+
+fn slice_span(seg: LightSegment, slice: u32) -> SliceSpan {
     let suv = textureLoad(slice_uv, vec2(slice, 0u), 0);
-    let dir = suv.zw;
-    let dd = dot(dir, dir);
+    var span = SliceSpan(false, suv.xy, suv.zw, 0.0, 0.0);
+    let dd = dot(span.dir, span.dir);
     if dd == 0.0 {
+        return span;
+    }
+    span.k_a = dot(seg.uv_a - span.origin, span.dir) / dd;
+    span.k_b = dot(seg.uv_b - span.origin, span.dir) / dd;
+    span.valid = span.k_b > span.k_a;
+    return span;
+}
+
+// Light depth at slice sample k (linear in k along the segment).
+fn span_depth(seg: LightSegment, span: SliceSpan, k: f32) -> f32 {
+    return mix(seg.depth.x, seg.depth.y, (k - span.k_a) / (span.k_b - span.k_a));
+}
+
+// Integral to infinity at the end of the section of samples [k, k + count): sample k stands
+// for [k - 1/2, k + 1/2] (the midpoint rule), the last section ends at the segment's end.
+fn span_to_infinity(ray: ViewRay, seg: LightSegment, span: SliceSpan, k: i32, count: i32) -> vec3<f32> {
+    let end = min(f32(k + count) - 0.5, span.k_b);
+    return to_infinity(ray, distance_at(seg, (end - span.k_a) / (span.k_b - span.k_a)));
+}
+
+// PCF visibility (times the shaft colour) of slice sample k.
+fn span_visibility(seg: LightSegment, span: SliceSpan, k: i32) -> vec3<f32> {
+    let uv = span.origin + span.dir * f32(k);
+    return pcf(uv, span_depth(seg, span, f32(k))) * shaft_color(uv);
+}
+
+// Every shadow-map sample of the slice the segment covers, one PCF sample each: what the
+// tree walk computes without skipping (epipolar without trees).
+fn march_slice_texels(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
+    let span = slice_span(seg, slice);
+    if !span.valid {
         return march_plain(ray, seg, 2u * u32(light.radiance.w));
     }
-    let k_a = dot(seg.uv_a - suv.xy, dir) / dd;
-    let k_b = dot(seg.uv_b - suv.xy, dir) / dd;
-    if !(k_b > k_a) {
+    let last = i32(floor(span.k_b + 0.5));
+    var prev = to_infinity(ray, seg.s.x);
+    var sum = vec3(0.0);
+    for (var k = i32(floor(span.k_a + 0.5)); k <= last; k++) {
+        let cur = span_to_infinity(ray, seg, span, k, 1);
+        sum += (prev - cur) * span_visibility(seg, span, k);
+        prev = cur;
+    }
+    return sum;
+}
+
+// Walks the slice's samples the segment covers: climbs to coarser nodes when aligned, skips
+// nodes the segment's end depths are wholly in front of (lit) or behind (shadowed), descends
+// otherwise, and takes one PCF sample at the finest.
+fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
+    let span = slice_span(seg, slice);
+    if !span.valid {
         return march_plain(ray, seg, 2u * u32(light.radiance.w));
     }
     let r = i32(epipolar.tree.x);
     let levels = firstTrailingBit(max(epipolar.tree.y, 2u));
-    // Sample k stands for the section [k - 1/2, k + 1/2] (the midpoint rule).
-    let last = i32(floor(k_b + 0.5));
-    var k = i32(floor(k_a + 0.5));
+    let last = i32(floor(span.k_b + 0.5));
+    var k = i32(floor(span.k_a + 0.5));
     var level = 0u;
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
@@ -276,12 +328,12 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
         while level > 0u && (k + (1i << level) - 1 > last || k + (1i << level) > r) {
             level--;
         }
-        let span = 1i << level;
+        let count = 1i << level;
         var v = vec3(0.0);
         if level > 0u {
             let node = tree_node(level, k >> level, slice);
-            let d0 = mix(seg.depth.x, seg.depth.y, (f32(k) - k_a) / (k_b - k_a));
-            let d1 = mix(seg.depth.x, seg.depth.y, (f32(k + span - 1) - k_a) / (k_b - k_a));
+            let d0 = span_depth(seg, span, f32(k));
+            let d1 = span_depth(seg, span, f32(k + count - 1));
             if SKIP_LIT && max(d0, d1) <= node.x {
                 v = vec3(1.0);
             } else if min(d0, d1) > node.y {
@@ -292,15 +344,12 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
                 continue;
             }
         } else {
-            let uv = suv.xy + dir * f32(k);
-            let d = mix(seg.depth.x, seg.depth.y, (f32(k) - k_a) / (k_b - k_a));
-            v = pcf(uv, d) * shaft_color(uv);
+            v = span_visibility(seg, span, k);
         }
-        let end = min(f32(k + span) - 0.5, k_b);
-        let cur = to_infinity(ray, distance_at(seg, (end - k_a) / (k_b - k_a)));
+        let cur = span_to_infinity(ray, seg, span, k, count);
         sum += (prev - cur) * v;
         prev = cur;
-        k += span;
+        k += count;
     }
     return sum;
 }
@@ -333,7 +382,7 @@ fn ray_march_plain(id: u32) {
     let e = epipolar_sample(march_list[id]);
     var sum = outside_part(e.ray, e.seg);
     if e.seg.valid {
-        sum += march_plain(e.ray, e.seg, 2u * u32(light.radiance.w));
+        sum += march_slice_texels(e.ray, e.seg, e.texel.y);
     }
     store_sample(e, sum);
 }

@@ -121,14 +121,15 @@ fn directional_scene_has_no_point_light_table_and_no_light_colour() {
 fn trees_off_removes_their_passes_and_textures() {
     let plan = load_and_compile(&graph("epipolar.ron"), &small().with("use_trees", 0.0))
         .expect("compiles");
-    for name in ["slice_uv", "min_max_tree_a", "min_max_tree_b"] {
+    // The plain march steps the slice's texels too, so only the trees go.
+    for name in ["min_max_tree_a", "min_max_tree_b"] {
         let r = plan.resources.iter().find(|r| r.name == name).expect(name);
         assert_eq!(r.placement, Placement::Unused, "{name}");
     }
     let with = load_and_compile(&graph("epipolar.ron"), &small()).expect("compiles");
     assert_eq!(
         with.memory.requested_bytes - plan.memory.requested_bytes,
-        128 * 16 + 2 * 256 * 128 * 4
+        2 * 256 * 128 * 4
     );
 }
 
