@@ -9,4 +9,5 @@ pub mod point;
 pub mod quadrature;
 pub mod reference;
 pub mod scene_inputs;
+pub mod stability;
 pub mod table;

@@ -1,0 +1,444 @@
+//! The failure cases of TECHNIQUE.md section 7 as sweeps: a shipped scene and a pure function
+//! from a sweep position t in [0, 1] (plus a small motion for the temporal figure) to the
+//! scene moved there.
+
+use epigraph_scene::light::LightKind;
+use epigraph_scene::medium::Phase;
+use epigraph_scene::Scene;
+use glam::{DQuat, DVec3};
+
+/// How a case moves its scene over the sweep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sweep {
+    /// The light's screen position crosses the right border: NDC x from `from` to `to` at a
+    /// fixed depth `distance` in front of the camera.
+    LightAcrossBorder {
+        /// NDC x at t = 0.
+        from: f64,
+        /// NDC x at t = 1.
+        to: f64,
+        /// Distance along the view axis.
+        distance: f64,
+    },
+    /// The light moves along the view axis from `from` in front of the camera to `to`
+    /// (negative: behind), `height` above the axis, crossing the camera's w = 0 plane.
+    LightAlongViewAxis {
+        /// Signed distance along the view direction at t = 0.
+        from: f64,
+        /// Signed distance at t = 1.
+        to: f64,
+        /// Offset along the camera's up vector.
+        height: f64,
+    },
+    /// The direction towards a directional light turns from the view direction over the
+    /// camera's up vector, `from` to `to` degrees: at 90 the sun lies on the camera's w = 0
+    /// plane, beyond it behind the camera.
+    SunOverTheCamera {
+        /// Angle from the view direction at t = 0, degrees.
+        from: f64,
+        /// Angle at t = 1, degrees.
+        to: f64,
+    },
+    /// The camera turns about the spot light's apex so the angle between the cone axis and
+    /// the apex-to-camera direction goes from `from` to `to` times the cone half-angle.
+    CameraAcrossCone {
+        /// Angle at t = 0 over the half-angle.
+        from: f64,
+        /// Angle at t = 1 over the half-angle.
+        to: f64,
+    },
+    /// The camera moves through the spot light's projection plane (through the apex,
+    /// normal to the axis), `offset` beside the apex: signed distance from `from` to `to`.
+    CameraThroughLightPlane {
+        /// Signed distance to the plane at t = 0 (positive: in front of the light).
+        from: f64,
+        /// Signed distance at t = 1.
+        to: f64,
+        /// Distance from the apex within the plane.
+        offset: f64,
+    },
+    /// The camera looks straight at a positional light from a distance going from `from` to
+    /// `to` (geometrically), along the scene's original viewing direction.
+    TowardsTheLight {
+        /// Distance at t = 0.
+        from: f64,
+        /// Distance at t = 1.
+        to: f64,
+    },
+    /// Every scattering coefficient scaled by a factor from `from` to `to` (geometrically).
+    Density {
+        /// Factor at t = 0.
+        from: f64,
+        /// Factor at t = 1.
+        to: f64,
+    },
+    /// Henyey-Greenstein Mie phase with g from `from` to `to`.
+    Anisotropy {
+        /// g at t = 0.
+        from: f64,
+        /// g at t = 1.
+        to: f64,
+    },
+}
+
+/// One failure case: which item of TECHNIQUE.md section 7, from which scene, how it moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Case {
+    /// Name in the report.
+    pub name: &'static str,
+    /// Item of TECHNIQUE.md section 7 it exercises.
+    pub item: u32,
+    /// Scene file stem in `graphs/scenes/`.
+    pub scene: &'static str,
+    /// The sweep.
+    pub sweep: Sweep,
+}
+
+/// Sweep-parameter step of the small motion the temporal figure compares across.
+pub const MOTION: f64 = 0.02;
+
+/// Every case, in report order.
+pub const CASES: &[Case] = &[
+    Case {
+        name: "light_across_screen_border",
+        item: 1,
+        scene: "point_room",
+        sweep: Sweep::LightAcrossBorder {
+            from: 0.9,
+            to: 1.1,
+            distance: 6.0,
+        },
+    },
+    Case {
+        name: "sun_through_camera_w0_plane",
+        item: 2,
+        scene: "sun_occluders",
+        sweep: Sweep::SunOverTheCamera {
+            from: 70.0,
+            to: 110.0,
+        },
+    },
+    Case {
+        name: "light_behind_camera",
+        item: 3,
+        scene: "unshadowed_point",
+        sweep: Sweep::LightAlongViewAxis {
+            from: 3.0,
+            to: -3.0,
+            height: 0.5,
+        },
+    },
+    Case {
+        name: "camera_across_spot_cone",
+        item: 4,
+        scene: "spot_colonnade",
+        sweep: Sweep::CameraAcrossCone { from: 0.6, to: 1.4 },
+    },
+    Case {
+        name: "camera_through_light_plane",
+        item: 4,
+        scene: "spot_colonnade",
+        sweep: Sweep::CameraThroughLightPlane {
+            from: 1.0,
+            to: -1.0,
+            offset: 8.0,
+        },
+    },
+    Case {
+        name: "looking_at_the_light",
+        item: 5,
+        scene: "unshadowed_point",
+        sweep: Sweep::TowardsTheLight { from: 8.0, to: 0.4 },
+    },
+    Case {
+        name: "extreme_density",
+        item: 10,
+        scene: "spot_colonnade",
+        sweep: Sweep::Density {
+            from: 1e-3,
+            to: 30.0,
+        },
+    },
+    Case {
+        name: "extreme_anisotropy",
+        item: 10,
+        scene: "spot_colonnade",
+        sweep: Sweep::Anisotropy {
+            from: -0.9,
+            to: 0.95,
+        },
+    },
+];
+
+/// `count` sweep positions spread evenly over [0, 1 - MOTION], so each has its moved frame
+/// inside the sweep.
+pub fn positions(count: usize) -> Vec<f64> {
+    match count {
+        0 => Vec::new(),
+        1 => vec![0.5],
+        _ => (0..count)
+            .map(|i| i as f64 / (count - 1) as f64 * (1.0 - MOTION))
+            .collect(),
+    }
+}
+
+fn lerp(a: f64, b: f64, t: f64) -> f64 {
+    a + (b - a) * t
+}
+
+fn geometric(a: f64, b: f64, t: f64) -> f64 {
+    a * (b / a).powf(t)
+}
+
+/// The camera's right and up unit vectors.
+fn camera_basis(scene: &Scene) -> (DVec3, DVec3) {
+    let f = scene.camera.forward();
+    let right = f.cross(scene.camera.up).normalize();
+    (right, right.cross(f))
+}
+
+/// Moves a positional light (and its shadow target, rigidly) to `to`.
+fn move_light(scene: &mut Scene, to: DVec3) {
+    match &mut scene.light.kind {
+        LightKind::Point {
+            position, target, ..
+        }
+        | LightKind::Spot {
+            position, target, ..
+        } => {
+            *target += to - *position;
+            *position = to;
+        }
+        LightKind::Directional { .. } => {}
+    }
+}
+
+/// Moves the camera to `to`, keeping what it looks at and choosing an up vector that is not
+/// parallel to the view.
+fn move_camera(scene: &mut Scene, to: DVec3, target: DVec3) {
+    scene.camera.position = to;
+    scene.camera.target = target;
+    let forward = (target - to).normalize();
+    scene.camera.up = if forward.dot(DVec3::Y).abs() > 0.99 {
+        DVec3::Z
+    } else {
+        DVec3::Y
+    };
+}
+
+impl Case {
+    /// `base` moved to sweep position `t` (any real; the sweep spans [0, 1]) for a screen of
+    /// aspect `aspect` (width over height).
+    pub fn scene_at(&self, base: &Scene, t: f64, aspect: f64) -> Scene {
+        let mut s = base.clone();
+        let cam = base.camera;
+        match self.sweep {
+            Sweep::LightAcrossBorder { from, to, distance } => {
+                let (right, _) = camera_basis(base);
+                let x = lerp(from, to, t) * (cam.fov_y * 0.5).tan() * aspect * distance;
+                move_light(&mut s, cam.position + cam.forward() * distance + right * x);
+            }
+            Sweep::LightAlongViewAxis { from, to, height } => {
+                let (_, up) = camera_basis(base);
+                let along = cam.forward() * lerp(from, to, t);
+                move_light(&mut s, cam.position + along + up * height);
+            }
+            Sweep::SunOverTheCamera { from, to } => {
+                if let LightKind::Directional { direction, .. } = &mut s.light.kind {
+                    let (right, _) = camera_basis(base);
+                    let angle = lerp(from, to, t).to_radians();
+                    *direction = -(DQuat::from_axis_angle(right, angle) * cam.forward());
+                }
+            }
+            Sweep::CameraAcrossCone { from, to } => {
+                if let LightKind::Spot {
+                    position,
+                    cone_half_angle,
+                    ..
+                } = base.light.kind
+                {
+                    let axis = base.light.kind.axis();
+                    let offset = cam.position - position;
+                    // Turn in the plane of the axis and the camera, so the camera keeps its side.
+                    let normal = axis.cross(offset).try_normalize().unwrap_or(DVec3::X);
+                    let angle = lerp(from, to, t) * cone_half_angle;
+                    let dir = DQuat::from_axis_angle(normal, angle) * axis;
+                    let distance = offset.length();
+                    move_camera(&mut s, position + dir * distance, cam.target);
+                }
+            }
+            Sweep::CameraThroughLightPlane { from, to, offset } => {
+                if let Some(apex) = base.light.kind.position() {
+                    let axis = base.light.kind.axis();
+                    let side = axis.cross(DVec3::Y).normalize();
+                    let eye = apex + side * offset + axis * lerp(from, to, t);
+                    move_camera(&mut s, eye, cam.target);
+                }
+            }
+            Sweep::TowardsTheLight { from, to } => {
+                if let Some(light) = base.light.kind.position() {
+                    let distance = geometric(from, to, t);
+                    move_camera(&mut s, light - cam.forward() * distance, light);
+                }
+            }
+            Sweep::Density { from, to } => {
+                let k = geometric(from, to, t);
+                s.medium.rayleigh = base.medium.rayleigh * k;
+                s.medium.mie = base.medium.mie * k;
+                s.medium.mie_absorption = base.medium.mie_absorption * k;
+            }
+            Sweep::Anisotropy { from, to } => {
+                s.medium.mie_phase = Phase::HenyeyGreenstein(lerp(from, to, t));
+            }
+        }
+        refresh_shadow_range(&mut s);
+        s
+    }
+}
+
+/// A perspective light's shadow depth range after a move, by the loader's rule: far reaches
+/// the farthest point the camera sees, near = far / 4096 for depth32float precision.
+fn refresh_shadow_range(scene: &mut Scene) {
+    if let Some(position) = scene.light.kind.position() {
+        let far = (position - scene.camera.position).length() + scene.camera.far;
+        scene.light.near = far / 4096.0;
+        scene.light.far = far;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    const ASPECT: f64 = 16.0 / 9.0;
+
+    fn case(name: &str) -> (Case, Scene) {
+        let case = *CASES.iter().find(|c| c.name == name).expect(name);
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../graphs/scenes")
+            .join(format!("{}.ron", case.scene));
+        (
+            case,
+            epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}")),
+        )
+    }
+
+    fn light(s: &Scene) -> DVec3 {
+        s.light.kind.position().expect("positional light")
+    }
+
+    fn close(a: f64, b: f64) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+
+    #[test]
+    fn positions_leave_room_for_the_motion() {
+        assert_eq!(positions(3), vec![0.0, 0.49, 0.98]);
+        assert_eq!(positions(1), vec![0.5]);
+    }
+
+    #[test]
+    fn light_crosses_the_right_border_at_the_middle() {
+        let (c, base) = case("light_across_screen_border");
+        for (t, x) in [(0.0, 0.9), (0.5, 1.0), (1.0, 1.1)] {
+            let s = c.scene_at(&base, t, ASPECT);
+            let clip = s.camera.view_projection(ASPECT) * light(&s).extend(1.0);
+            close(clip.x / clip.w, x);
+            close(
+                clip.y / clip.w,
+                base.camera
+                    .view_projection(ASPECT)
+                    .project_point3(light(&s))
+                    .y,
+            );
+        }
+    }
+
+    #[test]
+    fn sun_and_point_light_pass_from_in_front_to_behind_the_camera() {
+        // Clip w of the light: positive in front of the camera, zero on its w = 0 plane.
+        let (c, base) = case("light_behind_camera");
+        let w = |t: f64| {
+            let s = c.scene_at(&base, t, ASPECT);
+            (s.camera.view_projection(ASPECT) * light(&s).extend(1.0)).w
+        };
+        close(w(0.0), 3.0);
+        close(w(0.5), 0.0);
+        close(w(1.0), -3.0);
+        let (c, base) = case("sun_through_camera_w0_plane");
+        let w = |t: f64| {
+            let s = c.scene_at(&base, t, ASPECT);
+            let towards = -s.light.kind.axis();
+            (s.camera.view_projection(ASPECT) * towards.extend(0.0)).w
+        };
+        close(w(0.5), 0.0);
+        assert!(w(0.0) > 0.1 && w(1.0) < -0.1, "{} {}", w(0.0), w(1.0));
+        // Over the camera: the sun stays above the horizon.
+        assert!(c.scene_at(&base, 1.0, ASPECT).light.kind.axis().y < -0.5);
+    }
+
+    #[test]
+    fn camera_crosses_the_spot_cone_and_its_apex_plane() {
+        let (c, base) = case("camera_across_spot_cone");
+        let LightKind::Spot {
+            cone_half_angle, ..
+        } = base.light.kind
+        else {
+            panic!("spot")
+        };
+        for (t, k) in [(0.0, 0.6), (0.5, 1.0), (1.0, 1.4)] {
+            let s = c.scene_at(&base, t, ASPECT);
+            let to_camera = (s.camera.position - light(&s)).normalize();
+            close(
+                to_camera.dot(s.light.kind.axis()).acos(),
+                k * cone_half_angle,
+            );
+            assert!(
+                s.camera.position.y > 0.5,
+                "above the ground: {}",
+                s.camera.position
+            );
+        }
+        let (c, base) = case("camera_through_light_plane");
+        for (t, d) in [(0.0, 1.0), (0.5, 0.0), (1.0, -1.0)] {
+            let s = c.scene_at(&base, t, ASPECT);
+            close((s.camera.position - light(&s)).dot(s.light.kind.axis()), d);
+        }
+    }
+
+    #[test]
+    fn camera_approaches_the_light_looking_straight_at_it() {
+        let (c, base) = case("looking_at_the_light");
+        for (t, d) in [(0.0, 8.0), (1.0, 0.4)] {
+            let s = c.scene_at(&base, t, ASPECT);
+            close((light(&s) - s.camera.position).length(), d);
+            close(
+                s.camera
+                    .forward()
+                    .dot((light(&s) - s.camera.position).normalize()),
+                1.0,
+            );
+            // The shadow range still reaches the camera's far plane.
+            close(s.light.far, d + s.camera.far);
+        }
+    }
+
+    #[test]
+    fn medium_sweeps_scale_density_and_set_anisotropy() {
+        let (c, base) = case("extreme_density");
+        let ext = base.medium.extinction();
+        for (t, k) in [(0.0, 1e-3), (1.0, 30.0)] {
+            let e = c.scene_at(&base, t, ASPECT).medium.extinction();
+            assert!(
+                (e - ext * k).length() < 1e-12 * k.max(1.0),
+                "{e} vs {}",
+                ext * k
+            );
+        }
+        let (c, base) = case("extreme_anisotropy");
+        close(c.scene_at(&base, 0.0, ASPECT).medium.mie_phase.g(), -0.9);
+        close(c.scene_at(&base, 1.0, ASPECT).medium.mie_phase.g(), 0.95);
+        assert_eq!(c.scene_at(&base, 0.3, ASPECT).camera, base.camera);
+    }
+}

@@ -1,0 +1,141 @@
+//! Per-frame stability figures from readbacks: non-finite and unfilled pixels, the
+//! inscattering error against brute force, and the temporal ratio over a small motion.
+
+use epigraph_resources::Readback;
+
+/// Counts and error of one frame of the variant against the brute-force frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameFigures {
+    /// Pixels with a NaN or infinite channel in the variant's radiance.
+    pub non_finite: usize,
+    /// Pixels no pass wrote: alpha is not the 1 every writer stores (fresh textures hold 0).
+    pub unfilled: usize,
+    /// RMSE of the inscattering (RGB) over the brute force's brightest inscattering channel.
+    pub error: f64,
+}
+
+/// Pixels of a screen-sized readback.
+fn pixels(r: &Readback) -> usize {
+    r.width as usize * r.height as usize
+}
+
+/// RGB values of pixel `p`.
+fn rgb(r: &Readback, p: usize) -> &[f32] {
+    let c = r.channels as usize;
+    &r.data[p * c..p * c + 3]
+}
+
+/// The figures of a frame: `radiance` is the variant's scattered radiance (four channels),
+/// `inscatter` and `reference` the variant's and the brute force's inscattering.
+pub fn frame_figures(
+    radiance: &Readback,
+    inscatter: &Readback,
+    reference: &Readback,
+) -> FrameFigures {
+    let c = radiance.channels as usize;
+    let n = pixels(radiance);
+    let non_finite = (0..n)
+        .filter(|&p| {
+            radiance.data[p * c..(p + 1) * c]
+                .iter()
+                .any(|v| !v.is_finite())
+        })
+        .count();
+    let unfilled = (0..n)
+        .filter(|&p| c < 4 || (radiance.data[p * c + 3] - 1.0).abs() > 1e-3)
+        .count();
+    let mut sq = 0.0;
+    let mut peak: f64 = 0.0;
+    for p in 0..n.min(pixels(reference)) {
+        for (a, b) in rgb(inscatter, p).iter().zip(rgb(reference, p)) {
+            let d = f64::from(*a) - f64::from(*b);
+            sq += if d.is_finite() { d * d } else { f64::INFINITY };
+            peak = peak.max(f64::from(*b));
+        }
+    }
+    let rmse = (sq / (3 * n.max(1)) as f64).sqrt();
+    FrameFigures {
+        non_finite,
+        unfilled,
+        error: rmse / peak.max(f64::MIN_POSITIVE),
+    }
+}
+
+/// Mean absolute RGB difference between two frames.
+pub fn mean_change(a: &Readback, b: &Readback) -> f64 {
+    let n = pixels(a).min(pixels(b));
+    let sum: f64 = (0..n)
+        .flat_map(|p| rgb(a, p).iter().zip(rgb(b, p)))
+        .map(|(x, y)| (f64::from(*x) - f64::from(*y)).abs())
+        .sum();
+    sum / (3 * n.max(1)) as f64
+}
+
+/// Mean RGB value of a frame.
+fn mean(a: &Readback) -> f64 {
+    let n = pixels(a);
+    (0..n)
+        .flat_map(|p| rgb(a, p))
+        .map(|v| f64::from(*v))
+        .sum::<f64>()
+        / (3 * n.max(1)) as f64
+}
+
+/// The variant's frame-to-frame change over the brute force's between the same two scenes.
+/// Changes below a thousandth of the reference's mean count as that thousandth, so a still
+/// reference does not divide by zero.
+pub fn temporal_ratio(variant: [&Readback; 2], reference: [&Readback; 2]) -> f64 {
+    let floor = 1e-3 * mean(reference[0]).abs();
+    let v = mean_change(variant[0], variant[1]).max(floor);
+    let b = mean_change(reference[0], reference[1]).max(floor);
+    if v == 0.0 && b == 0.0 {
+        1.0
+    } else {
+        v / b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn image(values: &[[f32; 4]]) -> Readback {
+        Readback {
+            width: values.len() as u32,
+            height: 1,
+            layers: 1,
+            channels: 4,
+            data: values.iter().flatten().copied().collect(),
+        }
+    }
+
+    #[test]
+    fn counts_non_finite_and_unfilled_pixels() {
+        let radiance = image(&[[1.0, 1.0, 1.0, 1.0], [f32::NAN, 0.0, 0.0, 1.0], [0.0; 4]]);
+        let same = image(&[[0.5, 0.5, 0.5, 1.0]; 3]);
+        let f = frame_figures(&radiance, &same, &same);
+        assert_eq!((f.non_finite, f.unfilled, f.error), (1, 1, 0.0));
+    }
+
+    #[test]
+    fn error_is_rmse_over_the_reference_peak() {
+        // One of six channels off by 0.3 (rgb of two pixels): RMSE 0.3 / sqrt(6); peak 2.
+        let reference = image(&[[1.0, 2.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]]);
+        let variant = image(&[[1.0, 2.0, 0.0, 1.0], [0.3, 0.0, 0.0, 1.0]]);
+        let f = frame_figures(&variant, &variant, &reference);
+        let want = 0.3 / 6f64.sqrt() / 2.0;
+        assert!((f.error - want).abs() < 1e-7, "{} vs {want}", f.error);
+    }
+
+    #[test]
+    fn temporal_ratio_divides_the_changes() {
+        let a = image(&[[1.0, 1.0, 1.0, 1.0]; 2]);
+        let b = image(&[[1.2, 1.2, 1.2, 1.0]; 2]);
+        let c = image(&[[1.1, 1.1, 1.1, 1.0]; 2]);
+        // Variant changes by 0.2, reference by 0.1.
+        assert!((temporal_ratio([&a, &b], [&a, &c]) - 2.0).abs() < 1e-6);
+        // A still reference and a still variant: 1; a still reference alone: change / floor.
+        assert_eq!(temporal_ratio([&a, &a], [&a, &a]), 1.0);
+        assert!((temporal_ratio([&a, &c], [&a, &a]) - 0.1 / 1e-3).abs() < 1e-3);
+    }
+}

@@ -1,0 +1,16 @@
+//! The stability suite: every failure case of TECHNIQUE.md section 7 swept over a range
+//! (scene mutations in [`cases`]), each frame checked for NaN/Inf and unfilled pixels, its
+//! error against brute force and its frame-to-frame change against brute force's
+//! ([`figures`]), held to a profile's [`bounds`], reported per position ([`report`]); [`run`]
+//! drives the frames on a GPU.
+
+pub mod bounds;
+pub mod cases;
+pub mod figures;
+pub mod report;
+pub mod run;
+
+pub use bounds::Bounds;
+pub use cases::{Case, Sweep, CASES};
+pub use report::Row;
+pub use run::{run_case, CaseRun, Settings};

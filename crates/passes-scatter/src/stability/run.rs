@@ -1,0 +1,123 @@
+//! Runs a case's sweep on a GPU through the frame driver: at each position the variant and
+//! the brute force render the scene there and moved by [`MOTION`].
+
+use super::bounds::Bounds;
+use super::cases::{positions, Case, MOTION};
+use super::figures::{frame_figures, temporal_ratio};
+use super::report::Row;
+use crate::frame::{FrameDriver, FrameError, FrameSpec, Variant};
+use epigraph_graph::ParamSet;
+use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::Scene;
+use std::path::PathBuf;
+
+/// What to run: where the graphs live, which variant against brute force, the parameter
+/// overrides (profile and size), how many positions, and the bounds.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Repository root (`graphs/`, `shaders/`).
+    pub root: PathBuf,
+    /// The variant held against its brute-force reference.
+    pub variant: &'static Variant,
+    /// Overrides: the profile's values and the screen size.
+    pub params: ParamSet,
+    /// Width and height.
+    pub size: [u32; 2],
+    /// Sweep positions per case.
+    pub positions: usize,
+    /// The bounds every row is held to.
+    pub bounds: Bounds,
+}
+
+/// A case's rows and the radiance of its worst frame (variant, brute force).
+pub struct CaseRun {
+    /// One row per sweep position.
+    pub rows: Vec<Row>,
+    /// Radiance images at the position nearest to failing.
+    pub worst: Option<WorstFrame>,
+}
+
+/// The radiance of the worst frame of a case.
+pub struct WorstFrame {
+    /// Index of the sweep position.
+    pub position: usize,
+    /// The variant's radiance.
+    pub variant: Readback,
+    /// The brute force's radiance.
+    pub reference: Readback,
+}
+
+/// Radiance and inscattering of one frame.
+struct Frame {
+    radiance: Readback,
+    inscatter: Readback,
+}
+
+fn render(
+    gpu: &Gpu,
+    scene: &Scene,
+    variant: &'static Variant,
+    s: &Settings,
+) -> Result<Frame, FrameError> {
+    let mut spec = FrameSpec::new(&s.root, variant);
+    spec.params = s.params.clone();
+    let mut driver = FrameDriver::new(gpu, scene, &spec)?;
+    driver.run_frame()?;
+    Ok(Frame {
+        radiance: driver.radiance()?,
+        inscatter: driver.inscatter()?,
+    })
+}
+
+/// The scene file of `case`.
+pub fn base_scene(case: &Case, settings: &Settings) -> Result<Scene, FrameError> {
+    let path = settings
+        .root
+        .join("graphs/scenes")
+        .join(format!("{}.ron", case.scene));
+    Ok(epigraph_scene::load(&path)?)
+}
+
+/// Every position of `case`: four frames each (variant and brute force, at t and t + MOTION).
+pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, FrameError> {
+    let base = base_scene(case, settings)?;
+    let aspect = f64::from(settings.size[0]) / f64::from(settings.size[1]);
+    let reference = settings.variant.reference();
+    let mut rows = Vec::new();
+    let mut worst: Option<(f64, WorstFrame)> = None;
+    for (i, t) in positions(settings.positions).into_iter().enumerate() {
+        let here = case.scene_at(&base, t, aspect);
+        let moved = case.scene_at(&base, t + MOTION, aspect);
+        let v0 = render(gpu, &here, settings.variant, settings)?;
+        let v1 = render(gpu, &moved, settings.variant, settings)?;
+        let b0 = render(gpu, &here, reference, settings)?;
+        let b1 = render(gpu, &moved, reference, settings)?;
+        let row = Row {
+            case: case.name,
+            item: case.item,
+            scene: case.scene,
+            position: i,
+            t,
+            figures: frame_figures(&v0.radiance, &v0.inscatter, &b0.inscatter),
+            temporal: temporal_ratio(
+                [&v0.inscatter, &v1.inscatter],
+                [&b0.inscatter, &b1.inscatter],
+            ),
+            bounds: settings.bounds,
+        };
+        let severity = row.severity();
+        if worst.as_ref().is_none_or(|(s, _)| severity > *s) {
+            let frame = WorstFrame {
+                position: i,
+                variant: v0.radiance,
+                reference: b0.radiance,
+            };
+            worst = Some((severity, frame));
+        }
+        rows.push(row);
+    }
+    Ok(CaseRun {
+        rows,
+        worst: worst.map(|(_, w)| w),
+    })
+}
