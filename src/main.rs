@@ -22,6 +22,10 @@ enum Command {
     Dot(cli::dot::DotArgs),
     /// Render a scene through the frame graph to a PNG (and linear EXRs) with a timing table.
     Render(cli::render::RenderArgs),
+    /// Time every variant x profile on every scene against brute force: CSV, JSON, charts.
+    Bench(cli::bench::BenchArgs),
+    /// Sweep every failure case against brute force: stability.csv, worst frames, exit code.
+    Stability(cli::stability::StabilityArgs),
 }
 
 /// `epigraph render` with no arguments.
@@ -43,6 +47,8 @@ fn main() -> ExitCode {
         Some(Command::Plan(args)) => cli::plan::run(&args),
         Some(Command::Dot(args)) => cli::dot::run(&args),
         Some(Command::Render(args)) => cli::render::run(&args),
+        Some(Command::Bench(args)) => cli::bench::run(&args),
+        Some(Command::Stability(args)) => cli::stability::run(&args),
         // No subcommand renders the default scene with every default.
         None => cli::render::run(&default_render()),
     };

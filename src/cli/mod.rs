@@ -1,5 +1,8 @@
 //! Subcommands and what they share.
 
+pub mod bench;
+pub mod bench_charts;
+pub mod bench_report;
 pub mod describe;
 pub mod dot;
 pub mod frame_setup;
@@ -8,3 +11,4 @@ pub mod memory_table;
 pub mod plan;
 pub mod plan_json;
 pub mod render;
+pub mod stability;

@@ -11,6 +11,7 @@ pub mod driver;
 pub mod error;
 pub mod inscatter;
 pub mod metrics;
+pub mod stages;
 pub mod timing;
 pub mod variant;
 

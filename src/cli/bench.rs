@@ -1,0 +1,327 @@
+//! `epigraph bench`: every variant x profile on every scene, timed after a warm-up and
+//! measured against brute force; writes CSV, JSON and two charts.
+
+use super::bench_charts::{speed_accuracy_chart, stages_chart};
+use super::bench_report::{write_csv, write_json, BenchRow, StageTime};
+use super::frame_setup::{load_scene, param_set};
+use clap::Args;
+use epigraph_graph::source::load_ron;
+use epigraph_graph::ParamSet;
+use epigraph_passes_scatter::frame::metrics::compare;
+use epigraph_passes_scatter::frame::stages::{stage_of, STAGES};
+use epigraph_passes_scatter::frame::timing::{frame_median_ms, pass_medians, PassMedian};
+use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant, VARIANTS};
+use epigraph_resources::gpu::describe;
+use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::Scene;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `epigraph bench`.
+#[derive(Args, Debug, Clone)]
+pub struct BenchArgs {
+    /// Scene names (files in --scene-dir without `.ron`), comma-separated; default all.
+    #[arg(long, value_delimiter = ',')]
+    pub scenes: Vec<String>,
+    /// Variant names, comma-separated; default all (`_uncolored` only for scenes with glass).
+    #[arg(long, value_delimiter = ',')]
+    pub variants: Vec<String>,
+    /// Profile names, comma-separated; default every profile of --profiles-file.
+    #[arg(long, value_delimiter = ',')]
+    pub profiles: Vec<String>,
+    /// Screen size WxH for every run (wins over the profiles' sizes).
+    #[arg(long, value_name = "WxH", default_value = "256x144")]
+    pub size: String,
+    /// Timed frames per run, after the warm-up.
+    #[arg(long, default_value_t = 5)]
+    pub frames: usize,
+    /// Untimed frames first.
+    #[arg(long, default_value_t = 1)]
+    pub warmup: usize,
+    /// Output directory.
+    #[arg(long, default_value = "out/bench")]
+    pub out: PathBuf,
+    /// Directory of scene files.
+    #[arg(long, default_value = "graphs/scenes")]
+    pub scene_dir: PathBuf,
+    /// Host graph file.
+    #[arg(long, default_value = "graphs/frame.ron")]
+    pub graph: PathBuf,
+    /// Directory the graph's shader paths are relative to.
+    #[arg(long, default_value = "shaders")]
+    pub shaders: PathBuf,
+    /// Profile file.
+    #[arg(long, default_value = "graphs/profiles.ron")]
+    pub profiles_file: PathBuf,
+}
+
+/// One scene x profile x variant to run.
+struct Run {
+    scene: usize,
+    profile: String,
+    variant: &'static Variant,
+    /// Whether it becomes a row (references needed by a requested variant run anyway).
+    reported: bool,
+}
+
+/// Runs everything and writes `results.csv`, `results.json`, `speed_accuracy.png` and
+/// `stages.png` under `--out`.
+pub fn run(args: &BenchArgs) -> Result<(), String> {
+    let scenes = select_scenes(args)?;
+    let profiles = select_profiles(args)?;
+    let requested = select_variants(args)?;
+    let runs = plan_runs(&scenes, &profiles, &requested);
+    if runs.iter().all(|r| !r.reported) {
+        return Err("nothing to run: no selected variant applies to the selected scenes".into());
+    }
+    let first = &runs[0];
+    let spec = spec(args, &profiles_params(args, &first.profile)?, first.variant);
+    let plan = spec
+        .compile(&scenes[first.scene].1)
+        .map_err(|e| e.to_string())?;
+    let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
+    let adapter = describe(&gpu.info);
+    let bar = progress(runs.len() as u64);
+    let mut references: HashMap<(usize, String, &str), (Readback, Option<f64>)> = HashMap::new();
+    let mut rows = Vec::new();
+    for run in &runs {
+        let (name, scene) = &scenes[run.scene];
+        bar.set_message(format!("{name} {} {}", run.profile, run.variant.name));
+        let params = profiles_params(args, &run.profile)?;
+        let measured = measure(&gpu, scene, &spec_for(args, &params, run.variant), args)?;
+        let key = (run.scene, run.profile.clone(), run.variant.reference().name);
+        if run.variant.brute_force {
+            references.insert(
+                (run.scene, run.profile.clone(), run.variant.name),
+                (measured.radiance.clone(), measured.frame_ms),
+            );
+        }
+        if run.reported {
+            let (reference, reference_ms) = references
+                .get(&key)
+                .ok_or_else(|| format!("{name}: no {} reference was rendered", key.2))?;
+            let error = compare(&measured.radiance, reference)
+                .ok_or_else(|| format!("{name}: the reference has another size"))?;
+            rows.push(BenchRow {
+                scene: name.clone(),
+                variant: run.variant.name.to_owned(),
+                profile: run.profile.clone(),
+                width: measured.screen[0],
+                height: measured.screen[1],
+                frames: args.frames.max(1),
+                frame_ms: measured.frame_ms,
+                time_vs_brute_force: ratio(measured.frame_ms, *reference_ms),
+                error,
+                bytes: measured.bytes,
+                stages: stage_times(&measured.passes),
+                passes: measured.passes,
+            });
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    write_outputs(args, &rows, &adapter)
+}
+
+fn write_outputs(args: &BenchArgs, rows: &[BenchRow], adapter: &str) -> Result<(), String> {
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("{}: cannot create the directory: {e}", args.out.display()))?;
+    let out = |file: &str| args.out.join(file);
+    write_csv(rows, &out("results.csv"))?;
+    write_json(rows, adapter, &out("results.json"))?;
+    speed_accuracy_chart(rows, &out("speed_accuracy.png"))?;
+    stages_chart(rows, &out("stages.png"))?;
+    println!("bench on {adapter}: {} runs", rows.len());
+    for row in rows {
+        println!(
+            "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
+            row.scene,
+            row.variant,
+            row.profile,
+            row.frame_ms.map_or("-".into(), |ms| format!("{ms:.2}")),
+            row.time_vs_brute_force
+                .map_or("-".into(), |r| format!("{r:.3}")),
+            row.error.rmse,
+            row.error.psnr_db
+        );
+    }
+    println!(
+        "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png)",
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// What one run measured.
+struct Measured {
+    screen: [u32; 2],
+    frame_ms: Option<f64>,
+    passes: Vec<PassMedian>,
+    bytes: u64,
+    radiance: Readback,
+}
+
+fn measure(
+    gpu: &Gpu,
+    scene: &Scene,
+    spec: &FrameSpec,
+    args: &BenchArgs,
+) -> Result<Measured, String> {
+    let mut driver = FrameDriver::new(gpu, scene, spec).map_err(|e| e.to_string())?;
+    driver
+        .run_frames(args.warmup, |_| ())
+        .map_err(|e| e.to_string())?;
+    let stats = driver
+        .run_frames(args.frames.max(1), |_| ())
+        .map_err(|e| e.to_string())?;
+    Ok(Measured {
+        screen: driver.screen(),
+        frame_ms: frame_median_ms(&stats),
+        passes: pass_medians(&stats),
+        bytes: driver.allocated_bytes(),
+        radiance: driver.radiance().map_err(|e| e.to_string())?,
+    })
+}
+
+fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    Some(a? / b?)
+}
+
+/// Median GPU ms per stage, in [`STAGES`] order, stages without passes left out.
+fn stage_times(passes: &[PassMedian]) -> Vec<StageTime> {
+    STAGES
+        .iter()
+        .chain(std::iter::once(&"other"))
+        .filter_map(|&stage| {
+            let in_stage: Vec<&PassMedian> = passes
+                .iter()
+                .filter(|p| stage_of(&p.name) == stage)
+                .collect();
+            (!in_stage.is_empty()).then(|| StageTime {
+                stage: stage.to_owned(),
+                gpu_ms: in_stage.iter().map(|p| p.gpu_ms).sum(),
+            })
+        })
+        .collect()
+}
+
+fn spec(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> FrameSpec {
+    spec_for(args, params, variant)
+}
+
+fn spec_for(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> FrameSpec {
+    FrameSpec {
+        graph: args.graph.clone(),
+        shader_root: args.shaders.clone(),
+        variant,
+        params: params.clone(),
+    }
+}
+
+fn profiles_params(args: &BenchArgs, profile: &str) -> Result<ParamSet, String> {
+    param_set(Some(profile), &args.profiles_file, Some(&args.size), &[])
+}
+
+/// Every scene x profile x variant, references first where a requested variant needs one.
+fn plan_runs(
+    scenes: &[(String, Scene)],
+    profiles: &[String],
+    requested: &[&'static Variant],
+) -> Vec<Run> {
+    let mut runs = Vec::new();
+    for (s, (_, scene)) in scenes.iter().enumerate() {
+        let applies = |v: &Variant| !v.uncolored || scene.glass.is_some();
+        let wanted: Vec<&Variant> = requested.iter().copied().filter(|v| applies(v)).collect();
+        for profile in profiles {
+            for variant in VARIANTS {
+                let reported = wanted.contains(&variant);
+                let needed = wanted.iter().any(|w| w.reference() == variant);
+                if reported || needed {
+                    runs.push(Run {
+                        scene: s,
+                        profile: profile.clone(),
+                        variant,
+                        reported,
+                    });
+                }
+            }
+        }
+    }
+    runs
+}
+
+fn select_scenes(args: &BenchArgs) -> Result<Vec<(String, Scene)>, String> {
+    let mut names = args.scenes.clone();
+    if names.is_empty() {
+        names = scene_names(&args.scene_dir)?;
+    }
+    names
+        .iter()
+        .map(|name| {
+            let path = args.scene_dir.join(format!("{name}.ron"));
+            if !path.exists() {
+                let known = scene_names(&args.scene_dir).unwrap_or_default().join(", ");
+                return Err(format!(
+                    "--scenes: no scene `{name}` in {}; expected one of: {known}",
+                    args.scene_dir.display()
+                ));
+            }
+            Ok((name.clone(), load_scene(&path)?))
+        })
+        .collect()
+}
+
+fn scene_names(dir: &Path) -> Result<Vec<String>, String> {
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
+    names.sort();
+    Ok(names)
+}
+
+fn select_profiles(args: &BenchArgs) -> Result<Vec<String>, String> {
+    if !args.profiles.is_empty() {
+        for p in &args.profiles {
+            profiles_params(args, p)?;
+        }
+        return Ok(args.profiles.clone());
+    }
+    profile_names(&args.profiles_file)
+}
+
+/// The profile file's shape, for its names.
+#[derive(serde::Deserialize)]
+struct ProfileFile {
+    #[allow(dead_code)]
+    version: u32,
+    profiles: BTreeMap<String, BTreeMap<String, f64>>,
+}
+
+/// The profile names of a profile file, sorted; syntax errors are positioned.
+fn profile_names(path: &Path) -> Result<Vec<String>, String> {
+    let (file, _) = load_ron::<ProfileFile>(path).map_err(|e| e.to_string())?;
+    Ok(file.profiles.into_keys().collect())
+}
+
+fn select_variants(args: &BenchArgs) -> Result<Vec<&'static Variant>, String> {
+    if args.variants.is_empty() {
+        return Ok(VARIANTS.iter().collect());
+    }
+    args.variants
+        .iter()
+        .map(|v| Variant::by_name(v).map_err(|e| format!("--variants: {e}")))
+        .collect()
+}
+
+fn progress(runs: u64) -> ProgressBar {
+    let bar = ProgressBar::new(runs);
+    if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} runs {elapsed} {msg}") {
+        bar.set_style(style);
+    }
+    bar
+}

@@ -1,0 +1,226 @@
+//! The bench charts (plotters, bitmap backend): error against time with the Pareto front, and
+//! stacked per-stage GPU time per run.
+
+use super::bench_report::BenchRow;
+use epigraph_passes_scatter::frame::stages::STAGES;
+use plotters::prelude::*;
+use plotters::style::register_font;
+use std::path::Path;
+use std::sync::OnceLock;
+
+/// Where a TrueType font for chart text is looked for (`EPIGRAPH_FONT` first).
+const FONT_FILES: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+];
+
+/// Registers a system font as plotters' "sans-serif" once; the error says what to install.
+fn ensure_font() -> Result<(), String> {
+    static FONT: OnceLock<Result<(), String>> = OnceLock::new();
+    FONT.get_or_init(|| {
+        let candidates = std::env::var("EPIGRAPH_FONT")
+            .into_iter()
+            .chain(FONT_FILES.iter().map(|s| s.to_string()));
+        for path in candidates {
+            if let Ok(bytes) = std::fs::read(&path) {
+                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+                return register_font("sans-serif", FontStyle::Normal, bytes)
+                    .map_err(|_| format!("{path}: not a TrueType font"));
+            }
+        }
+        Err(format!(
+            "charts need a TrueType font: install fonts-dejavu-core or set EPIGRAPH_FONT (looked in {})",
+            FONT_FILES.join(", ")
+        ))
+    })
+    .clone()
+}
+
+/// Indices of the points not beaten on both time and error by another, by increasing time.
+pub fn pareto_front(points: &[(f64, f64)]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..points.len()).collect();
+    order.sort_by(|&a, &b| {
+        points[a]
+            .0
+            .total_cmp(&points[b].0)
+            .then(points[a].1.total_cmp(&points[b].1))
+    });
+    let mut front = Vec::new();
+    let mut best = f64::INFINITY;
+    for i in order {
+        if points[i].1 < best {
+            best = points[i].1;
+            front.push(i);
+        }
+    }
+    front
+}
+
+fn text_err(e: impl std::fmt::Display) -> String {
+    format!("chart: {e}")
+}
+
+/// Frame GPU time against RMSE, one point per row, one colour and Pareto front per scene.
+pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
+    ensure_font()?;
+    let timed: Vec<&BenchRow> = rows.iter().filter(|r| r.frame_ms.is_some()).collect();
+    let x_max = timed.iter().filter_map(|r| r.frame_ms).fold(1e-3, f64::max) * 1.15;
+    let y_max = timed.iter().map(|r| r.error.rmse).fold(1e-6, f64::max) * 1.15;
+    let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(text_err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "error against GPU time (Pareto front per scene)",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0f64..x_max, 0f64..y_max)
+        .map_err(text_err)?;
+    chart
+        .configure_mesh()
+        .x_desc("median GPU ms per frame")
+        .y_desc("RMSE against brute force (linear radiance)")
+        .draw()
+        .map_err(text_err)?;
+    let mut scenes: Vec<&str> = timed.iter().map(|r| r.scene.as_str()).collect();
+    scenes.dedup();
+    for (k, scene) in scenes.iter().enumerate() {
+        let color = Palette99::pick(k).to_rgba();
+        let of_scene: Vec<&&BenchRow> = timed.iter().filter(|r| r.scene == *scene).collect();
+        let points: Vec<(f64, f64)> = of_scene
+            .iter()
+            .map(|r| (r.frame_ms.unwrap_or(0.0), r.error.rmse))
+            .collect();
+        let front: Vec<(f64, f64)> = pareto_front(&points)
+            .into_iter()
+            .map(|i| points[i])
+            .collect();
+        chart
+            .draw_series(LineSeries::new(front, color.stroke_width(2)))
+            .map_err(text_err)?
+            .label(scene.to_string())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2)));
+        chart
+            .draw_series(points.iter().map(|&p| Circle::new(p, 5, color.filled())))
+            .map_err(text_err)?;
+        chart
+            .draw_series(of_scene.iter().zip(&points).map(|(r, &p)| {
+                Text::new(
+                    format!(" {} / {}", r.variant, r.profile),
+                    p,
+                    ("sans-serif", 13),
+                )
+            }))
+            .map_err(text_err)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE)
+        .border_style(BLACK)
+        .draw()
+        .map_err(text_err)?;
+    root.present().map_err(text_err)
+}
+
+/// One horizontal bar per row (scene / profile / variant), split into its stages' GPU times.
+pub fn stages_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
+    ensure_font()?;
+    let labels: Vec<String> = rows
+        .iter()
+        .map(|r| format!("{} / {} / {}", r.scene, r.profile, r.variant))
+        .collect();
+    let totals = rows
+        .iter()
+        .map(|r| r.stages.iter().filter_map(|s| s.gpu_ms).sum::<f64>());
+    let x_max = totals.fold(1e-3, f64::max) * 1.1;
+    let n = rows.len().max(1);
+    let height = (120 + 34 * n) as u32;
+    let root = BitMapBackend::new(path, (1200, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(text_err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("median GPU time per stage", ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(380)
+        .build_cartesian_2d(0f64..x_max, -0.5f64..(n as f64 - 0.5))
+        .map_err(text_err)?;
+    chart
+        .configure_mesh()
+        .disable_y_mesh()
+        .y_labels(n)
+        .y_label_formatter(&|y| {
+            let i = y.round();
+            if (y - i).abs() < 1e-6 && i >= 0.0 {
+                labels.get(i as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        })
+        .x_desc("GPU ms")
+        .draw()
+        .map_err(text_err)?;
+    let stages: Vec<&str> = STAGES
+        .iter()
+        .copied()
+        .chain(std::iter::once("other"))
+        .collect();
+    for (k, stage) in stages.iter().enumerate() {
+        let color = Palette99::pick(k).to_rgba();
+        let bars: Vec<Rectangle<(f64, f64)>> = rows
+            .iter()
+            .enumerate()
+            .filter_map(|(i, r)| {
+                let mut start = 0.0;
+                for s in &r.stages {
+                    let ms = s.gpu_ms.unwrap_or(0.0);
+                    if s.stage == *stage {
+                        let y = i as f64;
+                        return Some(Rectangle::new(
+                            [(start, y - 0.35), (start + ms, y + 0.35)],
+                            color.filled(),
+                        ));
+                    }
+                    start += ms;
+                }
+                None
+            })
+            .collect();
+        if bars.is_empty() {
+            continue;
+        }
+        chart
+            .draw_series(bars)
+            .map_err(text_err)?
+            .label(stage.to_string())
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 14, y + 6)], color.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE)
+        .border_style(BLACK)
+        .draw()
+        .map_err(text_err)?;
+    root.present().map_err(text_err)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pareto_front_keeps_the_undominated_points_by_time() {
+        // (time, error): 1 is beaten by 0 on both; 3 ties 2 on time with more error.
+        let points = [
+            (1.0, 0.5),
+            (2.0, 0.6),
+            (3.0, 0.1),
+            (3.0, 0.2),
+            (0.5, 0.9),
+            (4.0, 0.0),
+        ];
+        assert_eq!(pareto_front(&points), vec![4, 0, 2, 5]);
+    }
+}

@@ -1,0 +1,119 @@
+//! Bench rows and their CSV and JSON files.
+
+use epigraph_passes_scatter::frame::timing::PassMedian;
+use epigraph_passes_scatter::frame::ErrorMetrics;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+
+/// One stage's median GPU time (sum of its passes' medians).
+#[derive(Debug, Clone, Serialize)]
+pub struct StageTime {
+    /// Stage name (`passes_scatter::frame::stages::STAGES`).
+    pub stage: String,
+    /// Milliseconds; `None` without timestamps.
+    pub gpu_ms: Option<f64>,
+}
+
+/// One scene x variant x profile.
+#[derive(Debug, Clone)]
+pub struct BenchRow {
+    /// Scene name.
+    pub scene: String,
+    /// Variant name.
+    pub variant: String,
+    /// Profile name.
+    pub profile: String,
+    /// Screen width.
+    pub width: u32,
+    /// Screen height.
+    pub height: u32,
+    /// Timed frames.
+    pub frames: usize,
+    /// Median GPU time per frame (sum of passes), `None` without timestamps.
+    pub frame_ms: Option<f64>,
+    /// `frame_ms` over the brute-force reference's, same scene and profile, same run.
+    pub time_vs_brute_force: Option<f64>,
+    /// Error of the linear radiance against the reference.
+    pub error: ErrorMetrics,
+    /// Bytes the executor allocated.
+    pub bytes: u64,
+    /// Median GPU time per stage.
+    pub stages: Vec<StageTime>,
+    /// Median times per pass.
+    pub passes: Vec<PassMedian>,
+}
+
+/// The CSV header; one line per row follows.
+pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes";
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or(String::new(), |x| format!("{x}"))
+}
+
+/// The CSV text: [`CSV_HEADER`] then one line per row (`inf` PSNR for identical images,
+/// empty times without timestamps).
+pub fn csv(rows: &[BenchRow]) -> String {
+    let mut out = format!("{CSV_HEADER}\n");
+    for r in rows {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            r.scene,
+            r.variant,
+            r.profile,
+            r.width,
+            r.height,
+            r.frames,
+            opt(r.frame_ms),
+            opt(r.time_vs_brute_force),
+            r.error.rmse,
+            r.error.psnr_db,
+            r.error.p99,
+            r.error.frac_over,
+            r.bytes
+        );
+    }
+    out
+}
+
+/// Writes [`csv`] to `path`.
+pub fn write_csv(rows: &[BenchRow], path: &Path) -> Result<(), String> {
+    std::fs::write(path, csv(rows)).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The JSON document: the adapter and every row with its stages and passes (`psnr_db` is
+/// null for identical images).
+pub fn json(rows: &[BenchRow], adapter: &str) -> serde_json::Value {
+    let rows: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "scene": r.scene,
+                "variant": r.variant,
+                "profile": r.profile,
+                "width": r.width,
+                "height": r.height,
+                "frames": r.frames,
+                "frame_ms": r.frame_ms,
+                "time_vs_brute_force": r.time_vs_brute_force,
+                "rmse": r.error.rmse,
+                "psnr_db": r.error.psnr_db.is_finite().then_some(r.error.psnr_db),
+                "p99": r.error.p99,
+                "frac_over": r.error.frac_over,
+                "bytes": r.bytes,
+                "stages": r.stages,
+                "passes": r.passes.iter().map(|p| serde_json::json!({
+                    "name": p.name, "gpu_ms": p.gpu_ms, "cpu_record_us": p.cpu_record_us,
+                })).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    serde_json::json!({ "adapter": adapter, "results": rows })
+}
+
+/// Writes [`json`] to `path`.
+pub fn write_json(rows: &[BenchRow], adapter: &str, path: &Path) -> Result<(), String> {
+    let text = serde_json::to_string_pretty(&json(rows, adapter)).map_err(|e| e.to_string())?;
+    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
