@@ -1,0 +1,108 @@
+//! `epigraph stability`: every failure case of TECHNIQUE.md section 7 swept on the GPU; a CSV
+//! row per case and position, the worst frame of each case as PNGs, and a non-zero exit when
+//! any row fails its bound.
+
+use super::frame_setup::param_set;
+use clap::Args;
+use epigraph_graph::plan::Features;
+use epigraph_passes_scatter::frame::{open_gpu, FrameSpec, Variant};
+use epigraph_passes_scatter::stability::report::{csv, summary, Row};
+use epigraph_passes_scatter::stability::run::{base_scene, WorstFrame};
+use epigraph_passes_scatter::stability::{bounds, run_case, Settings, CASES};
+use epigraph_resources::gpu::describe;
+use epigraph_resources::{save_png, ToneMap};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `epigraph stability`.
+#[derive(Args, Debug, Clone)]
+pub struct StabilityArgs {
+    /// Screen size WxH (default: the profile's).
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<String>,
+    /// Directory for stability.csv and the worst-frame images.
+    #[arg(long, default_value = "out/stability")]
+    pub out: PathBuf,
+    /// Profile whose parameters and bounds apply.
+    #[arg(long, default_value = "lavapipe")]
+    pub profile: String,
+    /// Profile file.
+    #[arg(long, default_value = "graphs/profiles.ron")]
+    pub profiles: PathBuf,
+    /// Variant held against its brute-force reference.
+    #[arg(long, default_value = "epipolar")]
+    pub variant: String,
+    /// Sweep positions per case.
+    #[arg(long, default_value_t = 7)]
+    pub positions: usize,
+}
+
+/// Runs every case, writes the outputs, and fails when a row is outside its bounds.
+pub fn run(args: &StabilityArgs) -> Result<(), String> {
+    let params = param_set(
+        Some(&args.profile),
+        &args.profiles,
+        args.size.as_deref(),
+        &[],
+    )?;
+    let size = [params.get("screen.w"), params.get("screen.h")].map(|v| v.unwrap_or(1.0) as u32);
+    let settings = Settings {
+        root: PathBuf::from("."),
+        variant: Variant::by_name(&args.variant).map_err(|e| e.to_string())?,
+        params,
+        size,
+        positions: args.positions.max(1),
+        bounds: bounds::for_profile(&args.profile),
+    };
+    let gpu = open_gpu(features(&settings)?).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("{}: cannot create the directory: {e}", args.out.display()))?;
+    let mut rows: Vec<Row> = Vec::new();
+    for case in CASES {
+        let run = run_case(&gpu, case, &settings).map_err(|e| format!("{}: {e}", case.name))?;
+        if let Some(worst) = &run.worst {
+            write_worst(&args.out, case.name, settings.variant.name, worst)?;
+        }
+        rows.extend(run.rows);
+    }
+    let path = args.out.join("stability.csv");
+    std::fs::write(&path, csv(&rows)).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!(
+        "{} at {}x{}, profile {}, on {}",
+        settings.variant.name,
+        size[0],
+        size[1],
+        args.profile,
+        describe(&gpu.info)
+    );
+    print!("{}", summary(&rows));
+    println!("wrote {} and the worst frames", path.display());
+    let failed = rows.iter().filter(|r| !r.pass()).count();
+    match failed {
+        0 => Ok(()),
+        n => Err(format!(
+            "{n} of {} rows fail their bounds (see {})",
+            rows.len(),
+            path.display()
+        )),
+    }
+}
+
+/// The features the frame graph declares, from its plan for the first case's scene.
+fn features(settings: &Settings) -> Result<Features, String> {
+    let scene = base_scene(&CASES[0], settings).map_err(|e| e.to_string())?;
+    let spec = FrameSpec {
+        params: settings.params.clone(),
+        ..FrameSpec::new(&settings.root, settings.variant)
+    };
+    Ok(spec.compile(&scene).map_err(|e| e.to_string())?.features)
+}
+
+/// `DIR/CASE_worst_VARIANT.png` and `DIR/CASE_worst_brute_force.png`, tone-mapped radiance.
+fn write_worst(dir: &Path, case: &str, variant: &str, worst: &WorstFrame) -> Result<(), String> {
+    let tone = ToneMap::Reinhard { exposure: 1.0 };
+    for (name, image) in [(variant, &worst.variant), ("brute_force", &worst.reference)] {
+        let path = dir.join(format!("{case}_worst_{name}.png"));
+        save_png(image, &path, tone).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
