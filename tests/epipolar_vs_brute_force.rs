@@ -1,0 +1,190 @@
+//! The epipolar pipeline against the per-pixel brute force on every shipped scene (160 x 90,
+//! the high-quality sampling), min/max trees against the plain march on the same samples,
+//! and inscattering in every pixel with the light on screen, off screen and behind the camera.
+//! Figures print with `--nocapture`.
+
+use epigraph_graph::ParamSet;
+use epigraph_passes_scatter::frame::metrics::{compare, ErrorMetrics};
+use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::Scene;
+use std::path::PathBuf;
+
+/// The test resolution.
+const SIZE: [u32; 2] = [160, 90];
+
+const SCENES: [&str; 7] = [
+    "spot_colonnade",
+    "sun_occluders",
+    "point_room",
+    "stained_glass",
+    "unshadowed_directional",
+    "unshadowed_point",
+    "unshadowed_spot",
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scene(name: &str) -> Scene {
+    let path = root().join(format!("graphs/scenes/{name}.ron"));
+    epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn params(profile: &str, size: [u32; 2]) -> ParamSet {
+    ParamSet::profile(&root().join("graphs/profiles.ron"), profile)
+        .unwrap_or_else(|e| panic!("{e}"))
+        .with("screen.w", f64::from(size[0]))
+        .with("screen.h", f64::from(size[1]))
+}
+
+fn render(gpu: &Gpu, scene: &Scene, variant: &str, params: &ParamSet) -> FrameDriver {
+    let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
+    let mut spec = FrameSpec::new(&root(), variant);
+    spec.params = params.clone();
+    let mut driver = FrameDriver::new(gpu, scene, &spec).unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    driver
+}
+
+fn radiance(d: &FrameDriver) -> Readback {
+    d.radiance().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn gpu(scene: &Scene, params: &ParamSet) -> Gpu {
+    let variant = Variant::by_name("epipolar").unwrap_or_else(|e| panic!("{e}"));
+    let mut spec = FrameSpec::new(&root(), variant);
+    spec.params = params.clone();
+    let plan = spec.compile(scene).unwrap_or_else(|e| panic!("{e}"));
+    open_gpu(plan.features).unwrap_or_else(|e| panic!("no GPU adapter for the frame test: {e}"))
+}
+
+fn brightest(image: &Readback) -> f32 {
+    let rgb = image.data.chunks(4).flat_map(|t| t[..3].iter().copied());
+    rgb.fold(0.0, f32::max)
+}
+
+#[test]
+fn every_scene_is_close_to_brute_force_at_high_quality() {
+    let params = params("high_quality", SIZE);
+    let gpu = gpu(&scene(SCENES[0]), &params);
+    let mut worst_psnr = f64::INFINITY;
+    for name in SCENES {
+        let s = scene(name);
+        let brute = radiance(&render(&gpu, &s, "brute_force", &params));
+        let epi = radiance(&render(&gpu, &s, "epipolar", &params));
+        let m: ErrorMetrics = compare(&epi, &brute).expect("same size");
+        let peak = brightest(&brute);
+        println!(
+            "{name:<24} RMSE {:.2e} ({:.2e} of the peak {peak:.1}), PSNR {:.1} dB, p99 {:.4}, over 1/255 {:.2}%",
+            m.rmse,
+            m.rmse / f64::from(peak),
+            m.psnr_db,
+            m.p99,
+            100.0 * m.frac_over
+        );
+        assert!(m.psnr_db >= 42.0, "{name}: PSNR {:.2} dB", m.psnr_db);
+        assert!(
+            m.rmse <= 0.012 * f64::from(peak),
+            "{name}: RMSE {:.3e}",
+            m.rmse
+        );
+        assert!(m.p99 <= 0.006, "{name}: p99 {:.4}", m.p99);
+        assert!(m.frac_over <= 0.02, "{name}: {:.4} over 1/255", m.frac_over);
+        worst_psnr = worst_psnr.min(m.psnr_db);
+    }
+    println!("lowest PSNR {worst_psnr:.1} dB");
+}
+
+#[test]
+fn trees_march_exactly_what_the_plain_march_does() {
+    let params = params("lavapipe", SIZE);
+    let gpu = gpu(&scene(SCENES[0]), &params);
+    for name in [
+        "spot_colonnade",
+        "sun_occluders",
+        "point_room",
+        "stained_glass",
+    ] {
+        let s = scene(name);
+        let read = |variant| {
+            let d = render(&gpu, &s, variant, &params);
+            d.read("scatter/initial_inscatter")
+                .unwrap_or_else(|e| panic!("{e}"))
+        };
+        let (trees, plain) = (read("epipolar"), read("epipolar_no_trees"));
+        let peak = brightest(&plain);
+        assert!(peak > 0.0, "{name}: nothing marched");
+        // Both variants march the same samples (refinement does not depend on the trees);
+        // the texels of the others are never written and read zero in both.
+        let mut worst = 0.0f32;
+        let mut marched = 0;
+        for (a, b) in trees.data.chunks(4).zip(plain.data.chunks(4)) {
+            marched += usize::from(b[3] == 1.0);
+            for c in 0..3 {
+                worst = worst.max((a[c] - b[c]).abs() / b[c].abs().max(1e-3 * peak));
+            }
+        }
+        println!("{name:<16} trees vs plain: {worst:.2e} relative over {marched} marched samples");
+        assert!(marched > 100, "{name}: {marched} marched samples");
+        assert!(
+            worst <= 1e-4,
+            "{name}: trees differ from the plain march by {worst:.3e}"
+        );
+    }
+}
+
+/// `unshadowed_point` with its light at `position` (written as in the scene file).
+fn point_light_at(position: &str) -> Scene {
+    let path = root().join("graphs/scenes/unshadowed_point.ron");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let light = "position: (1.0, 2.5, 0.0)";
+    assert!(text.contains(light), "{}: no `{light}`", path.display());
+    let moved = text.replace(light, &format!("position: {position}"));
+    epigraph_scene::parse(&path, &moved).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn every_pixel_receives_inscattering_wherever_the_light_is() {
+    let params = params("lavapipe", SIZE);
+    let on_screen = point_light_at("(1.0, 2.5, 0.0)");
+    let gpu = gpu(&on_screen, &params);
+    let cases = [
+        ("on screen", on_screen),
+        ("off screen", point_light_at("(14.0, 2.5, 2.0)")),
+        ("behind the camera", point_light_at("(0.5, 2.0, 14.0)")),
+    ];
+    for (place, s) in cases {
+        let brute = render(&gpu, &s, "brute_force", &params);
+        let epi = render(&gpu, &s, "epipolar", &params);
+        let (b, e) = (brute.inscatter().unwrap(), epi.inscatter().unwrap());
+        let radiance = radiance(&epi);
+        let bad = radiance.data.iter().filter(|v| !v.is_finite()).count();
+        assert_eq!(bad, 0, "{place}: {bad} values are NaN or infinite");
+        // Open air: every view ray gains inscattering, so an unfilled pixel reads 0 of the
+        // reference; interpolation near the epipole may err either way, not by half.
+        let (mut lowest, mut highest) = (f32::INFINITY, 0.0f32);
+        for (x, y) in b.data.chunks(4).zip(e.data.chunks(4)) {
+            for c in 0..3 {
+                assert!(
+                    x[c] > 0.0,
+                    "{place}: the reference has a pixel without inscattering"
+                );
+                lowest = lowest.min(y[c] / x[c]);
+                highest = highest.max(y[c] / x[c]);
+            }
+        }
+        println!("{place:<18} epipolar / brute force per pixel: {lowest:.3} .. {highest:.3}");
+        assert!(
+            lowest > 0.5,
+            "{place}: a pixel has {:.0}% of its inscattering",
+            100.0 * lowest
+        );
+        assert!(
+            highest < 1.5,
+            "{place}: a pixel has {:.0}% of its inscattering",
+            100.0 * highest
+        );
+    }
+}
