@@ -52,3 +52,32 @@ pub fn inscatter(
         data,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    #[test]
+    fn ray_length_inverts_the_projection_depth() {
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../graphs/scenes/spot_colonnade.ron");
+        let scene = epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        let (near, far) = (scene.camera.near, scene.camera.far);
+        let screen = [64, 36];
+        for (pixel, linear) in [([32, 18], 10.0), ([0, 0], 3.0), ([63, 35], 45.0)] {
+            // perspective_rh: depth = far / (far - near) * (1 - near / z).
+            let depth = (far / (far - near) * (1.0 - near / linear)) as f32;
+            let dir = scene
+                .camera
+                .ray_direction([f64::from(pixel[0]), f64::from(pixel[1])], screen);
+            let expected = (linear / dir.dot(scene.camera.forward())).min(far);
+            let got = ray_length(&scene, pixel, screen, depth);
+            assert!(
+                (got - expected).abs() < 1e-4 * expected,
+                "{pixel:?}: {got} vs {expected}"
+            );
+        }
+        assert_eq!(ray_length(&scene, [5, 5], screen, 1.0), far);
+    }
+}
