@@ -1,27 +1,9 @@
 //! `epigraph bench` at 64x36 on lavapipe: the CSV's header and rows, the reference's own
 //! figures, the epipolar error against it, the JSON and the two charts.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod cli_support;
 
-fn epigraph(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_epigraph"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-fn scratch(test: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("scratch dir");
-    dir
-}
+use cli_support::{epigraph, scratch, text};
 
 #[test]
 fn bench_writes_rows_json_and_charts() {

@@ -1,31 +1,13 @@
 //! `epigraph render` on lavapipe at 128x72: exit codes, the PNG's size, light shafts in the
 //! inscattering EXR against the scene's unshadowed inscattering, positioned errors.
 
+mod cli_support;
+
+use cli_support::{epigraph, scratch, text};
 use epigraph_passes_scatter::reference::{inscatter, pixel_ray};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
 const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
-
-fn epigraph(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_epigraph"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
-}
-
-fn text(bytes: &[u8]) -> String {
-    String::from_utf8_lossy(bytes).into_owned()
-}
-
-/// A fresh directory under the target dir for one test's files.
-fn scratch(test: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("scratch dir");
-    dir
-}
 
 fn luminance(rgb: [f64; 3]) -> f64 {
     0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
