@@ -49,3 +49,48 @@ fn every_case_stays_finite_filled_close_and_steady() {
         .iter()
         .all(|r| r.figures.error.is_finite() && r.temporal > 0.0));
 }
+
+/// Runs `epigraph stability` at 96x54, one position per case, into a fresh directory.
+fn command(dir: &str, extra: &[&str]) -> (std::process::Output, PathBuf) {
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(dir);
+    let _ = std::fs::remove_dir_all(&out);
+    let mut args = vec!["stability", "--size", "96x54", "--positions", "1", "--out"];
+    let out_arg = out.to_string_lossy().into_owned();
+    args.push(&out_arg);
+    args.extend_from_slice(extra);
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_epigraph"))
+        .args(&args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs");
+    (output, out)
+}
+
+#[test]
+fn the_command_writes_the_csv_and_worst_frames_and_fails_on_a_broken_bound() {
+    let (ok, dir) = command("stability_ok", &[]);
+    let stderr = String::from_utf8_lossy(&ok.stderr);
+    assert_eq!(ok.status.code(), Some(0), "{stderr}");
+    let text = std::fs::read_to_string(dir.join("stability.csv")).expect("csv");
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].ends_with(",pass"), "{}", lines[0]);
+    assert_eq!(lines.len(), 1 + CASES.len());
+    assert!(lines[1..].iter().all(|l| l.ends_with(",true")), "{text}");
+    for case in CASES {
+        for variant in ["epipolar", "brute_force"] {
+            let png = dir.join(format!("{}_worst_{variant}.png", case.name));
+            assert!(png.is_file(), "{}", png.display());
+        }
+    }
+    // No frame is within a millionth of brute force: every row fails and the exit code says so.
+    let (bad, dir) = command("stability_bad", &["--error-bound", "1e-6"]);
+    assert_eq!(bad.status.code(), Some(1));
+    let stderr = String::from_utf8_lossy(&bad.stderr);
+    let n = CASES.len();
+    assert!(
+        stderr.contains(&format!("{n} of {n} rows fail their bounds")),
+        "{stderr}"
+    );
+    let text = std::fs::read_to_string(dir.join("stability.csv")).expect("csv");
+    assert_eq!(text.lines().filter(|l| l.ends_with(",false")).count(), n);
+}

@@ -8,7 +8,7 @@ use epigraph_graph::plan::Features;
 use epigraph_passes_scatter::frame::{open_gpu, FrameSpec, Variant};
 use epigraph_passes_scatter::stability::report::{csv, summary, Row};
 use epigraph_passes_scatter::stability::run::{base_scene, WorstFrame};
-use epigraph_passes_scatter::stability::{bounds, run_case, Settings, CASES};
+use epigraph_passes_scatter::stability::{bounds, run_case, Bounds, Settings, CASES};
 use epigraph_resources::gpu::describe;
 use epigraph_resources::{save_png, ToneMap};
 use std::path::{Path, PathBuf};
@@ -34,6 +34,12 @@ pub struct StabilityArgs {
     /// Sweep positions per case.
     #[arg(long, default_value_t = 7)]
     pub positions: usize,
+    /// Error bound instead of the profile's (inscattering RMSE over the brute-force peak).
+    #[arg(long)]
+    pub error_bound: Option<f64>,
+    /// Temporal bound instead of the profile's (variant change over brute-force change).
+    #[arg(long)]
+    pub temporal_bound: Option<f64>,
 }
 
 /// Runs every case, writes the outputs, and fails when a row is outside its bounds.
@@ -51,7 +57,7 @@ pub fn run(args: &StabilityArgs) -> Result<(), String> {
         params,
         size,
         positions: args.positions.max(1),
-        bounds: bounds::for_profile(&args.profile),
+        bounds: chosen_bounds(args),
     };
     let gpu = open_gpu(features(&settings)?).map_err(|e| e.to_string())?;
     std::fs::create_dir_all(&args.out)
@@ -84,6 +90,15 @@ pub fn run(args: &StabilityArgs) -> Result<(), String> {
             rows.len(),
             path.display()
         )),
+    }
+}
+
+/// The profile's bounds with the command line's on top.
+fn chosen_bounds(args: &StabilityArgs) -> Bounds {
+    let profile = bounds::for_profile(&args.profile);
+    Bounds {
+        error: args.error_bound.unwrap_or(profile.error),
+        temporal: args.temporal_bound.unwrap_or(profile.temporal),
     }
 }
 

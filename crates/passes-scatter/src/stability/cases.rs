@@ -65,6 +65,25 @@ pub enum Sweep {
         /// Distance at t = 1.
         to: f64,
     },
+    /// The camera approaches `point` along `direction` (unit, from the point towards the
+    /// camera), looking at it, from distance `from` to `to` (geometrically).
+    CameraToPoint {
+        /// The point looked at.
+        point: [f64; 3],
+        /// Unit direction from the point to the camera.
+        direction: [f64; 3],
+        /// Distance at t = 0.
+        from: f64,
+        /// Distance at t = 1.
+        to: f64,
+    },
+    /// The camera rolls about its view direction from `from` to `to` degrees.
+    CameraRoll {
+        /// Roll at t = 0, degrees.
+        from: f64,
+        /// Roll at t = 1, degrees.
+        to: f64,
+    },
     /// Every scattering coefficient scaled by a factor from `from` to `to` (geometrically).
     Density {
         /// Factor at t = 0.
@@ -149,6 +168,36 @@ pub const CASES: &[Case] = &[
         item: 5,
         scene: "unshadowed_point",
         sweep: Sweep::TowardsTheLight { from: 8.0, to: 0.4 },
+    },
+    Case {
+        name: "light_on_the_view_axis",
+        item: 6,
+        scene: "unshadowed_point",
+        sweep: Sweep::LightAlongViewAxis {
+            from: -4.0,
+            to: -0.5,
+            height: 0.0,
+        },
+    },
+    Case {
+        name: "short_traces",
+        item: 7,
+        scene: "point_room",
+        sweep: Sweep::CameraToPoint {
+            point: [0.0, 3.5, 4.1],
+            direction: [0.0, 0.0, 1.0],
+            from: 2.0,
+            to: 0.12,
+        },
+    },
+    Case {
+        name: "camera_roll_across_the_seam",
+        item: 8,
+        scene: "spot_colonnade",
+        sweep: Sweep::CameraRoll {
+            from: 0.0,
+            to: 90.0,
+        },
     },
     Case {
         name: "extreme_density",
@@ -280,6 +329,21 @@ impl Case {
                     let distance = geometric(from, to, t);
                     move_camera(&mut s, light - cam.forward() * distance, light);
                 }
+            }
+            Sweep::CameraToPoint {
+                point,
+                direction,
+                from,
+                to,
+            } => {
+                let point = DVec3::from_array(point);
+                let eye = point + DVec3::from_array(direction) * geometric(from, to, t);
+                move_camera(&mut s, eye, point);
+            }
+            Sweep::CameraRoll { from, to } => {
+                let (_, up) = camera_basis(base);
+                let roll = DQuat::from_axis_angle(cam.forward(), lerp(from, to, t).to_radians());
+                s.camera.up = roll * up;
             }
             Sweep::Density { from, to } => {
                 let k = geometric(from, to, t);
@@ -422,6 +486,26 @@ mod tests {
             // The shadow range still reaches the camera's far plane.
             close(s.light.far, d + s.camera.far);
         }
+    }
+
+    #[test]
+    fn light_on_the_axis_short_traces_and_roll() {
+        let (c, base) = case("light_on_the_view_axis");
+        let s = c.scene_at(&base, 0.3, ASPECT);
+        let to_light = (light(&s) - s.camera.position).normalize();
+        close(to_light.dot(s.camera.forward()), -1.0);
+        let (c, base) = case("short_traces");
+        let s = c.scene_at(&base, 1.0, ASPECT);
+        close(s.camera.position.z, 4.1 + 0.12);
+        close(s.camera.forward().z, -1.0);
+        let (c, base) = case("camera_roll_across_the_seam");
+        let (_, up0) = camera_basis(&base);
+        let s = c.scene_at(&base, 1.0, ASPECT);
+        // Rolled a quarter turn: the new up is the old right (or its opposite), still
+        // perpendicular to an unchanged view direction.
+        close(s.camera.up.dot(up0), 0.0);
+        close(s.camera.up.dot(s.camera.forward()), 0.0);
+        assert_eq!(s.camera.position, base.camera.position);
     }
 
     #[test]
