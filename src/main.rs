@@ -26,6 +26,8 @@ enum Command {
     Bench(cli::bench::BenchArgs),
     /// Sweep every failure case against brute force: stability.csv, worst frames, exit code.
     Stability(cli::stability::StabilityArgs),
+    /// Render one epipolar frame and write its sample classification, slice end points and fix-up mask.
+    DebugViews(cli::debug_views::DebugViewsArgs),
 }
 
 /// `epigraph render` with no arguments.
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
         Some(Command::Render(args)) => cli::render::run(&args),
         Some(Command::Bench(args)) => cli::bench::run(&args),
         Some(Command::Stability(args)) => cli::stability::run(&args),
+        Some(Command::DebugViews(args)) => cli::debug_views::run(&args),
         // No subcommand renders the default scene with every default.
         None => cli::render::run(&default_render()),
     };

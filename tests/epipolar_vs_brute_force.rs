@@ -188,3 +188,29 @@ fn every_pixel_receives_inscattering_wherever_the_light_is() {
         );
     }
 }
+
+#[test]
+fn debug_views_count_the_samples_the_ray_march_listed() {
+    let params = params("lavapipe", SIZE);
+    let s = scene("spot_colonnade");
+    let gpu = gpu(&s, &params);
+    let driver = render(&gpu, &s, "epipolar", &params);
+    let views = epigraph_passes_scatter::debug_views::debug_views(&driver, 8)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let c = views.counts;
+    // Refinement made sample i a ray-marching sample when it is its own source (i | i << 16;
+    // exact in the f32 readback for 128 samples).
+    let sources = driver.read("scatter/interpolation_source").unwrap();
+    let z = driver.read("scatter/epipolar_z").unwrap();
+    let own = (0..128 * 128)
+        .filter(|&t| z.data[t] > -1.0e29)
+        .filter(|&t| sources.data[t] == ((t % 128) * 65537) as f32)
+        .count();
+    println!("{c:?}, {own} samples are their own source");
+    assert_eq!(c.marched, own);
+    assert_eq!(c.marched + c.interpolated + c.invalid, 128 * 128);
+    assert_eq!(
+        (views.samples_screen.width, views.samples_screen.height),
+        (SIZE[0], SIZE[1])
+    );
+}

@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod bench_charts;
 pub mod bench_report;
+pub mod debug_views;
 pub mod describe;
 pub mod dot;
 pub mod frame_setup;

@@ -1,6 +1,7 @@
 //! The light-scattering technique: medium and light math in f64 (the CPU reference), the
 //! point-light table, and the reference integrators the GPU passes are checked against.
 
+pub mod debug_views;
 pub mod directional;
 pub mod epipolar;
 pub mod frame;

@@ -1,0 +1,69 @@
+//! `epigraph debug-views --scene S [--size WxH] [--profile P] --out DIR`: renders one
+//! epipolar frame and writes its sample classification, slice end points and fix-up mask.
+
+use super::frame_setup::{load_scene, param_set};
+use clap::Args;
+use epigraph_passes_scatter::debug_views::debug_views;
+use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_resources::{save_png, Readback, ToneMap};
+use std::path::{Path, PathBuf};
+
+/// Arguments of `debug-views`.
+#[derive(Args, Debug, Clone)]
+pub struct DebugViewsArgs {
+    /// Scene file, e.g. graphs/scenes/spot_colonnade.ron.
+    #[arg(long)]
+    pub scene: PathBuf,
+    /// Screen size WxH.
+    #[arg(long, value_name = "WxH", default_value = "256x144")]
+    pub size: String,
+    /// Profile whose parameter values to apply.
+    #[arg(long)]
+    pub profile: Option<String>,
+    /// Profile file.
+    #[arg(long, default_value = "graphs/profiles.ron")]
+    pub profiles: PathBuf,
+    /// Draw the line of every k-th slice in the end-point view.
+    #[arg(long, default_value_t = 8)]
+    pub line_every: usize,
+    /// Output directory (created).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+fn write(image: &Readback, dir: &Path, name: &str) -> Result<(), String> {
+    let path = dir.join(name);
+    save_png(image, &path, ToneMap::Clamp { exposure: 1.0 }).map_err(|e| e.to_string())?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// Renders the scene with the `epipolar` variant and writes the four views.
+pub fn run(args: &DebugViewsArgs) -> Result<(), String> {
+    let scene = load_scene(&args.scene)?;
+    let params = param_set(
+        args.profile.as_deref(),
+        &args.profiles,
+        Some(&args.size),
+        &[],
+    )?;
+    let variant = Variant::by_name("epipolar").map_err(|e| e.to_string())?;
+    let mut spec = FrameSpec::new(Path::new("."), variant);
+    spec.params = params;
+    let plan = spec.compile(&scene).map_err(|e| e.to_string())?;
+    let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
+    let mut driver = FrameDriver::new(&gpu, &scene, &spec).map_err(|e| e.to_string())?;
+    driver.run_frame().map_err(|e| e.to_string())?;
+    let views = debug_views(&driver, args.line_every).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    write(&views.samples_screen, &args.out, "samples_screen.png")?;
+    write(&views.samples_epipolar, &args.out, "samples_epipolar.png")?;
+    write(&views.end_points, &args.out, "slice_end_points.png")?;
+    write(&views.fixup_mask, &args.out, "fixup_mask.png")?;
+    let c = views.counts;
+    println!(
+        "samples: {} ray-marched, {} interpolated, {} invalid; {} pixels fixed up",
+        c.marched, c.interpolated, c.invalid, c.fixed_up
+    );
+    Ok(())
+}
