@@ -28,7 +28,7 @@ fn bench_writes_rows_json_and_charts() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes"
+        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes"
     );
     assert_eq!(lines.len(), 3, "{csv}");
     let fields = |line: &str| line.split(',').map(str::to_owned).collect::<Vec<_>>();
@@ -38,7 +38,8 @@ fn bench_writes_rows_json_and_charts() {
         ["spot_colonnade", "brute_force", "lavapipe", "64", "36", "2"]
     );
     // The reference against itself: ratio 1, no error.
-    assert_eq!(&reference[7..12], ["1", "0", "inf", "0", "0"]);
+    assert_eq!(reference[7], "1");
+    assert_eq!(&reference[9..14], ["1", "0", "inf", "0", "0"]);
     let epipolar = fields(lines[2]);
     assert_eq!(&epipolar[..3], ["spot_colonnade", "epipolar", "lavapipe"]);
     let number = |s: &str| {
@@ -48,8 +49,8 @@ fn bench_writes_rows_json_and_charts() {
     let (ms, ratio, rmse, psnr) = (
         number(&epipolar[6]),
         number(&epipolar[7]),
-        number(&epipolar[8]),
-        number(&epipolar[9]),
+        number(&epipolar[10]),
+        number(&epipolar[11]),
     );
     println!("epipolar at 64x36: {ms} ms, x{ratio} of brute force, rmse {rmse}, psnr {psnr} dB");
     assert!(ms > 0.0 && ratio > 0.0);
@@ -59,7 +60,7 @@ fn bench_writes_rows_json_and_charts() {
         "rmse {rmse} psnr {psnr}"
     );
     assert!(
-        number(&epipolar[12]) > number(&reference[12]),
+        number(&epipolar[14]) > number(&reference[14]),
         "epipolar allocates more"
     );
 

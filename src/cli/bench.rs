@@ -83,7 +83,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
     let adapter = describe(&gpu.info);
     let bar = progress(runs.len() as u64);
-    let mut references: HashMap<(usize, String, &str), (Readback, Option<f64>)> = HashMap::new();
+    let mut references: HashMap<(usize, String, &str), Measured> = HashMap::new();
     let mut rows = Vec::new();
     for run in &runs {
         let (name, scene) = &scenes[run.scene];
@@ -91,17 +91,13 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         let params = profiles_params(args, &run.profile)?;
         let measured = measure(&gpu, scene, &spec_for(args, &params, run.variant), args)?;
         let key = (run.scene, run.profile.clone(), run.variant.reference().name);
-        if run.variant.brute_force {
-            references.insert(
-                (run.scene, run.profile.clone(), run.variant.name),
-                (measured.radiance.clone(), measured.frame_ms),
-            );
-        }
         if run.reported {
-            let (reference, reference_ms) = references
-                .get(&key)
-                .ok_or_else(|| format!("{name}: no {} reference was rendered", key.2))?;
-            let error = compare(&measured.radiance, reference)
+            let reference = match references.get(&key) {
+                Some(r) => r,
+                None if run.variant.name == key.2 => &measured,
+                None => return Err(format!("{name}: no {} reference was rendered", key.2)),
+            };
+            let error = compare(&measured.radiance, &reference.radiance)
                 .ok_or_else(|| format!("{name}: the reference has another size"))?;
             rows.push(BenchRow {
                 scene: name.clone(),
@@ -111,12 +107,17 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 height: measured.screen[1],
                 frames: args.frames.max(1),
                 frame_ms: measured.frame_ms,
-                time_vs_brute_force: ratio(measured.frame_ms, *reference_ms),
+                time_vs_brute_force: ratio(measured.frame_ms, reference.frame_ms),
+                scatter_ms: measured.scatter_ms,
+                scatter_vs_brute_force: ratio(measured.scatter_ms, reference.scatter_ms),
                 error,
                 bytes: measured.bytes,
-                stages: stage_times(&measured.passes),
-                passes: measured.passes,
+                stages: measured.stages.clone(),
+                passes: measured.passes.clone(),
             });
+        }
+        if run.variant.brute_force {
+            references.insert((run.scene, run.profile.clone(), run.variant.name), measured);
         }
         bar.inc(1);
     }
@@ -135,12 +136,15 @@ fn write_outputs(args: &BenchArgs, rows: &[BenchRow], adapter: &str) -> Result<(
     println!("bench on {adapter}: {} runs", rows.len());
     for row in rows {
         println!(
-            "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
+            "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} scattering {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
             row.scene,
             row.variant,
             row.profile,
             row.frame_ms.map_or("-".into(), |ms| format!("{ms:.2}")),
             row.time_vs_brute_force
+                .map_or("-".into(), |r| format!("{r:.3}")),
+            row.scatter_ms.map_or("-".into(), |ms| format!("{ms:.2}")),
+            row.scatter_vs_brute_force
                 .map_or("-".into(), |r| format!("{r:.3}")),
             row.error.rmse,
             row.error.psnr_db
@@ -157,6 +161,8 @@ fn write_outputs(args: &BenchArgs, rows: &[BenchRow], adapter: &str) -> Result<(
 struct Measured {
     screen: [u32; 2],
     frame_ms: Option<f64>,
+    scatter_ms: Option<f64>,
+    stages: Vec<StageTime>,
     passes: Vec<PassMedian>,
     bytes: u64,
     radiance: Readback,
@@ -175,10 +181,14 @@ fn measure(
     let stats = driver
         .run_frames(args.frames.max(1), |_| ())
         .map_err(|e| e.to_string())?;
+    let passes = pass_medians(&stats);
+    let stages = stage_times(&passes);
     Ok(Measured {
         screen: driver.screen(),
         frame_ms: frame_median_ms(&stats),
-        passes: pass_medians(&stats),
+        scatter_ms: scatter_ms(&stages),
+        stages,
+        passes,
         bytes: driver.allocated_bytes(),
         radiance: driver.radiance().map_err(|e| e.to_string())?,
     })
@@ -186,6 +196,17 @@ fn measure(
 
 fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
     Some(a? / b?)
+}
+
+/// The scattering stages alone: the frame without the scene passes, the point-light table
+/// and the tonemap, which every variant shares.
+fn scatter_ms(stages: &[StageTime]) -> Option<f64> {
+    const SHARED: [&str; 3] = ["scene", "point-light table", "tonemap"];
+    stages
+        .iter()
+        .filter(|s| !SHARED.contains(&s.stage.as_str()))
+        .map(|s| s.gpu_ms)
+        .sum()
 }
 
 /// Median GPU ms per stage, in [`STAGES`] order, stages without passes left out.

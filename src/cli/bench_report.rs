@@ -34,6 +34,10 @@ pub struct BenchRow {
     pub frame_ms: Option<f64>,
     /// `frame_ms` over the brute-force reference's, same scene and profile, same run.
     pub time_vs_brute_force: Option<f64>,
+    /// Median GPU time of the scattering stages alone (what the variants differ in).
+    pub scatter_ms: Option<f64>,
+    /// `scatter_ms` over the reference's.
+    pub scatter_vs_brute_force: Option<f64>,
     /// Error of the linear radiance against the reference.
     pub error: ErrorMetrics,
     /// Bytes the executor allocated.
@@ -45,7 +49,7 @@ pub struct BenchRow {
 }
 
 /// The CSV header; one line per row follows.
-pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes";
+pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes";
 
 fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| format!("{x}"))
@@ -58,7 +62,7 @@ pub fn csv(rows: &[BenchRow]) -> String {
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.variant,
             r.profile,
@@ -67,6 +71,8 @@ pub fn csv(rows: &[BenchRow]) -> String {
             r.frames,
             opt(r.frame_ms),
             opt(r.time_vs_brute_force),
+            opt(r.scatter_ms),
+            opt(r.scatter_vs_brute_force),
             r.error.rmse,
             r.error.psnr_db,
             r.error.p99,
@@ -97,6 +103,8 @@ pub fn json(rows: &[BenchRow], adapter: &str) -> serde_json::Value {
                 "frames": r.frames,
                 "frame_ms": r.frame_ms,
                 "time_vs_brute_force": r.time_vs_brute_force,
+                "scatter_ms": r.scatter_ms,
+                "scatter_vs_brute_force": r.scatter_vs_brute_force,
                 "rmse": r.error.rmse,
                 "psnr_db": r.error.psnr_db.is_finite().then_some(r.error.psnr_db),
                 "p99": r.error.p99,
