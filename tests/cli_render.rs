@@ -173,3 +173,19 @@ fn bad_graph_variant_and_size_are_reported() {
         "{stderr}"
     );
 }
+
+#[test]
+fn no_matching_adapter_is_an_error_that_lists_the_adapters() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_epigraph"))
+        .args(["render", "--size", "16x16"])
+        .env("EPIGRAPH_ADAPTER", "no-such-adapter")
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("no adapter matches EPIGRAPH_ADAPTER=\"no-such-adapter\"; available: "),
+        "{stderr}"
+    );
+}
