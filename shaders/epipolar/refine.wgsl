@@ -2,11 +2,13 @@
 // (workgroup x = segment, y = slice). Ray-marching samples (initial ones and both sides of
 // every depth break) are set as 1-bit flags in workgroup memory; each sample's interpolation
 // source is the nearest set bit at or below it (firstLeadingBit) and at or above it
-// (firstTrailingBit), packed left | right << 16. Rule: refine.rs.
+// (firstTrailingBit), packed left | right << 16. Initial samples are denser in segments near
+// the epipole. Rule: refine.rs.
 #include "epipolar/common.wgsl"
 
 @group(0) @binding(3) var epipolar_z: texture_2d<f32>;
 @group(0) @binding(4) var interpolation_source: texture_storage_2d<r32uint, write>;
+@group(0) @binding(5) var coordinates: texture_2d<f32>;
 
 const REFINE_THREADS: u32 = 64u;
 // Segments hold up to 256 intervals, so 257 flags.
@@ -61,8 +63,12 @@ fn refine_main(
     let last = min(first + step, samples - 1u);
     let len = last - first;
     var local_step = step;
-    let on_screen = light_on_screen(light_screen_position(light_clip()), screen_border());
-    if on_screen && group.x < density {
+    let epipole = light_screen_position(light_clip());
+    let on_screen = light_on_screen(epipole, screen_border());
+    // Near the epipole, on screen or just off it, the inscattering climbs steeply.
+    let p = textureLoad(coordinates, vec2(first, slice), 0).xy;
+    let near = p.x > -2.0 && length((p - epipole) * pixels_per_ndc()) < f32(density * step);
+    if (on_screen && group.x < density) || near {
         local_step = max(step / density, 1u);
     }
 

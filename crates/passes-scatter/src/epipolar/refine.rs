@@ -9,29 +9,50 @@ use super::{EpipolarConfig, INVALID_Z};
 pub struct RefineRule {
     /// Samples between initial ray-marching samples.
     pub initial_step: u32,
-    /// Initial samples are this many times denser in the first `epipole_density` segments
-    /// when the slice starts at the epipole.
+    /// Initial samples are this many times denser near the epipole: in the first
+    /// `epipole_density` segments when the slice starts at the epipole, and in every segment
+    /// whose first sample lies within `epipole_density * initial_step` pixels of it.
     pub epipole_density: u32,
     /// Camera-z difference above which two neighbours break.
     pub threshold: f32,
     /// Whether the light is on screen (so every slice starts at the epipole).
     pub light_on_screen: bool,
+    /// Screen distance from the epipole to sample 0, in pixels.
+    pub epipole_px: f32,
+    /// Screen distance between neighbouring samples, in pixels.
+    pub sample_px: f32,
 }
 
 impl RefineRule {
-    /// The rule for a configuration and a light position.
-    pub fn new(config: &EpipolarConfig, light_on_screen: bool) -> Self {
+    /// The rule for a configuration and a light position, for a slice whose sample 0 lies
+    /// `epipole_px` from the epipole with samples `sample_px` apart.
+    pub fn new(
+        config: &EpipolarConfig,
+        light_on_screen: bool,
+        epipole_px: f32,
+        sample_px: f32,
+    ) -> Self {
         RefineRule {
             initial_step: config.initial_step,
             epipole_density: config.epipole_density,
             threshold: config.refine_threshold,
             light_on_screen,
+            epipole_px,
+            sample_px,
         }
+    }
+
+    /// Whether segment `segment` lies near the epipole, where the inscattering of a light
+    /// just off screen climbs as steeply as round one on screen.
+    pub fn near_epipole(&self, segment: u32) -> bool {
+        let first = self.epipole_px + (segment * self.initial_step) as f32 * self.sample_px;
+        first < (self.epipole_density * self.initial_step) as f32
     }
 
     /// Spacing of initial samples inside segment `segment`.
     pub fn local_step(&self, segment: u32) -> u32 {
-        if self.light_on_screen && segment < self.epipole_density {
+        let starts_dense = self.light_on_screen && segment < self.epipole_density;
+        if starts_dense || self.near_epipole(segment) {
             (self.initial_step / self.epipole_density).max(1)
         } else {
             self.initial_step
@@ -107,6 +128,8 @@ mod tests {
         epipole_density: 4,
         threshold: 0.5,
         light_on_screen: false,
+        epipole_px: 1000.0,
+        sample_px: 1.0,
     };
 
     #[test]
@@ -172,6 +195,27 @@ mod tests {
         want.extend([64, 80, 96, 99]);
         assert_eq!(idx, want);
         assert_eq!(interpolation_sources(&z, &rule)[70], (64, 80));
+    }
+
+    #[test]
+    fn a_slice_entering_near_an_off_screen_light_starts_dense() {
+        // Sample 0 is 20 pixels from the epipole: segments starting at 20, 36 and 52 pixels
+        // lie within 4 x 16 of it, the one at 68 does not.
+        let rule = RefineRule {
+            epipole_px: 20.0,
+            ..RULE
+        };
+        let marched = ray_march_samples(&vec![1.0; 100], &rule);
+        let idx: Vec<usize> = (0..100).filter(|i| marched[*i]).collect();
+        let mut want: Vec<usize> = (0..48).step_by(4).collect();
+        want.extend([48, 64, 80, 96, 99]);
+        assert_eq!(idx, want);
+        // Two pixels per sample: only the segments at 20 and 52 pixels.
+        let rule = RefineRule {
+            sample_px: 2.0,
+            ..rule
+        };
+        assert_eq!((rule.local_step(1), rule.local_step(2)), (4, 16));
     }
 
     #[test]

@@ -37,6 +37,8 @@ mod tests {
             epipole_density: 1,
             threshold: 0.5,
             light_on_screen: false,
+            epipole_px: 1000.0,
+            sample_px: 1.0,
         };
         // Slice 0: flat, 20 samples -> 0, 8, 16, 19. Slice 1: samples 12.. invalid.
         let mut z = vec![1.0f32; 40];

@@ -480,11 +480,11 @@ fn unshadowed_spot_frame_matches_quadrature_inside_the_cone() {
     };
     let (mut table_err, mut exact_err) = (Vec::new(), Vec::new());
     for use_trees in [false, true] {
-        // Every other sample is ray marched: the cone's inscattering falls off steeply along
-        // the slices, and sparser initial samples would measure interpolation, not the march.
+        // The default 16-sample step: near the light the inscattering is interpolated as
+        // r times its value (1 / r fall-off), which took this frame from 27% to 5%.
         let frame = render_with(&Setup {
             use_trees,
-            initial_step: 2,
+            initial_step: 16,
             light,
             shadow_depths: vec![1.0; (SHADOW * SHADOW) as usize],
             table: Some(texels.clone()),
@@ -553,7 +553,7 @@ fn shadowed_spot_frame_matches_quadrature_with_and_without_trees() {
     for use_trees in [false, true] {
         frames.push(render_with(&Setup {
             use_trees,
-            initial_step: 2,
+            initial_step: 16,
             light,
             shadow_depths: shadow.clone(),
             table: Some(texels.clone()),
@@ -574,11 +574,13 @@ fn shadowed_spot_frame_matches_quadrature_with_and_without_trees() {
     println!(
         "shadowed spot: plain {plain:.2e}, trees {trees:.2e} of the peak; between {between:.2e}"
     );
-    // Against the reference the shadow column's edges dominate: 64 slices round a 64 x 36
-    // screen blend across them (1.1e-1 here, 6.9e-2 with 256 slices). The two marches
-    // see the same shadow map through different samples and agree far closer.
-    assert!(plain < 1.5e-1 && trees < 1.5e-1, "{plain} {trees}");
-    assert!(between < 2e-2, "{between}");
+    // At the default 16-sample step, with the apex just above the screen: 1.8e-1, from the
+    // cone's edges, where 64 slices round a 64 x 36 screen blend lit and unlit neighbours
+    // (1.1e-1 with every other sample marched). Without denser initial samples near the
+    // off-screen epipole the first segments below the top border were 3.9e-1 off. Both
+    // marches step the same slice texels: identical.
+    assert!(plain < 2e-1 && trees < 2e-1, "{plain} {trees}");
+    assert!(between < 1e-6, "{between}");
 }
 
 #[test]

@@ -176,6 +176,42 @@ fn random_depth_rows(rng: &mut Rng, slices: usize, samples: usize) -> Vec<f32> {
     z
 }
 
+/// Per slice: the epipole distance of sample 0 and the sample spacing, in pixels. Slices of
+/// an on-screen light start at it (0.3 pixels); off screen 5 to 300 pixels away.
+/// Fractional starts keep every segment clear of the density bound (a whole pixel count).
+fn slice_spans(slices: u32, on_screen: bool) -> Vec<(f32, f32)> {
+    (0..slices)
+        .map(|s| {
+            let start = if on_screen {
+                0.3
+            } else {
+                [5.3, 27.3, 45.8, 90.3, 300.3][s as usize % 5]
+            };
+            (start, [1.0, 1.5][s as usize % 2])
+        })
+        .collect()
+}
+
+/// Sample coordinates along rays from the epipole (directions fanning over +-60 degrees,
+/// so that x stays valid), as the refine kernel reads them.
+fn slice_coordinates(
+    config: &EpipolarConfig,
+    epipole: glam::Vec2,
+    spans: &[(f32, f32)],
+) -> Vec<f32> {
+    let ppn = config.pixels_per_ndc();
+    let mut out = Vec::new();
+    for (s, (start, step)) in spans.iter().enumerate() {
+        let angle = -1.0 + 2.0 * s as f32 / spans.len() as f32;
+        let dir = glam::Vec2::new(angle.cos(), angle.sin());
+        for i in 0..config.samples {
+            let p = epipole + dir * (start + i as f32 * step) / ppn;
+            out.extend([p.x, p.y]);
+        }
+    }
+    out
+}
+
 #[test]
 fn refine_kernel_matches_cpu_sample_for_sample() {
     let (slices, samples) = (ROWS.slices, ROWS.samples);
@@ -196,12 +232,19 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
             ..ROWS
         };
         let frame = Frame::screen_space(config, light);
-        let on_screen = light_on_screen(frame.light_ndc(), config.border());
+        let epipole = frame.light_ndc();
+        let on_screen = light_on_screen(epipole, config.border());
+        let spans = slice_spans(slices, on_screen);
+        let coords = slice_coordinates(&config, epipole, &spans);
         let mut binds = frame.uniforms(&k, &["epipolar", "camera", "light"]);
         binds.extend([
             (
                 "epipolar_z",
                 f32_texture(TextureFormat::R32Float, samples, slices, &z),
+            ),
+            (
+                "coordinates",
+                f32_texture(TextureFormat::Rg32Float, samples, slices, &coords),
             ),
             (
                 "interpolation_source",
@@ -210,9 +253,9 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
         ]);
         let out = k.run("refine_main", [config.segments(), slices, 1], &binds);
         let gpu = as_u32(&out["interpolation_source"]);
-        let rule = RefineRule::new(&config, on_screen);
         let mut marched = 0;
         for s in 0..slices as usize {
+            let rule = RefineRule::new(&config, on_screen, spans[s].0, spans[s].1);
             let row = &z[s * samples as usize..(s + 1) * samples as usize];
             for (i, (l, r)) in interpolation_sources(row, &rule).into_iter().enumerate() {
                 let got = gpu[s * samples as usize + i];
@@ -238,7 +281,7 @@ fn mark_kernel_lists_the_cpu_work_list_and_its_dispatch() {
     let k = h.kernel("mark_ray_march.wgsl");
     let mut rng = Rng::new(5);
     let z = random_depth_rows(&mut rng, slices as usize, samples as usize);
-    let rule = RefineRule::new(&config, false);
+    let rule = RefineRule::new(&config, false, 1.0e4, 1.0);
     let sources: Vec<u32> = z
         .chunks(samples as usize)
         .flat_map(|row| interpolation_sources(row, &rule))
