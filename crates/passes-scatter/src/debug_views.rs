@@ -51,8 +51,9 @@ fn canvas(width: u32, height: u32, base: Option<&Readback>) -> Readback {
     let mut data = vec![0.0; (width * height * 4) as usize];
     for (i, texel) in data.chunks_mut(4).enumerate() {
         if let Some(b) = base {
-            for c in 0..3 {
-                texel[c] = 0.25 * b.data[i * b.channels as usize + c].clamp(0.0, 1.0);
+            let source = &b.data[i * b.channels as usize..];
+            for (t, v) in texel[..3].iter_mut().zip(source) {
+                *t = 0.25 * v.clamp(0.0, 1.0);
             }
         }
         texel[3] = 1.0;
