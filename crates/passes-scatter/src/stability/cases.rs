@@ -182,10 +182,11 @@ pub const CASES: &[Case] = &[
     Case {
         name: "short_traces",
         item: 7,
-        scene: "point_room",
+        scene: "spot_colonnade",
+        // Down onto the lit ground between two columns' shadows.
         sweep: Sweep::CameraToPoint {
-            point: [0.0, 3.5, 4.1],
-            direction: [0.0, 0.0, 1.0],
+            point: [1.0, 0.0, 5.0],
+            direction: [0.0, 1.0, 0.0],
             from: 2.0,
             to: 0.12,
         },
@@ -496,8 +497,8 @@ mod tests {
         close(to_light.dot(s.camera.forward()), -1.0);
         let (c, base) = case("short_traces");
         let s = c.scene_at(&base, 1.0, ASPECT);
-        close(s.camera.position.z, 4.1 + 0.12);
-        close(s.camera.forward().z, -1.0);
+        close(s.camera.position.y, 0.12);
+        close(s.camera.forward().y, -1.0);
         let (c, base) = case("camera_roll_across_the_seam");
         let (_, up0) = camera_basis(&base);
         let s = c.scene_at(&base, 1.0, ASPECT);

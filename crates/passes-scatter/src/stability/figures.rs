@@ -10,9 +10,17 @@ pub struct FrameFigures {
     pub non_finite: usize,
     /// Pixels no pass wrote: alpha is not the 1 every writer stores (fresh textures hold 0).
     pub unfilled: usize,
-    /// RMSE of the inscattering (RGB) over the brute force's brightest inscattering channel.
+    /// RMSE of the inscattering (RGB) over `scale`.
     pub error: f64,
+    /// The brute force's brightest inscattering channel, at least [`RADIANCE_FLOOR`] of its
+    /// brightest radiance channel.
+    pub scale: f64,
 }
+
+/// Share of the frame's peak radiance below which the error's scale does not go: the
+/// inscattering is recovered from f16 radiance (relative precision 2^-11), so a frame with
+/// almost none is judged at the scale of what it shows.
+pub const RADIANCE_FLOOR: f64 = 0.01;
 
 /// Pixels of a screen-sized readback.
 fn pixels(r: &Readback) -> usize {
@@ -25,12 +33,23 @@ fn rgb(r: &Readback, p: usize) -> &[f32] {
     &r.data[p * c..p * c + 3]
 }
 
+/// Largest RGB value of a frame.
+fn peak(r: &Readback) -> f64 {
+    (0..pixels(r))
+        .flat_map(|p| rgb(r, p))
+        .map(|v| f64::from(*v))
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+}
+
 /// The figures of a frame: `radiance` is the variant's scattered radiance (four channels),
-/// `inscatter` and `reference` the variant's and the brute force's inscattering.
+/// `inscatter` and `reference` the variant's and the brute force's inscattering,
+/// `reference_radiance` the brute force's radiance.
 pub fn frame_figures(
     radiance: &Readback,
     inscatter: &Readback,
     reference: &Readback,
+    reference_radiance: &Readback,
 ) -> FrameFigures {
     let c = radiance.channels as usize;
     let n = pixels(radiance);
@@ -45,19 +64,19 @@ pub fn frame_figures(
         .filter(|&p| c < 4 || (radiance.data[p * c + 3] - 1.0).abs() > 1e-3)
         .count();
     let mut sq = 0.0;
-    let mut peak: f64 = 0.0;
     for p in 0..n.min(pixels(reference)) {
         for (a, b) in rgb(inscatter, p).iter().zip(rgb(reference, p)) {
             let d = f64::from(*a) - f64::from(*b);
             sq += if d.is_finite() { d * d } else { f64::INFINITY };
-            peak = peak.max(f64::from(*b));
         }
     }
     let rmse = (sq / (3 * n.max(1)) as f64).sqrt();
+    let scale = peak(reference).max(RADIANCE_FLOOR * peak(reference_radiance));
     FrameFigures {
         non_finite,
         unfilled,
-        error: rmse / peak.max(f64::MIN_POSITIVE),
+        error: rmse / scale.max(f64::MIN_POSITIVE),
+        scale,
     }
 }
 
@@ -113,18 +132,24 @@ mod tests {
     fn counts_non_finite_and_unfilled_pixels() {
         let radiance = image(&[[1.0, 1.0, 1.0, 1.0], [f32::NAN, 0.0, 0.0, 1.0], [0.0; 4]]);
         let same = image(&[[0.5, 0.5, 0.5, 1.0]; 3]);
-        let f = frame_figures(&radiance, &same, &same);
+        let f = frame_figures(&radiance, &same, &same, &same);
         assert_eq!((f.non_finite, f.unfilled, f.error), (1, 1, 0.0));
     }
 
     #[test]
-    fn error_is_rmse_over_the_reference_peak() {
+    fn error_is_rmse_over_the_reference_peak_or_the_radiance_floor() {
         // One of six channels off by 0.3 (rgb of two pixels): RMSE 0.3 / sqrt(6); peak 2.
         let reference = image(&[[1.0, 2.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]]);
         let variant = image(&[[1.0, 2.0, 0.0, 1.0], [0.3, 0.0, 0.0, 1.0]]);
-        let f = frame_figures(&variant, &variant, &reference);
+        let f = frame_figures(&variant, &variant, &reference, &reference);
         let want = 0.3 / 6f64.sqrt() / 2.0;
         assert!((f.error - want).abs() < 1e-7, "{} vs {want}", f.error);
+        assert_eq!(f.scale, 2.0);
+        // Radiance peaking at 500: the scale is 5, not the inscattering's 2.
+        let bright = image(&[[500.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 1.0]]);
+        let f = frame_figures(&variant, &variant, &reference, &bright);
+        assert_eq!(f.scale, 5.0);
+        assert!((f.error - want * 2.0 / 5.0).abs() < 1e-7, "{}", f.error);
     }
 
     #[test]

@@ -48,7 +48,7 @@ impl Row {
 
 /// The CSV header.
 pub const CSV_HEADER: &str =
-    "case,item,scene,position,t,non_finite,unfilled,error,error_bound,temporal,temporal_bound,pass";
+    "case,item,scene,position,t,non_finite,unfilled,scale,error,error_bound,temporal,temporal_bound,pass";
 
 /// The rows as CSV with [`CSV_HEADER`].
 pub fn csv(rows: &[Row]) -> String {
@@ -57,7 +57,7 @@ pub fn csv(rows: &[Row]) -> String {
         let f = &r.figures;
         let _ = writeln!(
             out,
-            "{},{},{},{},{:.4},{},{},{:.6},{},{:.4},{},{}",
+            "{},{},{},{},{:.4},{},{},{:.4e},{:.6},{},{:.4},{},{}",
             r.case,
             r.item,
             r.scene,
@@ -65,6 +65,7 @@ pub fn csv(rows: &[Row]) -> String {
             r.t,
             f.non_finite,
             f.unfilled,
+            f.scale,
             f.error,
             r.bounds.error,
             r.temporal,
@@ -129,6 +130,7 @@ mod tests {
                 non_finite: 0,
                 unfilled,
                 error,
+                scale: 1.0,
             },
             temporal,
             bounds: Bounds {
@@ -152,7 +154,10 @@ mod tests {
         let text = csv(&rows);
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 3);
-        assert_eq!(lines[1], "c,1,s,0,0.0000,0,0,0.050000,0.1,1.0000,2,true");
+        assert_eq!(
+            lines[1],
+            "c,1,s,0,0.0000,0,0,1.0000e0,0.050000,0.1,1.0000,2,true"
+        );
         assert!(lines[2].ends_with(",false"), "{}", lines[2]);
     }
 

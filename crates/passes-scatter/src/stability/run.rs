@@ -98,7 +98,7 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
             scene: case.scene,
             position: i,
             t,
-            figures: frame_figures(&v0.radiance, &v0.inscatter, &b0.inscatter),
+            figures: frame_figures(&v0.radiance, &v0.inscatter, &b0.inscatter, &b0.radiance),
             temporal: temporal_ratio(
                 [&v0.inscatter, &v1.inscatter],
                 [&b0.inscatter, &b1.inscatter],
