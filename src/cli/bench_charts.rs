@@ -64,7 +64,7 @@ fn text_err(e: impl std::fmt::Display) -> String {
 pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
     ensure_font()?;
     let timed: Vec<&BenchRow> = rows.iter().filter(|r| r.frame_ms.is_some()).collect();
-    let x_max = timed.iter().filter_map(|r| r.frame_ms).fold(1e-3, f64::max) * 1.15;
+    let x_max = timed.iter().filter_map(|r| r.frame_ms).fold(1e-3, f64::max) * 1.35;
     let y_max = timed.iter().map(|r| r.error.rmse).fold(1e-6, f64::max) * 1.15;
     let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(text_err)?;
@@ -106,13 +106,22 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String
             .draw_series(points.iter().map(|&p| Circle::new(p, 5, color.filled())))
             .map_err(text_err)?;
         chart
-            .draw_series(of_scene.iter().zip(&points).map(|(r, &p)| {
-                Text::new(
-                    format!(" {} / {}", r.variant, r.profile),
-                    p,
-                    ("sans-serif", 13),
-                )
-            }))
+            .draw_series(
+                of_scene
+                    .iter()
+                    .zip(&points)
+                    .enumerate()
+                    .map(|(i, (r, &p))| {
+                        // Alternate above and below the point: neighbours often share a time.
+                        let dy = if i % 2 == 0 { -16 } else { 4 };
+                        EmptyElement::at(p)
+                            + Text::new(
+                                format!("{} / {}", r.variant, r.profile),
+                                (6, dy),
+                                ("sans-serif", 13),
+                            )
+                    }),
+            )
             .map_err(text_err)?;
     }
     chart
