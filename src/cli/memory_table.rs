@@ -81,7 +81,7 @@ fn render(rows: &[Row]) -> String {
     }
     let mut out = String::from(
         "technique memory (MiB per resource; the frame's back buffer, depth, shadow map, \
-         light colour and camera z left out):\n",
+         light colour, primitives and camera z left out):\n",
     );
     let widths: Vec<usize> = (0..lines[0].len())
         .map(|c| lines.iter().map(|l| l[c].len()).max().unwrap_or(0))

@@ -26,8 +26,8 @@ pub struct TechniqueMemory {
 impl Accounting {
     /// The slides' rule: the back buffer (here also the radiance the technique reads and the
     /// `scattered` output it writes in place of adding to the back buffer), the depth buffer,
-    /// the shadow map, the light-colour texture (scene data like the shadow map) and
-    /// camera-space z (counted with the scene's buffers) are left out. The point-light table,
+    /// the shadow map, the light-colour texture and primitive array (scene data like the
+    /// shadow map) and camera-space z (counted with the scene's buffers) are left out. The point-light table,
     /// the epipolar textures, the min/max trees and the fix-up list (the screen stencil)
     /// count, whether the graph allocates or imports them.
     pub fn slides() -> Self {
@@ -37,6 +37,7 @@ impl Accounting {
             "shadow_map",
             "scene_radiance",
             "light_color",
+            "primitives",
             "camera_z",
             "scattered",
             "scattered_epipolar",

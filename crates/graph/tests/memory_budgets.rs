@@ -156,3 +156,17 @@ fn every_profile_equals_an_independent_byte_sum_with_and_without_aliasing() {
         assert_eq!(t.allocated_bytes, textures + arena, "{name}");
     }
 }
+
+#[test]
+fn the_host_frame_graph_counts_the_same_technique_memory() {
+    // frame.ron builds the table itself (a history texture) and renders the scene into
+    // textures of its own; the rule leaves those out, so the figure is epipolar.ron's.
+    let rule = Accounting::slides();
+    for name in ["high_quality", "low"] {
+        let set = profile(name);
+        let host = rule.technique(&compile("../../graphs/frame.ron", &set));
+        let alone = rule.technique(&compile("../../graphs/epipolar.ron", &set));
+        assert_eq!(host.requested_bytes, alone.requested_bytes, "{name}");
+        assert_eq!(host.resources.len(), alone.resources.len(), "{name}");
+    }
+}
