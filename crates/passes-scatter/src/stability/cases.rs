@@ -201,6 +201,19 @@ pub const CASES: &[Case] = &[
         },
     },
     Case {
+        name: "thin_occluders",
+        item: 9,
+        scene: "spot_colonnade",
+        // Back along the view from the colonnade (from the scene's target to its camera) to
+        // 30 m, 0.3 m above the ground, where a column is about a pixel wide at 96 x 54.
+        sweep: Sweep::CameraToPoint {
+            point: [0.0, 3.5, 0.0],
+            direction: [0.0, -0.106_533_1, 0.994_309_2],
+            from: 14.08,
+            to: 30.0,
+        },
+    },
+    Case {
         name: "extreme_density",
         item: 10,
         scene: "spot_colonnade",
@@ -507,6 +520,12 @@ mod tests {
         close(s.camera.up.dot(up0), 0.0);
         close(s.camera.up.dot(s.camera.forward()), 0.0);
         assert_eq!(s.camera.position, base.camera.position);
+        // The thin-occluder sweep starts at the scene's own camera.
+        let (c, base) = case("thin_occluders");
+        let s = c.scene_at(&base, 0.0, ASPECT);
+        assert!((s.camera.position - base.camera.position).length() < 1e-3);
+        let end = c.scene_at(&base, 1.0, ASPECT).camera.position;
+        assert!(end.y > 0.2 && end.y < 0.4, "{end}");
     }
 
     #[test]
