@@ -33,6 +33,14 @@
 @group(0) @binding(20) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(21) var scattered: texture_storage_2d<rgba16float, write>;
 
+// True only in the copy of the shaders the work-counting test compiles
+// (tests/tree_walk_work.rs): samples then store their march's loop iterations in red.
+const COUNT_ITERATIONS: bool = false;
+var<private> iterations: u32 = 0u;
+// Of those, PCF samples at the finest level and descents (tree walk only).
+var<private> pcf_samples: u32 = 0u;
+var<private> descents: u32 = 0u;
+
 // The part of the ray inside the light's frustum (and cone): ray distances, shadow-map UV,
 // light NDC depth and 1 / w at both ends.
 struct LightSegment {
@@ -216,6 +224,7 @@ fn march_plain(ray: ViewRay, seg: LightSegment, max_steps: u32) -> vec3<f32> {
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
     for (var j = 0u; j < n; j++) {
+        iterations++;
         // Visibility at the step's midpoint.
         let tau = (f32(j) + 0.5) / f32(n);
         let uv = mix(seg.uv_a, seg.uv_b, tau);
@@ -227,7 +236,7 @@ fn march_plain(ray: ViewRay, seg: LightSegment, max_steps: u32) -> vec3<f32> {
     return sum;
 }
 
-// (min, max) of tree node `index` at `level` (1 = finest, in tree a; coarser in tree b).
+// (min, max) clearance 1 - depth of tree node `index` at `level` (1 = finest, in tree a; coarser in tree b).
 fn tree_node(level: u32, index: i32, slice: u32) -> vec2<f32> {
     if level == 1u {
         return unpack2x16float(textureLoad(min_max_tree_a, vec2(index, i32(slice)), 0).x);
@@ -289,6 +298,7 @@ fn march_slice_texels(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> 
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
     for (var k = i32(floor(span.k_a + 0.5)); k <= last; k++) {
+        iterations++;
         let cur = span_to_infinity(ray, seg, span, k, 1);
         sum += (prev - cur) * span_visibility(seg, span, k);
         prev = cur;
@@ -315,6 +325,7 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
     var descended = false;
     // Every iteration advances or descends; descents are bounded by the levels.
     for (var guard = 0u; k <= last && guard < 4u * u32(r) + 64u; guard++) {
+        iterations++;
         loop {
             let up = 2i << level;
             if !descended && level < levels && k >= 0 && k % up == 0 && k + up - 1 <= last && k + up <= r {
@@ -332,18 +343,22 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
         var v = vec3(0.0);
         if level > 0u {
             let node = tree_node(level, k >> level, slice);
-            let d0 = span_depth(seg, span, f32(k));
-            let d1 = span_depth(seg, span, f32(k + count - 1));
-            if SKIP_LIT && max(d0, d1) <= node.x {
+            // Clearances 1 - depth (what the tree bounds); strict, as equal clearances may
+            // come from unequal depths.
+            let c0 = 1.0 - span_depth(seg, span, f32(k));
+            let c1 = 1.0 - span_depth(seg, span, f32(k + count - 1));
+            if SKIP_LIT && min(c0, c1) > node.y {
                 v = vec3(1.0);
-            } else if min(d0, d1) > node.y {
+            } else if max(c0, c1) < node.x {
                 v = vec3(0.0);
             } else {
                 level--;
+                descents++;
                 descended = true;
                 continue;
             }
         } else {
+            pcf_samples++;
             v = span_visibility(seg, span, k);
         }
         let cur = span_to_infinity(ray, seg, span, k, count);
@@ -370,6 +385,10 @@ fn epipolar_sample(index: u32) -> EpipolarSample {
 }
 
 fn store_sample(e: EpipolarSample, sum: vec3<f32>) {
+    if COUNT_ITERATIONS {
+        textureStore(initial_inscatter, e.texel, vec4(f32(iterations), f32(pcf_samples), f32(descents), 1.0));
+        return;
+    }
     textureStore(initial_inscatter, e.texel, vec4(light_factor(e.ray) * sum, 1.0));
 }
 

@@ -1,6 +1,8 @@
 // First min/max tree level: one thread per node (x < R/2) of a slice (y). A node bounds the
-// eight depths that the 2x2 PCF footprints of its two samples gather, min rounded down and
-// max rounded up to the next f16. The PCF (`shadow_compare`) reads an opaque-white border
+// clearance 1 - depth of the eight depths that the 2x2 PCF footprints of its two samples
+// gather, min rounded down and max rounded up to the next f16: perspective depth crowds
+// below 1, where f16 steps are 2^-11 (a metre at 15 m with a 0.1 m near plane), while f16
+// keeps 11 significant bits of the clearance. The PCF (`shadow_compare`) reads an opaque-white border
 // (depth 1) outside the map where gather clamps to the edge, so a footprint reaching outside
 // also counts depth 1. Rule: min_max_tree.rs, f16_bounds.rs.
 #include "epipolar/common.wgsl"
@@ -73,5 +75,5 @@ fn min_max_init_main(@builtin(global_invocation_id) id: vec3<u32>) {
         lo = min(lo, 1.0);
         hi = max(hi, 1.0);
     }
-    textureStore(min_max_tree_a, id.xy, vec4(f16_round_down(lo) | (f16_round_up(hi) << 16u)));
+    textureStore(min_max_tree_a, id.xy, vec4(f16_round_down(1.0 - hi) | (f16_round_up(1.0 - lo) << 16u)));
 }

@@ -1,7 +1,9 @@
 //! 1D min/max binary trees, one row of R texels per slice: level l (step 2^l samples) sits at
 //! x-offset R * (1 - 2^(1-l)) with width R / 2^l, up to the maximum step. A level-1 node holds
-//! the min and max of the eight shadow-map depths the 2x2 PCF footprints of its two samples
-//! touch, so the tree bounds exactly what the PCF samples see.
+//! the min and max clearance 1 - depth of the eight shadow-map depths the 2x2 PCF footprints
+//! of its two samples touch, so the tree bounds exactly what the PCF samples see. Clearance,
+//! not depth: perspective depth crowds below 1 where f16 steps are 2^-11, and the f16
+//! rounding would make the bounds too loose to decide most nodes of a spot light's rays.
 
 use super::f16_bounds::{pack_min_max, unpack_min_max};
 use super::EpipolarError;
@@ -132,6 +134,12 @@ pub fn pcf(depths: &[f32; 4], weights: &[f32; 4], depth: f32) -> f32 {
         .sum()
 }
 
+/// What the trees bound: 1 - depth, in f32 as the kernels compute it (monotone, so a ray
+/// whose clearance exceeds every texel's is in front of every texel).
+pub fn clearance(depth: f32) -> f32 {
+    1.0 - depth
+}
+
 /// Combines two children: min of mins, max of maxes (exact: both are f16 already).
 pub fn combine(a: u32, b: u32) -> u32 {
     let (a_min, a_max) = unpack_min_max(a);
@@ -149,8 +157,9 @@ pub fn slice_tree(shadow: &[f32], size: u32, slice_uv: [f32; 4], layout: &TreeLa
             size,
             sample_uv(slice_uv, 2 * i + 1),
         ));
-        let lo = all.iter().copied().fold(f32::INFINITY, f32::min);
-        let hi = all.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        let clearance = all.iter().map(|&d| clearance(d));
+        let lo = clearance.clone().fold(f32::INFINITY, f32::min);
+        let hi = clearance.fold(f32::NEG_INFINITY, f32::max);
         row[i as usize] = pack_min_max(lo, hi);
     }
     build_levels(&mut row, layout);
@@ -209,17 +218,19 @@ mod tests {
         let uv = [0.75 / 8.0, 3.25 / 8.0, 1.0 / 8.0, 0.0];
         let layout = TreeLayout::new(8, 4).unwrap();
         let row = slice_tree(&shadow, size, uv, &layout);
-        // Node 1: samples 2 and 3 read columns 2..=4 of rows 2..=3: min 0.22, max 0.34.
+        // Node 1: samples 2 and 3 read columns 2..=4 of rows 2..=3: depths 0.22 to 0.34,
+        // clearance 0.66 to 0.78 (f16 steps of 2^-11 there).
         let (lo, hi) = unpack_min_max(row[1]);
-        assert!(lo <= 0.22 && 0.22 - lo < 2.5e-4, "{lo}");
-        assert!(hi >= 0.34 && hi - 0.34 < 2.5e-4, "{hi}");
-        // Level 2 node 0 (offset 4) spans samples 0..4: columns 0..=4.
+        assert!(lo <= 0.66 && 0.66 - lo < 4.9e-4, "{lo}");
+        assert!(hi >= 0.78 && hi - 0.78 < 4.9e-4, "{hi}");
+        // Level 2 node 0 (offset 4) spans samples 0..4: columns 0..=4, depths 0.20 to 0.34.
         let (lo, hi) = unpack_min_max(row[4]);
-        assert!(lo <= 0.20 && 0.20 - lo < 2.5e-4, "{lo}");
-        assert!(hi >= 0.34 && hi - 0.34 < 2.5e-4, "{hi}");
-        // Node 3 of level 1: sample 7 reaches column 8, outside the map: the border's 1.0.
+        assert!(lo <= 0.66 && 0.66 - lo < 4.9e-4, "{lo}");
+        assert!(hi >= 0.80 && hi - 0.80 < 4.9e-4, "{hi}");
+        // Node 3 of level 1: sample 7 reaches column 8, outside the map: the border's depth
+        // 1.0 is clearance 0; the nearest depth 0.26 is 0.74.
         let (lo, hi) = unpack_min_max(row[3]);
-        assert!(lo <= 0.26 && 0.26 - lo < 2.5e-4, "{lo}");
-        assert_eq!(hi, 1.0);
+        assert_eq!(lo, 0.0);
+        assert!(hi >= 0.74 && hi - 0.74 < 4.9e-4, "{hi}");
     }
 }

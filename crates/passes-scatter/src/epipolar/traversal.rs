@@ -4,7 +4,7 @@
 //! has PCF = 1 at every sample and a shadowed one PCF = 0: both walks agree exactly.
 
 use super::f16_bounds::unpack_min_max;
-use super::min_max_tree::TreeLayout;
+use super::min_max_tree::{clearance, TreeLayout};
 
 /// A ray's extent along a slice (sample coordinates k) and its light-space depth at both
 /// ends (depth is linear in k).
@@ -40,8 +40,8 @@ pub struct Section {
     pub visibility: f32,
 }
 
-/// The tree walk: climb when aligned, skip nodes the ray's end depths are wholly in front of
-/// (when `skip_lit`) or behind, descend otherwise, one PCF sample at the finest level.
+/// The tree walk: climb when aligned, skip nodes the ray's end clearances are wholly above
+/// (in front of every depth: lit, when `skip_lit`) or below (shadowed), descend otherwise, one PCF sample at the finest level.
 /// Returns the sections and the number of loop iterations.
 pub fn tree_sections(
     row: &[u32],
@@ -81,11 +81,12 @@ pub fn tree_sections(
         let visibility = if level > 0 {
             let index = layout.offset(level) as i64 + (k >> level);
             let (lo, hi) = unpack_min_max(row[index as usize]);
-            let d0 = span.depth_at(k as f32);
-            let d1 = span.depth_at((k + len - 1) as f32);
-            if skip_lit && d0.max(d1) <= lo {
+            let c0 = clearance(span.depth_at(k as f32));
+            let c1 = clearance(span.depth_at((k + len - 1) as f32));
+            // Strict: equal clearances may come from unequal depths.
+            if skip_lit && c0.min(c1) > hi {
                 1.0
-            } else if d0.min(d1) > hi {
+            } else if c0.max(c1) < lo {
                 0.0
             } else {
                 level -= 1;

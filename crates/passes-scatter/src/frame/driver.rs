@@ -94,6 +94,11 @@ impl FrameDriver {
             param(&plan, "screen.w", spec)?,
             param(&plan, "screen.h", spec)?,
         ];
+        // The light block's texel size must be the shadow map's the plan allocates (a
+        // profile's `shadow.size`), not the scene file's.
+        let mut scene = scene.clone();
+        scene.shadow_size = param(&plan, "shadow.size", spec)?;
+        let scene = &scene;
         let mut executor = Executor::new(gpu, &plan, &spec.shader_root)?;
         bind_scene(&mut executor, gpu, scene, screen)?;
         if executor.uniform_size("epipolar").is_some() {
