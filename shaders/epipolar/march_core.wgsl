@@ -306,8 +306,22 @@ fn march_slice_texels(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> 
     return sum;
 }
 
-// Walks the slice's samples the segment covers: climbs to coarser nodes when aligned, skips
-// nodes the segment's end depths are wholly in front of (lit) or behind (shadowed), descends
+// The coarsest level the walk may take at sample k: k aligned to it, its 2^level samples
+// inside the ray's (k + 2^level - 1 <= last) and the row's (k + 2^level <= r).
+fn walk_level(k: i32, last: i32, r: i32, levels: u32) -> u32 {
+    let room = min(last - k + 1, r - k);
+    if k < 0 || room <= 0 {
+        return 0u;
+    }
+    var level = min(levels, firstLeadingBit(u32(room)));
+    if k > 0 {
+        level = min(level, firstTrailingBit(u32(k)));
+    }
+    return level;
+}
+
+// Walks the slice's samples the segment covers: takes the coarsest aligned node, skips nodes
+// the segment's end clearances are wholly above (lit) or below (shadowed), descends
 // otherwise, and takes one PCF sample at the finest.
 fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
     let span = slice_span(seg, slice);
@@ -318,27 +332,12 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
     let levels = firstTrailingBit(max(epipolar.tree.y, 2u));
     let last = i32(floor(span.k_b + 0.5));
     var k = i32(floor(span.k_a + 0.5));
-    var level = 0u;
+    var level = walk_level(k, last, r, levels);
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
-    // Climb only after advancing, never straight back up a node just descended from.
-    var descended = false;
     // Every iteration advances or descends; descents are bounded by the levels.
     for (var guard = 0u; k <= last && guard < 4u * u32(r) + 64u; guard++) {
         iterations++;
-        loop {
-            let up = 2i << level;
-            if !descended && level < levels && k >= 0 && k % up == 0 && k + up - 1 <= last && k + up <= r {
-                level++;
-            } else {
-                break;
-            }
-        }
-        descended = false;
-        // A node kept from the previous step may reach past the ray's end or the row.
-        while level > 0u && (k + (1i << level) - 1 > last || k + (1i << level) > r) {
-            level--;
-        }
         let count = 1i << level;
         var v = vec3(0.0);
         if level > 0u {
@@ -349,12 +348,9 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
             let c1 = 1.0 - span_depth(seg, span, f32(k + count - 1));
             if SKIP_LIT && min(c0, c1) > node.y {
                 v = vec3(1.0);
-            } else if max(c0, c1) < node.x {
-                v = vec3(0.0);
-            } else {
+            } else if !(max(c0, c1) < node.x) {
                 level--;
                 descents++;
-                descended = true;
                 continue;
             }
         } else {
@@ -365,6 +361,7 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
         sum += (prev - cur) * v;
         prev = cur;
         k += count;
+        level = walk_level(k, last, r, levels);
     }
     return sum;
 }

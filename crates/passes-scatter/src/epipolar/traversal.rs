@@ -40,9 +40,22 @@ pub struct Section {
     pub visibility: f32,
 }
 
-/// The tree walk: climb when aligned, skip nodes the ray's end clearances are wholly above
-/// (in front of every depth: lit, when `skip_lit`) or below (shadowed), descend otherwise, one PCF sample at the finest level.
-/// Returns the sections and the number of loop iterations.
+/// The coarsest level the walk may take at sample `k`: `k` aligned to it, its 2^level
+/// samples inside the ray's (`k + 2^level - 1 <= last`) and the row's (`k + 2^level <= r`).
+pub fn walk_level(k: i64, last: i64, r: i64, levels: u32) -> u32 {
+    let room = (last - k + 1).min(r - k);
+    if k < 0 || room <= 0 {
+        return 0;
+    }
+    let fits = 63 - room.leading_zeros();
+    let aligned = if k > 0 { k.trailing_zeros() } else { levels };
+    levels.min(fits).min(aligned)
+}
+
+/// The tree walk: take the coarsest aligned node, skip nodes the ray's end clearances are
+/// wholly above (in front of every depth: lit, when `skip_lit`) or below (shadowed),
+/// descend otherwise, one PCF sample at the finest level. Returns the sections and the
+/// number of loop iterations.
 pub fn tree_sections(
     row: &[u32],
     layout: &TreeLayout,
@@ -55,28 +68,11 @@ pub fn tree_sections(
     // Sample k stands for the section [k - 1/2, k + 1/2] (the midpoint rule).
     let last = (span.k_b + 0.5).floor() as i64;
     let mut k = (span.k_a + 0.5).floor() as i64;
-    let mut level = 0u32;
+    let mut level = walk_level(k, last, r, levels);
     let mut out = Vec::new();
     let mut iterations = 0;
-    // Climb only after advancing, never straight back up a node just descended from.
-    let mut descended = false;
     while k <= last && iterations < 4 * r as usize + 64 {
         iterations += 1;
-        if !descended {
-            loop {
-                let up = 2i64 << level;
-                if level < levels && k >= 0 && k % up == 0 && k + up - 1 <= last && k + up <= r {
-                    level += 1;
-                } else {
-                    break;
-                }
-            }
-        }
-        descended = false;
-        // A node kept from the previous step may reach past the ray's end or the row.
-        while level > 0 && (k + (1i64 << level) - 1 > last || k + (1i64 << level) > r) {
-            level -= 1;
-        }
         let len = 1i64 << level;
         let visibility = if level > 0 {
             let index = layout.offset(level) as i64 + (k >> level);
@@ -90,7 +86,6 @@ pub fn tree_sections(
                 0.0
             } else {
                 level -= 1;
-                descended = true;
                 continue;
             }
         } else {
@@ -102,6 +97,7 @@ pub fn tree_sections(
             visibility,
         });
         k += len;
+        level = walk_level(k, last, r, levels);
     }
     (out, iterations)
 }
@@ -214,6 +210,24 @@ mod tests {
         // once per level at the start) when they may not.
         assert_eq!(n_skip, 4);
         assert!(n_walk >= 64, "{n_walk}");
+    }
+
+    #[test]
+    fn walk_takes_the_coarsest_aligned_node_that_fits() {
+        // (k, last, r, levels) -> level: alignment, the ray's end, the row's end, the depth.
+        let cases = [
+            ((0, 100, 128, 4), 4),
+            ((8, 100, 128, 4), 3),
+            ((12, 100, 128, 4), 2),
+            ((16, 18, 128, 4), 1),
+            ((16, 16, 128, 4), 0),
+            ((96, 200, 128, 6), 5),
+            ((-3, 100, 128, 4), 0),
+            ((130, 140, 128, 4), 0),
+        ];
+        for ((k, last, r, levels), want) in cases {
+            assert_eq!(walk_level(k, last, r, levels), want, "k {k} last {last}");
+        }
     }
 
     #[test]
