@@ -236,12 +236,13 @@ fn march_plain(ray: ViewRay, seg: LightSegment, max_steps: u32) -> vec3<f32> {
     return sum;
 }
 
-// (min, max) clearance 1 - depth of tree node `index` at `level` (1 = finest, in tree a; coarser in tree b).
+// (min, max) clearance 1 - depth of tree node `index` at `level` (1 = finest): every level
+// is in tree b when the levels pass ran (max_step >= 4), level 1 alone is in tree a.
 fn tree_node(level: u32, index: i32, slice: u32) -> vec2<f32> {
-    if level == 1u {
+    let r = i32(epipolar.tree.x);
+    if epipolar.tree.y < 4u {
         return unpack2x16float(textureLoad(min_max_tree_a, vec2(index, i32(slice)), 0).x);
     }
-    let r = i32(epipolar.tree.x);
     let offset = r - (r >> (level - 1u));
     return unpack2x16float(textureLoad(min_max_tree_b, vec2(offset + index, i32(slice)), 0).x);
 }

@@ -1,7 +1,8 @@
 // Coarser min/max levels: one workgroup per slice reads level 1 from min_max_tree_a and
 // builds levels 2..=log2(max_step) in workgroup memory (ping-pong between two arrays),
-// writing them to min_max_tree_b at x-offset R * (1 - 2^(1-l)); the ray march reads level 1
-// from tree a. Min of mins and max of maxes of f16 values repack exactly.
+// writing them to min_max_tree_b at x-offset R * (1 - 2^(1-l)), and copies level 1 to its
+// offset 0: the ray march then reads one texture whatever the level (one load per step, no
+// divergent branch between two textures). Min of mins and max of maxes of f16 values repack exactly.
 // Rule: min_max_tree.rs.
 #include "epipolar/common.wgsl"
 
@@ -40,6 +41,9 @@ fn min_max_levels_main(
         for (var i = thread; i < r / 4u; i += LEVEL_THREADS) {
             let a = textureLoad(min_max_tree_a, vec2(2u * i, slice), 0).x;
             let b = textureLoad(min_max_tree_a, vec2(2u * i + 1u, slice), 0).x;
+            // Level 1 too, at offset 0, so that the march reads every level from tree b.
+            textureStore(min_max_tree_b, vec2(2u * i, slice), vec4(a));
+            textureStore(min_max_tree_b, vec2(2u * i + 1u, slice), vec4(b));
             let node = combine(a, b);
             even_level[i] = node;
             textureStore(min_max_tree_b, vec2(level_offset(r, 2u) + i, slice), vec4(node));

@@ -361,8 +361,9 @@ fn min_max_levels_kernel_matches_cpu_levels() {
     for s in 0..slices as usize {
         let mut row = level1[s * resolution as usize..(s + 1) * resolution as usize].to_vec();
         build_levels(&mut row, &layout);
-        // Texels 32..60 hold levels 2..=4 (level 1 stays in tree a; the last four are unused).
-        assert_eq!(gpu[s * 64 + 32..s * 64 + 60], row[32..60], "slice {s}");
+        // Texels 0..60 hold levels 1..=4 (level 1 copied from tree a; the last four are
+        // unused).
+        assert_eq!(gpu[s * 64..s * 64 + 60], row[..60], "slice {s}");
     }
 }
 
