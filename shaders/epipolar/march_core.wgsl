@@ -336,28 +336,34 @@ fn march_trees(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> {
     var level = walk_level(k, last, r, levels);
     var prev = to_infinity(ray, seg.s.x);
     var sum = vec3(0.0);
-    // Every iteration advances or descends; descents are bounded by the levels.
-    for (var guard = 0u; k <= last && guard < 4u * u32(r) + 64u; guard++) {
-        iterations++;
-        let count = 1i << level;
-        var v = vec3(0.0);
-        if level > 0u {
+    // Every iteration advances by one section.
+    for (var guard = 0u; k <= last && guard < 2u * u32(r) + 64u; guard++) {
+        // Descends until a node decides, or to the finest level: node loads alone, so that
+        // the PCF and the table lookup below run once per section.
+        var v = vec3(-1.0);
+        for (; level > 0u; level--) {
+            iterations++;
             let node = tree_node(level, k >> level, slice);
             // Clearances 1 - depth (what the tree bounds); strict, as equal clearances may
             // come from unequal depths.
             let c0 = 1.0 - span_depth(seg, span, f32(k));
-            let c1 = 1.0 - span_depth(seg, span, f32(k + count - 1));
+            let c1 = 1.0 - span_depth(seg, span, f32(k + (1i << level) - 1));
             if SKIP_LIT && min(c0, c1) > node.y {
                 v = vec3(1.0);
-            } else if !(max(c0, c1) < node.x) {
-                level--;
-                descents++;
-                continue;
+                break;
             }
-        } else {
+            if max(c0, c1) < node.x {
+                v = vec3(0.0);
+                break;
+            }
+            descents++;
+        }
+        if level == 0u {
+            iterations++;
             pcf_samples++;
             v = span_visibility(seg, span, k);
         }
+        let count = 1i << level;
         let cur = span_to_infinity(ray, seg, span, k, count);
         sum += (prev - cur) * v;
         prev = cur;
