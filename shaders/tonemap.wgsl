@@ -1,6 +1,6 @@
 // Tone map: linear HDR radiance to the 8-bit back buffer (Reinhard per channel, exposure 1).
-// The back buffer stays linear; encoders (PNG) apply the sRGB curve on the way out. One entry
-// point per source, because bindings match resources by name.
+// The back buffer is an sRGB format, so its 8 bits are spent perceptually (a linear 8-bit
+// target bands visibly in dark shafts). One entry point per source: bindings match by name.
 
 @group(0) @binding(0) var scattered_epipolar: texture_2d<f32>;
 @group(0) @binding(1) var scattered_brute: texture_2d<f32>;

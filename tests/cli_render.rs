@@ -9,6 +9,15 @@ use std::path::Path;
 
 const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
 
+/// The sRGB transfer curve, linear [0, 1] to encoded [0, 1].
+fn srgb_encode(linear: f64) -> f64 {
+    if linear <= 0.0031308 {
+        12.92 * linear
+    } else {
+        1.055 * linear.powf(1.0 / 2.4) - 0.055
+    }
+}
+
 fn luminance(rgb: [f64; 3]) -> f64 {
     0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
 }
@@ -43,6 +52,23 @@ fn render_writes_png_and_exrs_with_light_shafts() {
 
     let image = image::open(&png).expect("png").to_rgb8();
     assert_eq!(image.dimensions(), (128, 72));
+
+    // The PNG is the sRGB encoding of the tone-mapped radiance to within one code: a linear
+    // 8-bit back buffer would be off by up to a dozen codes in the dark shafts (banding).
+    let radiance = image::open(&exr).expect("exr").to_rgba32f();
+    let mut worst = 0.0f64;
+    for (x, y, p) in image.enumerate_pixels() {
+        let hdr = radiance.get_pixel(x, y).0;
+        for c in 0..3 {
+            let v = f64::from(hdr[c].max(0.0));
+            let expected = 255.0 * srgb_encode(v / (1.0 + v));
+            worst = worst.max((f64::from(p.0[c]) - expected).abs());
+        }
+    }
+    assert!(
+        worst <= 1.0,
+        "PNG off the sRGB-encoded tone map by {worst} codes"
+    );
 
     // Inscattering on a grid of pixels against the same pixels unshadowed (CPU quadrature,
     // cone only): the columns shadow part of it, so the GPU mean lies between a fifth and
