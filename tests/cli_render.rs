@@ -59,10 +59,10 @@ fn render_writes_png_and_exrs_with_light_shafts() {
     let mut worst = 0.0f64;
     for (x, y, p) in image.enumerate_pixels() {
         let hdr = radiance.get_pixel(x, y).0;
-        for c in 0..3 {
-            let v = f64::from(hdr[c].max(0.0));
+        for (&code, &linear) in p.0.iter().zip(&hdr[..3]) {
+            let v = f64::from(linear.max(0.0));
             let expected = 255.0 * srgb_encode(v / (1.0 + v));
-            worst = worst.max((f64::from(p.0[c]) - expected).abs());
+            worst = worst.max((f64::from(code) - expected).abs());
         }
     }
     assert!(

@@ -4,6 +4,7 @@
 use super::bench_charts::{speed_accuracy_chart, stages_chart};
 use super::bench_report::{write_csv, write_json, BenchRow, StageTime};
 use super::frame_setup::{load_scene, param_set};
+use super::graph_args::ParamArgs;
 use clap::Args;
 use epigraph_graph::source::load_ron;
 use epigraph_graph::ParamSet;
@@ -241,7 +242,12 @@ fn spec_for(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> F
 }
 
 fn profiles_params(args: &BenchArgs, profile: &str) -> Result<ParamSet, String> {
-    param_set(Some(profile), &args.profiles_file, Some(&args.size), &[])
+    param_set(&ParamArgs {
+        profile: Some(profile.to_owned()),
+        profiles: args.profiles_file.clone(),
+        size: Some(args.size.clone()),
+        set: Vec::new(),
+    })
 }
 
 /// Every scene x profile x variant, references first where a requested variant needs one.

@@ -2,6 +2,7 @@
 //! epipolar frame and writes its sample classification, slice end points and fix-up mask.
 
 use super::frame_setup::{load_scene, param_set};
+use super::graph_args::ParamArgs;
 use clap::Args;
 use epigraph_passes_scatter::debug_views::debug_views;
 use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
@@ -41,12 +42,12 @@ fn write(image: &Readback, dir: &Path, name: &str) -> Result<(), String> {
 /// Renders the scene with the `epipolar` variant and writes the four views.
 pub fn run(args: &DebugViewsArgs) -> Result<(), String> {
     let scene = load_scene(&args.scene)?;
-    let params = param_set(
-        args.profile.as_deref(),
-        &args.profiles,
-        Some(&args.size),
-        &[],
-    )?;
+    let params = param_set(&ParamArgs {
+        profile: args.profile.clone(),
+        profiles: args.profiles.clone(),
+        size: Some(args.size.clone()),
+        set: Vec::new(),
+    })?;
     let variant = Variant::by_name("epipolar").map_err(|e| e.to_string())?;
     let mut spec = FrameSpec::new(Path::new("."), variant);
     spec.params = params;

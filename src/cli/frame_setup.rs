@@ -2,31 +2,19 @@
 //! scene loaded with positioned errors, the adapter opened for a plan, and the table printed
 //! after a render.
 
-use super::graph_args::GraphArgs;
+use super::graph_args::ParamArgs;
 use epigraph_graph::plan::{Placement, Plan};
 use epigraph_graph::ParamSet;
 use epigraph_passes_scatter::frame::timing::PassMedian;
 use epigraph_scene::Scene;
 use std::fmt::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The screen when neither `--size` nor the profile gives one: small enough for lavapipe.
 pub const MODEST_SIZE: [u32; 2] = [640, 360];
 
 /// Profile, then `--size`, then `--set`; [`MODEST_SIZE`] where none of them sets the screen.
-pub fn param_set(
-    profile: Option<&str>,
-    profiles: &Path,
-    size: Option<&str>,
-    set: &[String],
-) -> Result<ParamSet, String> {
-    let args = GraphArgs {
-        graph: PathBuf::new(),
-        profile: profile.map(str::to_owned),
-        profiles: profiles.to_path_buf(),
-        size: size.map(str::to_owned),
-        set: set.to_vec(),
-    };
+pub fn param_set(args: &ParamArgs) -> Result<ParamSet, String> {
     let params = args.params().map_err(|e| e.to_string())?;
     Ok(match (params.get("screen.w"), params.get("screen.h")) {
         (Some(_), Some(_)) => params,

@@ -10,6 +10,14 @@ use std::path::PathBuf;
 pub struct GraphArgs {
     /// Graph file (RON), e.g. graphs/epipolar.ron.
     pub graph: PathBuf,
+    /// Profile, size and overrides.
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+/// The parameter arguments every frame-running or graph-compiling subcommand shares.
+#[derive(Args, Debug, Clone)]
+pub struct ParamArgs {
     /// Profile whose parameter values to apply (from --profiles).
     #[arg(long)]
     pub profile: Option<String>,
@@ -24,7 +32,7 @@ pub struct GraphArgs {
     pub set: Vec<String>,
 }
 
-impl GraphArgs {
+impl ParamArgs {
     /// The overrides: profile, then --size, then every --set.
     pub fn params(&self) -> Result<ParamSet, Errors> {
         let mut params = match &self.profile {
@@ -49,11 +57,13 @@ impl GraphArgs {
         }
         errors.into_result(params)
     }
+}
 
+impl GraphArgs {
     /// Loads and compiles the graph, keeping the flattened description for callers that draw
     /// culled passes too.
     pub fn compile(&self) -> Result<(GraphDesc, Plan), Errors> {
-        let params = self.params()?;
+        let params = self.params.params()?;
         let desc = load(&self.graph)?;
         let plan = compile(&desc, &params)?;
         Ok((desc, plan))

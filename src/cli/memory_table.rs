@@ -1,7 +1,7 @@
 //! `epigraph plan --memory-table`: technique memory per profile in the slides' form, one row
 //! per profile, under `accounting::Accounting::slides()`.
 
-use super::graph_args::GraphArgs;
+use super::graph_args::{GraphArgs, ParamArgs};
 use epigraph_graph::accounting::{Accounting, TechniqueMemory};
 use epigraph_graph::plan::Plan;
 use epigraph_graph::{Errors, ParamSet};
@@ -19,16 +19,19 @@ struct Row {
 /// The table for `--profile` alone, or for every profile of `--profiles`; `--size` and
 /// `--set` apply to every row.
 pub fn memory_table(args: &GraphArgs) -> Result<String, Errors> {
-    let names = match &args.profile {
+    let names = match &args.params.profile {
         Some(name) => vec![name.clone()],
-        None => ParamSet::profile_names(&args.profiles)?,
+        None => ParamSet::profile_names(&args.params.profiles)?,
     };
     let rule = Accounting::slides();
     let mut rows = Vec::new();
     for name in names {
         let one = GraphArgs {
-            profile: Some(name.clone()),
-            ..args.clone()
+            graph: args.graph.clone(),
+            params: ParamArgs {
+                profile: Some(name.clone()),
+                ..args.params.clone()
+            },
         };
         let (_, plan) = one.compile()?;
         let memory = rule.technique(&plan);

@@ -2,6 +2,7 @@
 //! per-pass timing and memory table.
 
 use super::frame_setup::{load_scene, param_set, timing_table};
+use super::graph_args::ParamArgs;
 use clap::Args;
 use epigraph_passes_scatter::frame::timing::pass_medians;
 use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
@@ -28,18 +29,9 @@ pub struct RenderArgs {
     /// brute_force where it does not run.
     #[arg(long)]
     pub variant: Option<String>,
-    /// Profile whose parameter values to apply.
-    #[arg(long)]
-    pub profile: Option<String>,
-    /// Profile file.
-    #[arg(long, default_value = "graphs/profiles.ron")]
-    pub profiles: PathBuf,
-    /// Screen size WxH (default: the profile's, else 640x360).
-    #[arg(long, value_name = "WxH")]
-    pub size: Option<String>,
-    /// Parameter override name=value (repeatable).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    pub set: Vec<String>,
+    /// Profile, size (default: the profile's, else 640x360) and overrides.
+    #[command(flatten)]
+    pub params: ParamArgs,
     /// Tone-mapped PNG of the back buffer.
     #[arg(long, default_value = "out/render.png")]
     pub out: PathBuf,
@@ -54,12 +46,7 @@ pub struct RenderArgs {
 /// Renders and writes the images; the error text is positioned where the input is at fault.
 pub fn run(args: &RenderArgs) -> Result<(), String> {
     let scene = load_scene(&args.scene)?;
-    let params = param_set(
-        args.profile.as_deref(),
-        &args.profiles,
-        args.size.as_deref(),
-        &args.set,
-    )?;
+    let params = param_set(&args.params)?;
     let variant = match &args.variant {
         Some(name) => Variant::by_name(name).map_err(|e| e.to_string())?,
         None => Variant::by_name("epipolar").map_err(|e| e.to_string())?,

@@ -3,6 +3,7 @@
 //! any row fails its bound.
 
 use super::frame_setup::param_set;
+use super::graph_args::ParamArgs;
 use clap::Args;
 use epigraph_graph::plan::Features;
 use epigraph_passes_scatter::frame::{open_gpu, FrameSpec, Variant};
@@ -44,12 +45,12 @@ pub struct StabilityArgs {
 
 /// Runs every case, writes the outputs, and fails when a row is outside its bounds.
 pub fn run(args: &StabilityArgs) -> Result<(), String> {
-    let params = param_set(
-        Some(&args.profile),
-        &args.profiles,
-        args.size.as_deref(),
-        &[],
-    )?;
+    let params = param_set(&ParamArgs {
+        profile: Some(args.profile.clone()),
+        profiles: args.profiles.clone(),
+        size: args.size.clone(),
+        set: Vec::new(),
+    })?;
     let size = [params.get("screen.w"), params.get("screen.h")].map(|v| v.unwrap_or(1.0) as u32);
     let settings = Settings {
         root: PathBuf::from("."),
