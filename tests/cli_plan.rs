@@ -42,7 +42,7 @@ fn plan_prints_order_culled_timeline_and_memory() {
             .any(|l| l.trim_start().starts_with("0 reconstruct_z")),
         "{stdout}"
     );
-    assert!(stdout.contains("culled (10):"), "{stdout}");
+    assert!(stdout.contains("culled (11):"), "{stdout}");
     assert!(stdout.contains("timeline"), "{stdout}");
     // scattered: 256 x 144 x 8 bytes, exported, alive over the last two passes.
     assert!(
@@ -69,7 +69,7 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(10));
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(11));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()

@@ -135,6 +135,24 @@ fn trees_march_exactly_what_the_plain_march_does() {
     }
 }
 
+#[test]
+fn the_sample_mask_marches_exactly_what_the_work_list_does() {
+    // `work_list: 0` dispatches every sample and lets non-marked ones exit (the stencil's
+    // role); the list is kept because it is faster, and both must march the same samples.
+    let params = params("lavapipe", SIZE);
+    let s = scene("spot_colonnade");
+    let gpu = gpu(&s, &params);
+    let read = |p: &ParamSet| {
+        render(&gpu, &s, "epipolar", p)
+            .read("scatter/initial_inscatter")
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let (list, mask) = (read(&params), read(&params.clone().with("work_list", 0.0)));
+    let marched = list.data.chunks(4).filter(|t| t[3] == 1.0).count();
+    assert!(marched > 100, "{marched} marched samples");
+    assert_eq!(list.data, mask.data, "mask and list marched different samples");
+}
+
 /// `unshadowed_point` with its light at `position` (written as in the scene file).
 fn point_light_at(position: &str) -> Scene {
     let path = root().join("graphs/scenes/unshadowed_point.ron");

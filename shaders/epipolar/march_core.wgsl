@@ -32,6 +32,7 @@
 @group(0) @binding(19) var camera_z: texture_2d<f32>;
 @group(0) @binding(20) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(21) var scattered: texture_storage_2d<rgba16float, write>;
+@group(0) @binding(22) var interpolation_source: texture_2d<u32>;
 
 // True only in the copy of the shaders the work-counting test compiles
 // (tests/tree_walk_work.rs): samples then store their march's loop iterations in red.
@@ -415,6 +416,24 @@ fn ray_march_trees(id: u32) {
         return;
     }
     let e = epipolar_sample(march_list[id]);
+    var sum = outside_part(e.ray, e.seg);
+    if e.seg.valid {
+        sum += march_trees(e.ray, e.seg, e.texel.y);
+    }
+    store_sample(e, sum);
+}
+
+// The masked alternative to the work list: a thread per sample, and the samples refinement
+// did not make their own source leave at once (what a stencil test does for a fragment pass).
+fn ray_march_trees_masked(id: vec2<u32>) {
+    if id.x >= epipolar.counts.y || id.y >= epipolar.counts.x {
+        return;
+    }
+    let source = textureLoad(interpolation_source, id, 0).x;
+    if !sample_valid(textureLoad(epipolar_z, id, 0).x) || (source & 0xFFFFu) != (source >> 16u) {
+        return;
+    }
+    let e = epipolar_sample(id.y * epipolar.counts.y + id.x);
     var sum = outside_part(e.ray, e.seg);
     if e.seg.valid {
         sum += march_trees(e.ray, e.seg, e.texel.y);

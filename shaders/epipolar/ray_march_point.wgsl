@@ -18,6 +18,11 @@ fn ray_march_point_trees_main(@builtin(global_invocation_id) id: vec3<u32>) {
     ray_march_trees(id.x);
 }
 
+@compute @workgroup_size(64, 1)
+fn ray_march_point_trees_masked_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    ray_march_trees_masked(id.xy);
+}
+
 @compute @workgroup_size(64)
 fn fixup_point_main(@builtin(global_invocation_id) id: vec3<u32>) {
     fixup(id.x);

@@ -45,6 +45,7 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
             &[
                 "ray_march_point_main",
                 "ray_march_point_trees_main",
+                "ray_march_point_trees_masked_main",
                 "fixup_point_main",
             ],
         ),
