@@ -150,7 +150,10 @@ fn the_sample_mask_marches_exactly_what_the_work_list_does() {
     let (list, mask) = (read(&params), read(&params.clone().with("work_list", 0.0)));
     let marched = list.data.chunks(4).filter(|t| t[3] == 1.0).count();
     assert!(marched > 100, "{marched} marched samples");
-    assert_eq!(list.data, mask.data, "mask and list marched different samples");
+    assert_eq!(
+        list.data, mask.data,
+        "mask and list marched different samples"
+    );
 }
 
 /// `unshadowed_point` with its light at `position` (written as in the scene file).
