@@ -415,7 +415,11 @@ fn ray_march_trees(id: u32) {
     if id >= march_count {
         return;
     }
-    let e = epipolar_sample(march_list[id]);
+    march_trees_sample(march_list[id]);
+}
+
+fn march_trees_sample(index: u32) {
+    let e = epipolar_sample(index);
     var sum = outside_part(e.ray, e.seg);
     if e.seg.valid {
         sum += march_trees(e.ray, e.seg, e.texel.y);
@@ -433,12 +437,7 @@ fn ray_march_trees_masked(id: vec2<u32>) {
     if !sample_valid(textureLoad(epipolar_z, id, 0).x) || (source & 0xFFFFu) != (source >> 16u) {
         return;
     }
-    let e = epipolar_sample(id.y * epipolar.counts.y + id.x);
-    var sum = outside_part(e.ray, e.seg);
-    if e.seg.valid {
-        sum += march_trees(e.ray, e.seg, e.texel.y);
-    }
-    store_sample(e, sum);
+    march_trees_sample(id.y * epipolar.counts.y + id.x);
 }
 
 // Fix-up of one listed pixel: direct march, fewer steps, no trees, composited.

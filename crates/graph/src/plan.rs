@@ -47,6 +47,13 @@ pub struct Plan {
     pub memory: MemoryReport,
 }
 
+impl Plan {
+    /// The resource with this full name (`scatter/coordinates`), if the graph declares one.
+    pub fn resource(&self, name: &str) -> Option<&Resource> {
+        self.resources.iter().find(|r| r.name == name)
+    }
+}
+
 /// Who owns a resource's memory and whether it may be aliased.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Role {

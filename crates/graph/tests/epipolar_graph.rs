@@ -21,9 +21,8 @@ fn small() -> ParamSet {
 }
 
 fn bytes_of(plan: &Plan, name: &str) -> u64 {
-    plan.resources
-        .iter()
-        .find(|r| r.name == name)
+    let resource = plan.resource(name);
+    resource
         .unwrap_or_else(|| panic!("no resource `{name}`"))
         .bytes
 }

@@ -25,9 +25,8 @@ fn param(plan: &Plan, name: &str) -> u64 {
 }
 
 fn bytes_of(plan: &Plan, name: &str) -> u64 {
-    plan.resources
-        .iter()
-        .find(|r| r.name == name)
+    let resource = plan.resource(name);
+    resource
         .unwrap_or_else(|| panic!("no resource `{name}`"))
         .bytes
 }

@@ -2,22 +2,9 @@
 
 mod common;
 
-use bytemuck::{Pod, Zeroable};
-use common::{executor, plan, ramp};
+use common::{executor, plan, ramp, Shade};
 
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct Shade {
-    scale: f32,
-    offset: f32,
-    pad: [f32; 2],
-}
-
-const SHADE: Shade = Shade {
-    scale: 2.0,
-    offset: 0.5,
-    pad: [0.0; 2],
-};
+const SHADE: Shade = Shade::new(2.0, 0.5);
 
 #[test]
 fn compute_fullscreen_and_copy_outputs_match_texel_by_texel() {

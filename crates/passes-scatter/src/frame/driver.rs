@@ -217,9 +217,8 @@ fn param(plan: &Plan, name: &str, spec: &FrameSpec) -> Result<u32, FrameError> {
 /// imports none.
 fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     let resource = plan
-        .resources
-        .iter()
-        .find(|r| r.name == BACK_BUFFER && r.role == Role::Import)?;
+        .resource(BACK_BUFFER)
+        .filter(|r| r.role == Role::Import)?;
     let ResourceDesc::Texture(desc) = &resource.desc else {
         return None;
     };

@@ -2,6 +2,7 @@
 //! `tests/graphs`, shaders from `tests/shaders`.
 #![allow(dead_code)]
 
+use bytemuck::{Pod, Zeroable};
 use epigraph_graph::plan::Plan;
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_resources::{Executor, Gpu, GpuRequest};
@@ -53,4 +54,24 @@ pub fn executor(plan: &Plan) -> Executor {
 /// The expected value of the test ramp at a texel.
 pub fn ramp(x: u32, y: u32) -> f32 {
     x as f32 + 100.0 * y as f32
+}
+
+/// The `shade` uniform block of `tests/shaders/known.wgsl`: out = value * scale + offset.
+#[repr(C)]
+#[derive(Clone, Copy, Pod, Zeroable)]
+pub struct Shade {
+    pub scale: f32,
+    pub offset: f32,
+    pub pad: [f32; 2],
+}
+
+impl Shade {
+    /// A block with this scale and offset.
+    pub const fn new(scale: f32, offset: f32) -> Shade {
+        Shade {
+            scale,
+            offset,
+            pad: [0.0; 2],
+        }
+    }
 }
