@@ -26,16 +26,30 @@ pub struct RecordContext<'a> {
 
 /// Records the frame; returns the command buffer and each pass's CPU record time in µs.
 pub fn record(cx: &RecordContext) -> (wgpu::CommandBuffer, Vec<f64>) {
+    record_range(cx, 0..cx.bound.len())
+}
+
+/// Records the passes `range` of the plan order into one command buffer (timestamps resolved
+/// only when the range covers the whole frame).
+pub fn record_range(
+    cx: &RecordContext,
+    range: std::ops::Range<usize>,
+) -> (wgpu::CommandBuffer, Vec<f64>) {
     let mut encoder = cx
         .device
         .create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
-    let mut cpu_us = Vec::with_capacity(cx.bound.len());
-    for (i, bound) in cx.bound.iter().enumerate() {
+    let whole = range == (0..cx.bound.len());
+    let mut cpu_us = Vec::with_capacity(range.len());
+    for i in range {
+        let bound = &cx.bound[i];
         let start = Instant::now();
         let label = cx.plan.passes[i].name.as_str();
-        let queries = cx.timestamps.and_then(|t| t.queries_of(i));
+        let queries = cx
+            .timestamps
+            .filter(|_| whole)
+            .and_then(|t| t.queries_of(i));
         let pipeline = cx.prepared[i].pipeline.map(|p| &cx.pipelines[p].pipeline);
         match (&bound.work, pipeline) {
             (BoundWork::Compute(dispatch), Some(Pipeline::Compute(pipeline))) => {
@@ -121,7 +135,7 @@ pub fn record(cx: &RecordContext) -> (wgpu::CommandBuffer, Vec<f64>) {
         }
         cpu_us.push(start.elapsed().as_secs_f64() * 1e6);
     }
-    if let Some(t) = cx.timestamps {
+    if let Some(t) = cx.timestamps.filter(|_| whole) {
         t.resolve(&mut encoder);
     }
     (encoder.finish(), cpu_us)
