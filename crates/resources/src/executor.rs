@@ -6,14 +6,15 @@ use crate::gpu::{feature_names, Gpu};
 use crate::pool::{Imported, Physical, Pool, RebuildStats};
 use crate::prepare::{prepare, Cache, PreparedPass};
 use crate::readback::{decode_f32, decoder, read_buffer, read_texture, Readback};
-use crate::record::{record, RecordContext};
+use crate::record::RecordContext;
 use crate::samplers::Samplers;
 use crate::shader::ShaderLibrary;
-use crate::timing::{FrameStats, PassStats, Timestamps};
+use crate::timing::Timestamps;
 use crate::uniforms::Uniforms;
 use epigraph_graph::plan::{PassKind, Plan, ResourceDesc};
 use std::path::Path;
-use std::time::Instant;
+
+mod run;
 
 /// A plan realised on a device: resources, pipelines, bind groups, timing queries.
 #[derive(Debug)]
@@ -132,7 +133,8 @@ impl Executor {
     }
 
     /// Turns per-pass GPU timing on or off (on by default where the device has
-    /// TIMESTAMP_QUERY); off, a frame records no queries and does not wait for the GPU.
+    /// TIMESTAMP_QUERY); off, a frame records no queries (it still waits for the GPU, for
+    /// its wall-clock time).
     pub fn set_timing(&mut self, enabled: bool) {
         self.timing = enabled;
     }
@@ -220,71 +222,16 @@ impl Executor {
         Ok(())
     }
 
-    /// Records a frame without submitting it (bind groups are built on first use after a
-    /// rebuild or an import). Returns the command buffer and per-pass CPU record times (µs).
-    pub fn record_frame(&mut self) -> Result<(wgpu::CommandBuffer, Vec<f64>), ExecError> {
-        self.ensure_bound()?;
-        let cx = RecordContext {
+    /// What recording needs, with `timestamps` or none; call [`Self::ensure_bound`] first.
+    fn record_context<'a>(&'a self, timestamps: Option<&'a Timestamps>) -> RecordContext<'a> {
+        RecordContext {
             device: &self.gpu.device,
             plan: &self.plan,
             prepared: &self.prepared,
             bound: self.bound.as_deref().unwrap_or_default(),
             pipelines: &self.cache.pipelines,
-            timestamps: self.active_timestamps(),
-        };
-        Ok(record(&cx))
-    }
-
-    /// Writes changed uniforms, records, submits and (with timestamps) waits for the GPU
-    /// times of every pass.
-    pub fn run_frame(&mut self) -> Result<FrameStats, ExecError> {
-        self.uniforms.upload(&self.gpu.queue)?;
-        let scope = self
-            .gpu
-            .device
-            .push_error_scope(wgpu::ErrorFilter::Validation);
-        let start = Instant::now();
-        let recorded = self.record_frame();
-        let cpu_record_us = start.elapsed().as_secs_f64() * 1e6;
-        let (commands, cpu) = match recorded {
-            Ok(r) => r,
-            Err(e) => {
-                let _ = pollster::block_on(scope.pop());
-                return Err(e);
-            }
-        };
-        self.gpu.queue.submit([commands]);
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(ExecError::Wgpu {
-                during: "the frame".into(),
-                message: e.to_string(),
-            });
+            timestamps,
         }
-        let spans = match self.active_timestamps() {
-            Some(t) => t
-                .read(&self.gpu.device)
-                .map_err(|message| ExecError::Wgpu {
-                    during: "timestamp readback".into(),
-                    message,
-                })?,
-            None => vec![None; self.plan.passes.len()],
-        };
-        Ok(FrameStats {
-            passes: self
-                .plan
-                .passes
-                .iter()
-                .zip(cpu)
-                .zip(spans)
-                .map(|((p, cpu_record_us), gpu)| PassStats {
-                    name: p.name.clone(),
-                    gpu,
-                    cpu_record_us,
-                })
-                .collect(),
-            cpu_record_us,
-            timestamps: self.has_timestamps(),
-        })
     }
 
     /// Reads a resource back as f32 values: mip 0 of every layer of a texture, or a buffer's

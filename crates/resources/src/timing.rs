@@ -27,6 +27,9 @@ pub struct PassStats {
     pub gpu: Option<GpuSpan>,
     /// CPU time spent recording it, microseconds.
     pub cpu_record_us: f64,
+    /// Submit-to-completion wall-clock milliseconds of the pass run alone
+    /// ([`crate::Executor::run_frame_isolated`]); `None` in a normal frame.
+    pub wall_ms: Option<f64>,
 }
 
 /// What a frame cost.
@@ -38,6 +41,9 @@ pub struct FrameStats {
     pub cpu_record_us: f64,
     /// Whether GPU times were measured.
     pub timestamps: bool,
+    /// Submit-to-completion wall-clock milliseconds of the frame (in isolated mode, the sum
+    /// of the passes').
+    pub wall_ms: f64,
 }
 
 impl FrameStats {
@@ -197,15 +203,18 @@ mod tests {
                         end_ns: 1_500_000.0,
                     }),
                     cpu_record_us: 3.0,
+                    wall_ms: None,
                 },
                 PassStats {
                     name: "copy".into(),
                     gpu: None,
                     cpu_record_us: 1.0,
+                    wall_ms: None,
                 },
             ],
             cpu_record_us: 5.0,
             timestamps: true,
+            wall_ms: 2.0,
         };
         assert_eq!(stats.gpu_ms(), Some(1.5));
         let text = stats.to_string();

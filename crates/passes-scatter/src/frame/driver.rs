@@ -146,14 +146,19 @@ impl FrameDriver {
     pub fn run_frames(
         &mut self,
         count: usize,
-        mut after: impl FnMut(usize),
+        after: impl FnMut(usize),
     ) -> Result<Vec<FrameStats>, FrameError> {
-        let mut stats = Vec::with_capacity(count);
-        for i in 0..count {
-            stats.push(self.run_frame()?);
-            after(i);
-        }
-        Ok(stats)
+        frames(count, after, || self.run_frame())
+    }
+
+    /// Like [`Self::run_frames`], each frame run one pass at a time for per-pass wall clock
+    /// (`Executor::run_frame_isolated`).
+    pub fn run_frames_isolated(
+        &mut self,
+        count: usize,
+        after: impl FnMut(usize),
+    ) -> Result<Vec<FrameStats>, FrameError> {
+        frames(count, after, || Ok(self.executor.run_frame_isolated()?))
     }
 
     /// Reads a resource of the last frame; an error if a later resident of its texture
@@ -200,6 +205,20 @@ impl FrameDriver {
             name: name.to_owned(),
         }
     }
+}
+
+/// `count` frames of `run`, `after` called with each index.
+fn frames(
+    count: usize,
+    mut after: impl FnMut(usize),
+    mut run: impl FnMut() -> Result<FrameStats, FrameError>,
+) -> Result<Vec<FrameStats>, FrameError> {
+    let mut stats = Vec::with_capacity(count);
+    for i in 0..count {
+        stats.push(run()?);
+        after(i);
+    }
+    Ok(stats)
 }
 
 fn param(plan: &Plan, name: &str, spec: &FrameSpec) -> Result<u32, FrameError> {

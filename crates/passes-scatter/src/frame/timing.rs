@@ -1,6 +1,6 @@
-//! Medians over several frames' GPU timestamps, per pass and per frame.
+//! Medians over several frames' GPU timestamps and wall clock, per pass and per frame.
 
-use epigraph_resources::FrameStats;
+use epigraph_resources::{FrameStats, PassStats};
 
 /// One pass's median GPU time over the frames, `None` where it was not timed.
 #[derive(Debug, Clone, PartialEq)]
@@ -11,6 +11,9 @@ pub struct PassMedian {
     pub gpu_ms: Option<f64>,
     /// Median CPU record microseconds.
     pub cpu_record_us: f64,
+    /// Median wall-clock milliseconds of the pass run alone, `None` where frames were not
+    /// run isolated.
+    pub wall_ms: Option<f64>,
 }
 
 /// The median of `values` (mean of the middle two for an even count); `None` when empty.
@@ -35,18 +38,18 @@ pub fn pass_medians(frames: &[FrameStats]) -> Vec<PassMedian> {
         .iter()
         .enumerate()
         .map(|(i, p)| {
-            let gpu: Vec<f64> = frames
-                .iter()
-                .filter_map(|f| f.passes.get(i).and_then(|q| q.gpu).map(|g| g.ms()))
-                .collect();
-            let cpu: Vec<f64> = frames
-                .iter()
-                .filter_map(|f| f.passes.get(i).map(|q| q.cpu_record_us))
-                .collect();
+            let of_pass = |value: fn(&PassStats) -> Option<f64>| {
+                let values: Vec<f64> = frames
+                    .iter()
+                    .filter_map(|f| f.passes.get(i).and_then(value))
+                    .collect();
+                median(&values)
+            };
             PassMedian {
                 name: p.name.clone(),
-                gpu_ms: median(&gpu),
-                cpu_record_us: median(&cpu).unwrap_or(0.0),
+                gpu_ms: of_pass(|q| q.gpu.map(|g| g.ms())),
+                cpu_record_us: of_pass(|q| Some(q.cpu_record_us)).unwrap_or(0.0),
+                wall_ms: of_pass(|q| q.wall_ms),
             }
         })
         .collect()
@@ -58,10 +61,16 @@ pub fn frame_median_ms(frames: &[FrameStats]) -> Option<f64> {
     median(&totals)
 }
 
+/// Median over frames of the frame's wall clock (submit to completion); `None` without frames.
+pub fn frame_wall_median_ms(frames: &[FrameStats]) -> Option<f64> {
+    let walls: Vec<f64> = frames.iter().map(|f| f.wall_ms).collect();
+    median(&walls)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use epigraph_resources::{GpuSpan, PassStats};
+    use epigraph_resources::GpuSpan;
 
     fn frame(ms: &[f64]) -> FrameStats {
         FrameStats {
@@ -75,11 +84,25 @@ mod tests {
                         end_ns: m * 1e6,
                     }),
                     cpu_record_us: 1.0,
+                    wall_ms: None,
                 })
                 .collect(),
             cpu_record_us: 2.0,
             timestamps: true,
+            wall_ms: 10.0 * ms.iter().sum::<f64>(),
         }
+    }
+
+    /// A frame run isolated: per-pass wall times, no GPU spans, the frame's wall their sum.
+    fn isolated(walls: &[f64]) -> FrameStats {
+        let mut f = frame(walls);
+        for (p, &w) in f.passes.iter_mut().zip(walls) {
+            p.gpu = None;
+            p.wall_ms = Some(w);
+        }
+        f.timestamps = false;
+        f.wall_ms = walls.iter().sum();
+        f
     }
 
     #[test]
@@ -88,9 +111,24 @@ mod tests {
         let m = pass_medians(&frames);
         assert_eq!(m[0].gpu_ms, Some(2.0));
         assert_eq!(m[1].gpu_ms, Some(4.0));
+        assert_eq!((m[0].wall_ms, m[1].wall_ms), (None, None));
         // Frame totals 5, 5, 11.
         assert_eq!(frame_median_ms(&frames), Some(5.0));
+        assert_eq!(frame_wall_median_ms(&frames), Some(50.0));
         assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), Some(2.5));
         assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn wall_medians_of_isolated_frames() {
+        let frames = [isolated(&[1.0, 4.0]), isolated(&[3.0, 2.0])];
+        let m = pass_medians(&frames);
+        assert_eq!((m[0].wall_ms, m[1].wall_ms), (Some(2.0), Some(3.0)));
+        assert_eq!((m[0].gpu_ms, m[1].gpu_ms), (None, None));
+        assert_eq!(frame_median_ms(&frames), None);
+        // Totals 5 and 5; with two frames the median is the mean, so the passes' medians
+        // add up to the frame's.
+        assert_eq!(frame_wall_median_ms(&frames), Some(5.0));
+        assert_eq!(frame_wall_median_ms(&[]), None);
     }
 }
