@@ -1,14 +1,17 @@
 //! `epigraph bench` at 64x36 on lavapipe: the CSV's header and rows, the reference's own
-//! figures, the epipolar error against it, the JSON and the two charts.
+//! figures, the epipolar error against it, the JSON and the two charts; the frame wall clock
+//! under either clock, and per-pass wall times that add up under `--clock isolated`.
 
 mod cli_support;
 
 use cli_support::{epigraph, scratch, text};
+use std::path::{Path, PathBuf};
 
-#[test]
-fn bench_writes_rows_json_and_charts() {
-    let dir = scratch("bench_rows");
-    let out = epigraph(&[
+/// Benches brute force and epipolar on spot_colonnade at 64x36, two frames, with `extra`
+/// arguments, into a fresh `dir`; returns it with stdout.
+fn bench(test: &str, extra: &[&str]) -> (PathBuf, String) {
+    let dir = scratch(test);
+    let mut args = vec![
         "bench",
         "--scenes",
         "spot_colonnade",
@@ -22,13 +25,31 @@ fn bench_writes_rows_json_and_charts() {
         "2",
         "--out",
         dir.to_str().unwrap(),
-    ]);
+    ];
+    args.extend(extra);
+    let out = epigraph(&args);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    (dir, text(&out.stdout))
+}
+
+fn number(s: &str) -> f64 {
+    s.parse::<f64>()
+        .unwrap_or_else(|_| panic!("not a number: {s}"))
+}
+
+fn results(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).expect("json"))
+        .expect("parses")
+}
+
+#[test]
+fn bench_writes_rows_json_and_charts() {
+    let (dir, stdout) = bench("bench_rows", &[]);
     let csv = std::fs::read_to_string(dir.join("results.csv")).expect("csv");
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes"
+        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force"
     );
     assert_eq!(lines.len(), 3, "{csv}");
     let fields = |line: &str| line.split(',').map(str::to_owned).collect::<Vec<_>>();
@@ -40,12 +61,10 @@ fn bench_writes_rows_json_and_charts() {
     // The reference against itself: ratio 1, no error.
     assert_eq!(reference[7], "1");
     assert_eq!(&reference[9..14], ["1", "0", "inf", "0", "0"]);
+    assert!(number(&reference[15]) > 0.0, "{csv}");
+    assert_eq!(reference[16], "1");
     let epipolar = fields(lines[2]);
     assert_eq!(&epipolar[..3], ["spot_colonnade", "epipolar", "lavapipe"]);
-    let number = |s: &str| {
-        s.parse::<f64>()
-            .unwrap_or_else(|_| panic!("not a number: {s}"))
-    };
     let (ms, ratio, rmse, psnr) = (
         number(&epipolar[6]),
         number(&epipolar[7]),
@@ -54,6 +73,14 @@ fn bench_writes_rows_json_and_charts() {
     );
     println!("epipolar at 64x36: {ms} ms, x{ratio} of brute force, rmse {rmse}, psnr {psnr} dB");
     assert!(ms > 0.0 && ratio > 0.0);
+    assert!(
+        number(&epipolar[15]) > 0.0 && number(&epipolar[16]) > 0.0,
+        "{csv}"
+    );
+    assert!(
+        stdout.contains(" wall ") && stdout.contains("(timestamps clock)"),
+        "{stdout}"
+    );
     // Epipolar sampling differs from brute force, but by little in tone-mapped terms.
     assert!(
         rmse > 0.0 && psnr > 30.0 && psnr.is_finite(),
@@ -64,11 +91,16 @@ fn bench_writes_rows_json_and_charts() {
         "epipolar allocates more"
     );
 
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).expect("json"))
-            .expect("parses");
+    let json = results(&dir);
+    assert_eq!(json["clock"], "timestamps");
     let results = json["results"].as_array().expect("results");
     assert_eq!(results.len(), 2);
+    for row in results {
+        assert!(row["wall_ms"].as_f64().is_some_and(|w| w > 0.0), "{row}");
+        // Timestamps clock: GPU times per pass, no per-pass wall clock.
+        let passes = row["passes"].as_array().expect("passes");
+        assert!(passes.iter().all(|p| p["wall_ms"].is_null()), "{row}");
+    }
     assert!(results[0]["psnr_db"].is_null());
     let stages: Vec<&str> = results[1]["stages"]
         .as_array()
@@ -86,6 +118,54 @@ fn bench_writes_rows_json_and_charts() {
     assert_eq!((chart.width(), chart.height()), (1000, 700));
     let stages = image::open(dir.join("stages.png")).expect("stages chart");
     assert_eq!((stages.width(), stages.height()), (1200, 120 + 34 * 2));
+}
+
+#[test]
+fn isolated_clock_times_each_pass_by_wall_clock() {
+    let (dir, stdout) = bench("bench_isolated", &["--clock", "isolated"]);
+    assert!(stdout.contains("(isolated clock)"), "{stdout}");
+    let json = results(&dir);
+    assert_eq!(json["clock"], "isolated");
+    let results = json["results"].as_array().expect("results");
+    assert_eq!(results.len(), 2);
+    for row in results {
+        let wall = row["wall_ms"].as_f64().expect("wall_ms");
+        assert!(wall > 0.0, "{row}");
+        // No timestamps in isolated frames; the scattering time is wall clock.
+        assert!(row["frame_ms"].is_null(), "{row}");
+        assert!(
+            row["scatter_ms"]
+                .as_f64()
+                .is_some_and(|s| s > 0.0 && s < wall),
+            "{row}"
+        );
+        let passes: Vec<f64> = row["passes"]
+            .as_array()
+            .expect("passes")
+            .iter()
+            .map(|p| p["wall_ms"].as_f64().expect("every pass has a wall time"))
+            .collect();
+        assert!(passes.iter().all(|&w| w > 0.0), "{passes:?}");
+        // Each frame's wall clock is the sum of its passes'; over two frames the medians are
+        // means, which add up.
+        let sum: f64 = passes.iter().sum();
+        assert!(
+            ((sum - wall) / wall).abs() < 1e-6,
+            "passes sum to {sum} ms, the frame took {wall} ms"
+        );
+    }
+    let csv = std::fs::read_to_string(dir.join("results.csv")).expect("csv");
+    let epipolar: Vec<&str> = csv
+        .lines()
+        .nth(2)
+        .expect("epipolar row")
+        .split(',')
+        .collect();
+    assert_eq!(epipolar[6], "", "no timestamp frame time: {csv}");
+    assert!(
+        number(epipolar[15]) > 0.0 && number(epipolar[16]) > 0.0,
+        "{csv}"
+    );
 }
 
 #[test]

@@ -1,19 +1,18 @@
-//! `epigraph bench`: every variant x profile on every scene, timed after a warm-up and
-//! measured against brute force; writes CSV, JSON and two charts.
+//! `epigraph bench`: every variant x profile on every scene, timed after a warm-up (GPU
+//! timestamps or per-pass wall clock, and always the frame's wall clock) and measured
+//! against brute force; writes CSV, JSON and two charts.
 
 use super::bench_charts::{speed_accuracy_chart, stages_chart};
-use super::bench_report::{write_csv, write_json, BenchRow, StageTime};
+use super::bench_measure::{measure, Clock, Measured};
+use super::bench_report::{print_table, write_csv, write_json, BenchRow};
 use super::frame_setup::{load_scene, param_set};
 use super::graph_args::ParamArgs;
 use clap::Args;
 use epigraph_graph::source::load_ron;
 use epigraph_graph::ParamSet;
 use epigraph_passes_scatter::frame::metrics::compare;
-use epigraph_passes_scatter::frame::stages::{stage_of, STAGES};
-use epigraph_passes_scatter::frame::timing::{frame_median_ms, pass_medians, PassMedian};
-use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant, VARIANTS};
+use epigraph_passes_scatter::frame::{open_gpu, FrameSpec, Variant, VARIANTS};
 use epigraph_resources::gpu::describe;
-use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::{BTreeMap, HashMap};
@@ -55,6 +54,11 @@ pub struct BenchArgs {
     /// Profile file.
     #[arg(long, default_value = "graphs/profiles.ron")]
     pub profiles_file: PathBuf,
+    /// Where stage and pass times come from: `timestamps` (GPU timestamps of whole frames)
+    /// or `isolated` (each pass submitted and waited for alone, timed by wall clock; slower,
+    /// but right where timestamps are not, e.g. lavapipe's around compute dispatches).
+    #[arg(long, value_enum, default_value_t = Clock::Timestamps)]
+    pub clock: Clock,
 }
 
 /// One scene x profile x variant to run.
@@ -90,7 +94,8 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         let (name, scene) = &scenes[run.scene];
         bar.set_message(format!("{name} {} {}", run.profile, run.variant.name));
         let params = profiles_params(args, &run.profile)?;
-        let measured = measure(&gpu, scene, &spec_for(args, &params, run.variant), args)?;
+        let spec = spec_for(args, &params, run.variant);
+        let measured = measure(&gpu, scene, &spec, (args.warmup, args.frames), args.clock)?;
         let key = (run.scene, run.profile.clone(), run.variant.reference().name);
         if run.reported {
             let reference = match references.get(&key) {
@@ -109,6 +114,8 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 frames: args.frames.max(1),
                 frame_ms: measured.frame_ms,
                 time_vs_brute_force: ratio(measured.frame_ms, reference.frame_ms),
+                wall_ms: measured.wall_ms,
+                wall_vs_brute_force: measured.wall_ms / reference.wall_ms,
                 scatter_ms: measured.scatter_ms,
                 scatter_vs_brute_force: ratio(measured.scatter_ms, reference.scatter_ms),
                 error,
@@ -131,26 +138,10 @@ fn write_outputs(args: &BenchArgs, rows: &[BenchRow], adapter: &str) -> Result<(
         .map_err(|e| format!("{}: cannot create the directory: {e}", args.out.display()))?;
     let out = |file: &str| args.out.join(file);
     write_csv(rows, &out("results.csv"))?;
-    write_json(rows, adapter, &out("results.json"))?;
-    speed_accuracy_chart(rows, &out("speed_accuracy.png"))?;
-    stages_chart(rows, &out("stages.png"))?;
-    println!("bench on {adapter}: {} runs", rows.len());
-    for row in rows {
-        println!(
-            "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} scattering {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
-            row.scene,
-            row.variant,
-            row.profile,
-            row.frame_ms.map_or("-".into(), |ms| format!("{ms:.2}")),
-            row.time_vs_brute_force
-                .map_or("-".into(), |r| format!("{r:.3}")),
-            row.scatter_ms.map_or("-".into(), |ms| format!("{ms:.2}")),
-            row.scatter_vs_brute_force
-                .map_or("-".into(), |r| format!("{r:.3}")),
-            row.error.rmse,
-            row.error.psnr_db
-        );
-    }
+    write_json(rows, adapter, args.clock, &out("results.json"))?;
+    speed_accuracy_chart(rows, args.clock, &out("speed_accuracy.png"))?;
+    stages_chart(rows, args.clock, &out("stages.png"))?;
+    print_table(rows, adapter, args.clock);
     println!(
         "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png)",
         args.out.display()
@@ -158,74 +149,8 @@ fn write_outputs(args: &BenchArgs, rows: &[BenchRow], adapter: &str) -> Result<(
     Ok(())
 }
 
-/// What one run measured.
-struct Measured {
-    screen: [u32; 2],
-    frame_ms: Option<f64>,
-    scatter_ms: Option<f64>,
-    stages: Vec<StageTime>,
-    passes: Vec<PassMedian>,
-    bytes: u64,
-    radiance: Readback,
-}
-
-fn measure(
-    gpu: &Gpu,
-    scene: &Scene,
-    spec: &FrameSpec,
-    args: &BenchArgs,
-) -> Result<Measured, String> {
-    let mut driver = FrameDriver::new(gpu, scene, spec).map_err(|e| e.to_string())?;
-    driver
-        .run_frames(args.warmup, |_| ())
-        .map_err(|e| e.to_string())?;
-    let stats = driver
-        .run_frames(args.frames.max(1), |_| ())
-        .map_err(|e| e.to_string())?;
-    let passes = pass_medians(&stats);
-    let stages = stage_times(&passes);
-    Ok(Measured {
-        screen: driver.screen(),
-        frame_ms: frame_median_ms(&stats),
-        scatter_ms: scatter_ms(&stages),
-        stages,
-        passes,
-        bytes: driver.allocated_bytes(),
-        radiance: driver.radiance().map_err(|e| e.to_string())?,
-    })
-}
-
 fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
     Some(a? / b?)
-}
-
-/// The scattering stages alone: the frame without the scene passes, the point-light table
-/// and the tonemap, which every variant shares.
-fn scatter_ms(stages: &[StageTime]) -> Option<f64> {
-    const SHARED: [&str; 3] = ["scene", "point-light table", "tonemap"];
-    stages
-        .iter()
-        .filter(|s| !SHARED.contains(&s.stage.as_str()))
-        .map(|s| s.gpu_ms)
-        .sum()
-}
-
-/// Median GPU ms per stage, in [`STAGES`] order, stages without passes left out.
-fn stage_times(passes: &[PassMedian]) -> Vec<StageTime> {
-    STAGES
-        .iter()
-        .chain(std::iter::once(&"other"))
-        .filter_map(|&stage| {
-            let in_stage: Vec<&PassMedian> = passes
-                .iter()
-                .filter(|p| stage_of(&p.name) == stage)
-                .collect();
-            (!in_stage.is_empty()).then(|| StageTime {
-                stage: stage.to_owned(),
-                gpu_ms: in_stage.iter().map(|p| p.gpu_ms).sum(),
-            })
-        })
-        .collect()
 }
 
 fn spec(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> FrameSpec {

@@ -1,6 +1,7 @@
 //! The bench charts (plotters, bitmap backend): error against time with the Pareto front, and
-//! stacked per-stage GPU time per run.
+//! stacked per-stage time per run, each labelled with the clock it shows.
 
+use super::bench_measure::Clock;
 use super::bench_report::BenchRow;
 use epigraph_passes_scatter::frame::stages::STAGES;
 use plotters::prelude::*;
@@ -60,19 +61,54 @@ fn text_err(e: impl std::fmt::Display) -> String {
     format!("chart: {e}")
 }
 
-/// Frame GPU time against RMSE, one point per row, one colour and Pareto front per scene.
-pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
+/// The frame time a chart shows: its value per row, the caption and the axis label.
+struct FrameTime {
+    of: fn(&BenchRow) -> Option<f64>,
+    caption: &'static str,
+    axis: &'static str,
+}
+
+/// GPU timestamps where the clock is `timestamps` and some row has them, else wall clock.
+fn frame_time(rows: &[BenchRow], clock: Clock) -> FrameTime {
+    if clock == Clock::Timestamps && rows.iter().any(|r| r.frame_ms.is_some()) {
+        return FrameTime {
+            of: |r| r.frame_ms,
+            caption: "error against GPU time (timestamps; Pareto front per scene)",
+            axis: "median GPU ms per frame (timestamps)",
+        };
+    }
+    let (caption, axis) = match clock {
+        Clock::Isolated => (
+            "error against wall-clock time (passes run alone; Pareto front per scene)",
+            "median wall-clock ms per frame (sum of the passes run alone)",
+        ),
+        Clock::Timestamps => (
+            "error against wall-clock time (no timestamps; Pareto front per scene)",
+            "median wall-clock ms per frame (submit to completion)",
+        ),
+    };
+    FrameTime {
+        of: |r| Some(r.wall_ms),
+        caption,
+        axis,
+    }
+}
+
+/// Frame time against RMSE, one point per row, one colour and Pareto front per scene.
+pub fn speed_accuracy_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Result<(), String> {
     ensure_font()?;
-    let timed: Vec<&BenchRow> = rows.iter().filter(|r| r.frame_ms.is_some()).collect();
-    let x_max = timed.iter().filter_map(|r| r.frame_ms).fold(1e-3, f64::max) * 1.35;
+    let time = frame_time(rows, clock);
+    let timed: Vec<&BenchRow> = rows.iter().filter(|r| (time.of)(r).is_some()).collect();
+    let x_max = timed
+        .iter()
+        .filter_map(|r| (time.of)(r))
+        .fold(1e-3, f64::max)
+        * 1.35;
     let y_max = timed.iter().map(|r| r.error.rmse).fold(1e-6, f64::max) * 1.15;
     let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(text_err)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "error against GPU time (Pareto front per scene)",
-            ("sans-serif", 22),
-        )
+        .caption(time.caption, ("sans-serif", 22))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(80)
@@ -80,7 +116,7 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String
         .map_err(text_err)?;
     chart
         .configure_mesh()
-        .x_desc("median GPU ms per frame")
+        .x_desc(time.axis)
         .y_desc("RMSE against brute force (linear radiance)")
         .draw()
         .map_err(text_err)?;
@@ -91,7 +127,7 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String
         let of_scene: Vec<&&BenchRow> = timed.iter().filter(|r| r.scene == *scene).collect();
         let points: Vec<(f64, f64)> = of_scene
             .iter()
-            .map(|r| (r.frame_ms.unwrap_or(0.0), r.error.rmse))
+            .map(|r| ((time.of)(r).unwrap_or(0.0), r.error.rmse))
             .collect();
         let front: Vec<(f64, f64)> = pareto_front(&points)
             .into_iter()
@@ -133,23 +169,34 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], path: &Path) -> Result<(), String
     root.present().map_err(text_err)
 }
 
-/// One horizontal bar per row (scene / profile / variant), split into its stages' GPU times.
-pub fn stages_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
+/// One horizontal bar per row (scene / profile / variant), split into its stages' times
+/// under the clock.
+pub fn stages_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Result<(), String> {
     ensure_font()?;
     let labels: Vec<String> = rows
         .iter()
         .map(|r| format!("{} / {} / {}", r.scene, r.profile, r.variant))
         .collect();
-    let totals = rows
-        .iter()
-        .map(|r| r.stages.iter().filter_map(|s| s.gpu_ms).sum::<f64>());
+    let totals = rows.iter().map(|r| {
+        r.stages
+            .iter()
+            .filter_map(|s| clock.stage_ms(s))
+            .sum::<f64>()
+    });
     let x_max = totals.fold(1e-3, f64::max) * 1.1;
     let n = rows.len().max(1);
+    let (caption, axis) = match clock {
+        Clock::Timestamps => ("median GPU time per stage (timestamps)", "GPU ms"),
+        Clock::Isolated => (
+            "median wall-clock time per stage (passes run alone)",
+            "wall-clock ms",
+        ),
+    };
     let height = (120 + 34 * n) as u32;
     let root = BitMapBackend::new(path, (1200, height)).into_drawing_area();
     root.fill(&WHITE).map_err(text_err)?;
     let mut chart = ChartBuilder::on(&root)
-        .caption("median GPU time per stage", ("sans-serif", 22))
+        .caption(caption, ("sans-serif", 22))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(380)
@@ -167,7 +214,7 @@ pub fn stages_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
                 String::new()
             }
         })
-        .x_desc("GPU ms")
+        .x_desc(axis)
         .draw()
         .map_err(text_err)?;
     let stages: Vec<&str> = STAGES
@@ -183,7 +230,7 @@ pub fn stages_chart(rows: &[BenchRow], path: &Path) -> Result<(), String> {
             .filter_map(|(i, r)| {
                 let mut start = 0.0;
                 for s in &r.stages {
-                    let ms = s.gpu_ms.unwrap_or(0.0);
+                    let ms = clock.stage_ms(s).unwrap_or(0.0);
                     if s.stage == *stage {
                         let y = i as f64;
                         return Some(Rectangle::new(

@@ -1,18 +1,21 @@
-//! Bench rows and their CSV and JSON files.
+//! Bench rows, their CSV and JSON files and the table printed after a bench.
 
+use super::bench_measure::Clock;
 use epigraph_passes_scatter::frame::timing::PassMedian;
 use epigraph_passes_scatter::frame::ErrorMetrics;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
 
-/// One stage's median GPU time (sum of its passes' medians).
+/// One stage's median times (sums of its passes' medians).
 #[derive(Debug, Clone, Serialize)]
 pub struct StageTime {
     /// Stage name (`passes_scatter::frame::stages::STAGES`).
     pub stage: String,
-    /// Milliseconds; `None` without timestamps.
+    /// GPU milliseconds; `None` without timestamps.
     pub gpu_ms: Option<f64>,
+    /// Wall-clock milliseconds of its passes run alone; `None` unless the clock is isolated.
+    pub wall_ms: Option<f64>,
 }
 
 /// One scene x variant x profile.
@@ -34,7 +37,13 @@ pub struct BenchRow {
     pub frame_ms: Option<f64>,
     /// `frame_ms` over the brute-force reference's, same scene and profile, same run.
     pub time_vs_brute_force: Option<f64>,
-    /// Median GPU time of the scattering stages alone (what the variants differ in).
+    /// Median wall clock per frame, submit to completion (under `--clock isolated`, the sum
+    /// of the passes run one at a time).
+    pub wall_ms: f64,
+    /// `wall_ms` over the reference's.
+    pub wall_vs_brute_force: f64,
+    /// Median time of the scattering stages alone (what the variants differ in), under the
+    /// clock.
     pub scatter_ms: Option<f64>,
     /// `scatter_ms` over the reference's.
     pub scatter_vs_brute_force: Option<f64>,
@@ -42,14 +51,14 @@ pub struct BenchRow {
     pub error: ErrorMetrics,
     /// Bytes the executor allocated.
     pub bytes: u64,
-    /// Median GPU time per stage.
+    /// Median times per stage.
     pub stages: Vec<StageTime>,
     /// Median times per pass.
     pub passes: Vec<PassMedian>,
 }
 
 /// The CSV header; one line per row follows.
-pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes";
+pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force";
 
 fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| format!("{x}"))
@@ -62,7 +71,7 @@ pub fn csv(rows: &[BenchRow]) -> String {
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.variant,
             r.profile,
@@ -77,7 +86,9 @@ pub fn csv(rows: &[BenchRow]) -> String {
             r.error.psnr_db,
             r.error.p99,
             r.error.frac_over,
-            r.bytes
+            r.bytes,
+            r.wall_ms,
+            r.wall_vs_brute_force
         );
     }
     out
@@ -88,9 +99,9 @@ pub fn write_csv(rows: &[BenchRow], path: &Path) -> Result<(), String> {
     std::fs::write(path, csv(rows)).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The JSON document: the adapter and every row with its stages and passes (`psnr_db` is
-/// null for identical images).
-pub fn json(rows: &[BenchRow], adapter: &str) -> serde_json::Value {
+/// The JSON document: the adapter, the clock and every row with its stages and passes
+/// (`psnr_db` is null for identical images).
+pub fn json(rows: &[BenchRow], adapter: &str, clock: Clock) -> serde_json::Value {
     let rows: Vec<serde_json::Value> = rows
         .iter()
         .map(|r| {
@@ -103,6 +114,8 @@ pub fn json(rows: &[BenchRow], adapter: &str) -> serde_json::Value {
                 "frames": r.frames,
                 "frame_ms": r.frame_ms,
                 "time_vs_brute_force": r.time_vs_brute_force,
+                "wall_ms": r.wall_ms,
+                "wall_vs_brute_force": r.wall_vs_brute_force,
                 "scatter_ms": r.scatter_ms,
                 "scatter_vs_brute_force": r.scatter_vs_brute_force,
                 "rmse": r.error.rmse,
@@ -113,15 +126,50 @@ pub fn json(rows: &[BenchRow], adapter: &str) -> serde_json::Value {
                 "stages": r.stages,
                 "passes": r.passes.iter().map(|p| serde_json::json!({
                     "name": p.name, "gpu_ms": p.gpu_ms, "cpu_record_us": p.cpu_record_us,
+                    "wall_ms": p.wall_ms,
                 })).collect::<Vec<_>>(),
             })
         })
         .collect();
-    serde_json::json!({ "adapter": adapter, "results": rows })
+    serde_json::json!({ "adapter": adapter, "clock": clock.name(), "results": rows })
 }
 
 /// Writes [`json`] to `path`.
-pub fn write_json(rows: &[BenchRow], adapter: &str, path: &Path) -> Result<(), String> {
-    let text = serde_json::to_string_pretty(&json(rows, adapter)).map_err(|e| e.to_string())?;
+pub fn write_json(
+    rows: &[BenchRow],
+    adapter: &str,
+    clock: Clock,
+    path: &Path,
+) -> Result<(), String> {
+    let text =
+        serde_json::to_string_pretty(&json(rows, adapter, clock)).map_err(|e| e.to_string())?;
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Prints one line per row: timestamp and wall-clock frame times and their ratios to brute
+/// force, the scattering time under the clock, and the error.
+pub fn print_table(rows: &[BenchRow], adapter: &str, clock: Clock) {
+    println!(
+        "bench on {adapter} ({} clock): {} runs",
+        clock.name(),
+        rows.len()
+    );
+    let ms = |v: Option<f64>| v.map_or("-".into(), |ms| format!("{ms:.2}"));
+    let times = |v: Option<f64>| v.map_or("-".into(), |r| format!("{r:.3}"));
+    for row in rows {
+        println!(
+            "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} wall {:>9} ms  x{:<6} scattering {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
+            row.scene,
+            row.variant,
+            row.profile,
+            ms(row.frame_ms),
+            times(row.time_vs_brute_force),
+            ms(Some(row.wall_ms)),
+            times(Some(row.wall_vs_brute_force)),
+            ms(row.scatter_ms),
+            times(row.scatter_vs_brute_force),
+            row.error.rmse,
+            row.error.psnr_db
+        );
+    }
 }

@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod bench_charts;
+pub mod bench_measure;
 pub mod bench_report;
 pub mod debug_views;
 pub mod describe;

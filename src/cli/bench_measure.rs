@@ -1,0 +1,151 @@
+//! One bench run measured under a clock: warm-up, timed frames, per-pass and per-stage
+//! medians, the frame's wall clock, the radiance for the error metrics.
+
+use super::bench_report::StageTime;
+use clap::ValueEnum;
+use epigraph_passes_scatter::frame::stages::{stage_of, STAGES};
+use epigraph_passes_scatter::frame::timing::{
+    frame_median_ms, frame_wall_median_ms, pass_medians, PassMedian,
+};
+use epigraph_passes_scatter::frame::{FrameDriver, FrameSpec};
+use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::Scene;
+
+/// Where stage and pass times come from.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Clock {
+    /// GPU timestamps around each pass of a whole frame, plus the frame's wall clock.
+    #[default]
+    Timestamps,
+    /// Each pass submitted and waited for alone: per-pass wall clock.
+    Isolated,
+}
+
+impl Clock {
+    /// The name `--clock` takes and the JSON records.
+    pub fn name(self) -> &'static str {
+        match self {
+            Clock::Timestamps => "timestamps",
+            Clock::Isolated => "isolated",
+        }
+    }
+
+    /// A stage's time under this clock.
+    pub fn stage_ms(self, stage: &StageTime) -> Option<f64> {
+        match self {
+            Clock::Timestamps => stage.gpu_ms,
+            Clock::Isolated => stage.wall_ms,
+        }
+    }
+}
+
+/// What one run measured.
+pub struct Measured {
+    /// Width and height rendered.
+    pub screen: [u32; 2],
+    /// Median summed GPU timestamps per frame, `None` without them (or isolated).
+    pub frame_ms: Option<f64>,
+    /// Median frame wall clock, submit to completion.
+    pub wall_ms: f64,
+    /// The scattering stages' time under the clock.
+    pub scatter_ms: Option<f64>,
+    /// Per-stage medians.
+    pub stages: Vec<StageTime>,
+    /// Per-pass medians.
+    pub passes: Vec<PassMedian>,
+    /// Bytes the executor allocated.
+    pub bytes: u64,
+    /// The linear radiance of the last frame.
+    pub radiance: Readback,
+}
+
+/// Runs `warmup` untimed frames, then `frames` timed ones under `clock`.
+pub fn measure(
+    gpu: &Gpu,
+    scene: &Scene,
+    spec: &FrameSpec,
+    (warmup, frames): (usize, usize),
+    clock: Clock,
+) -> Result<Measured, String> {
+    let mut driver = FrameDriver::new(gpu, scene, spec).map_err(|e| e.to_string())?;
+    let mut run = |count| match clock {
+        Clock::Timestamps => driver.run_frames(count, |_| ()),
+        Clock::Isolated => driver.run_frames_isolated(count, |_| ()),
+    };
+    run(warmup).map_err(|e| e.to_string())?;
+    let stats = run(frames.max(1)).map_err(|e| e.to_string())?;
+    let passes = pass_medians(&stats);
+    let stages = stage_times(&passes);
+    Ok(Measured {
+        screen: driver.screen(),
+        frame_ms: frame_median_ms(&stats),
+        wall_ms: frame_wall_median_ms(&stats).ok_or_else(|| "no frame was run".to_owned())?,
+        scatter_ms: scatter_ms(&stages, clock),
+        stages,
+        passes,
+        bytes: driver.allocated_bytes(),
+        radiance: driver.radiance().map_err(|e| e.to_string())?,
+    })
+}
+
+/// The scattering stages alone: the frame without the scene passes, the point-light table
+/// and the tonemap, which every variant shares.
+fn scatter_ms(stages: &[StageTime], clock: Clock) -> Option<f64> {
+    const SHARED: [&str; 3] = ["scene", "point-light table", "tonemap"];
+    stages
+        .iter()
+        .filter(|s| !SHARED.contains(&s.stage.as_str()))
+        .map(|s| clock.stage_ms(s))
+        .sum()
+}
+
+/// Median GPU and wall ms per stage, in [`STAGES`] order, stages without passes left out.
+fn stage_times(passes: &[PassMedian]) -> Vec<StageTime> {
+    STAGES
+        .iter()
+        .chain(std::iter::once(&"other"))
+        .filter_map(|&stage| {
+            let in_stage: Vec<&PassMedian> = passes
+                .iter()
+                .filter(|p| stage_of(&p.name) == stage)
+                .collect();
+            (!in_stage.is_empty()).then(|| StageTime {
+                stage: stage.to_owned(),
+                gpu_ms: in_stage.iter().map(|p| p.gpu_ms).sum(),
+                wall_ms: in_stage.iter().map(|p| p.wall_ms).sum(),
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pass(name: &str, gpu_ms: Option<f64>, wall_ms: Option<f64>) -> PassMedian {
+        PassMedian {
+            name: name.into(),
+            gpu_ms,
+            cpu_record_us: 1.0,
+            wall_ms,
+        }
+    }
+
+    #[test]
+    fn scattering_time_leaves_the_shared_stages_out_under_either_clock() {
+        let passes = [
+            pass("camera", Some(1.0), Some(10.0)),
+            pass("scatter/ray_march_spot", Some(2.0), Some(20.0)),
+            pass("scatter/interpolate", Some(3.0), Some(30.0)),
+            pass("tonemap", Some(4.0), Some(40.0)),
+        ];
+        let stages = stage_times(&passes);
+        let names: Vec<&str> = stages.iter().map(|s| s.stage.as_str()).collect();
+        assert_eq!(names, ["scene", "ray march", "interpolation", "tonemap"]);
+        assert_eq!(scatter_ms(&stages, Clock::Timestamps), Some(5.0));
+        assert_eq!(scatter_ms(&stages, Clock::Isolated), Some(50.0));
+        // A pass without a figure leaves its stage without one.
+        let stages = stage_times(&[pass("scatter/interpolate", None, Some(1.0))]);
+        assert_eq!(scatter_ms(&stages, Clock::Timestamps), None);
+    }
+}
