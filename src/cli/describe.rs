@@ -2,11 +2,24 @@
 
 use epigraph_graph::formats::format_name;
 use epigraph_graph::plan::{
-    Access, CullReason, Dispatch, PassKind, Placement, Plan, Resource, ResourceDesc, Role,
+    Access, CullReason, Dispatch, Pass, PassKind, Placement, Plan, Resource, ResourceDesc, Role,
 };
 
-/// `compute threads 1280x720x1`, `fullscreen`, `copy a -> b`, ...
-pub fn kind(plan: &Plan, kind: &PassKind) -> String {
+/// `compute threads 1280x720x1`, `fullscreen [x 96, y 0, 32x8]`, `copy a -> b`, ... with the
+/// pass's constants after it.
+pub fn kind(plan: &Plan, pass: &Pass) -> String {
+    let constants: String = pass
+        .constants
+        .iter()
+        .map(|c| format!(" {}={}", c.name, c.value))
+        .collect();
+    let viewport = pass
+        .viewport
+        .map_or(String::new(), |r| format!(" {}", rect(&r)));
+    format!("{}{viewport}{constants}", work(plan, &pass.kind))
+}
+
+fn work(plan: &Plan, kind: &PassKind) -> String {
     let name = |id: epigraph_graph::plan::ResourceId| plan.resources[id.0 as usize].name.clone();
     match kind {
         PassKind::Compute(Dispatch::Groups([x, y, z])) => format!("compute groups {x}x{y}x{z}"),
@@ -19,8 +32,16 @@ pub fn kind(plan: &Plan, kind: &PassKind) -> String {
             vertices,
             instances,
         } => format!("render {vertices} vertices x {instances}"),
-        PassKind::Copy { from, to } => format!("copy {} -> {}", name(*from), name(*to)),
+        PassKind::Copy { from, to, region } => {
+            let at = region.map_or(String::new(), |r| format!(" {}", rect(&r)));
+            format!("copy {} -> {}{at}", name(*from), name(*to))
+        }
     }
+}
+
+/// `[x 96, y 0, 32x8]`.
+pub fn rect(r: &epigraph_graph::plan::Rect) -> String {
+    format!("[x {}, y {}, {}x{}]", r.x, r.y, r.width, r.height)
 }
 
 /// `StorageWrite`, `Color(clear, store)`, ...

@@ -86,7 +86,7 @@ pub fn dot(desc: &GraphDesc, plan: &Plan) -> String {
         );
     }
     for (i, p) in plan.passes.iter().enumerate() {
-        let label = format!("{i}: {}\n{}", p.name, describe::kind(plan, &p.kind));
+        let label = format!("{i}: {}\n{}", p.name, describe::kind(plan, p));
         let node = quote(&format!("p:{}", p.name));
         let _ = writeln!(out, "  {node} [shape=box, label={}];", quote(&label));
         for u in &p.uses {
@@ -152,7 +152,7 @@ fn culled_uses(
         PassKindDef::Compute(DispatchDef::Indirect(b, _)) => {
             out.push((b.full.clone(), true, false))
         }
-        PassKindDef::Copy { from, to } => {
+        PassKindDef::Copy { from, to, .. } => {
             out.push((from.full.clone(), true, false));
             out.push((to.full.clone(), false, true));
         }

@@ -66,7 +66,7 @@ pub fn plan_text(plan: &Plan) -> String {
             out,
             "  {i:>3} {:<width$}  {:<32} {shader}",
             p.name,
-            describe::kind(plan, &p.kind)
+            describe::kind(plan, p)
         );
     }
     let _ = writeln!(out, "culled ({}):", plan.culled.len());

@@ -15,7 +15,7 @@ pub fn plan_json(plan: &Plan) -> Value {
             json!({
                 "index": i,
                 "name": p.name,
-                "kind": describe::kind(plan, &p.kind),
+                "kind": describe::kind(plan, p),
                 "shader": p.shader.as_ref().map(|s| s.path.display().to_string()),
                 "entry": p.shader.as_ref().map(|s| s.entry.clone()),
                 "uniforms": p.uniforms,

@@ -41,6 +41,8 @@ pub fn compile(desc: &GraphDesc, params: &ParamSet) -> Result<Plan, Errors> {
                 shader: p.shader.clone(),
                 uses: p.uses.clone(),
                 uniforms: p.uniforms.clone(),
+                viewport: p.viewport,
+                constants: p.constants.clone(),
             }
         })
         .collect();

@@ -183,6 +183,26 @@ pub struct PassDecl {
     /// The pass exists only where this expression is non-zero (graph variants in one file).
     #[serde(default)]
     pub enabled_if: Option<Expr>,
+    /// Draws only: the attachment rectangle drawn to (viewport and scissor); default whole.
+    #[serde(default)]
+    pub viewport: Option<RectDecl>,
+    /// Values of the shader's pipeline-overridable constants (WGSL `override`), by name.
+    #[serde(default)]
+    pub constants: BTreeMap<String, Expr>,
+}
+
+/// A rectangle of texels of mip 0, layer 0.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RectDecl {
+    /// Left edge.
+    pub x: Expr,
+    /// Top edge.
+    pub y: Expr,
+    /// Width in texels.
+    pub width: Expr,
+    /// Height in texels.
+    pub height: Expr,
 }
 
 /// Pass kinds.
@@ -203,12 +223,15 @@ pub enum PassKindDecl {
         #[serde(default = "Expr::one")]
         instances: Expr,
     },
-    /// A whole-resource copy.
+    /// A whole-resource copy, or of one texture rectangle to the same place in another.
     Copy {
         /// Source resource.
         from: String,
         /// Destination resource.
         to: String,
+        /// Textures only: the rectangle copied; default everything.
+        #[serde(default)]
+        region: Option<RectDecl>,
     },
 }
 

@@ -64,6 +64,11 @@ impl Errors {
         self.0.push(e);
     }
 
+    /// Adds several errors.
+    pub fn extend(&mut self, errors: impl IntoIterator<Item = GraphError>) {
+        self.0.extend(errors);
+    }
+
     /// Whether nothing was reported.
     pub fn is_empty(&self) -> bool {
         self.0.is_empty()

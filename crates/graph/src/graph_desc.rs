@@ -182,7 +182,18 @@ pub enum PassKindDef {
         from: NameRef,
         /// Destination.
         to: NameRef,
+        /// Texture rectangle (boxed: the other variants are small).
+        region: Option<Box<RectDef>>,
     },
+}
+
+/// A rectangle's expressions and where it was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RectDef {
+    /// Left, top, width, height.
+    pub xywh: [ExprAt; 4],
+    /// The rectangle as written.
+    pub location: Location,
 }
 
 /// A pass declaration.
@@ -202,6 +213,10 @@ pub struct PassDef {
     pub uses: Vec<UseDef>,
     /// Condition.
     pub enabled_if: Option<ExprAt>,
+    /// Draw rectangle.
+    pub viewport: Option<RectDef>,
+    /// Pipeline-overridable constants: name (where written) and value.
+    pub constants: Vec<(At<String>, ExprAt)>,
 }
 
 /// A subgraph import fed by a parent resource; the formats must agree.

@@ -18,6 +18,7 @@ mod load;
 mod order;
 pub mod params;
 pub mod plan;
+mod rects;
 mod resolve;
 pub mod source;
 

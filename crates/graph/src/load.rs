@@ -1,13 +1,13 @@
 //! Reading graph files: parse, include subgraphs, prefix their names, flatten.
 
 use crate::desc::{
-    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, SubgraphDecl, TextureDecl,
-    UseDecl, SCHEMA_VERSION,
+    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, SubgraphDecl,
+    TextureDecl, UseDecl, SCHEMA_VERSION,
 };
 use crate::error::{Errors, GraphError};
 use crate::graph_desc::{
     At, BufferDef, DispatchDef, ExprAt, GraphDesc, ImportBinding, NameRef, ParamDef, PassDef,
-    PassKindDef, TextureDef, TextureExtent, UseDef, UseKind,
+    PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
 };
 use crate::plan::Location;
 use crate::source::{parse_ron, read_source, PathSeg, SourceMap};
@@ -472,9 +472,12 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
             vertices: s.expr(&vertices.0, &join(&kind_path, &[f("vertices")])),
             instances: s.expr(&instances.0, &join(&kind_path, &[f("instances")])),
         },
-        PassKindDecl::Copy { from, to } => PassKindDef::Copy {
+        PassKindDecl::Copy { from, to, region } => PassKindDef::Copy {
             from: s.name_ref(from, &join(&kind_path, &[f("from")])),
             to: s.name_ref(to, &join(&kind_path, &[f("to")])),
+            region: region
+                .as_ref()
+                .map(|r| Box::new(rect(r, &join(&kind_path, &[f("region")]), s))),
         },
     };
     let uses = p
@@ -497,6 +500,35 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
             .enabled_if
             .as_ref()
             .map(|e| s.expr(&e.0, &join(path, &[f("enabled_if")]))),
+        viewport: p
+            .viewport
+            .as_ref()
+            .map(|r| rect(r, &join(path, &[f("viewport")]), s)),
+        constants: p
+            .constants
+            .iter()
+            .map(|(name, e)| {
+                let at = join(path, &[f("constants"), PathSeg::key(name)]);
+                let name = At {
+                    value: name.clone(),
+                    location: s.at(&at),
+                };
+                (name, s.expr(&e.0, &at))
+            })
+            .collect(),
+    }
+}
+
+fn rect(r: &RectDecl, path: &[PathSeg], s: &Scope) -> RectDef {
+    let field = |name: &'static str, e: &crate::desc::Expr| s.expr(&e.0, &join(path, &[f(name)]));
+    RectDef {
+        xywh: [
+            field("x", &r.x),
+            field("y", &r.y),
+            field("width", &r.width),
+            field("height", &r.height),
+        ],
+        location: s.at(path),
     }
 }
 

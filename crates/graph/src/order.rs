@@ -249,8 +249,31 @@ fn live_passes(
     live
 }
 
-/// Kahn's algorithm over the live passes; the smallest declaration index goes first.
+/// Kahn's algorithm over the live passes. The ready pass that goes first is the one with the
+/// earliest declaration among itself and every pass waiting on it, then its own: a producer
+/// declared after its consumer (a subgraph's passes follow the including file's) runs just
+/// before that consumer rather than as early as it could, which would stretch lifetimes.
 fn stable_toposort(graph: &DiGraph<usize, Edge>, nodes: &[NodeIndex], live: &[bool]) -> Vec<usize> {
+    let plain = kahn(graph, nodes, live, &(0..nodes.len()).collect::<Vec<_>>());
+    let mut urgency: Vec<usize> = (0..nodes.len()).collect();
+    for &p in plain.iter().rev() {
+        for e in graph.edges_directed(nodes[p], Direction::Outgoing) {
+            let q = graph[e.target()];
+            if live[q] {
+                urgency[p] = urgency[p].min(urgency[q]);
+            }
+        }
+    }
+    kahn(graph, nodes, live, &urgency)
+}
+
+/// Kahn's algorithm, the ready pass with the smallest (`key`, index) first.
+fn kahn(
+    graph: &DiGraph<usize, Edge>,
+    nodes: &[NodeIndex],
+    live: &[bool],
+    key: &[usize],
+) -> Vec<usize> {
     let mut indegree = vec![0usize; nodes.len()];
     for e in graph.edge_references() {
         let (a, b) = (graph[e.source()], graph[e.target()]);
@@ -258,19 +281,19 @@ fn stable_toposort(graph: &DiGraph<usize, Edge>, nodes: &[NodeIndex], live: &[bo
             indegree[b] += 1;
         }
     }
-    let mut ready: BinaryHeap<Reverse<usize>> = (0..nodes.len())
+    let mut ready: BinaryHeap<Reverse<(usize, usize)>> = (0..nodes.len())
         .filter(|&i| live[i] && indegree[i] == 0)
-        .map(Reverse)
+        .map(|i| Reverse((key[i], i)))
         .collect();
     let mut order = Vec::new();
-    while let Some(Reverse(p)) = ready.pop() {
+    while let Some(Reverse((_, p))) = ready.pop() {
         order.push(p);
         for e in graph.edges_directed(nodes[p], Direction::Outgoing) {
             let q = graph[e.target()];
             if live[q] {
                 indegree[q] -= 1;
                 if indegree[q] == 0 {
-                    ready.push(Reverse(q));
+                    ready.push(Reverse((key[q], q)));
                 }
             }
         }

@@ -296,13 +296,39 @@ pub enum PassKind {
         /// Instance count.
         instances: u32,
     },
-    /// Whole-resource copy.
+    /// Whole-resource copy, or of a texture rectangle to the same place.
     Copy {
         /// Source.
         from: ResourceId,
         /// Destination.
         to: ResourceId,
+        /// The rectangle of mip 0, layer 0 (textures); `None` copies everything.
+        region: Option<Rect>,
     },
+}
+
+/// A rectangle of texels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rect {
+    /// Left edge.
+    pub x: u32,
+    /// Top edge.
+    pub y: u32,
+    /// Width.
+    pub width: u32,
+    /// Height.
+    pub height: u32,
+}
+
+/// The value of a pipeline-overridable constant (WGSL `override`) of a pass's shader.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constant {
+    /// The WGSL name.
+    pub name: String,
+    /// Its value (WGSL converts it to the declared scalar type).
+    pub value: f64,
+    /// Where it was set.
+    pub origin: Location,
 }
 
 /// A shader entry of a pass.
@@ -333,6 +359,10 @@ pub struct Pass {
     pub uses: Vec<Use>,
     /// Uniform blocks it binds, by name.
     pub uniforms: Vec<String>,
+    /// Draws only: the attachment rectangle drawn to, `None` for all of it.
+    pub viewport: Option<Rect>,
+    /// Pipeline-overridable constants, sorted by name.
+    pub constants: Vec<Constant>,
 }
 
 /// Why a pass is not in the plan.

@@ -9,10 +9,11 @@ use crate::graph_desc::{
 };
 use crate::params::eval;
 use crate::plan::{
-    Access, BufferDesc, BufferUsages, Dispatch, Features, LoadOp, Location, PassId, PassKind,
-    ResourceDesc, ResourceId, Role, ShaderRef, TextureDesc, TextureDimension, TextureFormat,
-    TextureUsages, Use,
+    Access, BufferDesc, BufferUsages, Constant, Dispatch, Features, LoadOp, Location, PassId,
+    PassKind, Rect, ResourceDesc, ResourceId, Role, ShaderRef, TextureDesc, TextureDimension,
+    TextureFormat, TextureUsages, Use,
 };
+use crate::rects::{eval_constants, eval_rect, outside};
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::PathBuf;
 use wgpu_types::TextureFormatFeatureFlags;
@@ -48,6 +49,8 @@ pub(crate) struct Resolved {
     pub shader: Option<ShaderRef>,
     pub uses: Vec<Use>,
     pub uniforms: Vec<String>,
+    pub viewport: Option<Rect>,
+    pub constants: Vec<Constant>,
 }
 
 /// Everything resolution produced.
@@ -247,7 +250,7 @@ pub(crate) fn count(
     Ok(v as u64)
 }
 
-fn count32(
+pub(crate) fn count32(
     e: &ExprAt,
     params: &BTreeMap<String, f64>,
     what: &str,
@@ -556,7 +559,20 @@ impl PassContext<'_> {
         }
         let kind = self.kind(p, &mut uses, enabled, &mut ok);
         self.check_kind(p);
-        self.check_attachment_sizes(p, &uses);
+        let attachment = self.check_attachment_sizes(p, &uses);
+        let viewport = match (&p.viewport, enabled) {
+            (Some(r), true) => self.viewport(p, r, attachment),
+            _ => None,
+        };
+        let constants = if enabled {
+            eval_constants(&p.constants, self.params, &name).unwrap_or_else(|errors| {
+                ok = false;
+                self.errors.extend(errors);
+                Vec::new()
+            })
+        } else {
+            Vec::new()
+        };
         let shader = match (&p.shader, &p.entry) {
             (Some(path), Some(entry)) => Some(ShaderRef {
                 path: PathBuf::from(&path.value),
@@ -575,7 +591,37 @@ impl PassContext<'_> {
             shader,
             uses,
             uniforms,
+            viewport,
+            constants,
         })
+    }
+
+    /// A draw's viewport, evaluated and checked against its attachments' size.
+    fn viewport(
+        &mut self,
+        p: &PassDef,
+        r: &crate::graph_desc::RectDef,
+        attachment: Option<(String, [u32; 2])>,
+    ) -> Option<Rect> {
+        let pass = &p.name.value;
+        if !matches!(p.kind, PassKindDef::Fullscreen | PassKindDef::Render { .. }) {
+            self.err(
+                &r.location,
+                format!("pass `{pass}` does not draw: a viewport applies to Fullscreen and Render passes"),
+            );
+            return None;
+        }
+        let rect = eval_rect(r, self.params, &format!("viewport of pass `{pass}`"))
+            .map_err(|errors| self.errors.extend(errors))
+            .ok()?;
+        let (name, size) = attachment?;
+        if let Some(why) = outside(rect, size) {
+            self.err(
+                &r.location,
+                format!("viewport of pass `{pass}` on attachment `{name}`: {why}"),
+            );
+        }
+        Some(rect)
     }
 
     /// Resolves a use, checks it against the resource and records it; false on error.
@@ -777,17 +823,34 @@ impl PassContext<'_> {
                     instances: i?,
                 })
             }
-            PassKindDef::Copy { from, to } => {
+            PassKindDef::Copy { from, to, region } => {
                 *ok &= self.push_use(uses, from, Access::CopySrc, &p.name.value);
                 *ok &= self.push_use(uses, to, Access::CopyDst, &p.name.value);
                 let (from_id, to_id) = (
                     self.index.get(&from.full).copied()?,
                     self.index.get(&to.full).copied()?,
                 );
-                self.check_copy(from_id, to_id, to);
+                let region = match (region, enabled) {
+                    (Some(r), true) => {
+                        let what = format!("region of pass `{pass}`");
+                        match eval_rect(r, self.params, &what) {
+                            Ok(rect) => Some((rect, r.location.clone())),
+                            Err(errors) => {
+                                self.errors.extend(errors);
+                                return None;
+                            }
+                        }
+                    }
+                    _ => None,
+                };
+                match &region {
+                    Some((rect, at)) => self.check_copy_region(from_id, to_id, *rect, at),
+                    None => self.check_copy(from_id, to_id, to),
+                }
                 Some(PassKind::Copy {
                     from: from_id,
                     to: to_id,
+                    region: region.map(|(rect, _)| rect),
                 })
             }
         }
@@ -842,6 +905,39 @@ impl PassContext<'_> {
         };
         if let Some(m) = problem {
             self.err(&at.location, m);
+        }
+    }
+
+    /// A rectangle copy: two textures of one format, the rectangle inside both.
+    fn check_copy_region(&mut self, from: ResourceId, to: ResourceId, rect: Rect, at: &Location) {
+        let (a, b) = (
+            &self.resources[from.0 as usize],
+            &self.resources[to.0 as usize],
+        );
+        let (ResourceDesc::Texture(x), ResourceDesc::Texture(y)) = (&a.desc, &b.desc) else {
+            let m = format!(
+                "copy from `{}` to `{}`: a region copies between textures; buffers copy whole",
+                a.name, b.name
+            );
+            return self.err(at, m);
+        };
+        let mut problems = Vec::new();
+        if x.format != y.format {
+            problems.push(format!(
+                "copy from `{}` ({}) to `{}` ({}): expected the same format",
+                a.name,
+                format_name(x.format),
+                b.name,
+                format_name(y.format)
+            ));
+        }
+        for (name, t) in [(&a.name, x), (&b.name, y)] {
+            if let Some(why) = outside(rect, [t.size[0], t.size[1]]) {
+                problems.push(format!("copy region on `{name}`: {why}"));
+            }
+        }
+        for m in problems {
+            self.err(at, m);
         }
     }
 
@@ -903,7 +999,8 @@ impl PassContext<'_> {
         }
     }
 
-    fn check_attachment_sizes(&mut self, p: &PassDef, uses: &[Use]) {
+    /// Checks that the attachments share one size; returns the first one's name and size.
+    fn check_attachment_sizes(&mut self, p: &PassDef, uses: &[Use]) -> Option<(String, [u32; 2])> {
         let mut first: Option<(&str, [u32; 2])> = None;
         for u in uses {
             if !matches!(u.access, Access::Color { .. } | Access::Depth { .. }) {
@@ -927,6 +1024,7 @@ impl PassContext<'_> {
                 _ => {}
             }
         }
+        first.map(|(name, size)| (name.to_owned(), size))
     }
 }
 

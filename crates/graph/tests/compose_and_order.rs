@@ -280,3 +280,35 @@ fn independent_passes_keep_declaration_order_and_aliasing_reuses_slots() {
     assert_eq!(plan.memory.allocated_bytes, 3 * one);
     assert_eq!(plan.memory.peak_live_bytes, 3 * one);
 }
+
+#[test]
+fn a_producer_declared_after_its_consumer_runs_just_before_it() {
+    // `late` (declared last, as a subgraph's passes are) feeds `first`; `other` and `more`
+    // are independent. Taking ready passes by declaration alone would run other, more,
+    // late, first and keep `early` alive across them; late goes where first needs it.
+    let src = r#"(
+        version: 1,
+        textures: [
+            (name: "early", format: "rgba16float", width: 8, height: 8),
+            (name: "side", format: "rgba16float", width: 8, height: 8),
+            (name: "out", format: "rgba16float", width: 8, height: 8),
+            (name: "out2", format: "rgba16float", width: 8, height: 8),
+        ],
+        exports: ["out", "out2"],
+        passes: [
+            (name: "first", kind: Compute(dispatch: Groups(1, 1, 1)), shader: "s.wgsl", entry: "m",
+             uses: [Sampled("early"), StorageWrite("out")]),
+            (name: "other", kind: Compute(dispatch: Groups(1, 1, 1)), shader: "s.wgsl", entry: "m",
+             uses: [StorageWrite("side")]),
+            (name: "more", kind: Compute(dispatch: Groups(1, 1, 1)), shader: "s.wgsl", entry: "m",
+             uses: [Sampled("side"), StorageWrite("out2")]),
+            (name: "late", kind: Compute(dispatch: Groups(1, 1, 1)), shader: "s.wgsl", entry: "m",
+             uses: [StorageWrite("early")]),
+        ],
+    )"#;
+    let plan = plan_of(src);
+    let order: Vec<&str> = plan.passes.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(order, ["late", "first", "other", "more"]);
+    // `early` dies at `first` and `side` is born after it: one slot serves both.
+    assert_eq!(plan.resources[0].placement, plan.resources[1].placement);
+}

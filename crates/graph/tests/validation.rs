@@ -668,3 +668,140 @@ fn duplicate_parameter() {
         "duplicate parameter `w` (first written at 3:20)",
     );
 }
+
+/// BASE with p2 a fullscreen draw into `out` with `viewport` (and more fields after it).
+fn draw_with(viewport: &str) -> String {
+    edit(
+        "(name: \"p2\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1)), shader: \"s.wgsl\", entry: \"main\",\n         uses: [Sampled(\"a\"), StorageWrite(\"out\")]),",
+        &format!(
+            "(name: \"p2\", kind: Fullscreen, shader: \"s.wgsl\", entry: \"main\",\n         {viewport}uses: [Sampled(\"a\"), Color(\"out\", Load)]),"
+        ),
+    )
+    .replacen("StorageWrite(\"a\")", "StorageWrite(\"a\"), StorageWrite(\"out\")", 1)
+}
+
+/// BASE with p2 a copy from `a` to `out`, with `region` (empty for a whole copy).
+fn copy_with(region: &str) -> String {
+    edit(
+        "(name: \"p2\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1)), shader: \"s.wgsl\", entry: \"main\",\n         uses: [Sampled(\"a\"), StorageWrite(\"out\")]),",
+        &format!("(name: \"p2\", kind: Copy(from: \"a\", to: \"out\"{region})),"),
+    )
+    .replacen("StorageWrite(\"a\")", "StorageWrite(\"a\"), StorageWrite(\"out\")", 1)
+}
+
+#[test]
+fn viewports_regions_and_constants_reach_the_plan() {
+    let compiled = |src: &str| {
+        let desc = load_str(Path::new("t.ron"), src).expect("loads");
+        compile(&desc, &ParamSet::default()).expect("compiles")
+    };
+    let rect = |x, y, width, height| epigraph_graph::plan::Rect {
+        x,
+        y,
+        width,
+        height,
+    };
+    let plan = compiled(&draw_with(
+        "viewport: (x: \"w - w / 4\", y: 0, width: \"w / 4\", height: \"h\"),\n         constants: { \"LEVEL\": \"w / 32\", \"B\": 0.5 },\n         ",
+    ));
+    let draw = plan.passes.iter().find(|p| p.name == "p2").expect("p2");
+    assert_eq!(draw.viewport, Some(rect(48, 0, 16, 32)));
+    let constants: Vec<(&str, f64)> = draw
+        .constants
+        .iter()
+        .map(|c| (c.name.as_str(), c.value))
+        .collect();
+    assert_eq!(constants, [("B", 0.5), ("LEVEL", 2.0)], "sorted by name");
+    let plan = compiled(&copy_with(
+        ", region: (x: 8, y: 4, width: \"w - 8\", height: 28)",
+    ));
+    let copy = plan.passes.iter().find(|p| p.name == "p2").expect("p2");
+    assert!(
+        matches!(copy.kind, epigraph_graph::plan::PassKind::Copy { region: Some(r), .. } if r == rect(8, 4, 56, 28)),
+        "{:?}",
+        copy.kind
+    );
+}
+
+#[test]
+fn a_viewport_must_fit_its_attachment() {
+    let src = draw_with(
+        "viewport: (x: \"w / 2\", y: 0, width: \"w / 2 + 1\", height: \"h\"),\n         ",
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "(x: \"w / 2\"", 0),
+        "viewport of pass `p2` on attachment `out`: x 32..65, y 0..32 reaches past its 64x32 texels",
+    );
+    let src = draw_with("viewport: (x: 0, y: 0, width: \"w\", height: 0),\n         ");
+    assert_one(
+        &errors(&src),
+        pos(&src, "0),\n", 0),
+        "viewport of pass `p2` height `0` gives 0: expected at least 1",
+    );
+}
+
+#[test]
+fn only_draws_take_a_viewport() {
+    let src = BASE.replacen(
+        "uses: [Uniform(\"u\"), StorageWrite(\"a\")]",
+        "viewport: (x: 0, y: 0, width: 1, height: 1),\n         uses: [Uniform(\"u\"), StorageWrite(\"a\")]",
+        1,
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "(x: 0", 0),
+        "pass `p1` does not draw: a viewport applies to Fullscreen and Render passes",
+    );
+}
+
+#[test]
+fn a_copy_region_must_fit_both_textures() {
+    let src = copy_with(", region: (x: 0, y: 16, width: 8, height: 17)").replacen(
+        "(name: \"out\", format: \"rgba16float\", width: \"w\", height: \"h\"",
+        "(name: \"out\", format: \"rgba16float\", width: \"w\", height: \"h + 8\"",
+        1,
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "(x: 0, y: 16", 0),
+        "copy region on `a`: x 0..8, y 16..33 reaches past its 64x32 texels",
+    );
+    // A region copies between textures of different sizes, not of different formats.
+    let src = copy_with(", region: (x: 0, y: 0, width: 8, height: 8)").replacen(
+        "(name: \"out\", format: \"rgba16float\"",
+        "(name: \"out\", format: \"rgba32float\"",
+        1,
+    );
+    assert_one(
+        &errors(&src),
+        pos(&src, "(x: 0, y: 0", 0),
+        "copy from `a` (rgba16float) to `out` (rgba32float): expected the same format",
+    );
+}
+
+#[test]
+fn constants_are_identifiers_with_finite_values() {
+    let src = draw_with("constants: { \"2nd\": 1, \"ok\": \"1 / 0\" },\n         ");
+    let found = errors(&src);
+    assert_eq!(found.len(), 2, "{found:#?}");
+    // A constant is located at its value.
+    let at = pos(&src, "1, \"ok\"", 0);
+    assert_eq!(
+        (found[0].0, found[0].1, found[0].2.as_str()),
+        (
+            at.0,
+            at.1,
+            "constant `2nd` of pass `p2`: expected a WGSL identifier"
+        )
+    );
+    assert_eq!(
+        (found[1].0, found[1].1),
+        pos(&src, "\"1 / 0\"", 1),
+        "{found:#?}"
+    );
+    assert_eq!(
+        found[1].2,
+        "constant `ok` of pass `p2` gives inf: expected a finite number"
+    );
+}

@@ -8,7 +8,7 @@ use crate::prepare::PreparedPass;
 use crate::reflect::BindingKind;
 use crate::samplers::Samplers;
 use crate::uniforms::Uniforms;
-use epigraph_graph::plan::{Access, Dispatch, LoadOp, PassKind, Plan};
+use epigraph_graph::plan::{Access, Dispatch, LoadOp, PassKind, Plan, Rect};
 use std::num::NonZeroU64;
 
 /// How a compute pass dispatches, resolved.
@@ -34,8 +34,15 @@ pub const INDIRECT_ARGS_BYTES: u64 = 12;
 /// A copy, resolved.
 #[derive(Debug, Clone)]
 pub enum BoundCopy {
-    /// Every mip of a texture into another.
-    Texture(wgpu::Texture, wgpu::Texture),
+    /// Every mip of a texture into another, or one rectangle of mip 0 to the same place.
+    Texture {
+        /// Source.
+        from: wgpu::Texture,
+        /// Destination.
+        to: wgpu::Texture,
+        /// The rectangle; `None` for every mip whole.
+        region: Option<Rect>,
+    },
     /// A buffer range into another.
     Buffer {
         /// Source and offset.
@@ -58,6 +65,8 @@ pub enum BoundWork {
         vertices: u32,
         /// Instance count.
         instances: u32,
+        /// The attachment rectangle drawn to (viewport and scissor).
+        viewport: Option<Rect>,
     },
     /// A copy.
     Copy(BoundCopy),
@@ -302,6 +311,7 @@ fn bind_pass(
         PassKind::Fullscreen => BoundWork::Draw {
             vertices: 3,
             instances: 1,
+            viewport: pass.viewport,
         },
         PassKind::Render {
             vertices,
@@ -309,35 +319,40 @@ fn bind_pass(
         } => BoundWork::Draw {
             vertices,
             instances,
+            viewport: pass.viewport,
         },
-        PassKind::Copy { from, to } => BoundWork::Copy(match (physical(from)?, physical(to)?) {
-            (Physical::Texture(a), Physical::Texture(b)) => {
-                BoundCopy::Texture(a.clone(), b.clone())
-            }
-            (
-                Physical::Buffer {
-                    buffer: a,
-                    offset: oa,
-                    size: sa,
+        PassKind::Copy { from, to, region } => {
+            BoundWork::Copy(match (physical(from)?, physical(to)?) {
+                (Physical::Texture(a), Physical::Texture(b)) => BoundCopy::Texture {
+                    from: a.clone(),
+                    to: b.clone(),
+                    region,
                 },
-                Physical::Buffer {
-                    buffer: b,
-                    offset: ob,
-                    size: sb,
+                (
+                    Physical::Buffer {
+                        buffer: a,
+                        offset: oa,
+                        size: sa,
+                    },
+                    Physical::Buffer {
+                        buffer: b,
+                        offset: ob,
+                        size: sb,
+                    },
+                ) => BoundCopy::Buffer {
+                    from: (a.clone(), oa),
+                    to: (b.clone(), ob),
+                    size: sa.min(sb),
                 },
-            ) => BoundCopy::Buffer {
-                from: (a.clone(), oa),
-                to: (b.clone(), ob),
-                size: sa.min(sb),
-            },
-            // Rejected when the pass was prepared.
-            _ => {
-                return Err(PoolError::Unplaced {
-                    name: pass.name.clone(),
+                // Rejected when the pass was prepared.
+                _ => {
+                    return Err(PoolError::Unplaced {
+                        name: pass.name.clone(),
+                    }
+                    .into())
                 }
-                .into())
-            }
-        }),
+            })
+        }
     };
     Ok(BoundPass {
         groups,

@@ -58,6 +58,18 @@ pub enum LoadError {
         /// wgpu's message.
         message: String,
     },
+    /// A pipeline constant the shader does not declare, or an `override` left unset.
+    #[error("{}:{}:{}: pass `{pass}`, shader `{}`: {message}", origin.file.display(), origin.line, origin.column, shader.display())]
+    Constant {
+        /// Where the constant was set (or the pass, for an unset one).
+        origin: Location,
+        /// Pass name.
+        pass: String,
+        /// Shader path.
+        shader: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
     /// Something the plan asks for that the executor cannot record.
     #[error("{}:{}:{}: pass `{pass}`: {message}", origin.file.display(), origin.line, origin.column)]
     Unsupported {

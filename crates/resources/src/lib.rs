@@ -10,6 +10,7 @@
 
 pub mod bind;
 pub mod binding_check;
+pub mod constants;
 pub mod error;
 pub mod executor;
 pub mod gpu;

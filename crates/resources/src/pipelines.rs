@@ -61,6 +61,18 @@ pub struct PipelineKey {
     pub colors: Vec<TextureFormat>,
     /// Depth format and whether depth is written.
     pub depth: Option<(TextureFormat, bool)>,
+    /// Pipeline-overridable constants of the pass's module: name and `f64::to_bits`.
+    pub constants: Vec<(String, u64)>,
+}
+
+impl PipelineKey {
+    /// The constants as wgpu takes them.
+    fn constant_values(&self) -> Vec<(&str, f64)> {
+        self.constants
+            .iter()
+            .map(|(n, bits)| (n.as_str(), f64::from_bits(*bits)))
+            .collect()
+    }
 }
 
 /// A built pipeline.
@@ -225,6 +237,11 @@ pub fn build_pipeline(
         bind_group_layouts: &layout_refs,
         immediate_size: 0,
     });
+    let constants = key.constant_values();
+    let options = wgpu::PipelineCompilationOptions {
+        constants: &constants,
+        ..Default::default()
+    };
     let pipeline = match &key.stages {
         Stages::Compute { entry } => Pipeline::Compute(device.create_compute_pipeline(
             &wgpu::ComputePipelineDescriptor {
@@ -232,23 +249,24 @@ pub fn build_pipeline(
                 layout: Some(&layout),
                 module,
                 entry_point: Some(entry),
-                compilation_options: Default::default(),
+                compilation_options: options,
                 cache: None,
             },
         )),
+        // The built-in vertex module declares no overrides: it gets none.
         Stages::Fullscreen { fragment } => Pipeline::Render(render_pipeline(
             device,
             &layout,
-            (fullscreen_vs, "fullscreen_vs"),
-            (module, fragment),
+            (fullscreen_vs, "fullscreen_vs", Default::default()),
+            (module, fragment, options),
             &key,
             label,
         )),
         Stages::Render { vertex, fragment } => Pipeline::Render(render_pipeline(
             device,
             &layout,
-            (module, vertex),
-            (module, fragment),
+            (module, vertex, options.clone()),
+            (module, fragment, options),
             &key,
             label,
         )),
@@ -263,11 +281,18 @@ pub fn build_pipeline(
     }
 }
 
+/// A module, an entry point and its compilation options.
+type Stage<'a> = (
+    &'a wgpu::ShaderModule,
+    &'a str,
+    wgpu::PipelineCompilationOptions<'a>,
+);
+
 fn render_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
-    vertex: (&wgpu::ShaderModule, &str),
-    fragment: (&wgpu::ShaderModule, &str),
+    vertex: Stage,
+    fragment: Stage,
     key: &PipelineKey,
     label: &str,
 ) -> wgpu::RenderPipeline {
@@ -282,7 +307,7 @@ fn render_pipeline(
         vertex: wgpu::VertexState {
             module: vertex.0,
             entry_point: Some(vertex.1),
-            compilation_options: Default::default(),
+            compilation_options: vertex.2,
             buffers: &[],
         },
         primitive: wgpu::PrimitiveState::default(),
@@ -297,7 +322,7 @@ fn render_pipeline(
         fragment: Some(wgpu::FragmentState {
             module: fragment.0,
             entry_point: Some(fragment.1),
-            compilation_options: Default::default(),
+            compilation_options: fragment.2,
             targets: &targets,
         }),
         multiview_mask: None,

@@ -2,6 +2,7 @@
 //! pipelines. Every problem of every pass is collected before anything is reported.
 
 use crate::binding_check::{check_pass, BindingSource};
+use crate::constants::check_constants;
 use crate::error::LoadError;
 use crate::pipelines::{
     build_pipeline, layout_entries, widen_module, widened_globals, BuiltPipeline, PipelineKey,
@@ -148,6 +149,10 @@ fn prepare_pass(
     })?;
     let sources = check_pass(plan, pass, &shader_ref.path, &reflection.bindings, features)
         .map_err(|errors| errors.into_iter().map(LoadError::from).collect::<Vec<_>>())?;
+    let constant_errors = check_constants(pass, &shader_ref.path, &shader.module);
+    if !constant_errors.is_empty() {
+        return Err(constant_errors);
+    }
     let mut bindings = reflection.bindings;
     let widened = widened_globals(plan, pass, &mut bindings, &sources);
     for (b, source) in bindings.iter().zip(&sources) {
@@ -170,6 +175,11 @@ fn prepare_pass(
         groups: layout_entries(&bindings, &sources),
         colors: color_formats(plan, pass),
         depth: depth_target(plan, pass),
+        constants: pass
+            .constants
+            .iter()
+            .map(|c| (c.name.clone(), c.value.to_bits()))
+            .collect(),
     };
     let pipeline = pipeline_for(device, cache, &shader, key, pass)?;
     Ok(PreparedPass {
@@ -181,7 +191,7 @@ fn prepare_pass(
 }
 
 fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, Vec<LoadError>> {
-    if let PassKind::Copy { from, to } = pass.kind {
+    if let PassKind::Copy { from, to, .. } = pass.kind {
         let desc = |id: epigraph_graph::plan::ResourceId| &plan.resources[id.0 as usize].desc;
         let same_kind = matches!(
             (desc(from), desc(to)),

@@ -84,6 +84,7 @@ pub fn record_range(
                 BoundWork::Draw {
                     vertices,
                     instances,
+                    viewport,
                 },
                 Some(Pipeline::Render(pipeline)),
             ) => {
@@ -123,6 +124,12 @@ pub fn record_range(
                 for (g, group) in bound.groups.iter().enumerate() {
                     pass.set_bind_group(g as u32, group, &[]);
                 }
+                if let Some(r) = viewport {
+                    let (x, y, w, h) = (r.x as f32, r.y as f32, r.width as f32, r.height as f32);
+                    pass.set_viewport(x, y, w, h, 0.0, 1.0);
+                    // Rasterisers may touch texels just outside the viewport; the scissor may not.
+                    pass.set_scissor_rect(r.x, r.y, r.width, r.height);
+                }
                 pass.draw(0..*vertices, 0..*instances);
             }
             (BoundWork::Copy(copy), _) => {
@@ -143,7 +150,33 @@ pub fn record_range(
 
 fn record_copy(encoder: &mut wgpu::CommandEncoder, copy: &BoundCopy) {
     match copy {
-        BoundCopy::Texture(from, to) => {
+        BoundCopy::Texture {
+            from,
+            to,
+            region: Some(r),
+        } => {
+            let at = |texture| wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d {
+                    x: r.x,
+                    y: r.y,
+                    z: 0,
+                },
+                aspect: wgpu::TextureAspect::All,
+            };
+            let size = wgpu::Extent3d {
+                width: r.width,
+                height: r.height,
+                depth_or_array_layers: 1,
+            };
+            encoder.copy_texture_to_texture(at(from), at(to), size);
+        }
+        BoundCopy::Texture {
+            from,
+            to,
+            region: None,
+        } => {
             for mip in 0..from.mip_level_count().min(to.mip_level_count()) {
                 let size = from.size().mip_level_size(mip, from.dimension());
                 encoder.copy_texture_to_texture(
