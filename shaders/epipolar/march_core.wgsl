@@ -24,7 +24,6 @@
 @group(0) @binding(11) var coordinates: texture_2d<f32>;
 @group(0) @binding(12) var epipolar_z: texture_2d<f32>;
 @group(0) @binding(13) var slice_uv: texture_2d<f32>;
-@group(0) @binding(14) var min_max_tree_a: texture_2d<u32>;
 @group(0) @binding(15) var min_max_tree_b: texture_2d<u32>;
 @group(0) @binding(16) var initial_inscatter: texture_storage_2d<rgba16float, write>;
 @group(0) @binding(17) var<storage, read> fixup_count: u32;
@@ -238,12 +237,9 @@ fn march_plain(ray: ViewRay, seg: LightSegment, max_steps: u32) -> vec3<f32> {
 }
 
 // (min, max) clearance 1 - depth of tree node `index` at `level` (1 = finest): every level
-// is in tree b when the levels pass ran (max_step >= 4), level 1 alone is in tree a.
+// is in tree b, whichever way graphs/min_max_levels.ron built it.
 fn tree_node(level: u32, index: i32, slice: u32) -> vec2<f32> {
     let r = i32(epipolar.tree.x);
-    if epipolar.tree.y < 4u {
-        return unpack2x16float(textureLoad(min_max_tree_a, vec2(index, i32(slice)), 0).x);
-    }
     let offset = r - (r >> (level - 1u));
     return unpack2x16float(textureLoad(min_max_tree_b, vec2(offset + index, i32(slice)), 0).x);
 }

@@ -2,9 +2,10 @@
 // builds levels 2..=log2(max_step) in workgroup memory (ping-pong between two arrays),
 // writing them to min_max_tree_b at x-offset R * (1 - 2^(1-l)), and copies level 1 to its
 // offset 0: the ray march then reads one texture whatever the level (one load per step, no
-// divergent branch between two textures). Min of mins and max of maxes of f16 values repack exactly.
-// Rule: min_max_tree.rs.
+// divergent branch between two textures). The alternatives, one pass per level:
+// min_max_level_fragment.wgsl and min_max_level_compute.wgsl.
 #include "epipolar/common.wgsl"
+#include "epipolar/min_max_node.wgsl"
 
 @group(0) @binding(3) var min_max_tree_a: texture_2d<u32>;
 @group(0) @binding(4) var min_max_tree_b: texture_storage_2d<r32uint, write>;
@@ -15,16 +16,6 @@ const MAX_RESOLUTION: u32 = 8192u;
 
 var<workgroup> even_level: array<u32, 2048>;
 var<workgroup> odd_level: array<u32, 1024>;
-
-fn combine(a: u32, b: u32) -> u32 {
-    let x = unpack2x16float(a);
-    let y = unpack2x16float(b);
-    return pack2x16float(vec2(min(x.x, y.x), max(x.y, y.y)));
-}
-
-fn level_offset(r: u32, level: u32) -> u32 {
-    return r - (r >> (level - 1u));
-}
 
 @compute @workgroup_size(LEVEL_THREADS)
 fn min_max_levels_main(

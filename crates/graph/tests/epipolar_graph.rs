@@ -65,9 +65,11 @@ fn memory_report_matches_a_hand_computation() {
     assert_eq!(plan.texture_slots.len(), textures.len());
     assert_eq!(plan.arena.size, 512 + w * h * 4);
     assert_eq!(plan.memory.allocated_bytes, texture_sum + 512 + w * h * 4);
-    // Peak at the ray march: the export (whole frame), camera_z, end points, coordinates,
-    // epipolar z, sources, slice UV, both trees, initial inscattering and the march buffers.
-    let at_ray_march = w * h * 8
+    // Peak at the tree levels, the last pass where both trees live (the march reads tree b
+    // alone): the export (whole frame), camera_z, end points, coordinates, epipolar z,
+    // sources, slice UV, both trees and the march buffers; the ray march then swaps tree a
+    // (r * s * 4) for the initial inscattering (n * s * 8, less).
+    let at_tree_levels = w * h * 8
         + w * h * 4
         + s * 16
         + n * s * 8
@@ -75,11 +77,11 @@ fn memory_report_matches_a_hand_computation() {
         + n * s * 4
         + s * 16
         + 2 * r * s * 4
-        + n * s * 8
         + 16
         + 4
         + n * s * 4;
-    assert_eq!(plan.memory.peak_live_bytes, at_ray_march);
+    assert!(n * s * 8 < r * s * 4);
+    assert_eq!(plan.memory.peak_live_bytes, at_tree_levels);
     // Camera depth (depth32float counted 4), shadow map, radiance and the table; the
     // light-colour texture is unused without stained glass.
     let imported = w * h * 4 + 256 * 256 * 4 + w * h * 8 + 512 * 512 * 16;

@@ -57,6 +57,10 @@ pub fn from_plan_params(
     };
     config.validate()?;
     let layout = TreeLayout::new(count(params, "minmax_res")?, count(params, "max_step")?)?;
+    check_tree_build(
+        params.get("minmax_build").copied().unwrap_or(0.0),
+        layout.max_step,
+    )?;
     let march = MarchParams {
         min_max_resolution: layout.resolution,
         max_step: layout.max_step,
@@ -66,6 +70,24 @@ pub fn from_plan_params(
         max_distance: get(params, "max_distance")? as f32,
     };
     Ok((config, EpipolarParams::new(&config, &march)))
+}
+
+/// The deepest level graphs/min_max_levels.ron declares passes for (builds 1 and 2).
+pub const DEEPEST_LEVEL_PASS: u32 = 8;
+
+/// `build` is one of the three, and a per-level build has passes down to `max_step`.
+fn check_tree_build(build: f64, max_step: u32) -> Result<(), EpipolarError> {
+    if ![0.0, 1.0, 2.0].contains(&build) {
+        return Err(EpipolarError::TreeBuild(build));
+    }
+    if build != 0.0 && max_step > 1 << DEEPEST_LEVEL_PASS {
+        return Err(EpipolarError::TreeBuildDepth {
+            build: build as u32,
+            max_step,
+            deepest: DEEPEST_LEVEL_PASS,
+        });
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -122,5 +144,47 @@ mod tests {
             from_plan_params(&params, 1.0).unwrap_err(),
             EpipolarError::SliceCount { slices: 1022 }
         );
+    }
+
+    #[test]
+    fn per_level_builds_stop_where_their_passes_do() {
+        let mut params = graph_params();
+        params.insert("minmax_build".into(), 1.0);
+        params.insert("max_step".into(), 512.0);
+        assert_eq!(
+            from_plan_params(&params, 1.0).unwrap_err().to_string(),
+            "minmax_build = 1 declares levels up to 8 (max_step 256) in \
+             graphs/min_max_levels.ron; max_step = 512"
+        );
+        params.insert("minmax_build".into(), 0.0);
+        assert!(
+            from_plan_params(&params, 1.0).is_ok(),
+            "one dispatch has no such limit"
+        );
+        params.insert("minmax_build".into(), 3.0);
+        assert_eq!(
+            from_plan_params(&params, 1.0).unwrap_err(),
+            EpipolarError::TreeBuild(3.0)
+        );
+    }
+
+    #[test]
+    fn the_levels_graph_declares_passes_down_to_the_deepest_level() {
+        let graph = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../graphs/epipolar.ron");
+        for (build, kind) in [(1.0, "fragment"), (2.0, "compute")] {
+            let set = ParamSet::default()
+                .with("minmax_build", build)
+                .with("max_step", f64::from(1u32 << DEEPEST_LEVEL_PASS));
+            let plan = load_and_compile(&graph, &set).unwrap_or_else(|e| panic!("{e}"));
+            let has = |level: u32| {
+                let name = format!("tree_levels/min_max_level_{level}_{kind}");
+                plan.passes.iter().any(|p| p.name == name)
+            };
+            assert!(
+                (2..=DEEPEST_LEVEL_PASS).all(has),
+                "{kind}: a level is missing"
+            );
+            assert!(!has(DEEPEST_LEVEL_PASS + 1), "{kind}: deeper than declared");
+        }
     }
 }
