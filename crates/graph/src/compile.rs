@@ -126,7 +126,7 @@ fn texture_usage(a: &Access) -> TextureUsages {
         }
         Access::Color { .. } | Access::Depth { .. } => TextureUsages::RENDER_ATTACHMENT,
         Access::CopySrc => TextureUsages::COPY_SRC,
-        Access::CopyDst => TextureUsages::COPY_DST,
+        Access::CopyDst | Access::CopyDstRegion => TextureUsages::COPY_DST,
         Access::Indirect => TextureUsages::empty(),
     }
 }
@@ -138,7 +138,7 @@ fn buffer_usage(a: &Access) -> BufferUsages {
         }
         Access::Indirect => BufferUsages::INDIRECT,
         Access::CopySrc => BufferUsages::COPY_SRC,
-        Access::CopyDst => BufferUsages::COPY_DST,
+        Access::CopyDst | Access::CopyDstRegion => BufferUsages::COPY_DST,
         _ => BufferUsages::empty(),
     }
 }

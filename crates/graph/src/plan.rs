@@ -209,6 +209,8 @@ pub enum Access {
     CopySrc,
     /// Copy destination.
     CopyDst,
+    /// Copy destination of a region: the rest keeps its contents, so it reads them too.
+    CopyDstRegion,
 }
 
 impl Access {
@@ -225,7 +227,7 @@ impl Access {
             Access::Depth { .. } => "Depth",
             Access::Indirect => "Indirect",
             Access::CopySrc => "copy source",
-            Access::CopyDst => "copy destination",
+            Access::CopyDst | Access::CopyDstRegion => "copy destination",
         }
     }
 
@@ -234,7 +236,7 @@ impl Access {
         match self {
             Access::StorageWrite | Access::StorageReadWrite | Access::Color { .. } => true,
             Access::Depth { write, .. } => *write,
-            Access::CopyDst => true,
+            Access::CopyDst | Access::CopyDstRegion => true,
             _ => false,
         }
     }
@@ -246,7 +248,8 @@ impl Access {
             | Access::StorageRead
             | Access::StorageReadWrite
             | Access::Indirect
-            | Access::CopySrc => true,
+            | Access::CopySrc
+            | Access::CopyDstRegion => true,
             Access::Color { load, .. } | Access::Depth { load, .. } => *load == LoadOp::Load,
             _ => false,
         }

@@ -685,6 +685,7 @@ impl PassContext<'_> {
                         | Access::Indirect
                         | Access::CopySrc
                         | Access::CopyDst
+                        | Access::CopyDstRegion
                 );
                 if !buffer_ok {
                     self.err(
@@ -755,7 +756,7 @@ impl PassContext<'_> {
                  depth24plus-stencil8, depth32float or depth32float-stencil8)"
                     .to_owned()
             }),
-            Access::CopySrc | Access::CopyDst => None,
+            Access::CopySrc | Access::CopyDst | Access::CopyDstRegion => None,
         };
         match problem {
             Some(why) => fail(self, why),
@@ -825,7 +826,11 @@ impl PassContext<'_> {
             }
             PassKindDef::Copy { from, to, region } => {
                 *ok &= self.push_use(uses, from, Access::CopySrc, &p.name.value);
-                *ok &= self.push_use(uses, to, Access::CopyDst, &p.name.value);
+                let dst = match region {
+                    Some(_) => Access::CopyDstRegion,
+                    None => Access::CopyDst,
+                };
+                *ok &= self.push_use(uses, to, dst, &p.name.value);
                 let (from_id, to_id) = (
                     self.index.get(&from.full).copied()?,
                     self.index.get(&to.full).copied()?,

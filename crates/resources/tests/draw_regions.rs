@@ -166,3 +166,14 @@ fn a_region_copy_changes_exactly_its_rectangle_of_the_destination() {
     let wrong = wrong_texels(&ex, "b", (32, 8), copied);
     assert!(wrong.is_empty(), "{} texels wrong: {wrong:?}", wrong.len());
 }
+
+/// The region copy keeps the destination's other texels, so it must be ordered after the
+/// pass that wrote them even when nothing else orders the two.
+#[test]
+fn a_region_copy_is_ordered_after_the_destinations_writer() {
+    let plan = plan("dr_copy.ron", &[]);
+    let mut ex = executor(&plan);
+    ex.run_frame().unwrap();
+    let wrong = wrong_texels(&ex, "b", (32, 8), copied);
+    assert!(wrong.is_empty(), "{} texels wrong: {wrong:?}", wrong.len());
+}

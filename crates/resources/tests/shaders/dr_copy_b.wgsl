@@ -1,0 +1,11 @@
+// b = 20000 + x + 100 y.
+@group(0) @binding(0) var b: texture_storage_2d<r32uint, write>;
+
+@compute @workgroup_size(8, 8, 1)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let size = textureDimensions(b);
+    if (id.x >= size.x || id.y >= size.y) {
+        return;
+    }
+    textureStore(b, id.xy, vec4<u32>(20000u + id.x + 100u * id.y, 0u, 0u, 0u));
+}
