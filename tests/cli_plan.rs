@@ -42,7 +42,15 @@ fn plan_prints_order_culled_timeline_and_memory() {
             .any(|l| l.trim_start().starts_with("0 reconstruct_z")),
         "{stdout}"
     );
-    assert!(stdout.contains("culled (11):"), "{stdout}");
+    // 11 variant passes, and the 18 passes of the two per-level tree builds (minmax_build 0).
+    assert!(stdout.contains("culled (29):"), "{stdout}");
+    assert!(
+        stdout
+            .lines()
+            .any(|l| l.contains("tree_levels/min_max_level_2_fragment")
+                && l.contains("minmax_build == 1")),
+        "{stdout}"
+    );
     assert!(stdout.contains("timeline"), "{stdout}");
     // scattered: 256 x 144 x 8 bytes, exported, alive over the last two passes.
     assert!(
@@ -69,7 +77,7 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(11));
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(29));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()

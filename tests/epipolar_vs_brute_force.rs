@@ -156,6 +156,55 @@ fn the_sample_mask_marches_exactly_what_the_work_list_does() {
     );
 }
 
+#[test]
+fn every_tree_build_gives_the_same_tree_bit_for_bit() {
+    // One dispatch in workgroup memory, a fragment pass per level, a compute dispatch per
+    // level: the same nodes in min_max_tree_b, so the march cannot tell them apart. Six
+    // levels (max_step 128) reach every copy of the fragment build's odd levels.
+    let params = params("lavapipe", SIZE).with("max_step", 128.0);
+    for name in ["spot_colonnade", "sun_occluders"] {
+        let s = scene(name);
+        let gpu = gpu(&s, &params);
+        let tree = |build: f64| {
+            let d = render(
+                &gpu,
+                &s,
+                "epipolar",
+                &params.clone().with("minmax_build", build),
+            );
+            let names: Vec<&str> = d.plan().passes.iter().map(|p| p.name.as_str()).collect();
+            let bytes = d
+                .read_bytes("scatter/min_max_tree_b")
+                .unwrap_or_else(|e| panic!("{e}"));
+            (
+                bytes,
+                names.iter().filter(|n| n.contains("tree_levels/")).count(),
+            )
+        };
+        let (one_dispatch, passes_0) = tree(0.0);
+        let words = one_dispatch.len() / 4;
+        let r = 256;
+        // Levels 1..=7 fill R - R / 128 of each row; nodes over unshadowed texels (clearance
+        // 0) and invalid slices are zero too, so most, not all, are set.
+        let filled = (0..words)
+            .filter(|&i| i % r < r - r / 128 && one_dispatch[4 * i..4 * i + 4] != [0; 4])
+            .count();
+        assert!(filled * 2 > words, "{name}: {filled} of {words} nodes set");
+        for (build, passes) in [(1.0, 1 + 6 + 3), (2.0, 1 + 6)] {
+            let (other, count) = tree(build);
+            assert_eq!(count, passes, "{name}: build {build} pass count");
+            let differing = (0..words)
+                .filter(|&i| one_dispatch[4 * i..4 * i + 4] != other[4 * i..4 * i + 4])
+                .count();
+            assert_eq!(
+                differing, 0,
+                "{name}: build {build} differs in {differing} nodes"
+            );
+        }
+        assert_eq!(passes_0, 1, "{name}");
+    }
+}
+
 /// `unshadowed_point` with its light at `position` (written as in the scene file).
 fn point_light_at(position: &str) -> Scene {
     let path = root().join("graphs/scenes/unshadowed_point.ron");

@@ -146,9 +146,13 @@ fn without_trees_no_tree_is_built_or_allocated() {
     );
     // The plain march steps the same slice texels, so the slice UV stays.
     assert!(live(&p).contains(&"scatter/slice_uv"));
-    for pass in ["scatter/min_max_init", "scatter/min_max_levels"] {
+    for pass in ["scatter/min_max_init", "scatter/tree_levels/min_max_levels"] {
         assert!(culled_disabled(&p, pass), "{pass} is not culled");
     }
+    assert!(
+        live_with(&p, "scatter/tree_levels/").is_empty(),
+        "no build of the coarser levels runs"
+    );
     for texture in ["scatter/min_max_tree_a", "scatter/min_max_tree_b"] {
         assert_eq!(placement(&p, texture), Placement::Unused, "{texture}");
     }

@@ -287,7 +287,8 @@ impl Executor {
         }
     }
 
-    /// Reads a buffer resource's raw bytes.
+    /// Reads a resource's raw bytes: a buffer's range, or mip 0 of every layer of a colour
+    /// texture in tightly packed rows (exact where `read_f32` rounds, as for 32-bit integers).
     pub fn read_bytes(&self, name: &str) -> Result<Vec<u8>, ExecError> {
         let fail = |message: String| ExecError::Readback {
             name: name.into(),
@@ -299,7 +300,15 @@ impl Executor {
                 offset,
                 size,
             } => read_buffer(&self.gpu.device, &self.gpu.queue, buffer, offset, size).map_err(fail),
-            Physical::Texture(_) => Err(fail("it is a texture; use read_f32".into())),
+            Physical::Texture(t) => {
+                let texel = t.format().block_copy_size(None).ok_or_else(|| {
+                    fail(format!(
+                        "format {:?} has no raw bytes; use read_f32",
+                        t.format()
+                    ))
+                })?;
+                read_texture(&self.gpu.device, &self.gpu.queue, t, texel).map_err(fail)
+            }
         }
     }
 

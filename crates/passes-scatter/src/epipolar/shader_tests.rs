@@ -37,6 +37,11 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         ("slice_uv.wgsl", &["slice_uv_main"]),
         ("min_max_init.wgsl", &["min_max_init_main"]),
         ("min_max_levels.wgsl", &["min_max_levels_main"]),
+        (
+            "min_max_level_fragment.wgsl",
+            &["min_max_level_from_a_fs", "min_max_level_from_b_fs"],
+        ),
+        ("min_max_level_compute.wgsl", &["min_max_level_main"]),
         ("reconstruct_z.wgsl", &["reconstruct_z_main"]),
         ("interpolate.wgsl", &["interpolate_main"]),
         ("unwarp.wgsl", &["clear_fixup_args_main", "unwarp_main"]),
@@ -78,8 +83,9 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         assert_eq!(entry_points(&load(file)), *entries, "{file}");
     }
     // No file in the folder escapes the list above; the fragments are validated inside the
-    // four ray-march variants that include them.
+    // kernels that include them.
     let fragments = [
+        "min_max_node.wgsl",
         "march_core.wgsl",
         "light_point.wgsl",
         "light_directional.wgsl",

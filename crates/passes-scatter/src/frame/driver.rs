@@ -164,6 +164,18 @@ impl FrameDriver {
     /// Reads a resource of the last frame; an error if a later resident of its texture
     /// slot overwrote it.
     pub fn read(&self, name: &str) -> Result<Readback, FrameError> {
+        self.check_resident(name)?;
+        Ok(self.executor.read_f32(name)?)
+    }
+
+    /// A resource's raw bytes (see [`Executor::read_bytes`]), checked like [`Self::read`].
+    pub fn read_bytes(&self, name: &str) -> Result<Vec<u8>, FrameError> {
+        self.check_resident(name)?;
+        Ok(self.executor.read_bytes(name)?)
+    }
+
+    /// An error unless `name` exists and still holds its data after the frame.
+    fn check_resident(&self, name: &str) -> Result<(), FrameError> {
         let plan = self.plan();
         let Some(resource) = plan.resources.iter().find(|r| r.name == name) else {
             return Err(self.missing("resource", name));
@@ -177,7 +189,7 @@ impl FrameDriver {
                 });
             }
         }
-        Ok(self.executor.read_f32(name)?)
+        Ok(())
     }
 
     /// The tone-mapped back buffer (linear 8-bit values in [0, 1]).
