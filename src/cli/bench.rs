@@ -54,6 +54,13 @@ pub struct BenchArgs {
     /// Profile file.
     #[arg(long, default_value = "graphs/profiles.ron")]
     pub profiles_file: PathBuf,
+    /// Parameter override name=value for every run (repeatable); wins over the profiles.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// One parameter at several values: every profile runs once per value, its rows
+    /// labelled `profile NAME=VALUE` (graph variants side by side, e.g. minmax_build=0,1,2).
+    #[arg(long, value_name = "NAME=V1,V2,...")]
+    pub sweep: Option<String>,
     /// Where stage and pass times come from: `timestamps` (GPU timestamps of whole frames)
     /// or `isolated` (each pass submitted and waited for alone, timed by wall clock; slower,
     /// but right where timestamps are not, e.g. lavapipe's around compute dispatches).
@@ -74,7 +81,7 @@ struct Run {
 /// `stages.png` under `--out`.
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let scenes = select_scenes(args)?;
-    let profiles = select_profiles(args)?;
+    let profiles = with_sweep(select_profiles(args)?, args.sweep.as_deref())?;
     let requested = select_variants(args)?;
     let runs = plan_runs(&scenes, &profiles, &requested);
     if runs.iter().all(|r| !r.reported) {
@@ -166,13 +173,41 @@ fn spec_for(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> F
     }
 }
 
-fn profiles_params(args: &BenchArgs, profile: &str) -> Result<ParamSet, String> {
+/// The parameters of a profile label: the profile, `--set`, then the label's swept value.
+fn profiles_params(args: &BenchArgs, label: &str) -> Result<ParamSet, String> {
+    let (profile, swept) = match label.split_once(' ') {
+        Some((profile, swept)) => (profile, Some(swept)),
+        None => (label, None),
+    };
+    let mut set = args.set.clone();
+    set.extend(swept.map(str::to_owned));
     param_set(&ParamArgs {
         profile: Some(profile.to_owned()),
         profiles: args.profiles_file.clone(),
         size: Some(args.size.clone()),
-        set: Vec::new(),
+        set,
     })
+}
+
+/// Every profile once per value of `sweep` (`NAME=V1,V2,...`), labelled `profile NAME=V`.
+fn with_sweep(profiles: Vec<String>, sweep: Option<&str>) -> Result<Vec<String>, String> {
+    let Some(sweep) = sweep else {
+        return Ok(profiles);
+    };
+    let bad = || format!("--sweep `{sweep}`: expected NAME=V1,V2,... with numbers");
+    let (name, values) = sweep.split_once('=').ok_or_else(bad)?;
+    let values: Vec<&str> = values.split(',').map(str::trim).collect();
+    if name.trim().is_empty() || values.iter().any(|v| v.parse::<f64>().is_err()) {
+        return Err(bad());
+    }
+    Ok(profiles
+        .iter()
+        .flat_map(|p| {
+            values
+                .iter()
+                .map(move |v| format!("{p} {}={v}", name.trim()))
+        })
+        .collect())
 }
 
 /// Every scene x profile x variant, references first where a requested variant needs one.
@@ -276,4 +311,30 @@ fn progress(runs: u64) -> ProgressBar {
         bar.set_style(style);
     }
     bar
+}
+
+#[cfg(test)]
+mod tests {
+    use super::with_sweep;
+
+    #[test]
+    fn a_sweep_labels_every_profile_once_per_value() {
+        let profiles = vec!["low".to_owned(), "balanced".to_owned()];
+        assert_eq!(
+            with_sweep(profiles.clone(), Some("minmax_build=0, 2")).unwrap(),
+            [
+                "low minmax_build=0",
+                "low minmax_build=2",
+                "balanced minmax_build=0",
+                "balanced minmax_build=2"
+            ]
+        );
+        assert_eq!(with_sweep(profiles.clone(), None).unwrap(), profiles);
+        for bad in ["minmax_build", "=1", "minmax_build=1,x"] {
+            assert_eq!(
+                with_sweep(profiles.clone(), Some(bad)).unwrap_err(),
+                format!("--sweep `{bad}`: expected NAME=V1,V2,... with numbers")
+            );
+        }
+    }
 }
