@@ -29,7 +29,8 @@ fn plan_prints_order_culled_timeline_and_memory() {
     let out = epigraph(&["plan", "graphs/epipolar.ron", "--profile", "lavapipe"]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
-    assert!(stdout.contains("passes (14):"), "{stdout}");
+    // 13 stages, the copy of level 1 and one compute pass per level 2 ..= log2(8).
+    assert!(stdout.contains("passes (16):"), "{stdout}");
     let params = stdout.lines().next().unwrap_or_default();
     assert!(params.starts_with("params: "), "{params}");
     assert!(
@@ -42,8 +43,9 @@ fn plan_prints_order_culled_timeline_and_memory() {
             .any(|l| l.trim_start().starts_with("0 reconstruct_z")),
         "{stdout}"
     );
-    // 11 variant passes, and the 18 passes of the two per-level tree builds (minmax_build 0).
-    assert!(stdout.contains("culled (29):"), "{stdout}");
+    // 11 variant passes, the one-dispatch build, the 10 fragment-build passes and the
+    // compute build's levels 4 ..= 8 (minmax_build 2, max_step 8).
+    assert!(stdout.contains("culled (27):"), "{stdout}");
     assert!(
         stdout
             .lines()
@@ -77,7 +79,8 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(29));
+    // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 8 are culled.
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(25));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()
