@@ -13,8 +13,7 @@ use petgraph::algo::{has_path_connecting, tarjan_scc};
 use petgraph::graph::{DiGraph, NodeIndex};
 use petgraph::visit::EdgeRef;
 use petgraph::Direction;
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, VecDeque};
+use std::collections::VecDeque;
 
 /// Why one pass waits for another.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -249,54 +248,43 @@ fn live_passes(
     live
 }
 
-/// Kahn's algorithm over the live passes. The ready pass that goes first is the one with the
-/// earliest declaration among itself and every pass waiting on it, then its own: a producer
-/// declared after its consumer (a subgraph's passes follow the including file's) runs just
-/// before that consumer rather than as early as it could, which would stretch lifetimes.
+/// The live passes in demand order: in declaration order, each pass after the passes it
+/// waits on, which are placed (the same way, recursively) just before it when not yet placed.
+/// A producer declared after its consumer (a subgraph's passes follow the including file's)
+/// so runs just before that consumer rather than as early as it could, which would stretch
+/// lifetimes; where declaration order is already topological it is kept as is.
 fn stable_toposort(graph: &DiGraph<usize, Edge>, nodes: &[NodeIndex], live: &[bool]) -> Vec<usize> {
-    let plain = kahn(graph, nodes, live, &(0..nodes.len()).collect::<Vec<_>>());
-    let mut urgency: Vec<usize> = (0..nodes.len()).collect();
-    for &p in plain.iter().rev() {
-        for e in graph.edges_directed(nodes[p], Direction::Outgoing) {
-            let q = graph[e.target()];
-            if live[q] {
-                urgency[p] = urgency[p].min(urgency[q]);
-            }
-        }
-    }
-    kahn(graph, nodes, live, &urgency)
-}
-
-/// Kahn's algorithm, the ready pass with the smallest (`key`, index) first.
-fn kahn(
-    graph: &DiGraph<usize, Edge>,
-    nodes: &[NodeIndex],
-    live: &[bool],
-    key: &[usize],
-) -> Vec<usize> {
-    let mut indegree = vec![0usize; nodes.len()];
-    for e in graph.edge_references() {
-        let (a, b) = (graph[e.source()], graph[e.target()]);
-        if live[a] && live[b] {
-            indegree[b] += 1;
-        }
-    }
-    let mut ready: BinaryHeap<Reverse<(usize, usize)>> = (0..nodes.len())
-        .filter(|&i| live[i] && indegree[i] == 0)
-        .map(|i| Reverse((key[i], i)))
-        .collect();
-    let mut order = Vec::new();
-    while let Some(Reverse((_, p))) = ready.pop() {
-        order.push(p);
-        for e in graph.edges_directed(nodes[p], Direction::Outgoing) {
-            let q = graph[e.target()];
-            if live[q] {
-                indegree[q] -= 1;
-                if indegree[q] == 0 {
-                    ready.push(Reverse((key[q], q)));
-                }
-            }
+    let mut placed = vec![false; nodes.len()];
+    let mut order = Vec::with_capacity(nodes.len());
+    for p in 0..nodes.len() {
+        if live[p] {
+            place(p, graph, nodes, live, &mut placed, &mut order);
         }
     }
     order
+}
+
+/// Places `p` after every pass it waits on (the graph is acyclic: checked before).
+fn place(
+    p: usize,
+    graph: &DiGraph<usize, Edge>,
+    nodes: &[NodeIndex],
+    live: &[bool],
+    placed: &mut [bool],
+    order: &mut Vec<usize>,
+) {
+    if std::mem::replace(&mut placed[p], true) {
+        return;
+    }
+    let mut waits_on: Vec<usize> = graph
+        .edges_directed(nodes[p], Direction::Incoming)
+        .map(|e| graph[e.source()])
+        .filter(|&q| live[q])
+        .collect();
+    waits_on.sort_unstable();
+    waits_on.dedup();
+    for q in waits_on {
+        place(q, graph, nodes, live, placed, order);
+    }
+    order.push(p);
 }

@@ -311,4 +311,23 @@ fn a_producer_declared_after_its_consumer_runs_just_before_it() {
     assert_eq!(order, ["late", "first", "other", "more"]);
     // `early` dies at `first` and `side` is born after it: one slot serves both.
     assert_eq!(plan.resources[0].placement, plan.resources[1].placement);
+    // The same when everything feeds a pass declared before all of them (a host graph's
+    // tonemap reading a subgraph's export): the order among the producers still holds.
+    let shown = src
+        .replace(r#"exports: ["out", "out2"],"#, r#"exports: ["shown"],"#)
+        .replace(
+            r#"(name: "out2", format: "rgba16float", width: 8, height: 8),"#,
+            r#"(name: "out2", format: "rgba16float", width: 8, height: 8),
+            (name: "shown", format: "rgba16float", width: 8, height: 8),"#,
+        )
+        .replace(
+            "passes: [\n",
+            r#"passes: [
+            (name: "show", kind: Compute(dispatch: Groups(1, 1, 1)), shader: "s.wgsl", entry: "m",
+             uses: [Sampled("out"), Sampled("out2"), StorageWrite("shown")]),
+"#,
+        );
+    let plan = plan_of(&shown);
+    let order: Vec<&str> = plan.passes.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(order, ["late", "first", "other", "more", "show"]);
 }
