@@ -139,12 +139,15 @@ fn isolated_clock_times_each_pass_by_wall_clock() {
                 .is_some_and(|s| s > 0.0 && s < wall),
             "{row}"
         );
-        let passes: Vec<f64> = row["passes"]
+        // The point-light table is cached: built in the warm-up, skipped in timed frames.
+        let (timed, skipped): (Vec<&serde_json::Value>, Vec<&serde_json::Value>) = row["passes"]
             .as_array()
             .expect("passes")
             .iter()
-            .map(|p| p["wall_ms"].as_f64().expect("every pass has a wall time"))
-            .collect();
+            .partition(|p| p["wall_ms"].is_f64());
+        let skipped: Vec<&str> = skipped.iter().filter_map(|p| p["name"].as_str()).collect();
+        assert_eq!(skipped, ["point_light_table"], "{row}");
+        let passes: Vec<f64> = timed.iter().filter_map(|p| p["wall_ms"].as_f64()).collect();
         assert!(passes.iter().all(|&w| w > 0.0), "{passes:?}");
         // Each frame's wall clock is the sum of its passes'; over two frames the medians are
         // means, which add up.

@@ -6,7 +6,7 @@ use epigraph_graph::plan::{
 };
 
 /// `compute threads 1280x720x1`, `fullscreen [x 96, y 0, 32x8]`, `copy a -> b`, ... with the
-/// pass's constants after it.
+/// pass's constants after it and `cached` for a pass that reruns only on new uniforms.
 pub fn kind(plan: &Plan, pass: &Pass) -> String {
     let constants: String = pass
         .constants
@@ -16,7 +16,8 @@ pub fn kind(plan: &Plan, pass: &Pass) -> String {
     let viewport = pass
         .viewport
         .map_or(String::new(), |r| format!(" {}", rect(&r)));
-    format!("{}{viewport}{constants}", work(plan, &pass.kind))
+    let cached = if pass.cached { " cached" } else { "" };
+    format!("{}{viewport}{constants}{cached}", work(plan, &pass.kind))
 }
 
 fn work(plan: &Plan, kind: &PassKind) -> String {

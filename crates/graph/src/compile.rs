@@ -43,6 +43,7 @@ pub fn compile(desc: &GraphDesc, params: &ParamSet) -> Result<Plan, Errors> {
                 uniforms: p.uniforms.clone(),
                 viewport: p.viewport,
                 constants: p.constants.clone(),
+                cached: is_cached(p, &resolution.resources),
             }
         })
         .collect();
@@ -358,4 +359,13 @@ fn memory_report(
         .fold(arena.size, u64::saturating_add);
     report.peak_live_bytes = live_at.into_iter().max().unwrap_or(0);
     report
+}
+
+/// Whether a pass's output is a function of its uniforms alone, kept across frames.
+fn is_cached(p: &Resolved, resources: &[Declared]) -> bool {
+    let history = |u: &crate::plan::Use| resources[u.resource.0 as usize].role == Role::History;
+    !p.uses.is_empty()
+        && p.uses
+            .iter()
+            .all(|u| !u.access.reads() && u.access.writes() && history(u))
 }

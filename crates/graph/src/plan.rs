@@ -366,6 +366,10 @@ pub struct Pass {
     pub viewport: Option<Rect>,
     /// Pipeline-overridable constants, sorted by name.
     pub constants: Vec<Constant>,
+    /// It reads no resource and writes only history resources, so its output depends on its
+    /// uniform blocks alone: the executor runs it again only when their bytes change (and
+    /// after a rebuild).
+    pub cached: bool,
 }
 
 /// Why a pass is not in the plan.

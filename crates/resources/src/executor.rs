@@ -30,6 +30,10 @@ pub struct Executor {
     timestamps: Option<Timestamps>,
     timing: bool,
     last_rebuild: RebuildStats,
+    /// Per pass: the uniform bytes a cached pass last ran with (`None`: must run).
+    cached_inputs: Vec<Option<Vec<u8>>>,
+    /// Per pass: skipped in the frame being recorded.
+    skip: Vec<bool>,
 }
 
 impl Executor {
@@ -48,6 +52,8 @@ impl Executor {
             timestamps: None,
             timing: true,
             last_rebuild: RebuildStats::default(),
+            cached_inputs: Vec::new(),
+            skip: Vec::new(),
         };
         executor.rebuild(plan)?;
         Ok(executor)
@@ -72,6 +78,9 @@ impl Executor {
         self.plan = plan.clone();
         self.last_rebuild = self.pool.realise(&self.gpu.device, plan);
         self.bound = None;
+        // Reallocated history resources hold nothing yet: every cached pass runs again.
+        self.cached_inputs = vec![None; plan.passes.len()];
+        self.skip = vec![false; plan.passes.len()];
         self.timestamps = if self.gpu.has_timestamps() {
             let timed: Vec<bool> = plan
                 .passes
@@ -231,7 +240,41 @@ impl Executor {
             bound: self.bound.as_deref().unwrap_or_default(),
             pipelines: &self.cache.pipelines,
             timestamps,
+            skip: &self.skip,
         }
+    }
+
+    /// The uniform bytes pass `i` reads, in its block order.
+    fn uniform_inputs(&self, i: usize) -> Vec<u8> {
+        let pass = &self.plan.passes[i];
+        pass.uniforms
+            .iter()
+            .flat_map(|u| self.uniforms.data(u).unwrap_or_default().iter().copied())
+            .collect()
+    }
+
+    /// Decides which cached passes this frame skips: those whose uniforms are unchanged
+    /// since they last ran. Call before recording.
+    fn plan_skips(&mut self) {
+        for i in 0..self.plan.passes.len() {
+            let inputs = self.uniform_inputs(i);
+            self.skip[i] =
+                self.plan.passes[i].cached && self.cached_inputs[i].as_ref() == Some(&inputs);
+        }
+    }
+
+    /// After a frame ran: remembers the inputs of the cached passes that ran.
+    fn note_cached_runs(&mut self) {
+        for i in 0..self.plan.passes.len() {
+            if self.plan.passes[i].cached && !self.skip[i] {
+                self.cached_inputs[i] = Some(self.uniform_inputs(i));
+            }
+        }
+    }
+
+    /// Whether pass `i` was skipped in the last frame (a cached pass with unchanged inputs).
+    pub fn skipped(&self, i: usize) -> bool {
+        self.skip.get(i).copied().unwrap_or(false)
     }
 
     /// Reads a resource back as f32 values: mip 0 of every layer of a texture, or a buffer's

@@ -22,6 +22,8 @@ pub struct RecordContext<'a> {
     pub pipelines: &'a [BuiltPipeline],
     /// Timestamp queries, if timing.
     pub timestamps: Option<&'a Timestamps>,
+    /// Passes not recorded this frame (cached passes whose inputs did not change).
+    pub skip: &'a [bool],
 }
 
 /// Records the frame; returns the command buffer and each pass's CPU record time in µs.
@@ -43,6 +45,10 @@ pub fn record_range(
     let whole = range == (0..cx.bound.len());
     let mut cpu_us = Vec::with_capacity(range.len());
     for i in range {
+        if cx.skip.get(i).copied().unwrap_or(false) {
+            cpu_us.push(0.0);
+            continue;
+        }
         let bound = &cx.bound[i];
         let start = Instant::now();
         let label = cx.plan.passes[i].name.as_str();

@@ -109,6 +109,11 @@ impl Uniforms {
         }
     }
 
+    /// The bytes last set for a block, if any.
+    pub fn data(&self, name: &str) -> Option<&[u8]> {
+        self.blocks.get(name).and_then(|b| b.data.as_deref())
+    }
+
     /// Stores the bytes of a block for the next frame.
     pub fn set(&mut self, name: &str, bytes: &[u8]) -> Result<(), UniformError> {
         let known = self.names();

@@ -19,6 +19,7 @@ impl Executor {
     /// submit to completion) and reads the GPU times of every pass where timing is on.
     pub fn run_frame(&mut self) -> Result<FrameStats, ExecError> {
         self.uniforms.upload(&self.gpu.queue)?;
+        self.plan_skips();
         let (cpu_record_us, cpu, wall_ms) = self.validated(|ex| {
             let start = Instant::now();
             let (commands, cpu) = ex.record_frame()?;
@@ -34,6 +35,13 @@ impl Executor {
                 })?,
             None => vec![None; self.plan.passes.len()],
         };
+        // A skipped pass wrote no timestamps.
+        let spans = spans
+            .into_iter()
+            .enumerate()
+            .map(|(i, s)| s.filter(|_| !self.skipped(i)))
+            .collect();
+        self.note_cached_runs();
         let walls = vec![None; self.plan.passes.len()];
         Ok(FrameStats {
             passes: self.pass_stats(cpu, spans, walls),
@@ -50,6 +58,7 @@ impl Executor {
     /// not trustworthy (lavapipe's around direct compute dispatches).
     pub fn run_frame_isolated(&mut self) -> Result<FrameStats, ExecError> {
         self.uniforms.upload(&self.gpu.queue)?;
+        self.plan_skips();
         let (cpu, walls) = self.validated(|ex| {
             ex.ensure_bound()?;
             // Flush the uniform writes first so that the first pass's time is its own.
@@ -58,17 +67,23 @@ impl Executor {
             let count = ex.plan.passes.len();
             let (mut cpu, mut walls) = (Vec::with_capacity(count), Vec::with_capacity(count));
             for i in 0..count {
+                if ex.skipped(i) {
+                    cpu.push(0.0);
+                    walls.push(None);
+                    continue;
+                }
                 let (commands, us) = record_range(&ex.record_context(None), i..i + 1);
                 cpu.extend(us);
-                walls.push(ex.submit_and_wait(commands)?);
+                walls.push(Some(ex.submit_and_wait(commands)?));
             }
             Ok((cpu, walls))
         })?;
-        let wall_ms = walls.iter().sum();
+        self.note_cached_runs();
+        let wall_ms = walls.iter().flatten().sum();
         let cpu_record_us = cpu.iter().sum();
         let spans = vec![None; self.plan.passes.len()];
         Ok(FrameStats {
-            passes: self.pass_stats(cpu, spans, walls.into_iter().map(Some).collect()),
+            passes: self.pass_stats(cpu, spans, walls),
             cpu_record_us,
             timestamps: false,
             wall_ms,
