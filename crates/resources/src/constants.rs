@@ -18,17 +18,17 @@ pub fn check_constants(pass: &Pass, shader: &Path, module: &naga::Module) -> Vec
         shader: shader.to_path_buf(),
         message,
     };
+    let names: Vec<&str> = declared.iter().map(|(n, _)| *n).collect();
+    let known = if names.is_empty() {
+        "it declares none".to_owned()
+    } else {
+        format!("it declares {}", names.join(", "))
+    };
     let mut errors: Vec<LoadError> = pass
         .constants
         .iter()
-        .filter(|c| !declared.iter().any(|(n, _)| *n == c.name))
+        .filter(|c| !names.contains(&c.name.as_str()))
         .map(|c| {
-            let names: Vec<&str> = declared.iter().map(|(n, _)| *n).collect();
-            let known = if names.is_empty() {
-                "it declares none".to_owned()
-            } else {
-                format!("it declares {}", names.join(", "))
-            };
             error(
                 &c.origin,
                 format!(

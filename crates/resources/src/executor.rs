@@ -257,9 +257,11 @@ impl Executor {
     /// since they last ran. Call before recording.
     fn plan_skips(&mut self) {
         for i in 0..self.plan.passes.len() {
-            let inputs = self.uniform_inputs(i);
-            self.skip[i] =
-                self.plan.passes[i].cached && self.cached_inputs[i].as_ref() == Some(&inputs);
+            // Only cached passes pay for gathering their uniform bytes.
+            self.skip[i] = self.plan.passes[i].cached
+                && self.cached_inputs[i]
+                    .as_ref()
+                    .is_some_and(|last| *last == self.uniform_inputs(i));
         }
     }
 
