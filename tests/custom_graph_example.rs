@@ -202,3 +202,16 @@ fn bloom_and_display_match_a_cpu_blur_and_tone_map_texel_by_texel() {
         gpu.abs_diff(cpu) <= 1
     });
 }
+
+#[test]
+fn the_schema_doc_lists_the_example_graph_letter_for_letter() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let graph = std::fs::read_to_string(format!("{root}/examples/custom_graph/bloom.ron"))
+        .expect("the example graph");
+    let doc = std::fs::read_to_string(format!("{root}/docs/schema.md")).expect("docs/schema.md");
+    let listing = format!("```ron\n{graph}```");
+    assert!(
+        doc.contains(&listing),
+        "docs/schema.md's complete example is not examples/custom_graph/bloom.ron"
+    );
+}
