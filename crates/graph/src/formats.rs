@@ -1,6 +1,7 @@
 //! Texture formats and features by name, and the exact byte size of a texture.
 
 use crate::plan::{Features, TextureDimension, TextureFormat};
+use wgpu_types::TextureAspect;
 
 /// The format wgpu-types spells `name` (`"rgba16float"`, `"depth32float"`).
 pub fn parse_format(name: &str) -> Option<TextureFormat> {
@@ -23,26 +24,51 @@ pub fn parse_feature(name: &str) -> Option<Features> {
     Features::from_name(&name.to_ascii_uppercase())
 }
 
-/// Bytes per texel block. Depth formats use the figures documented in the README: wgpu does
-/// not say what a driver allocates, so depth24plus counts 4 and depth32float-stencil8 8.
-pub fn block_bytes(format: TextureFormat) -> u64 {
-    let bytes = match format {
-        TextureFormat::Stencil8 => 1,
-        TextureFormat::Depth16Unorm => 2,
-        TextureFormat::Depth24Plus
-        | TextureFormat::Depth24PlusStencil8
-        | TextureFormat::Depth32Float => 4,
-        TextureFormat::Depth32FloatStencil8 => 8,
-        TextureFormat::NV12 | TextureFormat::P010 => 0,
-        other => other.block_copy_size(None).unwrap_or(0),
-    };
-    u64::from(bytes)
+/// Bytes of one texel block of a single-plane format, every aspect together; `None` for a
+/// multi-planar format, whose planes [`texture_bytes`] counts one by one.
+///
+/// wgpu does not say what a driver allocates, and the compiler's budgets must be exactly what
+/// the executor's pool counts, so both count through this one function. Where the figure is
+/// a choice it is: depth24plus 4 (24 bits padded to a word), depth24plus-stencil8 4 (the
+/// packed D24S8 word the slides' budgets assume), depth32float-stencil8 8 (32-bit depth,
+/// 8-bit stencil and 24 bits of padding: D3D12's D32_FLOAT_S8X24_UINT and wgpu-types'
+/// footprint figure), rounding a budget up where drivers differ, never down to the 5 bytes
+/// the two aspects copy as.
+fn block_bytes(format: TextureFormat) -> Option<u32> {
+    match format {
+        TextureFormat::Depth24Plus | TextureFormat::Depth24PlusStencil8 => Some(4),
+        TextureFormat::Depth32FloatStencil8 => Some(8),
+        other => other.block_copy_size(None),
+    }
 }
 
 /// Exact bytes of a texture: block size x blocks x depth or layers, summed over mips, each mip
-/// level halving the extent and rounding down to at least 1 (3D textures halve depth too).
+/// level halving the extent and rounding down to at least 1 (3D textures halve depth too). A
+/// multi-planar format (nv12, p010) sums its planes, each in its own format and subsampled
+/// extent.
 pub fn texture_bytes(
     format: TextureFormat,
+    dimension: TextureDimension,
+    size: [u32; 3],
+    mips: u32,
+) -> u64 {
+    if let Some(block) = block_bytes(format) {
+        return single_plane_bytes(format, u64::from(block), dimension, size, mips);
+    }
+    (0..format.planes().unwrap_or(0))
+        .filter_map(|plane| {
+            let aspect = TextureAspect::from_plane(plane)?;
+            let plane_format = format.aspect_specific_format(aspect)?;
+            let (sx, sy) = format.subsampling_factors(Some(plane));
+            let extent = [size[0].div_ceil(sx), size[1].div_ceil(sy), size[2]];
+            Some(texture_bytes(plane_format, dimension, extent, mips))
+        })
+        .fold(0u64, u64::saturating_add)
+}
+
+fn single_plane_bytes(
+    format: TextureFormat,
+    block: u64,
     dimension: TextureDimension,
     size: [u32; 3],
     mips: u32,
@@ -58,9 +84,7 @@ pub fn texture_bytes(
             };
             let blocks = u64::from(w.div_ceil(bw)) * u64::from(h.div_ceil(bh));
             // Saturates rather than overflowing on absurd extents (reported elsewhere).
-            blocks
-                .saturating_mul(u64::from(d))
-                .saturating_mul(block_bytes(format))
+            blocks.saturating_mul(u64::from(d)).saturating_mul(block)
         })
         .fold(0u64, u64::saturating_add)
 }
@@ -121,7 +145,5 @@ mod tests {
             texture_bytes(bc1, TextureDimension::D2, [6, 6, 1], 1),
             4 * 8
         );
-        assert_eq!(block_bytes(TextureFormat::Depth24PlusStencil8), 4);
-        assert_eq!(block_bytes(TextureFormat::Depth32FloatStencil8), 8);
     }
 }

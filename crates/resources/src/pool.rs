@@ -1,6 +1,7 @@
 //! The physical resources of a plan: one texture per texture slot, one arena buffer, and the
 //! host's imports. A new plan reuses every texture whose descriptor is unchanged.
 
+use epigraph_graph::formats::texture_bytes;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role, TextureDesc};
 use std::collections::BTreeMap;
 use wgpu::{BufferUsages, Extent3d, TextureDimension, TextureFormat, TextureUsages};
@@ -306,78 +307,9 @@ fn create_texture(device: &wgpu::Device, desc: &TextureDesc, label: &str) -> wgp
     })
 }
 
+/// Counted by the compiler's own function, so the plan's budget is what the pool holds.
 fn created_texture_bytes(t: &wgpu::Texture) -> u64 {
-    texture_bytes(t.format(), t.dimension(), t.size(), t.mip_level_count())
-}
-
-/// Bytes of a texture: block size x blocks x depth or layers, summed over mips.
-pub fn texture_bytes(
-    format: TextureFormat,
-    dimension: TextureDimension,
-    size: Extent3d,
-    mips: u32,
-) -> u64 {
-    let (bw, bh) = format.block_dimensions();
-    let block = u64::from(block_bytes(format));
-    (0..mips)
-        .map(|level| {
-            let m = size.mip_level_size(level, dimension);
-            u64::from(m.width.div_ceil(bw))
-                * u64::from(m.height.div_ceil(bh))
-                * u64::from(m.depth_or_array_layers)
-                * block
-        })
-        .sum()
-}
-
-/// Bytes of one block, all aspects together (Depth24Plus counts as 4).
-pub fn block_bytes(format: TextureFormat) -> u32 {
-    use wgpu::TextureAspect::{DepthOnly, StencilOnly};
-    format
-        .block_copy_size(None)
-        .unwrap_or_else(|| match format {
-            TextureFormat::Depth24Plus | TextureFormat::Depth24PlusStencil8 => 4,
-            _ => [DepthOnly, StencilOnly]
-                .iter()
-                .filter_map(|a| format.block_copy_size(Some(*a)))
-                .sum(),
-        })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn texture_bytes_sum_mips_and_layers() {
-        let size = Extent3d {
-            width: 256,
-            height: 144,
-            depth_or_array_layers: 1,
-        };
-        // 256x144 + 128x72 + 64x36 texels of 8 bytes.
-        let expected = (256 * 144 + 128 * 72 + 64 * 36) * 8;
-        assert_eq!(
-            texture_bytes(TextureFormat::Rgba16Float, TextureDimension::D2, size, 3),
-            expected
-        );
-        let layered = Extent3d {
-            depth_or_array_layers: 4,
-            ..size
-        };
-        assert_eq!(
-            texture_bytes(TextureFormat::R32Float, TextureDimension::D2, layered, 2),
-            (256 * 144 + 128 * 72) * 4 * 4
-        );
-        let volume = Extent3d {
-            width: 8,
-            height: 8,
-            depth_or_array_layers: 8,
-        };
-        assert_eq!(
-            texture_bytes(TextureFormat::R32Float, TextureDimension::D3, volume, 2),
-            (512 + 64) * 4
-        );
-        assert_eq!(block_bytes(TextureFormat::Depth32FloatStencil8), 5);
-    }
+    let size = t.size();
+    let extent = [size.width, size.height, size.depth_or_array_layers];
+    texture_bytes(t.format(), t.dimension(), extent, t.mip_level_count())
 }
