@@ -31,7 +31,7 @@ pub use error::{ExecError, LoadError, LoadErrors};
 pub use executor::Executor;
 pub use gpu::{Gpu, GpuError, GpuRequest};
 pub use image_io::{save_exr, save_png, ToneMap};
-pub use pool::RebuildStats;
+pub use pool::{texture_descriptor, RebuildStats};
 pub use readback::Readback;
 pub use shader::{ShaderError, ShaderLibrary};
 pub use timing::{FrameStats, GpuSpan, PassStats};

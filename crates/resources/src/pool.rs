@@ -117,7 +117,7 @@ impl Pool {
                 }
                 None => {
                     stats.textures_created += 1;
-                    create_texture(device, &slot.desc, &format!("slot {index}"))
+                    device.create_texture(&texture_descriptor(&slot.desc, &format!("slot {index}")))
                 }
             };
             self.slots.push((slot.desc.clone(), texture));
@@ -294,8 +294,10 @@ fn describe_texture(
     )
 }
 
-fn create_texture(device: &wgpu::Device, desc: &TextureDesc, label: &str) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
+/// The descriptor of the texture the executor creates for `desc`: the plan's usage plus
+/// `COPY_SRC`, so that any resource can be read back.
+pub fn texture_descriptor<'a>(desc: &TextureDesc, label: &'a str) -> wgpu::TextureDescriptor<'a> {
+    wgpu::TextureDescriptor {
         label: Some(label),
         size: extent(desc),
         mip_level_count: desc.mip_level_count,
@@ -304,7 +306,7 @@ fn create_texture(device: &wgpu::Device, desc: &TextureDesc, label: &str) -> wgp
         format: desc.format,
         usage: desc.usage | EXTRA_TEXTURE_USAGE,
         view_formats: &[],
-    })
+    }
 }
 
 /// Counted by the compiler's own function, so the plan's budget is what the pool holds.
@@ -312,4 +314,33 @@ fn created_texture_bytes(t: &wgpu::Texture) -> u64 {
     let size = t.size();
     let extent = [size.width, size.height, size.depth_or_array_layers];
     texture_bytes(t.format(), t.dimension(), extent, t.mip_level_count())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use epigraph_graph::plan::TextureUsages;
+
+    #[test]
+    fn the_descriptor_keeps_the_plan_and_adds_copy_source() {
+        let desc = TextureDesc {
+            format: TextureFormat::Depth32FloatStencil8,
+            dimension: TextureDimension::D2,
+            size: [16, 8, 3],
+            mip_level_count: 2,
+            usage: TextureUsages::RENDER_ATTACHMENT,
+        };
+        let d = texture_descriptor(&desc, "depth");
+        assert_eq!(d.label, Some("depth"));
+        assert_eq!(
+            (d.size.width, d.size.height, d.size.depth_or_array_layers),
+            (16, 8, 3)
+        );
+        assert_eq!((d.mip_level_count, d.sample_count), (2, 1));
+        assert_eq!(d.format, TextureFormat::Depth32FloatStencil8);
+        assert_eq!(
+            d.usage,
+            TextureUsages::RENDER_ATTACHMENT | TextureUsages::COPY_SRC
+        );
+    }
 }
