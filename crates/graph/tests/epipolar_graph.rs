@@ -4,6 +4,10 @@ use epigraph_graph::plan::{Placement, Plan, Role};
 use epigraph_graph::{load, load_and_compile, load_str, ParamSet};
 use std::path::{Path, PathBuf};
 
+mod epipolar_bytes;
+
+use epipolar_bytes::{aliased_arena_bytes, buffer_bytes, texture_bytes, total, without, Extents};
+
 fn graph(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../graphs")
@@ -31,40 +35,29 @@ fn bytes_of(plan: &Plan, name: &str) -> u64 {
 fn memory_report_matches_a_hand_computation() {
     let plan = load_and_compile(&graph("epipolar.ron"), &small()).expect("compiles");
     let (w, h, s, n, r) = (256u64, 144u64, 128u64, 64u64, 256u64);
-    // Bytes per texel: rgba16float 8, r32float 4, rgba32float 16, rg32float 8, r32uint 4.
-    let textures = [
-        ("scattered", w * h * 8),
-        ("camera_z", w * h * 4),
-        ("slice_end_points", s * 16),
-        ("coordinates", n * s * 8),
-        ("epipolar_z", n * s * 4),
-        ("interpolation_source", n * s * 4),
-        ("slice_uv", s * 16),
-        ("min_max_tree_a", r * s * 4),
-        ("min_max_tree_b", r * s * 4),
-        ("initial_inscatter", n * s * 8),
-        ("interpolated_inscatter", n * s * 8),
-    ];
-    let buffers = [
-        ("march_args", 16),
-        ("march_count", 4),
-        ("march_list", n * s * 4),
-        ("fixup_args", 16),
-        ("fixup_count", 4),
-        ("fixup_list", w * h * 4),
-    ];
+    let extents = Extents {
+        w,
+        h,
+        slices: s,
+        samples: n,
+        minmax: r,
+        table: 512,
+    };
+    assert_eq!(Extents::of(&plan), extents);
+    // The point-light table is an import, counted apart.
+    let textures = without(texture_bytes(extents), &["point_light_table"]);
+    let buffers = buffer_bytes(extents);
     for (name, bytes) in textures.iter().chain(&buffers) {
         assert_eq!(bytes_of(&plan, name), *bytes, "{name}");
     }
-    let texture_sum: u64 = textures.iter().map(|t| t.1).sum();
-    let buffer_sum: u64 = buffers.iter().map(|b| b.1).sum();
-    assert_eq!(plan.memory.requested_bytes, texture_sum + buffer_sum);
-    // No two textures share a descriptor and a free interval, so each has its own slot. The
-    // march buffers (args@0, count@256, list@512) die at the ray march; the fix-up buffers
-    // reuse those offsets, so the arena is 512 + the larger list.
+    let texture_sum = total(&textures);
+    assert_eq!(plan.memory.requested_bytes, texture_sum + total(&buffers));
+    // No two textures share a descriptor and a free interval, so each has its own slot; the
+    // fix-up buffers reuse the march buffers' arena offsets.
     assert_eq!(plan.texture_slots.len(), textures.len());
     assert_eq!(plan.arena.size, 512 + w * h * 4);
-    assert_eq!(plan.memory.allocated_bytes, texture_sum + 512 + w * h * 4);
+    assert_eq!(plan.arena.size, aliased_arena_bytes(extents));
+    assert_eq!(plan.memory.allocated_bytes, texture_sum + plan.arena.size);
     // Peak at the tree levels, the last pass where both trees live (the march reads tree b
     // alone): the export (whole frame), camera_z, end points, coordinates, epipolar z,
     // sources, slice UV, both trees and the march buffers; the ray march then swaps tree a
@@ -305,18 +298,20 @@ fn unknown_profile_lists_the_known_ones_at_the_profiles_field() {
     );
 }
 
-/// Requested and allocated bytes of `epipolar.ron` from its formulas, per resource class.
-fn formula(w: u64, h: u64, s: u64, n: u64, r: u64) -> (u64, u64) {
-    let textures = w * h * 8 // scattered
-        + w * h * 4 // camera_z
-        + 2 * s * 16 // slice end points, slice UV
-        + n * s * (8 + 4 + 4 + 8 + 8) // coordinates, z, sources, two inscattering
-        + 2 * r * s * 4; // min/max pair
-    let march = 16 + 4 + n * s * 4;
-    let fixup = 16 + 4 + w * h * 4;
-    // Lists at offset 512 after the args and count; the fix-up phase reuses the march bytes.
-    let arena = 512 + (n * s * 4).max(w * h * 4);
-    (textures + march + fixup, textures + arena)
+/// Requested and allocated bytes of `epipolar.ron` from the shared table.
+fn formula(w: u64, h: u64, slices: u64, samples: u64, minmax: u64) -> (u64, u64) {
+    let extents = Extents {
+        w,
+        h,
+        slices,
+        samples,
+        minmax,
+        table: 512,
+    };
+    // The point-light table is an import.
+    let textures = total(&without(texture_bytes(extents), &["point_light_table"]));
+    let buffers = total(&buffer_bytes(extents));
+    (textures + buffers, textures + aliased_arena_bytes(extents))
 }
 
 #[test]

@@ -6,6 +6,10 @@ use epigraph_graph::plan::Plan;
 use epigraph_graph::{load_and_compile, ParamSet};
 use std::path::{Path, PathBuf};
 
+mod epipolar_bytes;
+
+use epipolar_bytes::{aliased_arena_bytes, buffer_bytes, texture_bytes, total, without, Extents};
+
 const MIB: f64 = (1u64 << 20) as f64;
 
 fn root(rel: &str) -> PathBuf {
@@ -90,30 +94,11 @@ fn low_at_1280x720_fits_the_slides_mobile_5_5_mb() {
     assert!(mib <= 5.5, "{mib} MiB");
 }
 
-/// The counted resources of `epipolar.ron` with their bytes from the formats, per name.
-fn expected_resources(plan: &Plan) -> Vec<(&'static str, u64)> {
-    let (w, h) = (param(plan, "screen.w"), param(plan, "screen.h"));
-    let (s, n) = (param(plan, "slices"), param(plan, "samples"));
-    let (r, t) = (param(plan, "minmax_res"), param(plan, "table.size"));
-    // rgba32float 16, rg32float 8, r32float 4, r32uint 4, rgba16float 8 bytes per texel.
-    vec![
-        ("point_light_table", t * t * 16),
-        ("slice_end_points", s * 16),
-        ("coordinates", n * s * 8),
-        ("epipolar_z", n * s * 4),
-        ("interpolation_source", n * s * 4),
-        ("slice_uv", s * 16),
-        ("min_max_tree_a", r * s * 4),
-        ("min_max_tree_b", r * s * 4),
-        ("initial_inscatter", n * s * 8),
-        ("interpolated_inscatter", n * s * 8),
-        ("march_args", 16),
-        ("march_count", 4),
-        ("march_list", n * s * 4),
-        ("fixup_args", 16),
-        ("fixup_count", 4),
-        ("fixup_list", w * h * 4),
-    ]
+/// The resources the slides' rule counts in `epipolar.ron` (not the host's frame-sized
+/// `scattered` and `camera_z`), with their bytes from the shared table.
+fn expected_resources(extents: Extents) -> Vec<(&'static str, u64)> {
+    let textures = without(texture_bytes(extents), &["scattered", "camera_z"]);
+    textures.into_iter().chain(buffer_bytes(extents)).collect()
 }
 
 #[test]
@@ -135,24 +120,18 @@ fn every_profile_equals_an_independent_byte_sum_with_and_without_aliasing() {
             .iter()
             .map(|(id, bytes)| (plan.resources[id.0 as usize].name.as_str(), *bytes))
             .collect();
-        let mut want = expected_resources(&plan);
+        let extents = Extents::of(&plan);
+        let mut want = expected_resources(extents);
         want.sort();
         let mut got_sorted = got.clone();
         got_sorted.sort();
         assert_eq!(got_sorted, want, "{name}");
-        let requested: u64 = want.iter().map(|r| r.1).sum();
-        assert_eq!(t.requested_bytes, requested, "{name}");
+        assert_eq!(t.requested_bytes, total(&want), "{name}");
         // With aliasing: each counted texture in its own slot, the table imported, and the
-        // arena's args (0), count (256) and list (512) blocks shared by the march and fix-up
-        // phases: 512 + the larger list.
-        let size = |n: &str| want.iter().find(|r| r.0 == n).expect(n).1;
-        let textures: u64 = want
-            .iter()
-            .filter(|r| !r.0.starts_with("march_") && !r.0.starts_with("fixup_"))
-            .map(|r| r.1)
-            .sum();
-        let arena = 512 + size("march_list").max(size("fixup_list"));
-        assert_eq!(t.allocated_bytes, textures + arena, "{name}");
+        // arena's blocks shared by the march and fix-up phases.
+        let textures = without(texture_bytes(extents), &["scattered", "camera_z"]);
+        let aliased = total(&textures) + aliased_arena_bytes(extents);
+        assert_eq!(t.allocated_bytes, aliased, "{name}");
     }
 }
 
