@@ -3,7 +3,7 @@
 use crate::bind::{bind_all, BindContext, BindError, BoundPass};
 use crate::error::{ExecError, LoadErrors};
 use crate::gpu::{feature_names, Gpu};
-use crate::pool::{Imported, Physical, Pool, RebuildStats};
+use crate::pool::{Imported, Physical, Pool, PoolError, RebuildStats};
 use crate::prepare::{prepare, Cache, PreparedPass};
 use crate::readback::{decode_f32, decoder, read_buffer, read_texture, Readback};
 use crate::record::RecordContext;
@@ -11,7 +11,7 @@ use crate::samplers::Samplers;
 use crate::shader::ShaderLibrary;
 use crate::timing::Timestamps;
 use crate::uniforms::Uniforms;
-use epigraph_graph::plan::{PassKind, Plan, ResourceDesc};
+use epigraph_graph::plan::{PassKind, Plan};
 use std::path::Path;
 
 mod run;
@@ -204,7 +204,7 @@ impl Executor {
             .resources
             .iter()
             .position(|r| r.name == name)
-            .ok_or_else(|| crate::pool::PoolError::Unknown { name: name.into() })?;
+            .ok_or_else(|| PoolError::Unknown { name: name.into() })?;
         Ok(self.pool.physical(&self.plan, index)?)
     }
 
@@ -355,14 +355,5 @@ impl Executor {
                 read_texture(&self.gpu.device, &self.gpu.queue, t, texel).map_err(fail)
             }
         }
-    }
-
-    /// Descriptor of a resource by name.
-    pub fn resource_desc(&self, name: &str) -> Option<&ResourceDesc> {
-        self.plan
-            .resources
-            .iter()
-            .find(|r| r.name == name)
-            .map(|r| &r.desc)
     }
 }

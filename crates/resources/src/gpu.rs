@@ -155,7 +155,7 @@ pub fn describe(info: &AdapterInfo) -> String {
 }
 
 /// Space-separated names of a feature set, as wgpu spells them.
-pub fn feature_names(features: Features) -> String {
+pub(crate) fn feature_names(features: Features) -> String {
     features
         .iter_names()
         .map(|(name, _)| name.to_ascii_lowercase())
@@ -204,7 +204,7 @@ fn rank(device_type: DeviceType) -> u8 {
 }
 
 /// Whether an adapter matches a user filter (name substring, backend or device type).
-pub fn matches_filter(info: &AdapterInfo, filter: &str) -> bool {
+fn matches_filter(info: &AdapterInfo, filter: &str) -> bool {
     let f = filter.trim().to_ascii_lowercase();
     let backend = format!("{:?}", info.backend).to_ascii_lowercase();
     let kind = format!("{:?}", info.device_type).to_ascii_lowercase();

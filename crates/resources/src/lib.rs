@@ -7,31 +7,36 @@
 //!     -> set_uniform / import_texture / import_buffer -> run_frame() -> FrameStats
 //!     -> read_f32(name) -> save_png / save_exr;  rebuild(&new_plan) on resize
 //! ```
+//!
+//! Everything a user calls is re-exported here; the modules [`gpu`], [`readback`] and
+//! [`shader`] are public for their free functions (adapter descriptions, raw readback,
+//! loading one shader outside a plan).
 
-pub mod bind;
-pub mod binding_check;
-pub mod constants;
-pub mod error;
-pub mod executor;
+mod bind;
+mod binding_check;
+mod constants;
+mod error;
+mod executor;
 pub mod gpu;
-pub mod image_io;
-pub mod pipelines;
-pub mod pool;
-pub mod prepare;
+mod image_io;
+mod pipelines;
+mod pool;
+mod prepare;
 pub mod readback;
-pub mod record;
-pub mod reflect;
-pub mod samplers;
+mod record;
+mod reflect;
+mod samplers;
 pub mod shader;
-pub mod timing;
-pub mod uniforms;
+mod timing;
+mod uniforms;
 
 pub use binding_check::{BindingError, Problem};
 pub use error::{ExecError, LoadError, LoadErrors};
 pub use executor::Executor;
 pub use gpu::{Gpu, GpuError, GpuRequest};
 pub use image_io::{save_exr, save_png, ToneMap};
-pub use pool::{texture_descriptor, RebuildStats};
+pub use pool::{texture_descriptor, PoolError, RebuildStats};
 pub use readback::Readback;
-pub use shader::{ShaderError, ShaderLibrary};
+pub use shader::{load_shader, Shader, ShaderError, ShaderLibrary};
 pub use timing::{FrameStats, GpuSpan, PassStats};
+pub use uniforms::UniformError;

@@ -204,19 +204,10 @@ impl Pool {
             _ => Err(unplaced()),
         }
     }
-
-    /// Names of the plan's live imports that have not been bound.
-    pub fn missing_imports(&self, plan: &Plan) -> Vec<String> {
-        plan.resources
-            .iter()
-            .filter(|r| r.placement == Placement::Imported && !self.imports.contains_key(&r.name))
-            .map(|r| r.name.clone())
-            .collect()
-    }
 }
 
 /// Checks a host resource against the plan's declaration of import `name`.
-pub fn check_import(plan: &Plan, name: &str, resource: &Imported) -> Result<(), PoolError> {
+fn check_import(plan: &Plan, name: &str, resource: &Imported) -> Result<(), PoolError> {
     let r = plan
         .resources
         .iter()

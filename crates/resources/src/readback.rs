@@ -27,10 +27,10 @@ impl Readback {
 }
 
 /// Turns tightly packed texels into f32 values.
-pub type Decode = fn(&[u8]) -> Vec<f32>;
+pub(crate) type Decode = fn(&[u8]) -> Vec<f32>;
 
 /// Channel count and decoder of a readable format; `None` if not supported.
-pub fn decoder(format: TextureFormat) -> Option<(u32, Decode)> {
+pub(crate) fn decoder(format: TextureFormat) -> Option<(u32, Decode)> {
     use TextureFormat as F;
     Some(match format {
         F::R32Float | F::Depth32Float => (1, decode_f32),
@@ -54,7 +54,7 @@ pub fn decoder(format: TextureFormat) -> Option<(u32, Decode)> {
 }
 
 /// Little-endian f32 values.
-pub fn decode_f32(b: &[u8]) -> Vec<f32> {
+pub(crate) fn decode_f32(b: &[u8]) -> Vec<f32> {
     b.chunks_exact(4)
         .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
         .collect()
@@ -105,7 +105,7 @@ fn swap_rb(mut v: Vec<f32>) -> Vec<f32> {
 }
 
 /// The sRGB transfer function's inverse.
-pub fn srgb_to_linear(x: f32) -> f32 {
+fn srgb_to_linear(x: f32) -> f32 {
     if x <= 0.04045 {
         x / 12.92
     } else {
@@ -114,7 +114,7 @@ pub fn srgb_to_linear(x: f32) -> f32 {
 }
 
 /// The sRGB transfer function.
-pub fn linear_to_srgb(x: f32) -> f32 {
+pub(crate) fn linear_to_srgb(x: f32) -> f32 {
     if x <= 0.003_130_8 {
         x * 12.92
     } else {
@@ -123,7 +123,7 @@ pub fn linear_to_srgb(x: f32) -> f32 {
 }
 
 /// IEEE half to single precision.
-pub fn f16_to_f32(h: u16) -> f32 {
+fn f16_to_f32(h: u16) -> f32 {
     let sign = u32::from(h >> 15) << 31;
     let exp = u32::from((h >> 10) & 0x1f);
     let mant = u32::from(h & 0x3ff);
@@ -147,7 +147,7 @@ fn sign_of(h: u16) -> f32 {
 }
 
 /// Maps a MAP_READ buffer, waits, and returns its bytes.
-pub fn map_read(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>, String> {
+pub(crate) fn map_read(device: &wgpu::Device, buffer: &wgpu::Buffer) -> Result<Vec<u8>, String> {
     let (tx, rx) = std::sync::mpsc::channel();
     buffer.map_async(wgpu::MapMode::Read, .., move |r| {
         let _ = tx.send(r);

@@ -1,9 +1,9 @@
 //! WGSL loading: compose includes, parse and validate with naga, and report every error at
 //! its file, line and column.
 
-pub mod include;
+mod include;
 
-use include::Composed;
+pub use include::{Composed, LineMap};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -35,7 +35,7 @@ pub enum ShaderError {
 
 impl ShaderError {
     /// An error at a source position.
-    pub fn at(file: &Path, line: u32, column: u32, message: String) -> Self {
+    pub(crate) fn at(file: &Path, line: u32, column: u32, message: String) -> Self {
         ShaderError::At {
             file: file.to_owned(),
             line,
@@ -109,7 +109,7 @@ pub fn load_shader(root: &Path, path: &Path) -> Result<Shader, ShaderError> {
 }
 
 /// Composes, parses and validates one shader file against the given capabilities.
-pub fn load_shader_with(
+pub(crate) fn load_shader_with(
     root: &Path,
     path: &Path,
     capabilities: naga::valid::Capabilities,
