@@ -1,6 +1,7 @@
 //! The physical resources of a plan: one texture per texture slot, one arena buffer, and the
 //! host's imports. A new plan reuses every texture whose descriptor is unchanged.
 
+use epigraph_graph::formats::texture_bytes;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role, TextureDesc};
 use std::collections::BTreeMap;
 use wgpu::{BufferUsages, Extent3d, TextureDimension, TextureFormat, TextureUsages};
@@ -116,7 +117,7 @@ impl Pool {
                 }
                 None => {
                     stats.textures_created += 1;
-                    create_texture(device, &slot.desc, &format!("slot {index}"))
+                    device.create_texture(&texture_descriptor(&slot.desc, &format!("slot {index}")))
                 }
             };
             self.slots.push((slot.desc.clone(), texture));
@@ -203,19 +204,10 @@ impl Pool {
             _ => Err(unplaced()),
         }
     }
-
-    /// Names of the plan's live imports that have not been bound.
-    pub fn missing_imports(&self, plan: &Plan) -> Vec<String> {
-        plan.resources
-            .iter()
-            .filter(|r| r.placement == Placement::Imported && !self.imports.contains_key(&r.name))
-            .map(|r| r.name.clone())
-            .collect()
-    }
 }
 
 /// Checks a host resource against the plan's declaration of import `name`.
-pub fn check_import(plan: &Plan, name: &str, resource: &Imported) -> Result<(), PoolError> {
+fn check_import(plan: &Plan, name: &str, resource: &Imported) -> Result<(), PoolError> {
     let r = plan
         .resources
         .iter()
@@ -293,8 +285,10 @@ fn describe_texture(
     )
 }
 
-fn create_texture(device: &wgpu::Device, desc: &TextureDesc, label: &str) -> wgpu::Texture {
-    device.create_texture(&wgpu::TextureDescriptor {
+/// The descriptor of the texture the executor creates for `desc`: the plan's usage plus
+/// `COPY_SRC`, so that any resource can be read back.
+pub fn texture_descriptor<'a>(desc: &TextureDesc, label: &'a str) -> wgpu::TextureDescriptor<'a> {
+    wgpu::TextureDescriptor {
         label: Some(label),
         size: extent(desc),
         mip_level_count: desc.mip_level_count,
@@ -303,81 +297,41 @@ fn create_texture(device: &wgpu::Device, desc: &TextureDesc, label: &str) -> wgp
         format: desc.format,
         usage: desc.usage | EXTRA_TEXTURE_USAGE,
         view_formats: &[],
-    })
+    }
 }
 
+/// Counted by the compiler's own function, so the plan's budget is what the pool holds.
 fn created_texture_bytes(t: &wgpu::Texture) -> u64 {
-    texture_bytes(t.format(), t.dimension(), t.size(), t.mip_level_count())
-}
-
-/// Bytes of a texture: block size x blocks x depth or layers, summed over mips.
-pub fn texture_bytes(
-    format: TextureFormat,
-    dimension: TextureDimension,
-    size: Extent3d,
-    mips: u32,
-) -> u64 {
-    let (bw, bh) = format.block_dimensions();
-    let block = u64::from(block_bytes(format));
-    (0..mips)
-        .map(|level| {
-            let m = size.mip_level_size(level, dimension);
-            u64::from(m.width.div_ceil(bw))
-                * u64::from(m.height.div_ceil(bh))
-                * u64::from(m.depth_or_array_layers)
-                * block
-        })
-        .sum()
-}
-
-/// Bytes of one block, all aspects together (Depth24Plus counts as 4).
-pub fn block_bytes(format: TextureFormat) -> u32 {
-    use wgpu::TextureAspect::{DepthOnly, StencilOnly};
-    format
-        .block_copy_size(None)
-        .unwrap_or_else(|| match format {
-            TextureFormat::Depth24Plus | TextureFormat::Depth24PlusStencil8 => 4,
-            _ => [DepthOnly, StencilOnly]
-                .iter()
-                .filter_map(|a| format.block_copy_size(Some(*a)))
-                .sum(),
-        })
+    let size = t.size();
+    let extent = [size.width, size.height, size.depth_or_array_layers];
+    texture_bytes(t.format(), t.dimension(), extent, t.mip_level_count())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use epigraph_graph::plan::TextureUsages;
 
     #[test]
-    fn texture_bytes_sum_mips_and_layers() {
-        let size = Extent3d {
-            width: 256,
-            height: 144,
-            depth_or_array_layers: 1,
+    fn the_descriptor_keeps_the_plan_and_adds_copy_source() {
+        let desc = TextureDesc {
+            format: TextureFormat::Depth32FloatStencil8,
+            dimension: TextureDimension::D2,
+            size: [16, 8, 3],
+            mip_level_count: 2,
+            usage: TextureUsages::RENDER_ATTACHMENT,
         };
-        // 256x144 + 128x72 + 64x36 texels of 8 bytes.
-        let expected = (256 * 144 + 128 * 72 + 64 * 36) * 8;
+        let d = texture_descriptor(&desc, "depth");
+        assert_eq!(d.label, Some("depth"));
         assert_eq!(
-            texture_bytes(TextureFormat::Rgba16Float, TextureDimension::D2, size, 3),
-            expected
+            (d.size.width, d.size.height, d.size.depth_or_array_layers),
+            (16, 8, 3)
         );
-        let layered = Extent3d {
-            depth_or_array_layers: 4,
-            ..size
-        };
+        assert_eq!((d.mip_level_count, d.sample_count), (2, 1));
+        assert_eq!(d.format, TextureFormat::Depth32FloatStencil8);
         assert_eq!(
-            texture_bytes(TextureFormat::R32Float, TextureDimension::D2, layered, 2),
-            (256 * 144 + 128 * 72) * 4 * 4
+            d.usage,
+            TextureUsages::RENDER_ATTACHMENT | TextureUsages::COPY_SRC
         );
-        let volume = Extent3d {
-            width: 8,
-            height: 8,
-            depth_or_array_layers: 8,
-        };
-        assert_eq!(
-            texture_bytes(TextureFormat::R32Float, TextureDimension::D3, volume, 2),
-            (512 + 64) * 4
-        );
-        assert_eq!(block_bytes(TextureFormat::Depth32FloatStencil8), 5);
     }
 }
