@@ -2,8 +2,8 @@
 //! `lavapipe` profile at 128x72), submit to finished GPU work, on whatever adapter wgpu finds.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
-use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use std::path::Path;
 
 const SIZE: [f64; 2] = [128.0, 72.0];

@@ -3,9 +3,9 @@
 //! and inscattering in every pixel with the light on screen, off screen and behind the camera.
 //! Figures print with `--nocapture`.
 
+use epigraph_frame::metrics::{compare, ErrorMetrics};
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
-use epigraph_passes_scatter::frame::metrics::{compare, ErrorMetrics};
-use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
 use std::path::PathBuf;
@@ -265,8 +265,8 @@ fn debug_views_count_the_samples_the_ray_march_listed() {
     let s = scene("spot_colonnade");
     let gpu = gpu(&s, &params);
     let driver = render(&gpu, &s, "epipolar", &params);
-    let views = epigraph_passes_scatter::debug_views::debug_views(&driver, 8)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let views =
+        epigraph_frame::debug_views::debug_views(&driver, 8).unwrap_or_else(|e| panic!("{e}"));
     let c = views.counts;
     // Refinement made sample i a ray-marching sample when it is its own source (i | i << 16;
     // exact in the f32 readback for 128 samples).

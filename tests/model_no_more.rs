@@ -3,9 +3,9 @@
 //! light-colour texture without stained glass, and cull the passes the scene does not run.
 //! Pure compilation, no GPU.
 
+use epigraph_frame::scene_inputs::scene_params;
 use epigraph_graph::plan::{CullReason, Placement, Plan};
 use epigraph_graph::{load_and_compile, ParamSet};
-use epigraph_passes_scatter::scene_inputs::scene_params;
 use epigraph_scene::Scene;
 use std::path::PathBuf;
 

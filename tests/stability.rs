@@ -1,10 +1,10 @@
 //! The stability suite at a tiny size on lavapipe: every case of TECHNIQUE.md section 7 over
 //! three sweep positions, held to the `lavapipe` profile's bounds.
 
+use epigraph_frame::stability::report::{csv, summary};
+use epigraph_frame::stability::{bounds, run_case, Settings, CASES};
+use epigraph_frame::{open_gpu, Variant};
 use epigraph_graph::ParamSet;
-use epigraph_passes_scatter::frame::{open_gpu, Variant};
-use epigraph_passes_scatter::stability::report::{csv, summary};
-use epigraph_passes_scatter::stability::{bounds, run_case, Settings, CASES};
 use std::path::PathBuf;
 
 fn settings() -> Settings {

@@ -4,8 +4,8 @@
 //! 1024 and 2048. Without trees an iteration is one PCF per slice texel the ray covers; with
 //! trees it is one tree node or one PCF at the finest level. Figures print with `--nocapture`.
 
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
-use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_resources::Gpu;
 use epigraph_scene::Scene;
 use std::fs;

@@ -3,7 +3,7 @@
 
 use super::bench_measure::Clock;
 use super::bench_report::BenchRow;
-use epigraph_passes_scatter::frame::stages::STAGES;
+use epigraph_frame::stages::STAGES;
 use plotters::prelude::*;
 use plotters::style::register_font;
 use std::path::Path;

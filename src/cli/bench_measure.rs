@@ -3,11 +3,9 @@
 
 use super::bench_report::StageTime;
 use clap::ValueEnum;
-use epigraph_passes_scatter::frame::stages::{stage_of, STAGES};
-use epigraph_passes_scatter::frame::timing::{
-    frame_median_ms, frame_wall_median_ms, pass_medians, PassMedian,
-};
-use epigraph_passes_scatter::frame::{FrameDriver, FrameSpec};
+use epigraph_frame::stages::{stage_of, STAGES};
+use epigraph_frame::timing::{frame_median_ms, frame_wall_median_ms, pass_medians, PassMedian};
+use epigraph_frame::{FrameDriver, FrameSpec};
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
 

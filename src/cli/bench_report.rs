@@ -1,8 +1,8 @@
 //! Bench rows, their CSV and JSON files and the table printed after a bench.
 
 use super::bench_measure::Clock;
-use epigraph_passes_scatter::frame::timing::PassMedian;
-use epigraph_passes_scatter::frame::ErrorMetrics;
+use epigraph_frame::timing::PassMedian;
+use epigraph_frame::ErrorMetrics;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
@@ -10,7 +10,7 @@ use std::path::Path;
 /// One stage's median times (sums of its passes' medians).
 #[derive(Debug, Clone, Serialize)]
 pub struct StageTime {
-    /// Stage name (`passes_scatter::frame::stages::STAGES`).
+    /// Stage name (`epigraph_frame::stages::STAGES`).
     pub stage: String,
     /// GPU milliseconds; `None` without timestamps.
     pub gpu_ms: Option<f64>,

@@ -4,8 +4,8 @@
 use super::frame_setup::{load_scene, param_set};
 use super::graph_args::ParamArgs;
 use clap::Args;
-use epigraph_passes_scatter::debug_views::debug_views;
-use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_frame::debug_views::debug_views;
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_resources::{save_png, Readback, ToneMap};
 use std::path::{Path, PathBuf};
 

@@ -3,9 +3,9 @@
 //! after a render.
 
 use super::graph_args::ParamArgs;
+use epigraph_frame::timing::PassMedian;
 use epigraph_graph::plan::{Placement, Plan};
 use epigraph_graph::ParamSet;
-use epigraph_passes_scatter::frame::timing::PassMedian;
 use epigraph_scene::Scene;
 use std::fmt::Write;
 use std::path::Path;

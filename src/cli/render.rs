@@ -4,8 +4,8 @@
 use super::frame_setup::{load_scene, param_set, timing_table};
 use super::graph_args::ParamArgs;
 use clap::Args;
-use epigraph_passes_scatter::frame::timing::pass_medians;
-use epigraph_passes_scatter::frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
+use epigraph_frame::timing::pass_medians;
+use epigraph_frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
 use epigraph_resources::gpu::describe;
 use epigraph_resources::{save_exr, save_png, Gpu, ToneMap};
 use epigraph_scene::Scene;

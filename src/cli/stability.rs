@@ -5,11 +5,11 @@
 use super::frame_setup::param_set;
 use super::graph_args::ParamArgs;
 use clap::Args;
+use epigraph_frame::stability::report::{csv, summary, Row};
+use epigraph_frame::stability::run::{base_scene, WorstFrame};
+use epigraph_frame::stability::{bounds, run_case, Bounds, Settings, CASES};
+use epigraph_frame::{open_gpu, FrameSpec, Variant};
 use epigraph_graph::plan::Features;
-use epigraph_passes_scatter::frame::{open_gpu, FrameSpec, Variant};
-use epigraph_passes_scatter::stability::report::{csv, summary, Row};
-use epigraph_passes_scatter::stability::run::{base_scene, WorstFrame};
-use epigraph_passes_scatter::stability::{bounds, run_case, Bounds, Settings, CASES};
 use epigraph_resources::gpu::describe;
 use epigraph_resources::{save_png, ToneMap};
 use std::path::{Path, PathBuf};

@@ -53,23 +53,6 @@ pub enum EpipolarError {
         /// The largest the kernel holds.
         max: u32,
     },
-    /// A one-pass-per-level build has passes declared for so many levels only.
-    #[error(
-        "minmax_build = {build} declares levels up to {deepest} (max_step {}) in \
-         graphs/min_max_levels.ron; max_step = {max_step}",
-        1u32 << deepest
-    )]
-    TreeBuildDepth {
-        /// The build asked for.
-        build: u32,
-        /// Largest step.
-        max_step: u32,
-        /// The deepest level with passes.
-        deepest: u32,
-    },
-    /// `minmax_build` names no build.
-    #[error("minmax_build = {0}: expected 0 (one dispatch), 1 (fragment per level) or 2 (compute per level)")]
-    TreeBuild(f64),
     /// The coarsest level must fit in the row.
     #[error("min/max max_step = {max_step} exceeds resolution = {resolution}")]
     TreeStep {
@@ -77,20 +60,6 @@ pub enum EpipolarError {
         max_step: u32,
         /// Row width.
         resolution: u32,
-    },
-    /// A graph parameter the block needs is not in the plan.
-    #[error("graph parameter `{name}` is missing")]
-    MissingParam {
-        /// Parameter name.
-        name: &'static str,
-    },
-    /// A count that is not a whole non-negative number.
-    #[error("graph parameter `{name}` = {value}: expected a whole count")]
-    NotACount {
-        /// Parameter name.
-        name: &'static str,
-        /// Its value.
-        value: f64,
     },
     /// An input array of the wrong size.
     #[error("{what} has {got} elements, expected {expected}")]

@@ -12,7 +12,6 @@ pub mod error;
 pub mod f16_bounds;
 pub mod interpolate;
 pub mod min_max_tree;
-pub mod plan_params;
 pub mod refine;
 pub mod slice_uv;
 pub mod traversal;

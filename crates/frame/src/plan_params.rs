@@ -1,26 +1,27 @@
 //! The `epipolar` uniform block from a compiled plan's parameters, so the host fills it from
 //! the same numbers that sized the graph's textures.
 
-use super::min_max_tree::TreeLayout;
-use super::uniforms::{EpipolarParams, MarchParams};
-use super::{EpipolarConfig, EpipolarError};
+use crate::error::PlanParamsError;
+use epigraph_passes_scatter::epipolar::min_max_tree::TreeLayout;
+use epigraph_passes_scatter::epipolar::uniforms::{EpipolarParams, MarchParams};
+use epigraph_passes_scatter::epipolar::EpipolarConfig;
 use std::collections::BTreeMap;
 
 /// Total bilateral weight below which unwarp hands a pixel to the fix-up pass: every
 /// neighbour is more than about 3.2 T away in depth ((1 / 3.2)^4 = 0.0095).
 pub const FIXUP_MIN_WEIGHT: f32 = 0.01;
 
-fn get(params: &BTreeMap<String, f64>, name: &'static str) -> Result<f64, EpipolarError> {
+fn get(params: &BTreeMap<String, f64>, name: &'static str) -> Result<f64, PlanParamsError> {
     params
         .get(name)
         .copied()
-        .ok_or(EpipolarError::MissingParam { name })
+        .ok_or(PlanParamsError::MissingParam { name })
 }
 
-fn count(params: &BTreeMap<String, f64>, name: &'static str) -> Result<u32, EpipolarError> {
+fn count(params: &BTreeMap<String, f64>, name: &'static str) -> Result<u32, PlanParamsError> {
     let value = get(params, name)?;
     if value.fract() != 0.0 || !(0.0..=u32::MAX as f64).contains(&value) {
-        return Err(EpipolarError::NotACount { name, value });
+        return Err(PlanParamsError::NotACount { name, value });
     }
     Ok(value as u32)
 }
@@ -42,7 +43,7 @@ pub fn tracing_distance_over_extent(point_light: bool) -> f64 {
 pub fn from_plan_params(
     params: &BTreeMap<String, f64>,
     max_distance: f64,
-) -> Result<(EpipolarConfig, EpipolarParams), EpipolarError> {
+) -> Result<(EpipolarConfig, EpipolarParams), PlanParamsError> {
     let point_light = get(params, "point_light")? != 0.0;
     let extent = max_distance / tracing_distance_over_extent(point_light);
     let threshold = (get(params, "refine_threshold")? * extent) as f32;
@@ -76,12 +77,12 @@ pub fn from_plan_params(
 pub const DEEPEST_LEVEL_PASS: u32 = 8;
 
 /// `build` is one of the three, and a per-level build has passes down to `max_step`.
-fn check_tree_build(build: f64, max_step: u32) -> Result<(), EpipolarError> {
+fn check_tree_build(build: f64, max_step: u32) -> Result<(), PlanParamsError> {
     if ![0.0, 1.0, 2.0].contains(&build) {
-        return Err(EpipolarError::TreeBuild(build));
+        return Err(PlanParamsError::TreeBuild(build));
     }
     if build != 0.0 && max_step > 1 << DEEPEST_LEVEL_PASS {
-        return Err(EpipolarError::TreeBuildDepth {
+        return Err(PlanParamsError::TreeBuildDepth {
             build: build as u32,
             max_step,
             deepest: DEEPEST_LEVEL_PASS,
@@ -94,6 +95,7 @@ fn check_tree_build(build: f64, max_step: u32) -> Result<(), EpipolarError> {
 mod tests {
     use super::*;
     use epigraph_graph::{load_and_compile, ParamSet};
+    use epigraph_passes_scatter::epipolar::EpipolarError;
     use std::path::Path;
 
     fn graph_params() -> BTreeMap<String, f64> {
@@ -142,7 +144,7 @@ mod tests {
         params.insert("slices".into(), 1022.0);
         assert_eq!(
             from_plan_params(&params, 1.0).unwrap_err(),
-            EpipolarError::SliceCount { slices: 1022 }
+            PlanParamsError::Epipolar(EpipolarError::SliceCount { slices: 1022 })
         );
     }
 
@@ -164,7 +166,7 @@ mod tests {
         params.insert("minmax_build".into(), 3.0);
         assert_eq!(
             from_plan_params(&params, 1.0).unwrap_err(),
-            EpipolarError::TreeBuild(3.0)
+            PlanParamsError::TreeBuild(3.0)
         );
     }
 

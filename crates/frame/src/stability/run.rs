@@ -5,7 +5,7 @@ use super::bounds::Bounds;
 use super::cases::{positions, Case, MOTION};
 use super::figures::{frame_figures, temporal_ratio};
 use super::report::Row;
-use crate::frame::{FrameDriver, FrameError, FrameSpec, Variant};
+use crate::{FrameDriver, FrameError, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;

@@ -1,11 +1,11 @@
 //! Compiles a host graph for a scene and a variant, binds the scene on an executor, runs
 //! frames and reads the results back.
 
-use super::error::FrameError;
-use super::inscatter::inscatter;
-use super::variant::Variant;
-use crate::epipolar::plan_params::from_plan_params;
+use crate::error::FrameError;
+use crate::inscatter::inscatter;
+use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{bind_scene, scene_params};
+use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_resources::{Executor, FrameStats, Gpu, GpuRequest, Readback};

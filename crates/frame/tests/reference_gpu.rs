@@ -1,11 +1,11 @@
 //! The scene passes, the GPU point-light table and the brute-force reference on a real adapter
 //! (lavapipe without a GPU; no adapter fails loudly), checked against the CPU f64 reference.
 
+use epigraph_frame::scene_inputs::{bind_scene, scene_params};
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_passes_scatter::reference::{
     inscatter, midpoint_march, pixel_ray, step_visibility_bound, surface_radiance, ShadowMap,
 };
-use epigraph_passes_scatter::scene_inputs::{bind_scene, scene_params};
 use epigraph_passes_scatter::table::PointLightTable;
 use epigraph_resources::{Executor, Gpu, GpuRequest};
 use epigraph_scene::Scene;
@@ -48,11 +48,8 @@ fn render(scene_file: &str) -> Frame {
     let scene = epigraph_scene::load(&repo(&format!("graphs/scenes/{scene_file}")))
         .unwrap_or_else(|e| panic!("{e}"));
     let params = scene_params(&scene, SCREEN, ParamSet::default());
-    let plan = load_and_compile(
-        &repo("crates/passes-scatter/tests/graphs/reference.ron"),
-        &params,
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    let plan = load_and_compile(&repo("crates/frame/tests/graphs/reference.ron"), &params)
+        .unwrap_or_else(|e| panic!("{e}"));
     let gpu = gpu();
     let mut ex = Executor::new(gpu, &plan, &repo("shaders")).unwrap_or_else(|e| panic!("{e}"));
     bind_scene(&mut ex, gpu, &scene, SCREEN).unwrap_or_else(|e| panic!("{e}"));

@@ -1,11 +1,11 @@
 //! Renders a scene with the scene passes and the brute-force reference and writes the result
 //! (Reinhard tone mapping) as a PNG.
 //!
-//!     cargo run --release -p epigraph-passes-scatter --example render_reference -- \
+//!     cargo run --release -p epigraph-frame --example render_reference -- \
 //!         graphs/scenes/spot_colonnade.ron out.png [width height exposure]
 
+use epigraph_frame::scene_inputs::{bind_scene, scene_params};
 use epigraph_graph::{load_and_compile, ParamSet};
-use epigraph_passes_scatter::scene_inputs::{bind_scene, scene_params};
 use epigraph_resources::{save_png, Executor, Gpu, GpuRequest, ToneMap};
 use std::path::{Path, PathBuf};
 
@@ -30,7 +30,7 @@ fn run() -> Result<(), String> {
     let exposure = number(2, 4.0)? as f32;
     let scene = epigraph_scene::load(Path::new(scene_path)).map_err(|e| e.to_string())?;
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let graph = root.join("crates/passes-scatter/tests/graphs/reference.ron");
+    let graph = root.join("crates/frame/tests/graphs/reference.ron");
     let plan = load_and_compile(&graph, &scene_params(&scene, screen, ParamSet::default()))
         .map_err(|e| e.to_string())?;
     let gpu = Gpu::new(&GpuRequest {

@@ -1,7 +1,7 @@
 //! The named graph variants: which scattering subgraph, whether min/max trees are used, and
 //! whether coloured shafts are forced off (otherwise they follow the scene).
 
-use super::error::FrameError;
+use crate::error::FrameError;
 use epigraph_graph::ParamSet;
 
 /// One way of rendering the scattering.

@@ -1,9 +1,8 @@
 //! What can go wrong driving a frame; every variant names what is wrong and where.
 
 use epigraph_graph::Errors;
+use epigraph_passes_scatter::epipolar::EpipolarError;
 use epigraph_resources::{ExecError, GpuError};
-
-use super::super::epipolar::EpipolarError;
 
 /// A frame could not be set up, run or read back.
 #[derive(Debug, thiserror::Error)]
@@ -19,7 +18,7 @@ pub enum FrameError {
     Exec(#[from] ExecError),
     /// The compiled parameters do not make an epipolar configuration.
     #[error("epipolar parameters: {0}")]
-    Epipolar(#[from] EpipolarError),
+    Params(#[from] PlanParamsError),
     /// `--variant` names no variant.
     #[error("unknown variant `{name}`; expected one of: {known}")]
     UnknownVariant {
@@ -46,4 +45,43 @@ pub enum FrameError {
         /// The later resident of its slot.
         by: String,
     },
+}
+
+/// The compiled plan's parameters do not fill the `epipolar` block.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlanParamsError {
+    /// A graph parameter the block needs is not in the plan.
+    #[error("graph parameter `{name}` is missing")]
+    MissingParam {
+        /// Parameter name.
+        name: &'static str,
+    },
+    /// A count that is not a whole non-negative number.
+    #[error("graph parameter `{name}` = {value}: expected a whole count")]
+    NotACount {
+        /// Parameter name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// `minmax_build` names no build.
+    #[error("minmax_build = {0}: expected 0 (one dispatch), 1 (fragment per level) or 2 (compute per level)")]
+    TreeBuild(f64),
+    /// A one-pass-per-level build has passes declared for so many levels only.
+    #[error(
+        "minmax_build = {build} declares levels up to {deepest} (max_step {}) in \
+         graphs/min_max_levels.ron; max_step = {max_step}",
+        1u32 << deepest
+    )]
+    TreeBuildDepth {
+        /// The build asked for.
+        build: u32,
+        /// Largest step.
+        max_step: u32,
+        /// The deepest level with passes.
+        deepest: u32,
+    },
+    /// The values make no configuration or tree the kernels can run.
+    #[error("{0}")]
+    Epipolar(#[from] EpipolarError),
 }

@@ -2,8 +2,8 @@
 //! (ray-marched, interpolated) and in epipolar space (also invalid), the slice end points,
 //! and the pixels the fix-up pass marched. Built from a [`FrameDriver`]'s readbacks.
 
-use crate::epipolar::{INVALID_NDC, INVALID_Z};
-use crate::frame::{FrameDriver, FrameError};
+use crate::{FrameDriver, FrameError};
+use epigraph_passes_scatter::epipolar::{INVALID_NDC, INVALID_Z};
 use epigraph_resources::Readback;
 
 /// Ray-marching sample colour.
