@@ -19,11 +19,6 @@ pub mod uniforms;
 pub mod unwarp;
 pub mod work_list;
 
-#[cfg(test)]
-mod gpu_tests;
-#[cfg(test)]
-mod shader_tests;
-
 pub use config::EpipolarConfig;
 pub use error::EpipolarError;
 

@@ -1,11 +1,11 @@
 //! Slice UV: the f32 kernel against the f64 rule for spot lights (camera inside the cone,
 //! outside it, beside the apex) and a directional light.
 
-use super::fixture::{Frame, LIGHT_DIRECTIONAL, LIGHT_SPOT};
-use super::harness::{as_f32, f32_texture, output_texture, Harness};
-use crate::epipolar::end_points::{all_slice_ends, SliceEnds};
-use crate::epipolar::slice_uv::slice_uv;
-use crate::epipolar::EpipolarConfig;
+use crate::fixture::{Frame, LIGHT_DIRECTIONAL, LIGHT_SPOT};
+use crate::harness::{as_f32, f32_texture, output_texture, Harness};
+use epigraph_passes_scatter::epipolar::end_points::{all_slice_ends, SliceEnds};
+use epigraph_passes_scatter::epipolar::slice_uv::slice_uv;
+use epigraph_passes_scatter::epipolar::EpipolarConfig;
 use glam::{Mat4, Vec3, Vec4};
 use wgpu::TextureFormat;
 

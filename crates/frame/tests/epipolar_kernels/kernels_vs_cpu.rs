@@ -1,18 +1,27 @@
 //! End points, coordinates, refinement, marking and tree levels: kernel against CPU rule.
 
-use super::fixture::{Frame, Rng};
-use super::harness::{as_f32, as_u32, f32_texture, output_texture, u32_texture, Bind, Harness};
-use crate::epipolar::coordinates::epipolar_samples;
-use crate::epipolar::end_points::{all_slice_ends, light_on_screen, SliceEnds};
-use crate::epipolar::f16_bounds::pack_min_max;
-use crate::epipolar::min_max_tree::{build_levels, slice_tree, TreeLayout};
-use crate::epipolar::refine::{interpolation_sources, pack_source, RefineRule};
-use crate::epipolar::work_list::{dispatch_args, work_list};
-use crate::epipolar::{EpipolarConfig, INVALID_Z};
+use crate::fixture::{Frame, Rng};
+use crate::harness::{as_f32, as_u32, f32_texture, output_texture, u32_texture, Bind, Harness};
+use epigraph_passes_scatter::epipolar::coordinates::epipolar_samples;
+use epigraph_passes_scatter::epipolar::end_points::{all_slice_ends, light_on_screen, SliceEnds};
+use epigraph_passes_scatter::epipolar::f16_bounds::pack_min_max;
+use epigraph_passes_scatter::epipolar::min_max_tree::{build_levels, slice_tree, TreeLayout};
+use epigraph_passes_scatter::epipolar::refine::{interpolation_sources, pack_source, RefineRule};
+use epigraph_passes_scatter::epipolar::work_list::{dispatch_args, work_list};
+use epigraph_passes_scatter::epipolar::{EpipolarConfig, INVALID_Z};
 use glam::{Mat4, Vec4};
 use wgpu::TextureFormat;
 
-use crate::epipolar::config::TEST_CONFIG as CONFIG;
+/// The sampling most kernels run at: 256 x 144, 64 slices of 128 samples.
+const CONFIG: EpipolarConfig = EpipolarConfig {
+    width: 256,
+    height: 144,
+    slices: 64,
+    samples: 128,
+    initial_step: 16,
+    epipole_density: 4,
+    refine_threshold: 0.5,
+};
 
 /// Short rows for the refine and mark kernels: 8 slices of 200 samples (not a multiple of
 /// the step, so the last segment is short).

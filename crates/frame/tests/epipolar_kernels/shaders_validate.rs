@@ -1,7 +1,7 @@
 //! Every kernel of `shaders/epipolar/` composes, parses and validates with naga, and the
 //! uniform block's WGSL layout matches its Rust mirror.
 
-use super::uniforms::EpipolarParams;
+use epigraph_passes_scatter::epipolar::uniforms::EpipolarParams;
 use epigraph_resources::shader::{load_shader, Shader};
 use std::path::{Path, PathBuf};
 

@@ -1,11 +1,11 @@
 //! A camera, a light and sampling parameters, as uniform bytes for the kernels and as the
 //! inputs of the CPU rules.
 
-use super::harness::{Bind, Kernel};
-use crate::epipolar::end_points::light_screen_position;
-use crate::epipolar::slice_uv::{ShadowLight, SliceUvInputs};
-use crate::epipolar::uniforms::{EpipolarParams, MarchParams};
-use crate::epipolar::EpipolarConfig;
+use crate::harness::{Bind, Kernel};
+use epigraph_passes_scatter::epipolar::end_points::light_screen_position;
+use epigraph_passes_scatter::epipolar::slice_uv::{ShadowLight, SliceUvInputs};
+use epigraph_passes_scatter::epipolar::uniforms::{EpipolarParams, MarchParams};
+use epigraph_passes_scatter::epipolar::EpipolarConfig;
 use glam::{Mat4, Vec2, Vec3, Vec4};
 
 /// `LIGHT_SPOT` in scene_types.wgsl.
