@@ -1,13 +1,13 @@
 //! One bench run measured under a clock: warm-up, timed frames, per-pass and per-stage
 //! medians, the frame's wall clock, the radiance for the error metrics.
 
-use super::bench_report::StageTime;
 use clap::ValueEnum;
 use epigraph_frame::stages::{stage_of, STAGES};
 use epigraph_frame::timing::{frame_median_ms, frame_wall_median_ms, pass_medians, PassMedian};
 use epigraph_frame::{FrameDriver, FrameSpec};
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
+use serde::Serialize;
 
 /// Where stage and pass times come from.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -35,6 +35,17 @@ impl Clock {
             Clock::Isolated => stage.wall_ms,
         }
     }
+}
+
+/// One stage's median times (sums of its passes' medians).
+#[derive(Debug, Clone, Serialize)]
+pub struct StageTime {
+    /// Stage name (`epigraph_frame::stages::STAGES`).
+    pub stage: String,
+    /// GPU milliseconds; `None` without timestamps.
+    pub gpu_ms: Option<f64>,
+    /// Wall-clock milliseconds of its passes run alone; `None` unless the clock is isolated.
+    pub wall_ms: Option<f64>,
 }
 
 /// What one run measured.

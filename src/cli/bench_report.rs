@@ -1,22 +1,10 @@
 //! Bench rows, their CSV and JSON files and the table printed after a bench.
 
-use super::bench_measure::Clock;
+use super::bench_measure::{Clock, StageTime};
 use epigraph_frame::timing::PassMedian;
 use epigraph_frame::ErrorMetrics;
-use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
-
-/// One stage's median times (sums of its passes' medians).
-#[derive(Debug, Clone, Serialize)]
-pub struct StageTime {
-    /// Stage name (`epigraph_frame::stages::STAGES`).
-    pub stage: String,
-    /// GPU milliseconds; `None` without timestamps.
-    pub gpu_ms: Option<f64>,
-    /// Wall-clock milliseconds of its passes run alone; `None` unless the clock is isolated.
-    pub wall_ms: Option<f64>,
-}
 
 /// One scene x variant x profile.
 #[derive(Debug, Clone)]
