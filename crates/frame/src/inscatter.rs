@@ -7,7 +7,7 @@ use epigraph_scene::Scene;
 /// Distance along the view ray through a pixel whose clip depth is `depth`: the linear depth
 /// over the cosine to the view axis; rays that reach the far plane stop at `far`, as the
 /// reference's rays do.
-pub fn ray_length(scene: &Scene, pixel: [u32; 2], screen: [u32; 2], depth: f32) -> f64 {
+pub(crate) fn ray_length(scene: &Scene, pixel: [u32; 2], screen: [u32; 2], depth: f32) -> f64 {
     let c = &scene.camera;
     if depth >= 1.0 {
         return c.far;
@@ -23,7 +23,7 @@ pub fn ray_length(scene: &Scene, pixel: [u32; 2], screen: [u32; 2], depth: f32) 
 
 /// `scattered - radiance * exp(-extinction * length)` per pixel, as a four-channel readback
 /// with alpha 1. All three inputs are screen-sized (`depth` one channel, the others four).
-pub fn inscatter(
+pub(crate) fn inscatter(
     scene: &Scene,
     scattered: &Readback,
     radiance: &Readback,

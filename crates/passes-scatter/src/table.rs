@@ -74,7 +74,7 @@ fn decay(x: f64) -> f64 {
     }
 }
 
-/// Bisection steps of [`psi_of`] (the GPU runs the same count).
+/// Bisection steps of `psi_of` (the GPU runs the same count).
 pub const PSI_BISECTIONS: u32 = 40;
 
 /// psi with sin(theta(psi)) = a / sqrt(a^2 + h^2), by bisection on w = 1 - |psi| of
