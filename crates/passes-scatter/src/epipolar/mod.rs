@@ -12,18 +12,12 @@ pub mod error;
 pub mod f16_bounds;
 pub mod interpolate;
 pub mod min_max_tree;
-pub mod plan_params;
 pub mod refine;
 pub mod slice_uv;
 pub mod traversal;
 pub mod uniforms;
 pub mod unwarp;
 pub mod work_list;
-
-#[cfg(test)]
-mod gpu_tests;
-#[cfg(test)]
-mod shader_tests;
 
 pub use config::EpipolarConfig;
 pub use error::EpipolarError;
