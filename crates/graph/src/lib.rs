@@ -20,7 +20,9 @@ pub mod params;
 pub mod plan;
 mod rects;
 mod resolve;
-pub mod source;
+
+/// Source positions, RON parsing and bounded file reading, shared with the scene loader.
+pub use epigraph_source as source;
 
 pub use compile::{compile, load_and_compile, ARENA_ALIGNMENT};
 pub use error::{Errors, GraphError};

@@ -10,7 +10,7 @@ use crate::graph_desc::{
     PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
 };
 use crate::plan::Location;
-use crate::source::{parse_ron, read_source, PathSeg, SourceMap};
+use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
@@ -19,7 +19,7 @@ const MAX_NESTING: usize = 16;
 
 /// Reads a graph file, includes its subgraphs and flattens everything into one description.
 pub fn load(path: &Path) -> Result<GraphDesc, Errors> {
-    let src = read_source(path)?;
+    let src = read_text(path)?;
     load_str(path, &src)
 }
 
@@ -338,7 +338,7 @@ impl Loader {
                 format!("subgraph includes itself: {}", chain.join(" -> ")),
             );
         }
-        let src = match read_source(&child_file) {
+        let src = match read_text(&child_file) {
             Ok(src) => src,
             Err(e) => return fail(self, format!("subgraph `{}`: {}", sub.name, e.message)),
         };

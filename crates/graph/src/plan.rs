@@ -3,6 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+pub use epigraph_source::Location;
 pub use wgpu_types::{BufferUsages, Features, TextureDimension, TextureFormat, TextureUsages};
 
 /// Index into [`Plan::resources`].
@@ -12,17 +13,6 @@ pub struct ResourceId(pub u32);
 /// Declaration index of a pass (after subgraph flattening), stable across culling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct PassId(pub u32);
-
-/// Where something was written: file, 1-based line and column.
-#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Location {
-    /// Graph file path as given to the loader.
-    pub file: PathBuf,
-    /// 1-based line.
-    pub line: u32,
-    /// 1-based column.
-    pub column: u32,
-}
 
 /// Everything the executor needs to allocate and record one frame.
 #[derive(Debug, Clone)]

@@ -10,8 +10,7 @@ use crate::light::{Light, LightKind};
 use crate::medium::{Medium, Phase};
 use crate::primitive::{Primitive, Shape};
 use crate::scene::Scene;
-use epigraph_graph::error::{Errors, GraphError};
-use epigraph_graph::source::{PathDisplay, PathSeg, SourceMap};
+use epigraph_source::{Error, Errors, PathDisplay, PathSeg, SourceMap};
 use glam::DVec3;
 use std::path::Path;
 
@@ -68,7 +67,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
 struct Checker<'a> {
     file: &'a Path,
     map: &'a SourceMap,
-    errors: Vec<GraphError>,
+    errors: Vec<Error>,
     at: Vec<PathSeg>,
 }
 
@@ -91,7 +90,7 @@ impl Checker<'_> {
     fn fail(&mut self, message: impl std::fmt::Display) {
         let at = self.map.locate_nearest(&self.at);
         let text = format!("{}: {message}", PathDisplay(&self.at));
-        self.errors.push(GraphError::new(self.file, at, text));
+        self.errors.push(Error::new(self.file, at, text));
     }
 
     fn finite(&mut self, v: f64) -> f64 {
