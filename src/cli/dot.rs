@@ -4,7 +4,7 @@
 use super::describe;
 use super::graph_args::GraphArgs;
 use clap::Args;
-use epigraph_graph::graph_desc::{DispatchDef, PassKindDef, UseKind};
+use epigraph_graph::flat::{DispatchDef, PassKindDef, UseKind};
 use epigraph_graph::plan::{Placement, Plan};
 use epigraph_graph::GraphDesc;
 use std::fmt::Write;
@@ -127,7 +127,7 @@ pub fn dot(desc: &GraphDesc, plan: &Plan) -> String {
 /// Resource names a culled pass touches, with whether it reads and writes them.
 fn culled_uses(
     kind: &PassKindDef,
-    uses: &[epigraph_graph::graph_desc::UseDef],
+    uses: &[epigraph_graph::flat::UseDef],
 ) -> Vec<(String, bool, bool)> {
     let mut out: Vec<(String, bool, bool)> = uses
         .iter()
@@ -137,12 +137,13 @@ fn culled_uses(
                 UseKind::Sampled | UseKind::Filtered | UseKind::StorageRead => (true, false),
                 UseKind::StorageWrite => (false, true),
                 UseKind::StorageReadWrite => (true, true),
-                UseKind::Color(load) => {
-                    (matches!(load, epigraph_graph::desc::ColorLoad::Load), true)
-                }
+                UseKind::Color(load) => (
+                    matches!(load, epigraph_graph::schema::ColorLoad::Load),
+                    true,
+                ),
                 UseKind::Depth(load, write) => (
-                    matches!(load, epigraph_graph::desc::DepthLoad::Load),
-                    *write == epigraph_graph::desc::DepthWrite::ReadWrite,
+                    matches!(load, epigraph_graph::schema::DepthLoad::Load),
+                    *write == epigraph_graph::schema::DepthWrite::ReadWrite,
                 ),
             };
             Some((u.name.full.clone(), reads, writes))

@@ -17,7 +17,7 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("ron parse epipolar.ron", |b| {
         b.iter(|| {
-            epigraph_graph::source::parse_ron::<epigraph_graph::desc::GraphFile>(
+            epigraph_graph::source::parse_ron::<epigraph_graph::schema::GraphFile>(
                 &path,
                 black_box(&src),
             )

@@ -2,8 +2,8 @@
 
 use crate::alias::{assign_offsets, assign_slots, ArenaRequest, Interval, SlotRequest};
 use crate::error::Errors;
+use crate::flat::GraphDesc;
 use crate::formats::texture_bytes;
-use crate::graph_desc::GraphDesc;
 use crate::order::schedule;
 use crate::params::{resolve as resolve_params, ParamSet};
 use crate::plan::{

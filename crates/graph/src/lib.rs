@@ -1,31 +1,32 @@
 //! epigraph's render-graph description and compiler: RON in, a validated [`plan::Plan`] out.
 //! Pure data: nothing here touches a GPU.
 //!
-//! [`load`] reads a graph file and its subgraphs into a flat [`GraphDesc`]; [`compile`] turns
-//! it, under a [`ParamSet`], into a [`plan::Plan`]: order, culling, lifetimes, usage flags,
-//! load/store, aliasing and a memory report. Every error is a [`GraphError`] at
-//! `file:line:column`.
+//! [`schema`] mirrors one graph file as written (the RON schema). [`load`] reads a graph file,
+//! includes its subgraphs and inlines them into one [`flat`] graph, a [`GraphDesc`] whose
+//! names are full names and whose items carry their positions. [`compile`] turns it, under a
+//! [`ParamSet`], into a [`plan::Plan`]: order, culling, lifetimes, usage flags, load/store,
+//! aliasing and a memory report. Every error is a [`GraphError`] at `file:line:column`.
 
 pub mod accounting;
 pub mod alias;
 mod compile;
-pub mod desc;
 pub mod error;
 pub mod expr;
+pub mod flat;
 pub mod formats;
-pub mod graph_desc;
 mod load;
 mod order;
 pub mod params;
 pub mod plan;
 mod rects;
 mod resolve;
+pub mod schema;
 
 /// Source positions, RON parsing and bounded file reading, shared with the scene loader.
 pub use epigraph_source as source;
 
 pub use compile::{compile, load_and_compile, ARENA_ALIGNMENT};
 pub use error::{Errors, GraphError};
-pub use graph_desc::GraphDesc;
+pub use flat::GraphDesc;
 pub use load::{load, load_str};
 pub use params::ParamSet;

@@ -1,15 +1,15 @@
 //! Reading graph files: parse, include subgraphs, prefix their names, flatten.
 
-use crate::desc::{
-    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, SubgraphDecl,
-    TextureDecl, UseDecl, SCHEMA_VERSION,
-};
 use crate::error::{Errors, GraphError};
-use crate::graph_desc::{
+use crate::flat::{
     At, BufferDef, DispatchDef, ExprAt, GraphDesc, ImportBinding, NameRef, ParamDef, PassDef,
     PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
 };
 use crate::plan::Location;
+use crate::schema::{
+    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, SubgraphDecl,
+    TextureDecl, UseDecl, SCHEMA_VERSION,
+};
 use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
@@ -266,7 +266,7 @@ impl Loader {
         if self.mapped_import(&t.name, Some(format.clone()), s) {
             return;
         }
-        let e = |field: &str, x: &crate::desc::Expr| s.expr(&x.0, &join(path, &[f(field)]));
+        let e = |field: &str, x: &crate::schema::Expr| s.expr(&x.0, &join(path, &[f(field)]));
         self.out.textures.push(TextureDef {
             name: At {
                 value: s.names.full(&t.name),
@@ -450,7 +450,7 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
         PassKindDecl::Compute { dispatch } => {
             let d = join(&kind_path, &[f("dispatch")]);
             let arg =
-                |i: usize, e: &crate::desc::Expr| s.expr(&e.0, &join(&d, &[PathSeg::Index(i)]));
+                |i: usize, e: &crate::schema::Expr| s.expr(&e.0, &join(&d, &[PathSeg::Index(i)]));
             PassKindDef::Compute(match dispatch {
                 DispatchDecl::Groups(x, y, z) => {
                     DispatchDef::Groups([arg(0, x), arg(1, y), arg(2, z)])
@@ -520,7 +520,7 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
 }
 
 fn rect(r: &RectDecl, path: &[PathSeg], s: &Scope) -> RectDef {
-    let field = |name: &'static str, e: &crate::desc::Expr| s.expr(&e.0, &join(path, &[f(name)]));
+    let field = |name: &'static str, e: &crate::schema::Expr| s.expr(&e.0, &join(path, &[f(name)]));
     RectDef {
         xywh: [
             field("x", &r.x),

@@ -3,7 +3,7 @@
 
 use crate::error::{Errors, GraphError};
 use crate::expr::{Ast, ExprError};
-use crate::graph_desc::{ExprAt, GraphDesc};
+use crate::flat::{ExprAt, GraphDesc};
 use crate::plan::Location;
 use crate::source::{load_ron, PathSeg};
 use serde::Deserialize;
@@ -85,13 +85,13 @@ impl ParamSet {
                 column,
             }
         };
-        if file.version != crate::desc::SCHEMA_VERSION {
+        if file.version != crate::schema::SCHEMA_VERSION {
             return Err(GraphError::at(
                 &at(&[PathSeg::field("version")]),
                 format!(
                     "unsupported profile file version {} (expected {})",
                     file.version,
-                    crate::desc::SCHEMA_VERSION
+                    crate::schema::SCHEMA_VERSION
                 ),
             )
             .into());

@@ -1,7 +1,7 @@
 //! Evaluation and checks of draw viewports, copy regions and pipeline constants.
 
 use crate::error::GraphError;
-use crate::graph_desc::{ExprAt, RectDef};
+use crate::flat::{ExprAt, RectDef};
 use crate::params::eval;
 use crate::plan::{Constant, Rect};
 use crate::resolve::count32;
@@ -48,7 +48,7 @@ pub(crate) fn outside(rect: Rect, size: [u32; 2]) -> Option<String> {
 
 /// Evaluates a pass's constants; each must be a finite number.
 pub(crate) fn eval_constants(
-    constants: &[(crate::graph_desc::At<String>, ExprAt)],
+    constants: &[(crate::flat::At<String>, ExprAt)],
     params: &BTreeMap<String, f64>,
     pass: &str,
 ) -> Result<Vec<Constant>, Vec<GraphError>> {

@@ -1,12 +1,11 @@
 //! Name resolution and static validation: resources get ids, descriptors and roles; passes get
 //! typed accesses checked against formats and features.
 
-use crate::desc::{ColorLoad, DepthLoad, DepthWrite, Dimension};
 use crate::error::{Errors, GraphError};
-use crate::formats::{format_name, parse_feature, parse_format, texture_bytes};
-use crate::graph_desc::{
+use crate::flat::{
     BufferDef, DispatchDef, ExprAt, GraphDesc, NameRef, PassDef, PassKindDef, TextureDef, UseKind,
 };
+use crate::formats::{format_name, parse_feature, parse_format, texture_bytes};
 use crate::params::eval;
 use crate::plan::{
     Access, BufferDesc, BufferUsages, Constant, Dispatch, Features, LoadOp, Location, PassId,
@@ -14,6 +13,7 @@ use crate::plan::{
     TextureFormat, TextureUsages, Use,
 };
 use crate::rects::{eval_constants, eval_rect, outside};
+use crate::schema::{ColorLoad, DepthLoad, DepthWrite, Dimension};
 use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::PathBuf;
 use wgpu_types::TextureFormatFeatureFlags;
@@ -178,7 +178,7 @@ struct Roles {
 
 impl Roles {
     fn new(desc: &GraphDesc, declared: &HashMap<String, Location>, errors: &mut Errors) -> Roles {
-        let mut check = |list: &[crate::graph_desc::At<String>], what: &str| {
+        let mut check = |list: &[crate::flat::At<String>], what: &str| {
             let mut out = HashSet::new();
             for name in list {
                 if !declared.contains_key(&name.value) {
@@ -600,7 +600,7 @@ impl PassContext<'_> {
     fn viewport(
         &mut self,
         p: &PassDef,
-        r: &crate::graph_desc::RectDef,
+        r: &crate::flat::RectDef,
         attachment: Option<(String, [u32; 2])>,
     ) -> Option<Rect> {
         let pass = &p.name.value;

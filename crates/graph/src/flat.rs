@@ -1,8 +1,8 @@
 //! The flattened graph: every subgraph included, every name resolved to its full name, every
 //! item carrying the file, line and column it was written at. Input of [`crate::compile`].
 
-use crate::desc::{ColorLoad, DepthLoad, DepthWrite, Dimension};
 use crate::plan::Location;
+use crate::schema::{ColorLoad, DepthLoad, DepthWrite, Dimension};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
