@@ -10,6 +10,7 @@
 pub mod accounting;
 pub mod alias;
 mod compile;
+mod counts;
 pub mod error;
 pub mod expr;
 pub mod flat;

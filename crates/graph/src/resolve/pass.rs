@@ -1,0 +1,131 @@
+//! One pass resolved: condition, accesses, uniform blocks, kind, viewport, constants, shader.
+
+use super::constants::eval_constants;
+use super::context::PassContext;
+use crate::flat::{PassDef, UseKind};
+use crate::params::eval;
+use crate::plan::{Access, Constant, LoadOp, Location, PassId, PassKind, Rect, ShaderRef, Use};
+use crate::schema::{ColorLoad, DepthLoad, DepthWrite};
+use std::path::PathBuf;
+
+/// A pass after resolution, enabled or not.
+#[derive(Debug, Clone)]
+pub(crate) struct Resolved {
+    pub id: PassId,
+    pub name: String,
+    pub origin: Location,
+    /// `Some(condition)` when a false `enabled_if` removed it.
+    pub disabled_by: Option<String>,
+    pub kind: PassKind,
+    pub shader: Option<ShaderRef>,
+    pub uses: Vec<Use>,
+    pub uniforms: Vec<String>,
+    pub viewport: Option<Rect>,
+    pub constants: Vec<Constant>,
+}
+
+fn load_op_color(load: &ColorLoad) -> LoadOp {
+    match load {
+        ColorLoad::Load => LoadOp::Load,
+        ColorLoad::Clear(r, g, b, a) => LoadOp::Clear([*r, *g, *b, *a]),
+    }
+}
+
+fn load_op_depth(load: &DepthLoad) -> LoadOp {
+    match load {
+        DepthLoad::Load => LoadOp::Load,
+        DepthLoad::Clear(d) => LoadOp::Clear([*d, 0.0, 0.0, 0.0]),
+    }
+}
+
+impl PassContext<'_> {
+    /// Resolves one pass; `None` when it has errors (they are recorded).
+    pub(crate) fn pass(&mut self, id: PassId, p: &PassDef) -> Option<Resolved> {
+        let name = p.name.value.clone();
+        let disabled_by = match &p.enabled_if {
+            None => None,
+            Some(cond) => match eval(cond, self.params) {
+                Ok(v) if v != 0.0 && !v.is_nan() => None,
+                Ok(_) => Some(cond.text.clone()),
+                Err(e) => {
+                    self.errors.push(e);
+                    None
+                }
+            },
+        };
+        let enabled = disabled_by.is_none();
+        let mut uses = Vec::new();
+        let mut uniforms = Vec::new();
+        let mut ok = true;
+        for u in &p.uses {
+            if u.kind == UseKind::Uniform {
+                if !self.uniforms.contains(u.name.full.as_str()) {
+                    self.err(
+                        &u.name.location,
+                        format!(
+                            "pass `{name}` binds unknown uniform block `{}` (declare it in `uniforms`)",
+                            u.name.full
+                        ),
+                    );
+                }
+                uniforms.push(u.name.full.clone());
+                continue;
+            }
+            let access = match &u.kind {
+                UseKind::Sampled => Access::Sampled,
+                UseKind::Filtered => Access::Filtered,
+                UseKind::StorageRead => Access::StorageRead,
+                UseKind::StorageWrite => Access::StorageWrite,
+                UseKind::StorageReadWrite => Access::StorageReadWrite,
+                UseKind::Color(load) => Access::Color {
+                    load: load_op_color(load),
+                    store: false,
+                },
+                UseKind::Depth(load, write) => Access::Depth {
+                    load: load_op_depth(load),
+                    write: *write == DepthWrite::ReadWrite,
+                    store: false,
+                },
+                UseKind::Uniform => continue,
+            };
+            ok &= self.push_use(&mut uses, &u.name, access, &name);
+        }
+        let kind = self.kind(p, &mut uses, enabled, &mut ok);
+        self.check_kind(p);
+        let attachment = self.check_attachment_sizes(p, &uses);
+        let viewport = match (&p.viewport, enabled) {
+            (Some(r), true) => self.viewport(p, r, attachment),
+            _ => None,
+        };
+        let constants = if enabled {
+            eval_constants(&p.constants, self.params, &name).unwrap_or_else(|errors| {
+                ok = false;
+                self.errors.extend(errors);
+                Vec::new()
+            })
+        } else {
+            Vec::new()
+        };
+        let shader = match (&p.shader, &p.entry) {
+            (Some(path), Some(entry)) => Some(ShaderRef {
+                path: PathBuf::from(&path.value),
+                entry: entry.value.clone(),
+                vertex_entry: p.vertex_entry.as_ref().map(|v| v.value.clone()),
+            }),
+            _ => None,
+        };
+        let kind = kind?;
+        ok.then_some(Resolved {
+            id,
+            name,
+            origin: p.name.location.clone(),
+            disabled_by,
+            kind,
+            shader,
+            uses,
+            uniforms,
+            viewport,
+            constants,
+        })
+    }
+}
