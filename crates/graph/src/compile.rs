@@ -10,7 +10,7 @@ use crate::plan::{
     Access, Arena, BufferUsages, CullReason, CulledPass, Lifetime, MemoryReport, Pass, Placement,
     Plan, Resource, ResourceDesc, ResourceId, Role, TextureDesc, TextureSlot, TextureUsages,
 };
-use crate::resolve::{resolve, Declared, Resolved};
+use crate::resolve::{resolve, Declared};
 use std::path::Path;
 
 /// Alignment of every sub-allocation of the buffer arena (wgpu's storage offset alignment).
@@ -21,52 +21,38 @@ pub const ARENA_ALIGNMENT: u64 = 256;
 pub fn compile(desc: &GraphDesc, params: &ParamSet) -> Result<Plan, Errors> {
     let values = resolve_params(desc, params)?;
     let resolution = resolve(desc, &values)?;
-    let enabled: Vec<&Resolved> = resolution
-        .passes
-        .iter()
-        .filter(|p| p.disabled_by.is_none())
-        .collect();
-    check_exports_written(&resolution.resources, &enabled, desc)?;
-    let sched = schedule(&enabled, &resolution.resources)?;
+    let declared = &resolution.resources;
+    let mut culled = Vec::new();
+    let mut enabled = Vec::new();
+    for r in resolution.passes {
+        match r.disabled_by {
+            Some(condition) => culled.push(CulledPass {
+                id: r.pass.id,
+                name: r.pass.name,
+                reason: CullReason::Disabled { condition },
+            }),
+            None => enabled.push(r.pass),
+        }
+    }
+    check_exports_written(declared, &enabled, desc)?;
+    let sched = schedule(&enabled, declared)?;
+    culled.extend(sched.culled.iter().map(|&i| CulledPass {
+        id: enabled[i].id,
+        name: enabled[i].name.clone(),
+        reason: CullReason::NoConsumer,
+    }));
+    let mut scheduled: Vec<Option<Pass>> = enabled.into_iter().map(Some).collect();
     let mut passes: Vec<Pass> = sched
         .order
         .iter()
-        .map(|&i| {
-            let p = enabled[i];
-            Pass {
-                id: p.id,
-                name: p.name.clone(),
-                origin: p.origin.clone(),
-                kind: p.kind.clone(),
-                shader: p.shader.clone(),
-                uses: p.uses.clone(),
-                uniforms: p.uniforms.clone(),
-                viewport: p.viewport,
-                constants: p.constants.clone(),
-                cached: is_cached(p, &resolution.resources),
-            }
+        .filter_map(|&i| scheduled[i].take())
+        .map(|mut p| {
+            p.cached = is_cached(&p, declared);
+            p
         })
-        .collect();
-    let mut culled: Vec<CulledPass> = resolution
-        .passes
-        .iter()
-        .filter_map(|p| {
-            p.disabled_by.as_ref().map(|c| CulledPass {
-                id: p.id,
-                name: p.name.clone(),
-                reason: CullReason::Disabled {
-                    condition: c.clone(),
-                },
-            })
-        })
-        .chain(sched.culled.iter().map(|&i| CulledPass {
-            id: enabled[i].id,
-            name: enabled[i].name.clone(),
-            reason: CullReason::NoConsumer,
-        }))
         .collect();
     culled.sort_by_key(|c| c.id);
-    let mut resources = lifetimes_and_usage(&resolution.resources, &passes);
+    let mut resources = lifetimes_and_usage(declared, &passes);
     set_store_flags(&mut passes, &resources);
     let (texture_slots, arena) = place(&mut resources, passes.len());
     let memory = memory_report(&resources, &texture_slots, &arena, passes.len());
@@ -93,7 +79,7 @@ pub fn load_and_compile(path: &Path, params: &ParamSet) -> Result<Plan, Errors> 
 
 fn check_exports_written(
     resources: &[Declared],
-    enabled: &[&Resolved],
+    enabled: &[Pass],
     desc: &GraphDesc,
 ) -> Result<(), Errors> {
     let mut errors = Errors::default();
@@ -362,7 +348,7 @@ fn memory_report(
 }
 
 /// Whether a pass's output is a function of its uniforms alone, kept across frames.
-fn is_cached(p: &Resolved, resources: &[Declared]) -> bool {
+fn is_cached(p: &Pass, resources: &[Declared]) -> bool {
     let history = |u: &crate::plan::Use| resources[u.resource.0 as usize].role == Role::History;
     !p.uses.is_empty()
         && p.uses

@@ -7,8 +7,8 @@
 //! (write-after-read), and consecutive writers must be ordered by some path.
 
 use crate::error::{Errors, GraphError};
-use crate::plan::ResourceId;
-use crate::resolve::{Declared, Resolved};
+use crate::plan::{Pass, ResourceId};
+use crate::resolve::Declared;
 use petgraph::algo::{has_path_connecting, tarjan_scc};
 use petgraph::graph::{DiGraph, NodeIndex};
 use petgraph::visit::EdgeRef;
@@ -39,7 +39,7 @@ pub(crate) struct Schedule {
 }
 
 /// Orders `passes` (the enabled ones, in declaration order).
-pub(crate) fn schedule(passes: &[&Resolved], resources: &[Declared]) -> Result<Schedule, Errors> {
+pub(crate) fn schedule(passes: &[Pass], resources: &[Declared]) -> Result<Schedule, Errors> {
     let mut errors = Errors::default();
     let mut graph: DiGraph<usize, Edge> = DiGraph::new();
     let nodes: Vec<NodeIndex> = (0..passes.len()).map(|i| graph.add_node(i)).collect();
@@ -116,7 +116,7 @@ pub(crate) fn schedule(passes: &[&Resolved], resources: &[Declared]) -> Result<S
 fn add_resource_edges(
     id: ResourceId,
     resource: &Declared,
-    passes: &[&Resolved],
+    passes: &[Pass],
     graph: &mut DiGraph<usize, Edge>,
     nodes: &[NodeIndex],
     write_pairs: &mut Vec<(ResourceId, usize, usize)>,
@@ -218,7 +218,7 @@ fn find_cycle(graph: &DiGraph<usize, Edge>) -> Option<Vec<usize>> {
 
 /// Passes that write an export or history resource, and every pass they read data from.
 fn live_passes(
-    passes: &[&Resolved],
+    passes: &[Pass],
     resources: &[Declared],
     graph: &DiGraph<usize, Edge>,
     nodes: &[NodeIndex],

@@ -4,24 +4,17 @@ use super::constants::eval_constants;
 use super::context::PassContext;
 use crate::flat::{PassDef, UseKind};
 use crate::params::eval;
-use crate::plan::{Access, Constant, LoadOp, Location, PassId, PassKind, Rect, ShaderRef, Use};
+use crate::plan::{Access, LoadOp, Pass, PassId, ShaderRef};
 use crate::schema::{ColorLoad, DepthLoad, DepthWrite};
 use std::path::PathBuf;
 
-/// A pass after resolution, enabled or not.
+/// A pass after resolution, enabled or not: the plan's pass, which the compiler marks
+/// `cached` once it is scheduled.
 #[derive(Debug, Clone)]
 pub(crate) struct Resolved {
-    pub id: PassId,
-    pub name: String,
-    pub origin: Location,
+    pub pass: Pass,
     /// `Some(condition)` when a false `enabled_if` removed it.
     pub disabled_by: Option<String>,
-    pub kind: PassKind,
-    pub shader: Option<ShaderRef>,
-    pub uses: Vec<Use>,
-    pub uniforms: Vec<String>,
-    pub viewport: Option<Rect>,
-    pub constants: Vec<Constant>,
 }
 
 fn load_op_color(load: &ColorLoad) -> LoadOp {
@@ -115,17 +108,18 @@ impl PassContext<'_> {
             _ => None,
         };
         let kind = kind?;
-        ok.then_some(Resolved {
+        let pass = Pass {
             id,
             name,
             origin: p.name.location.clone(),
-            disabled_by,
             kind,
             shader,
             uses,
             uniforms,
             viewport,
             constants,
-        })
+            cached: false,
+        };
+        ok.then_some(Resolved { pass, disabled_by })
     }
 }
