@@ -79,6 +79,7 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
+    assert_eq!(v["passes"][0]["stage"], "coordinates");
     // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 8 are culled.
     assert_eq!(v["culled"].as_array().map(Vec::len), Some(25));
     let resources = v["resources"].as_array().expect("resources");

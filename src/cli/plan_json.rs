@@ -15,6 +15,7 @@ pub fn plan_json(plan: &Plan) -> Value {
             json!({
                 "index": i,
                 "name": p.name,
+                "stage": p.stage,
                 "kind": describe::kind(plan, p),
                 "shader": p.shader.as_ref().map(|s| s.path.display().to_string()),
                 "entry": p.shader.as_ref().map(|s| s.entry.clone()),

@@ -217,6 +217,8 @@ pub struct PassDef {
     pub viewport: Option<RectDef>,
     /// Pipeline-overridable constants: name (where written) and value.
     pub constants: Vec<(At<String>, ExprAt)>,
+    /// Stage name for per-stage timing.
+    pub stage: Option<At<String>>,
 }
 
 /// A subgraph import fed by a parent resource; the formats must agree.

@@ -495,6 +495,7 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
         shader: at_string(&p.shader, &join(path, &[f("shader")]), s),
         entry: at_string(&p.entry, &join(path, &[f("entry")]), s),
         vertex_entry: at_string(&p.vertex_entry, &join(path, &[f("vertex_entry")]), s),
+        stage: at_string(&p.stage, &join(path, &[f("stage")]), s),
         uses,
         enabled_if: p
             .enabled_if

@@ -356,6 +356,8 @@ pub struct Pass {
     pub viewport: Option<Rect>,
     /// Pipeline-overridable constants, sorted by name.
     pub constants: Vec<Constant>,
+    /// The stage it belongs to, as its `stage` field names it, for per-stage timing.
+    pub stage: Option<String>,
     /// It reads no resource and writes only history resources, so its output depends on its
     /// uniform blocks alone: the executor runs it again only when their bytes change (and
     /// after a rebuild).

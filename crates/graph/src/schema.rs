@@ -189,6 +189,10 @@ pub struct PassDecl {
     /// Values of the shader's pipeline-overridable constants (WGSL `override`), by name.
     #[serde(default)]
     pub constants: BTreeMap<String, Expr>,
+    /// The stage the pass belongs to (`"ray march"`), a free name: per-stage timing sums the
+    /// passes of one stage. A subgraph's passes keep their own.
+    #[serde(default)]
+    pub stage: Option<String>,
 }
 
 /// A rectangle of texels of mip 0, layer 0.

@@ -82,6 +82,35 @@ fn subgraph_names_are_prefixed_and_parameters_are_global() {
 }
 
 #[test]
+fn passes_keep_their_stage_through_a_subgraph() {
+    let d = dir("stages");
+    let child = CHILD.replacen("(name: \"blur\",", "(name: \"blur\", stage: \"filter\",", 1);
+    std::fs::write(d.join("child.ron"), child).expect("write");
+    let root = d.join("root.ron");
+    let src = parent("", "\"input\": \"src\"").replacen(
+        "(name: \"make\",",
+        "(name: \"make\", stage: \"source\",",
+        1,
+    );
+    std::fs::write(&root, src).expect("write");
+    let plan = compile(&load(&root).expect("loads"), &ParamSet::default()).expect("compiles");
+    let stages: Vec<(&str, Option<&str>)> = plan
+        .passes
+        .iter()
+        .map(|p| (p.name.as_str(), p.stage.as_deref()))
+        .collect();
+    assert_eq!(
+        stages,
+        [
+            ("make", Some("source")),
+            ("post/blur", Some("filter")),
+            ("post/resolve", None),
+            ("copy_out", None)
+        ]
+    );
+}
+
+#[test]
 fn subgraph_mapping_errors_name_the_line() {
     let d = dir("mapping");
     std::fs::write(d.join("child.ron"), CHILD).expect("write");

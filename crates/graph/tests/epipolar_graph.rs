@@ -189,6 +189,70 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
     );
 }
 
+/// The technique's stages in frame order, as per-stage timing names them.
+const STAGES: [&str; 10] = [
+    "scene",
+    "point-light table",
+    "coordinates",
+    "refinement",
+    "min/max trees",
+    "ray march",
+    "interpolation",
+    "unwarp + fix-up",
+    "brute force",
+    "tonemap",
+];
+
+#[test]
+fn every_shipped_pass_names_one_of_the_technique_stages() {
+    let desc = load(&graph("frame.ron")).expect("loads");
+    assert_eq!(desc.passes.len(), 53);
+    for p in &desc.passes {
+        let stage = p.stage.as_ref().map(|s| s.value.as_str());
+        assert!(
+            stage.is_some_and(|s| STAGES.contains(&s)),
+            "{}: {stage:?}",
+            p.name.value
+        );
+    }
+    // Subgraph passes, two levels deep included, keep the stage their own file gives them.
+    let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");
+    let stage = |name: &str| {
+        let pass = plan.passes.iter().find(|p| p.name == name);
+        pass.unwrap_or_else(|| panic!("no pass `{name}`"))
+            .stage
+            .as_deref()
+    };
+    assert_eq!(stage("shadow_map"), Some("scene"));
+    assert_eq!(stage("scatter/reconstruct_z"), Some("coordinates"));
+    let levels: Vec<Option<&str>> = plan
+        .passes
+        .iter()
+        .filter(|p| p.name.starts_with("scatter/tree_levels/"))
+        .map(|p| p.stage.as_deref())
+        .collect();
+    assert!(!levels.is_empty());
+    assert!(
+        levels.iter().all(|s| *s == Some("min/max trees")),
+        "{levels:?}"
+    );
+    assert_eq!(stage("scatter/unwarp"), Some("unwarp + fix-up"));
+    assert_eq!(stage("tonemap"), Some("tonemap"));
+    let brute =
+        load_and_compile(&graph("frame.ron"), &small().with("brute_force", 1.0)).expect("compiles");
+    let stages: Vec<Option<&str>> = brute.passes.iter().map(|p| p.stage.as_deref()).collect();
+    assert_eq!(
+        stages,
+        [
+            Some("scene"),
+            Some("scene"),
+            Some("point-light table"),
+            Some("brute force"),
+            Some("tonemap")
+        ]
+    );
+}
+
 #[test]
 fn every_profile_compiles_every_graph() {
     let profiles = graph("profiles.ron");

@@ -140,6 +140,16 @@ fn duplicate_pass_name() {
 }
 
 #[test]
+fn empty_stage_name() {
+    let src = edit("(name: \"p2\",", "(name: \"p2\", stage: \" \",");
+    assert_one(
+        &errors(&src),
+        pos(&src, "\" \"", 0),
+        "pass `p2` has an empty `stage` (name one, or leave the field out)",
+    );
+}
+
+#[test]
 fn unknown_resource_in_a_use_points_at_the_name() {
     let src = edit("Sampled(\"a\")", "Sampled(\"b\")");
     assert_one(

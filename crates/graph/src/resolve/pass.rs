@@ -107,6 +107,12 @@ impl PassContext<'_> {
             }),
             _ => None,
         };
+        if let Some(stage) = p.stage.as_ref().filter(|s| s.value.trim().is_empty()) {
+            self.err(
+                &stage.location,
+                format!("pass `{name}` has an empty `stage` (name one, or leave the field out)"),
+            );
+        }
         let kind = kind?;
         let pass = Pass {
             id,
@@ -118,6 +124,7 @@ impl PassContext<'_> {
             uniforms,
             viewport,
             constants,
+            stage: p.stage.as_ref().map(|s| s.value.clone()),
             cached: false,
         };
         ok.then_some(Resolved { pass, disabled_by })
