@@ -6,7 +6,7 @@ use std::hash::Hash;
 
 /// Inclusive range of pass indices during which a resource must keep its memory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Interval {
+pub(crate) struct Interval {
     /// First pass index.
     pub first: usize,
     /// Last pass index.
@@ -22,7 +22,7 @@ impl Interval {
 
 /// A texture asking for a slot: textures of one class may share slots.
 #[derive(Debug, Clone)]
-pub struct SlotRequest<K> {
+pub(crate) struct SlotRequest<K> {
     /// Compatibility class (descriptor without usage).
     pub class: K,
     /// When it is alive.
@@ -34,7 +34,7 @@ pub struct SlotRequest<K> {
 /// Slot index of each request. Dedicated requests get their own slots first; the others are
 /// swept in order of first use, taking the lowest free slot of their class, so each class
 /// uses exactly as many slots as it has textures alive at once.
-pub fn assign_slots<K: Eq + Hash + Clone>(requests: &[SlotRequest<K>]) -> Vec<usize> {
+pub(crate) fn assign_slots<K: Eq + Hash + Clone>(requests: &[SlotRequest<K>]) -> Vec<usize> {
     let mut slot = vec![usize::MAX; requests.len()];
     let mut next = 0usize;
     for (i, r) in requests.iter().enumerate() {
@@ -73,7 +73,7 @@ pub fn assign_slots<K: Eq + Hash + Clone>(requests: &[SlotRequest<K>]) -> Vec<us
 
 /// A buffer asking for arena bytes.
 #[derive(Debug, Clone, Copy)]
-pub struct ArenaRequest {
+pub(crate) struct ArenaRequest {
     /// Bytes.
     pub size: u64,
     /// When it is alive.
@@ -85,7 +85,7 @@ pub struct ArenaRequest {
 /// Offset of each request and the arena size. Dedicated requests come first, back to back;
 /// the others, in order of first use, take the lowest aligned offset that overlaps no
 /// request alive at the same time.
-pub fn assign_offsets(requests: &[ArenaRequest], alignment: u64) -> (Vec<u64>, u64) {
+pub(crate) fn assign_offsets(requests: &[ArenaRequest], alignment: u64) -> (Vec<u64>, u64) {
     let align = |x: u64| x.div_ceil(alignment) * alignment;
     let mut offsets = vec![0u64; requests.len()];
     let mut placed: Vec<(u64, u64, usize)> = Vec::new();

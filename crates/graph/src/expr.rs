@@ -8,7 +8,7 @@ use std::fmt;
 
 /// A problem inside an expression, at a character offset of its text.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ExprError {
+pub(crate) struct ExprError {
     /// 0-based character offset into the expression text.
     pub offset: usize,
     /// What is wrong.
@@ -23,7 +23,7 @@ impl fmt::Display for ExprError {
 
 /// A parsed expression.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Ast {
+pub(crate) struct Ast {
     node: Node,
 }
 
@@ -126,32 +126,12 @@ impl Ast {
         Ok(Ast { node })
     }
 
-    /// Every parameter name the expression mentions, with its offset, in text order.
-    pub fn params(&self) -> Vec<(&str, usize)> {
-        let mut out = Vec::new();
-        collect_params(&self.node, &mut out);
-        out
-    }
-
     /// Evaluates with `lookup` giving each parameter's value (or an error for an unknown one).
     pub fn eval(
         &self,
         lookup: &mut dyn FnMut(&str, usize) -> Result<f64, ExprError>,
     ) -> Result<f64, ExprError> {
         eval(&self.node, lookup)
-    }
-}
-
-fn collect_params<'a>(node: &'a Node, out: &mut Vec<(&'a str, usize)>) {
-    match node {
-        Node::Number(_) => {}
-        Node::Param { name, offset } => out.push((name, *offset)),
-        Node::Unary(_, a) => collect_params(a, out),
-        Node::Binary(_, a, b) => {
-            collect_params(a, out);
-            collect_params(b, out);
-        }
-        Node::Call { args, .. } => args.iter().for_each(|a| collect_params(a, out)),
     }
 }
 
@@ -492,12 +472,18 @@ mod tests {
     }
 
     #[test]
-    fn params_are_listed_with_offsets() {
+    fn params_are_looked_up_with_their_offsets() {
         let ast = Ast::parse("min(shadow.size, x) + shadow.size").expect("parses");
-        assert_eq!(
-            ast.params(),
-            vec![("shadow.size", 4), ("x", 17), ("shadow.size", 22)]
-        );
+        let mut seen = Vec::new();
+        let value = ast.eval(&mut |name, offset| {
+            seen.push((name.to_owned(), offset));
+            Ok(2.0)
+        });
+        assert_eq!(value, Ok(4.0));
+        let expected = [("shadow.size", 4), ("x", 17), ("shadow.size", 22)];
+        let expected: Vec<(String, usize)> =
+            expected.iter().map(|(n, o)| (n.to_string(), *o)).collect();
+        assert_eq!(seen, expected);
     }
 
     #[test]

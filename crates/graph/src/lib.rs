@@ -7,17 +7,19 @@
 //! [`ParamSet`], into a [`plan::Plan`]: order, culling, lifetimes, usage flags, load/store,
 //! aliasing and a memory report. Every error is a [`GraphError`] at `file:line:column`.
 
+#![warn(missing_docs)]
+
 pub mod accounting;
-pub mod alias;
+mod alias;
 mod compile;
 mod counts;
-pub mod error;
-pub mod expr;
+mod error;
+mod expr;
 pub mod flat;
 pub mod formats;
 mod load;
 mod order;
-pub mod params;
+mod params;
 pub mod plan;
 mod rects;
 mod resolve;

@@ -169,7 +169,7 @@ impl ParamSet {
 
 /// Evaluates every parameter of `desc` with `set` on top; reports unknown overrides,
 /// expression errors and cycles.
-pub fn resolve(desc: &GraphDesc, set: &ParamSet) -> Result<BTreeMap<String, f64>, Errors> {
+pub(crate) fn resolve(desc: &GraphDesc, set: &ParamSet) -> Result<BTreeMap<String, f64>, Errors> {
     let mut errors = Errors::default();
     for (name, o) in &set.values {
         if !desc.params.contains_key(name) && !o.lenient {
@@ -284,7 +284,7 @@ impl Resolver<'_> {
 }
 
 /// Evaluates an expression over resolved parameters.
-pub fn eval(e: &ExprAt, params: &BTreeMap<String, f64>) -> Result<f64, GraphError> {
+pub(crate) fn eval(e: &ExprAt, params: &BTreeMap<String, f64>) -> Result<f64, GraphError> {
     let ast = Ast::parse(&e.text)
         .map_err(|err| GraphError::at(&e.location_at(err.offset), err.message))?;
     ast.eval(&mut |name, offset| {
