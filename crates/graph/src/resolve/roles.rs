@@ -12,6 +12,7 @@ pub(crate) struct Roles {
 }
 
 impl Roles {
+    /// The import and export lists, each name checked to be declared and listed once.
     pub fn new(
         desc: &GraphDesc,
         declared: &HashMap<String, Location>,
@@ -42,6 +43,7 @@ impl Roles {
         Roles { imports, exports }
     }
 
+    /// The role of resource `name`; an imported history resource is an error at `at`.
     pub fn role(&self, name: &str, history: bool, at: &Location, errors: &mut Errors) -> Role {
         let imported = self.imports.contains(name);
         if imported && history {
