@@ -1,16 +1,16 @@
 //! Reading graph files: parse, include subgraphs, prefix their names, flatten.
 
-use crate::desc::{
-    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, SubgraphDecl,
-    TextureDecl, UseDecl, SCHEMA_VERSION,
-};
 use crate::error::{Errors, GraphError};
-use crate::graph_desc::{
+use crate::flat::{
     At, BufferDef, DispatchDef, ExprAt, GraphDesc, ImportBinding, NameRef, ParamDef, PassDef,
     PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
 };
 use crate::plan::Location;
-use crate::source::{parse_ron, read_source, PathSeg, SourceMap};
+use crate::schema::{
+    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, SubgraphDecl,
+    TextureDecl, UseDecl, SCHEMA_VERSION,
+};
+use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
@@ -19,7 +19,7 @@ const MAX_NESTING: usize = 16;
 
 /// Reads a graph file, includes its subgraphs and flattens everything into one description.
 pub fn load(path: &Path) -> Result<GraphDesc, Errors> {
-    let src = read_source(path)?;
+    let src = read_text(path)?;
     load_str(path, &src)
 }
 
@@ -266,7 +266,7 @@ impl Loader {
         if self.mapped_import(&t.name, Some(format.clone()), s) {
             return;
         }
-        let e = |field: &str, x: &crate::desc::Expr| s.expr(&x.0, &join(path, &[f(field)]));
+        let e = |field: &str, x: &crate::schema::Expr| s.expr(&x.0, &join(path, &[f(field)]));
         self.out.textures.push(TextureDef {
             name: At {
                 value: s.names.full(&t.name),
@@ -338,7 +338,7 @@ impl Loader {
                 format!("subgraph includes itself: {}", chain.join(" -> ")),
             );
         }
-        let src = match read_source(&child_file) {
+        let src = match read_text(&child_file) {
             Ok(src) => src,
             Err(e) => return fail(self, format!("subgraph `{}`: {}", sub.name, e.message)),
         };
@@ -450,7 +450,7 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
         PassKindDecl::Compute { dispatch } => {
             let d = join(&kind_path, &[f("dispatch")]);
             let arg =
-                |i: usize, e: &crate::desc::Expr| s.expr(&e.0, &join(&d, &[PathSeg::Index(i)]));
+                |i: usize, e: &crate::schema::Expr| s.expr(&e.0, &join(&d, &[PathSeg::Index(i)]));
             PassKindDef::Compute(match dispatch {
                 DispatchDecl::Groups(x, y, z) => {
                     DispatchDef::Groups([arg(0, x), arg(1, y), arg(2, z)])
@@ -495,6 +495,7 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
         shader: at_string(&p.shader, &join(path, &[f("shader")]), s),
         entry: at_string(&p.entry, &join(path, &[f("entry")]), s),
         vertex_entry: at_string(&p.vertex_entry, &join(path, &[f("vertex_entry")]), s),
+        stage: at_string(&p.stage, &join(path, &[f("stage")]), s),
         uses,
         enabled_if: p
             .enabled_if
@@ -520,7 +521,7 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
 }
 
 fn rect(r: &RectDecl, path: &[PathSeg], s: &Scope) -> RectDef {
-    let field = |name: &'static str, e: &crate::desc::Expr| s.expr(&e.0, &join(path, &[f(name)]));
+    let field = |name: &'static str, e: &crate::schema::Expr| s.expr(&e.0, &join(path, &[f(name)]));
     RectDef {
         xywh: [
             field("x", &r.x),

@@ -1,8 +1,8 @@
 //! The flattened graph: every subgraph included, every name resolved to its full name, every
 //! item carrying the file, line and column it was written at. Input of [`crate::compile`].
 
-use crate::desc::{ColorLoad, DepthLoad, DepthWrite, Dimension};
 use crate::plan::Location;
+use crate::schema::{ColorLoad, DepthLoad, DepthWrite, Dimension};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -217,6 +217,8 @@ pub struct PassDef {
     pub viewport: Option<RectDef>,
     /// Pipeline-overridable constants: name (where written) and value.
     pub constants: Vec<(At<String>, ExprAt)>,
+    /// Stage name for per-stage timing.
+    pub stage: Option<At<String>>,
 }
 
 /// A subgraph import fed by a parent resource; the formats must agree.
