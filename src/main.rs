@@ -1,5 +1,6 @@
 //! The `epigraph` command line: one subcommand per file under `src/cli/`.
 
+mod bundle;
 mod cli;
 
 use clap::{Parser, Subcommand};
@@ -44,6 +45,8 @@ struct RenderCommand {
 }
 
 fn main() -> ExitCode {
+    // Shipped graphs and shaders answer for relative paths that are not on disk.
+    epigraph_source::set_bundle(bundle::BUNDLE);
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Plan(args)) => cli::plan::run(&args),

@@ -19,6 +19,7 @@ pub fn text(bytes: &[u8]) -> String {
 }
 
 /// A fresh directory under the target dir for one test's files.
+#[allow(dead_code)] // not every test binary writes files
 pub fn scratch(test: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
     let _ = std::fs::remove_dir_all(&dir);

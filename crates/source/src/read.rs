@@ -35,6 +35,15 @@ pub fn read_text(path: &Path) -> Result<String, Error> {
     read_text_from(path, BUNDLE.get().copied().unwrap_or_default())
 }
 
+/// Whether [`read_text`] finds a file at `path`: a regular file on disk, or a bundled one
+/// where nothing is on disk.
+pub fn file_exists(path: &Path) -> bool {
+    match std::fs::metadata(path) {
+        Ok(meta) => meta.is_file(),
+        Err(_) => bundled(BUNDLE.get().copied().unwrap_or_default(), path).is_some(),
+    }
+}
+
 fn read_text_from(path: &Path, bundle: &[(&str, &'static str)]) -> Result<String, Error> {
     match std::fs::metadata(path) {
         Ok(meta) => read_regular(path, &meta),
@@ -197,5 +206,11 @@ mod tests {
         assert!(!set_bundle(SHIPPED), "the first bundle stays");
         let text = read_text(Path::new("epigraph-source-test/only-bundled.ron"));
         assert_eq!(text.expect("bundled"), "()");
+        assert!(file_exists(Path::new(
+            "epigraph-source-test/only-bundled.ron"
+        )));
+        assert!(file_exists(Path::new("Cargo.toml")), "on disk");
+        assert!(!file_exists(Path::new("src")), "a directory is no file");
+        assert!(!file_exists(Path::new("epigraph-source-test/absent.ron")));
     }
 }

@@ -87,9 +87,10 @@ fn paste(
     seen.insert(file.to_owned());
     out.files.push(file.to_owned());
     let full = root.join(file);
-    let text = std::fs::read_to_string(&full).map_err(|source| ShaderError::Io {
+    // Through the bounded reader, which also serves shaders bundled into a binary.
+    let text = epigraph_source::read_text(&full).map_err(|e| ShaderError::Io {
         path: full.clone(),
-        source,
+        source: std::io::Error::other(e.message),
     })?;
     for (index, line) in text.lines().enumerate() {
         let src_line = index as u32 + 1;
@@ -103,7 +104,7 @@ fn paste(
             Directive::Include(target) => {
                 let target = PathBuf::from(target);
                 if !seen.contains(&target) {
-                    if !root.join(&target).is_file() {
+                    if !epigraph_source::file_exists(&root.join(&target)) {
                         return Err(ShaderError::at(
                             file,
                             src_line,

@@ -1,0 +1,84 @@
+//! The binary carries its graphs, scenes, profiles and shaders: a copy of it, run in an empty
+//! directory outside the repository, renders the default scene, and the image is the one the
+//! checkout's files give.
+
+mod cli_support;
+
+use cli_support::{epigraph, text};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A fresh empty directory outside the repository.
+fn empty_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("epigraph-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("temporary directory");
+    dir
+}
+
+fn png_pixels(path: &Path) -> (u32, u32, Vec<u8>) {
+    let image = image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8();
+    (image.width(), image.height(), image.into_raw())
+}
+
+#[test]
+fn an_installed_copy_renders_the_default_scene_from_an_empty_directory() {
+    let home = empty_dir("install");
+    let installed = home.join("bin/epigraph");
+    std::fs::create_dir_all(installed.parent().expect("bin")).expect("bin dir");
+    std::fs::copy(env!("CARGO_BIN_EXE_epigraph"), &installed).expect("copy the binary");
+    let work = home.join("work");
+    std::fs::create_dir_all(&work).expect("work dir");
+
+    let args = ["render", "--size", "32x18", "--profile", "lavapipe"];
+    let out = Command::new(&installed)
+        .args(args)
+        .current_dir(&work)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let anywhere = work.join("out/render.png");
+    assert!(anywhere.is_file(), "no {}", anywhere.display());
+
+    // The same render from the checkout, whose files are read from disk.
+    let here = home.join("checkout.png");
+    let here_arg = here.to_str().expect("UTF-8 path");
+    let out = epigraph(&[&args[..], &["--out", here_arg]].concat());
+    assert!(out.status.success(), "{}", text(&out.stderr));
+
+    let (w, h, embedded) = png_pixels(&anywhere);
+    assert_eq!((w, h), (32, 18));
+    let (_, _, on_disk) = png_pixels(&here);
+    assert_eq!(embedded, on_disk, "the embedded files render another image");
+    assert!(embedded.chunks(4).any(|p| p[0] > 16), "the render is black");
+    let _ = std::fs::remove_dir_all(&home);
+}
+
+#[test]
+fn a_file_named_on_the_command_line_is_read_from_the_current_directory() {
+    let work = empty_dir("relative");
+    let installed = work.join("epigraph");
+    std::fs::copy(env!("CARGO_BIN_EXE_epigraph"), &installed).expect("copy the binary");
+    // A shipped name that is not in this directory: the embedded copy would answer, so a
+    // broken local file of that name must be the one read.
+    std::fs::create_dir_all(work.join("graphs/scenes")).expect("scene dir");
+    std::fs::write(
+        work.join("graphs/scenes/spot_colonnade.ron"),
+        "(camera: oops)",
+    )
+    .expect("scene");
+    let out = Command::new(&installed)
+        .args(["render", "--size", "32x18", "--profile", "lavapipe"])
+        .current_dir(&work)
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.starts_with("graphs/scenes/spot_colonnade.ron:1:"),
+        "{stderr}"
+    );
+    let _ = std::fs::remove_dir_all(&work);
+}
