@@ -84,7 +84,7 @@ pub fn measure(
     run(warmup).map_err(|e| e.to_string())?;
     let stats = run(frames.max(1)).map_err(|e| e.to_string())?;
     let passes = pass_medians(&stats);
-    let stages = stage_times(&passes);
+    let stages = stage_times(&passes, |name| stage_of(driver.plan(), name));
     Ok(Measured {
         screen: driver.screen(),
         frame_ms: frame_median_ms(&stats),
@@ -108,18 +108,17 @@ fn scatter_ms(stages: &[StageTime], clock: Clock) -> Option<f64> {
         .sum()
 }
 
-/// Median GPU and wall ms per stage, in [`STAGES`] order, stages without passes left out.
-fn stage_times(passes: &[PassMedian]) -> Vec<StageTime> {
+/// Median GPU and wall ms per stage, in [`STAGES`] order, stages without passes left out;
+/// `stage` names the stage of a pass.
+fn stage_times<'a>(passes: &[PassMedian], stage: impl Fn(&str) -> &'a str) -> Vec<StageTime> {
     STAGES
         .iter()
         .chain(std::iter::once(&"other"))
-        .filter_map(|&stage| {
-            let in_stage: Vec<&PassMedian> = passes
-                .iter()
-                .filter(|p| stage_of(&p.name) == stage)
-                .collect();
+        .filter_map(|&name| {
+            let in_stage: Vec<&PassMedian> =
+                passes.iter().filter(|p| stage(&p.name) == name).collect();
             (!in_stage.is_empty()).then(|| StageTime {
-                stage: stage.to_owned(),
+                stage: name.to_owned(),
                 gpu_ms: in_stage.iter().map(|p| p.gpu_ms).sum(),
                 wall_ms: in_stage.iter().map(|p| p.wall_ms).sum(),
             })
@@ -140,6 +139,17 @@ mod tests {
         }
     }
 
+    /// The stage tags the shipped graphs give these passes.
+    fn tag(pass: &str) -> &'static str {
+        match pass {
+            "camera" => "scene",
+            "scatter/ray_march_spot" => "ray march",
+            "scatter/interpolate" => "interpolation",
+            "tonemap" => "tonemap",
+            _ => "other",
+        }
+    }
+
     #[test]
     fn scattering_time_leaves_the_shared_stages_out_under_either_clock() {
         let passes = [
@@ -148,13 +158,13 @@ mod tests {
             pass("scatter/interpolate", Some(3.0), Some(30.0)),
             pass("tonemap", Some(4.0), Some(40.0)),
         ];
-        let stages = stage_times(&passes);
+        let stages = stage_times(&passes, tag);
         let names: Vec<&str> = stages.iter().map(|s| s.stage.as_str()).collect();
         assert_eq!(names, ["scene", "ray march", "interpolation", "tonemap"]);
         assert_eq!(scatter_ms(&stages, Clock::Timestamps), Some(5.0));
         assert_eq!(scatter_ms(&stages, Clock::Isolated), Some(50.0));
         // A pass without a figure leaves its stage without one.
-        let stages = stage_times(&[pass("scatter/interpolate", None, Some(1.0))]);
+        let stages = stage_times(&[pass("scatter/interpolate", None, Some(1.0))], tag);
         assert_eq!(scatter_ms(&stages, Clock::Timestamps), None);
     }
 }
