@@ -15,7 +15,8 @@ pub struct Camera {
     pub fov_y: f64,
     /// Near plane distance.
     pub near: f64,
-    /// Far plane distance; also the maximum tracing distance.
+    /// Far plane distance, also the maximum tracing distance: the file's far plane, clamped to
+    /// the medium's reach ([`crate::ranges::tracing_distance`]).
     pub far: f64,
 }
 

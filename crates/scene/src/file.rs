@@ -1,6 +1,10 @@
 //! The scene file as written (`graphs/scenes/*.ron`): a serde mirror, checked by `validate`.
 //!
-//! Vectors are RON tuples `(x, y, z)`; angles are in degrees; lengths in metres.
+//! Vectors are RON tuples `(x, y, z)`; angles are in degrees; lengths in metres. Every number
+//! keeps to a range the GPU holds ([`crate::limits`]): coordinates and lengths within 1e15 m
+//! (positive lengths from 1e-15 m), angles from 0.001 degrees, coefficients up to 1e7 per m;
+//! directions may have any non-zero finite length. A whole scene must also keep its brightest
+//! radiance within 16-bit floats and its depth ranges within f32 (`validate`).
 
 use serde::Deserialize;
 
@@ -16,7 +20,8 @@ pub struct SceneFile {
     pub medium: MediumDesc,
     /// The light's shadow map.
     pub shadow: ShadowDesc,
-    /// Radiance added to every lit or unlit surface (albedo x ambient), so shadows are not black.
+    /// Radiance added to every lit or unlit surface (albedo x ambient), so shadows are not black;
+    /// albedo x ambient at most 65504.
     #[serde(default)]
     pub ambient: f64,
     /// Ray-cast analytic primitives.
@@ -35,14 +40,16 @@ pub struct CameraDesc {
     pub position: [f64; 3],
     /// The point the camera looks at.
     pub target: [f64; 3],
-    /// World up hint; must not be parallel to the view direction.
+    /// World up hint, any non-zero length; must not be parallel to the view direction.
     #[serde(default = "up_y")]
     pub up: [f64; 3],
-    /// Vertical field of view in degrees, in (0, 180).
+    /// Vertical field of view in degrees, in [0.001, 180).
     pub fov_y_degrees: f64,
-    /// Near plane distance, > 0.
+    /// Near plane distance, > 0; the traced distance is at most 65536 times it (f32 depth).
     pub near: f64,
-    /// Far plane distance, > near; also the maximum tracing distance.
+    /// Far plane distance, > near; also the maximum tracing distance, which stops where the
+    /// medium's clearest channel passes 2^-12 of the light (ln 4096 / extinction), though never
+    /// nearer than the light.
     pub far: f64,
 }
 
@@ -50,7 +57,10 @@ fn up_y() -> [f64; 3] {
     [0.0, 1.0, 0.0]
 }
 
-/// The light source.
+/// The light source. Its intensity or irradiance times colour must keep the brightest
+/// radiance it forms (on the surface nearest it, and along rays passing it) within 65504, the
+/// largest 16-bit float; a point or spot light must be far enough from every surface for its
+/// shadow map to start in front of them (the errors give both figures).
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub enum LightDesc {
     /// Omnidirectional point light; its shadow frustum looks at `target`, outside it counts as lit.
@@ -59,7 +69,7 @@ pub enum LightDesc {
         position: [f64; 3],
         /// Where the shadow frustum looks.
         target: [f64; 3],
-        /// Full vertical and horizontal angle of the square shadow frustum, in (0, 180).
+        /// Full vertical and horizontal angle of the square shadow frustum, in [0.001, 180).
         #[serde(default = "default_point_fov")]
         shadow_fov_degrees: f64,
         /// Radiant intensity (W/sr), scaled per channel by `color`.
@@ -74,7 +84,7 @@ pub enum LightDesc {
         position: [f64; 3],
         /// The cone's axis points at this.
         target: [f64; 3],
-        /// Cone half-angle in degrees, in (0, 90); the shadow frustum's half-angle equals it.
+        /// Cone half-angle in degrees, in [0.001, 90); the shadow frustum's half-angle equals it.
         cone_half_angle_degrees: f64,
         /// Radiant intensity (W/sr), scaled per channel by `color`.
         intensity: f64,
@@ -84,7 +94,7 @@ pub enum LightDesc {
     },
     /// Directional light (sun) with an orthographic shadow box.
     Directional {
-        /// Direction the light travels (from the sun towards the scene).
+        /// Direction the light travels (from the sun towards the scene), any non-zero length.
         direction: [f64; 3],
         /// Irradiance (W/m^2) on a plane facing the light, scaled per channel by `color`.
         irradiance: f64,
@@ -130,12 +140,12 @@ pub enum PhaseDesc {
     /// 1 / (4 pi).
     #[default]
     Isotropic,
-    /// Henyey-Greenstein with asymmetry `g` in (-1, 1).
+    /// Henyey-Greenstein with asymmetry `g` in [-0.99, 0.99].
     HenyeyGreenstein {
         /// Asymmetry parameter.
         g: f64,
     },
-    /// Cornette-Shanks with asymmetry `g` in (-1, 1).
+    /// Cornette-Shanks with asymmetry `g` in [-0.99, 0.99].
     CornetteShanks {
         /// Asymmetry parameter.
         g: f64,
@@ -153,7 +163,7 @@ pub struct ShadowDesc {
 /// An analytic primitive.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 pub enum PrimitiveDesc {
-    /// Infinite plane `dot(normal, p) = offset` (normal is normalised on load).
+    /// Infinite plane `dot(normal, p) = offset` (normal, any non-zero length, is normalised on load).
     Plane {
         /// Plane normal; the front side faces it.
         normal: [f64; 3],
@@ -203,7 +213,7 @@ pub struct GlassDesc {
     pub normal: [f64; 3],
     /// Half width and half height of the pane.
     pub half_size: [f64; 2],
-    /// Tile counts across and down.
+    /// Tile counts across and down, each in [1, 65536].
     pub tiles: [u32; 2],
     /// Transmittance colours in [0, 1], assigned to tiles in turn.
     pub colors: Vec<[f64; 3]>,

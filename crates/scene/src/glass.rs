@@ -48,6 +48,20 @@ impl Glass {
         }
     }
 
+    /// Distance from `p` to the pane.
+    pub fn distance(&self, p: DVec3) -> f64 {
+        let local = p - self.center;
+        let u = self
+            .tangent
+            .dot(local)
+            .clamp(-self.half_size[0], self.half_size[0]);
+        let v = self
+            .bitangent
+            .dot(local)
+            .clamp(-self.half_size[1], self.half_size[1]);
+        (local - self.tangent * u - self.bitangent * v).length()
+    }
+
     /// Transmittance of the segment from `from` to `to`: the tile colour where it crosses the
     /// pane, white where it does not.
     pub fn transmittance(&self, from: DVec3, to: DVec3) -> DVec3 {

@@ -7,13 +7,17 @@
 //! shadow-map UV has its origin at the top left.
 
 pub mod camera;
+mod checker;
 pub mod file;
 pub mod glass;
 pub mod light;
+pub mod limits;
 pub mod load;
 pub mod medium;
 pub mod params;
+mod peak;
 pub mod primitive;
+pub mod ranges;
 pub mod scene;
 pub mod uniforms;
 pub mod validate;

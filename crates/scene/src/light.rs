@@ -44,9 +44,10 @@ pub struct Light {
     pub kind: LightKind,
     /// Intensity (point, spot) or irradiance (directional) times colour, per channel.
     pub radiance: DVec3,
-    /// Near plane of the shadow projection (perspective lights).
+    /// Near plane of the shadow projection (perspective lights): in front of every surface
+    /// ([`crate::ranges::shadow_planes`]).
     pub near: f64,
-    /// Far plane of the shadow projection (perspective lights).
+    /// Far plane of the shadow projection (perspective lights): the farthest traced point.
     pub far: f64,
 }
 

@@ -66,6 +66,27 @@ impl Shape {
         }
     }
 
+    /// Distance from `p` to the surface (inside or out).
+    pub fn distance(&self, p: DVec3) -> f64 {
+        match *self {
+            Shape::Plane { normal, offset } => (normal.dot(p) - offset).abs(),
+            Shape::Sphere { center, radius } => ((p - center).length() - radius).abs(),
+            Shape::Box { center, half_size } => {
+                let q = (p - center).abs() - half_size;
+                (q.max(DVec3::ZERO).length() + q.max_element().min(0.0)).abs()
+            }
+            Shape::Cylinder {
+                center,
+                radius,
+                half_height,
+            } => {
+                let o = p - center;
+                let q = glam::DVec2::new(o.x.hypot(o.z) - radius, o.y.abs() - half_height);
+                (q.max(glam::DVec2::ZERO).length() + q.max_element().min(0.0)).abs()
+            }
+        }
+    }
+
     /// Nearest hit with t > `t_min` of the ray `origin + t * dir` (dir unit).
     pub fn intersect(&self, origin: DVec3, dir: DVec3, t_min: f64) -> Option<Hit> {
         match *self {
@@ -211,6 +232,33 @@ mod tests {
         assert!(c
             .intersect(DVec3::new(-3.0, 2.5, 0.0), DVec3::X, 0.0)
             .is_none());
+    }
+
+    #[test]
+    fn distances_to_each_surface_from_inside_and_out() {
+        let b = Shape::Box {
+            center: DVec3::new(1.0, 0.0, 0.0),
+            half_size: DVec3::new(1.0, 2.0, 3.0),
+        };
+        assert_eq!(b.distance(DVec3::new(1.5, 0.5, 0.0)), 0.5);
+        assert_eq!(b.distance(DVec3::new(5.0, 6.0, 0.0)), 5.0);
+        let c = Shape::Cylinder {
+            center: DVec3::ZERO,
+            radius: 1.0,
+            half_height: 2.0,
+        };
+        assert_eq!(c.distance(DVec3::new(0.0, 1.75, 0.0)), 0.25);
+        assert_eq!(c.distance(DVec3::new(4.0, 6.0, 0.0)), 5.0);
+        let s = Shape::Sphere {
+            center: DVec3::ZERO,
+            radius: 2.0,
+        };
+        assert_eq!(s.distance(DVec3::new(0.0, 0.5, 0.0)), 1.5);
+        let p = Shape::Plane {
+            normal: DVec3::Y,
+            offset: 1.0,
+        };
+        assert_eq!(p.distance(DVec3::new(7.0, -2.0, 3.0)), 3.0);
     }
 
     #[test]

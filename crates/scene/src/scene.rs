@@ -26,7 +26,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// Maximum tracing distance D: the camera's far plane (also the point-light table's range).
+    /// Maximum tracing distance D: the camera's far plane, clamped to the medium's reach.
     pub fn max_distance(&self) -> f64 {
         self.camera.far
     }

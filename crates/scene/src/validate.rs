@@ -1,17 +1,22 @@
 //! Checks a parsed [`SceneFile`] and builds the [`Scene`], reporting every problem with the
-//! file, line and column of the offending value.
+//! file, line and column of the offending value. Values are checked one by one first (ranges
+//! in [`crate::limits`]); a scene whose values all pass then has its derived ranges checked:
+//! depth resolution of the camera and the shadow map, and the brightest radiance it forms.
 
 use crate::camera::Camera;
+use crate::checker::{num, Checker};
 use crate::file::{
     CameraDesc, GlassDesc, LightDesc, MediumDesc, PhaseDesc, PrimitiveDesc, SceneFile,
 };
 use crate::glass::{Glass, MAX_GLASS_COLORS};
 use crate::light::{Light, LightKind};
 use crate::medium::{Medium, Phase};
+use crate::peak::{check_peak, PeakInputs};
 use crate::primitive::{Primitive, Shape};
+use crate::ranges::{check_camera_depth, nearest_surface, shadow_depth_range, tracing_distance};
 use crate::scene::Scene;
-use epigraph_graph::error::{Errors, GraphError};
-use epigraph_graph::source::{PathDisplay, PathSeg, SourceMap};
+use epigraph_graph::error::Errors;
+use epigraph_graph::source::SourceMap;
 use glam::DVec3;
 use std::path::Path;
 
@@ -51,116 +56,75 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         .glass
         .as_ref()
         .map(|g| c.field("glass", |c| c.glass(g)));
-    if !c.errors.is_empty() {
-        return Err(Errors(c.errors));
+    if c.errors.is_empty() {
+        let scene = Scene {
+            camera,
+            light: Light {
+                kind: light.kind,
+                radiance: light.color * light.power,
+                near: 0.0,
+                far: 0.0,
+            },
+            medium,
+            shadow_size,
+            ambient,
+            primitives,
+            glass,
+        };
+        if let Some(scene) = derive(&mut c, scene, &light) {
+            return Ok(scene);
+        }
     }
-    Ok(Scene {
-        camera,
-        light,
-        medium,
-        shadow_size,
-        ambient,
-        primitives,
-        glass,
-    })
+    Err(Errors(c.errors))
 }
 
-struct Checker<'a> {
-    file: &'a Path,
-    map: &'a SourceMap,
-    errors: Vec<GraphError>,
-    at: Vec<PathSeg>,
+/// A light as checked field by field, before its shadow range is derived.
+struct LightFields {
+    kind: LightKind,
+    power: f64,
+    color: DVec3,
+    /// Field of the power: `intensity` or `irradiance`.
+    power_field: &'static str,
+}
+
+/// Sets the tracing distance and the light's shadow range, and checks what the whole scene
+/// implies; `None` when that fails.
+fn derive(c: &mut Checker, mut scene: Scene, light: &LightFields) -> Option<Scene> {
+    let file_far = scene.camera.far;
+    scene.camera.far = tracing_distance(&scene.camera, &scene.medium, &light.kind);
+    check_camera_depth(c, &scene.camera, file_far);
+    let at_light = light.kind.position();
+    let occluder =
+        at_light.and_then(|p| nearest_surface(&scene.primitives, scene.glass.as_ref(), p));
+    let (near, far) = shadow_depth_range(c, &light.kind, &scene.camera, occluder)?;
+    scene.light.near = near;
+    scene.light.far = far;
+    let reflector = at_light.and_then(|p| nearest_surface(&scene.primitives, None, p));
+    let albedo = scene
+        .primitives
+        .iter()
+        .fold(DVec3::ZERO, |a, p| a.max(p.albedo));
+    let peak = PeakInputs {
+        kind: &light.kind,
+        color: light.color,
+        medium: &scene.medium,
+        far: scene.camera.far,
+        albedo,
+        nearest: reflector.map_or(f64::INFINITY, |n| n.0),
+        ambient: scene.ambient,
+    };
+    check_peak(c, &peak, light.power, &["light", light.power_field]);
+    c.errors.is_empty().then_some(scene)
 }
 
 impl Checker<'_> {
-    fn field<T>(&mut self, name: &str, f: impl FnOnce(&mut Self) -> T) -> T {
-        self.at.push(PathSeg::field(name));
-        let v = f(self);
-        self.at.pop();
-        v
-    }
-
-    fn index<T>(&mut self, i: usize, f: impl FnOnce(&mut Self) -> T) -> T {
-        self.at.push(PathSeg::Index(i));
-        let v = f(self);
-        self.at.pop();
-        v
-    }
-
-    /// Records an error at the current path (or its nearest written ancestor).
-    fn fail(&mut self, message: impl std::fmt::Display) {
-        let at = self.map.locate_nearest(&self.at);
-        let text = format!("{}: {message}", PathDisplay(&self.at));
-        self.errors.push(GraphError::new(self.file, at, text));
-    }
-
-    fn finite(&mut self, v: f64) -> f64 {
-        if !v.is_finite() {
-            self.fail(format!("{v} is not a finite number"));
-        }
-        v
-    }
-
-    fn positive(&mut self, v: f64) -> f64 {
-        if !(v > 0.0 && v.is_finite()) {
-            self.fail(format!("expected a finite number > 0, found {v}"));
-        }
-        v
-    }
-
-    fn non_negative(&mut self, v: f64) -> f64 {
-        if !(v >= 0.0 && v.is_finite()) {
-            self.fail(format!("expected a finite number >= 0, found {v}"));
-        }
-        v
-    }
-
-    fn point(&mut self, v: [f64; 3]) -> DVec3 {
-        if v.iter().any(|x| !x.is_finite()) {
-            self.fail(format!("{v:?} has a non-finite component"));
-        }
-        DVec3::from_array(v)
-    }
-
-    fn direction(&mut self, v: [f64; 3]) -> DVec3 {
-        let d = self.point(v);
-        if d.length() < 1e-12 || !d.is_finite() {
-            self.fail(format!("{v:?} is not a direction (zero length)"));
-            return DVec3::Y;
-        }
-        d.normalize()
-    }
-
-    fn non_negative_rgb(&mut self, v: [f64; 3]) -> DVec3 {
-        if v.iter().any(|x| !(*x >= 0.0 && x.is_finite())) {
-            self.fail(format!(
-                "{v:?}: every component must be a finite number >= 0"
-            ));
-        }
-        DVec3::from_array(v)
-    }
-
-    fn albedo(&mut self, v: [f64; 3]) -> DVec3 {
-        if v.iter().any(|x| !(0.0..=1.0).contains(x)) {
-            self.fail(format!("{v:?}: every component must be in [0, 1]"));
-        }
-        DVec3::from_array(v)
-    }
-
-    fn angle(&mut self, degrees: f64, max: f64) -> f64 {
-        if !(degrees > 0.0 && degrees < max) {
-            self.fail(format!("angle {degrees} degrees must be in (0, {max})"));
-        }
-        degrees.to_radians()
-    }
-
     fn camera(&mut self, d: &CameraDesc) -> Camera {
         let position = self.field("position", |c| c.point(d.position));
         let target = self.field("target", |c| c.point(d.target));
         let up = self.field("up", |c| c.direction(d.up));
         let fov_y = self.field("fov_y_degrees", |c| c.angle(d.fov_y_degrees, 180.0));
-        let near = self.field("near", |c| c.positive(d.near));
-        let far = self.field("far", |c| c.finite(d.far));
+        let near = self.field("near", |c| c.length(d.near));
+        let far = self.field("far", |c| c.length(d.far));
         if far.partial_cmp(&near) != Some(std::cmp::Ordering::Greater) {
             self.field("far", |c| {
                 c.fail(format!("far {far} must be greater than near {near}"))
@@ -198,8 +162,9 @@ impl Checker<'_> {
         (p, t)
     }
 
-    fn light(&mut self, d: &LightDesc, camera: &Camera) -> Light {
-        let (kind, power, color) = match *d {
+    fn light(&mut self, d: &LightDesc, camera: &Camera) -> LightFields {
+        let errors = self.errors.len();
+        let (kind, power, power_field, color) = match *d {
             LightDesc::Point {
                 position,
                 target,
@@ -215,11 +180,7 @@ impl Checker<'_> {
                     target,
                     shadow_fov,
                 };
-                (
-                    kind,
-                    self.field("intensity", |c| c.non_negative(intensity)),
-                    color,
-                )
+                (kind, intensity, "intensity", color)
             }
             LightDesc::Spot {
                 position,
@@ -237,11 +198,7 @@ impl Checker<'_> {
                     target,
                     cone_half_angle,
                 };
-                (
-                    kind,
-                    self.field("intensity", |c| c.non_negative(intensity)),
-                    color,
-                )
+                (kind, intensity, "intensity", color)
             }
             LightDesc::Directional {
                 direction,
@@ -253,40 +210,38 @@ impl Checker<'_> {
                 let kind = LightKind::Directional {
                     direction: self.field("direction", |c| c.direction(direction)),
                     shadow_center: self.field("shadow_center", |c| c.point(shadow_center)),
-                    shadow_extent: self.field("shadow_extent", |c| c.positive(shadow_extent)),
+                    shadow_extent: self.field("shadow_extent", |c| c.length(shadow_extent)),
                 };
-                (
-                    kind,
-                    self.field("irradiance", |c| c.non_negative(irradiance)),
-                    color,
-                )
+                (kind, irradiance, "irradiance", color)
             }
         };
+        let power = self.field(power_field, |c| c.non_negative(power));
         let color = self.field("color", |c| c.non_negative_rgb(color));
-        if let Some(p) = kind.position() {
+        // Distances from values already reported would only repeat those errors.
+        if let (Some(p), true) = (kind.position(), self.errors.len() == errors) {
             let d = (p - camera.position).length();
             if d > camera.far {
                 self.field("position", |c| {
                     c.fail(format!(
-                        "the light is {d} m from the camera, beyond its far plane ({} m); the point-light table covers only distances up to twice the far plane",
-                        camera.far
+                        "the light is {} m from the camera, beyond its far plane ({} m); the point-light table covers only distances up to twice the far plane",
+                        num(d),
+                        num(camera.far)
                     ))
                 });
             }
         }
-        let (near, far) = shadow_depth_range(&kind, camera);
-        Light {
+        LightFields {
             kind,
-            radiance: color * power,
-            near,
-            far,
+            power,
+            color,
+            power_field,
         }
     }
 
     fn medium(&mut self, d: &MediumDesc) -> Medium {
-        let rayleigh = self.field("rayleigh", |c| c.non_negative_rgb(d.rayleigh));
-        let mie = self.field("mie", |c| c.non_negative(d.mie));
-        let mie_absorption = self.field("mie_absorption", |c| c.non_negative(d.mie_absorption));
+        let rayleigh = self.field("rayleigh", |c| c.coefficient_rgb(d.rayleigh));
+        let mie = self.field("mie", |c| c.coefficient(d.mie));
+        let mie_absorption = self.field("mie_absorption", |c| c.coefficient(d.mie_absorption));
         let mie_phase = self.field("mie_phase", |c| match d.mie_phase {
             PhaseDesc::Isotropic => Phase::Isotropic,
             PhaseDesc::HenyeyGreenstein { g } => {
@@ -304,13 +259,6 @@ impl Checker<'_> {
         }
     }
 
-    fn asymmetry(&mut self, g: f64) -> f64 {
-        if !(g > -1.0 && g < 1.0) {
-            self.fail(format!("asymmetry g = {g} must be in (-1, 1)"));
-        }
-        g
-    }
-
     fn primitive(&mut self, d: &PrimitiveDesc) -> Primitive {
         let (shape, albedo) = match *d {
             PrimitiveDesc::Plane {
@@ -320,7 +268,7 @@ impl Checker<'_> {
             } => {
                 let shape = Shape::Plane {
                     normal: self.field("normal", |c| c.direction(normal)),
-                    offset: self.field("offset", |c| c.finite(offset)),
+                    offset: self.field("offset", |c| c.coordinate(offset)),
                 };
                 (shape, albedo)
             }
@@ -330,12 +278,8 @@ impl Checker<'_> {
                 albedo,
             } => {
                 let center = self.field("center", |c| c.point(center));
-                let half_size = self.field("half_size", |c| {
-                    if half_size.iter().any(|h| !(*h > 0.0 && h.is_finite())) {
-                        c.fail(format!("{half_size:?}: every half extent must be > 0"));
-                    }
-                    DVec3::from_array(half_size)
-                });
+                self.field("half_size", |c| c.lengths(&half_size));
+                let half_size = DVec3::from_array(half_size);
                 (Shape::Box { center, half_size }, albedo)
             }
             PrimitiveDesc::Sphere {
@@ -345,7 +289,7 @@ impl Checker<'_> {
             } => {
                 let shape = Shape::Sphere {
                     center: self.field("center", |c| c.point(center)),
-                    radius: self.field("radius", |c| c.positive(radius)),
+                    radius: self.field("radius", |c| c.length(radius)),
                 };
                 (shape, albedo)
             }
@@ -357,8 +301,8 @@ impl Checker<'_> {
             } => {
                 let shape = Shape::Cylinder {
                     center: self.field("center", |c| c.point(center)),
-                    radius: self.field("radius", |c| c.positive(radius)),
-                    half_height: self.field("half_height", |c| c.positive(half_height)),
+                    radius: self.field("radius", |c| c.length(radius)),
+                    half_height: self.field("half_height", |c| c.length(half_height)),
                 };
                 (shape, albedo)
             }
@@ -370,16 +314,8 @@ impl Checker<'_> {
     fn glass(&mut self, d: &GlassDesc) -> Glass {
         let center = self.field("center", |c| c.point(d.center));
         let normal = self.field("normal", |c| c.direction(d.normal));
-        self.field("half_size", |c| {
-            if d.half_size.iter().any(|h| !(*h > 0.0 && h.is_finite())) {
-                c.fail(format!("{:?}: both half sizes must be > 0", d.half_size));
-            }
-        });
-        self.field("tiles", |c| {
-            if d.tiles.contains(&0) {
-                c.fail(format!("{:?}: tile counts must be >= 1", d.tiles));
-            }
-        });
+        self.field("half_size", |c| c.lengths(&d.half_size));
+        self.field("tiles", |c| c.tiles(d.tiles));
         let colors = self.field("colors", |c| {
             if d.colors.is_empty() || d.colors.len() > MAX_GLASS_COLORS {
                 c.fail(format!(
@@ -394,17 +330,5 @@ impl Checker<'_> {
                 .collect()
         });
         Glass::new(center, normal, d.half_size, d.tiles, colors)
-    }
-}
-
-/// Near and far planes of a perspective light's shadow projection: far reaches the farthest
-/// point the camera can see; near keeps depth32float precision (far / near = 4096).
-fn shadow_depth_range(kind: &LightKind, camera: &Camera) -> (f64, f64) {
-    match *kind {
-        LightKind::Directional { shadow_extent, .. } => (0.0, 2.0 * shadow_extent),
-        LightKind::Point { position, .. } | LightKind::Spot { position, .. } => {
-            let far = (position - camera.position).length() + camera.far;
-            (far / 4096.0, far)
-        }
     }
 }

@@ -1,45 +1,10 @@
 //! Bad scene files are error values with file:line:column, never panics.
 
+mod support;
+
 use epigraph_scene::parse;
 use std::path::Path;
-
-const GOOD: &str = r#"(
-    camera: (
-        position: (0.0, 1.0, 8.0),
-        target: (0.0, 2.0, 0.0),
-        fov_y_degrees: 60.0,
-        near: 0.1,
-        far: 30.0,
-    ),
-    light: Spot(
-        position: (0.0, 5.0, 0.0),
-        target: (0.0, 0.0, 0.0),
-        cone_half_angle_degrees: 30.0,
-        intensity: 10.0,
-    ),
-    medium: (
-        rayleigh: (0.01, 0.02, 0.04),
-        mie: 0.03,
-        mie_phase: CornetteShanks(g: 0.76),
-    ),
-    shadow: (size: 256),
-    primitives: [
-        Plane(normal: (0.0, 1.0, 0.0), offset: 0.0, albedo: (0.5, 0.5, 0.5)),
-        Sphere(center: (0.0, 1.0, 0.0), radius: 1.0, albedo: (0.5, 0.5, 0.5)),
-    ],
-)
-"#;
-
-/// The one error of `src` as `(line, column, message)`.
-fn only_error(src: &str) -> (u32, u32, String) {
-    let errors = parse(Path::new("bad.ron"), src)
-        .expect_err("the scene must be rejected")
-        .0;
-    assert_eq!(errors.len(), 1, "{errors:?}");
-    let e = &errors[0];
-    assert_eq!(e.location.file, Path::new("bad.ron"));
-    (e.location.line, e.location.column, e.to_string())
-}
+use support::{only_error, GOOD};
 
 #[test]
 fn the_reference_text_is_valid() {
