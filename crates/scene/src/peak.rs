@@ -26,7 +26,6 @@ pub(crate) struct PeakInputs<'a> {
 /// Per unit power: (radiance a pixel can reach, irradiance a surface can receive), per channel.
 fn per_unit_power(s: &PeakInputs) -> (DVec3, DVec3) {
     let beta = s.medium.extinction();
-    let scattering = s.medium.max_phase_scattering();
     let (surface, irradiance, inscatter) = match s.kind {
         // (1 - e^(-beta far)) / beta of the light's phase-weighted scattering, no falloff.
         LightKind::Directional { .. } => {
@@ -40,11 +39,13 @@ fn per_unit_power(s: &PeakInputs) -> (DVec3, DVec3) {
             (
                 DVec3::splat(1.0 / PI),
                 DVec3::ONE,
-                scattering * DVec3::from_array(path),
+                s.medium.max_phase_scattering() * DVec3::from_array(path),
             )
         }
-        // Inverse square at the nearest surface; the table's first row h0 bounds the
-        // integral along a ray at h from the light by pi e^(-beta h) / h.
+        // Inverse square at the nearest surface. Along a ray at h from the light, ds / r^2 is
+        // dtheta / h over the scattering angle, so the inscattering is at most e^(-beta h) / h
+        // times the angle integral of the phase-weighted scattering; the table's first row h0
+        // is the smallest h it resolves.
         _ => {
             let d = s.nearest;
             let falloff = if d.is_finite() {
@@ -53,8 +54,9 @@ fn per_unit_power(s: &PeakInputs) -> (DVec3, DVec3) {
                 DVec3::ZERO
             };
             let h0 = s.far / TABLE_ROWS;
-            let table = (-beta * h0).exp() * (PI / h0);
-            (falloff / PI, falloff, scattering * table)
+            let table = (-beta * h0).exp() / h0;
+            let inscatter = s.medium.angle_integral_scattering() * table;
+            (falloff / PI, falloff, inscatter)
         }
     };
     let radiance = s.color * (s.albedo * surface + inscatter);

@@ -53,15 +53,14 @@ fn an_intensity_whose_radiance_overflows_16_bit_floats_names_the_largest() {
         "{text}"
     );
     assert!(text.contains("16-bit float"), "{text}");
-    // Blue, the densest channel, beside the light: the table's first row h0 = 30 / 512 of
-    // pi e^(-beta h0) / h0 times beta_R 3 / (8 pi) + beta_M of the Cornette-Shanks peak, plus
-    // the sphere's top 3 m below: albedo e^(-3 beta) / (pi 9).
-    let g: f64 = 0.76;
-    let peak = 3.0 * (1.0 + g) / (4.0 * PI * (2.0 + g * g) * (1.0 - g).powi(2));
-    let scattering = 0.04 * 3.0 / (8.0 * PI) + 0.03 * peak;
+    // Blue, the densest channel, beside the light: along a ray at h, ds / r^2 is dtheta / h,
+    // so the most is e^(-beta h0) / h0 at the table's first row h0 = 30 / 512, times the
+    // scattering integrated over theta in [0, pi]: 9 / 32 of beta_R and 0.750896 of beta_M
+    // (Cornette-Shanks at g = 0.76, by a two-million-point quadrature). Plus the sphere's top
+    // 3 m below the light: albedo e^(-3 beta) / (pi 9).
+    let scattering = 0.04 * 9.0 / 32.0 + 0.03 * 0.750_896;
     let h0: f64 = 30.0 / 512.0;
-    let per_watt =
-        scattering * PI * (-0.07 * h0).exp() / h0 + 0.5 * (-0.07f64 * 3.0).exp() / (9.0 * PI);
+    let per_watt = scattering * (-0.07 * h0).exp() / h0 + 0.5 * (-0.07f64 * 3.0).exp() / (9.0 * PI);
     let at_most = bound(&text, "at most ");
     assert!(
         at_most <= 65504.0 / per_watt && at_most > 0.99 * 65504.0 / per_watt,
