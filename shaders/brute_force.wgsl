@@ -1,4 +1,4 @@
-// Brute-force reference (TECHNIQUE.md section 2): per pixel, the view ray is clipped to the
+// Brute-force reference (docs/technique.md section 2): per pixel, the view ray is clipped to the
 // light's frustum (and a spot light's cone) and marched one shadow-map texel at a time in light
 // projection space, perspective-correct; each step adds the difference of the "to infinity"
 // integral at its ends times the 2x2 PCF visibility at its middle. Outside the frustum a

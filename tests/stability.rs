@@ -1,4 +1,4 @@
-//! The stability suite at a tiny size on lavapipe: every case of TECHNIQUE.md section 7 over
+//! The stability suite at a tiny size on lavapipe: every case of docs/technique.md section 7 over
 //! three sweep positions, held to the `lavapipe` profile's bounds.
 
 use epigraph_frame::stability::report::{csv, summary};

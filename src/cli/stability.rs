@@ -1,4 +1,4 @@
-//! `epigraph stability`: every failure case of TECHNIQUE.md section 7 swept on the GPU; a CSV
+//! `epigraph stability`: every failure case of docs/technique.md section 7 swept on the GPU; a CSV
 //! row per case and position, the worst frame of each case as PNGs, and a non-zero exit when
 //! any row fails its bound.
 

@@ -26,7 +26,7 @@ fn count(params: &BTreeMap<String, f64>, name: &'static str) -> Result<u32, Plan
     Ok(value as u32)
 }
 
-/// Maximum tracing distance over scene extent (TECHNIQUE.md section 6): 10 for point and
+/// Maximum tracing distance over scene extent (docs/technique.md section 6): 10 for point and
 /// spot lights, 1.5 for a directional light.
 pub fn tracing_distance_over_extent(point_light: bool) -> f64 {
     if point_light {

@@ -250,7 +250,7 @@ fn gdc_profile_reproduces_the_per_sample_figures() {
     let set = ParamSet::profile(&graph("profiles.ron"), "gdc2013_high").expect("profile");
     let plan = load_and_compile(&graph("epipolar.ron"), &set).expect("compiles");
     let (s, n, r) = (1024u64, 1024u64, 4096u64);
-    // Min/max pair at 4 bytes per node: 2 x 4 x R x S = 32 MiB, as in TECHNIQUE.md.
+    // Min/max pair at 4 bytes per node: 2 x 4 x R x S = 32 MiB, as in docs/technique.md.
     assert_eq!(
         bytes_of(&plan, "min_max_tree_a") + bytes_of(&plan, "min_max_tree_b"),
         2 * 4 * r * s

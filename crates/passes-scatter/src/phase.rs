@@ -1,4 +1,4 @@
-//! Phase functions and the medium's P_sigma(cos) (TECHNIQUE.md section 1). Each phase function
+//! Phase functions and the medium's P_sigma(cos) (docs/technique.md section 1). Each phase function
 //! is normalised to 1 over the sphere; `cos` is dot(view direction, direction to the light).
 
 use epigraph_scene::medium::{Medium, Phase};

@@ -1,5 +1,5 @@
 //! Point and spot lights: the single-scattering integral along a view ray, its semi-analytic
-//! form with G(h, a) (TECHNIQUE.md section 1) and the f64 quadrature both are checked against.
+//! form with G(h, a) (docs/technique.md section 1) and the f64 quadrature both are checked against.
 
 use crate::phase::p_sigma;
 use crate::quadrature::{integrate, integrate_pieces};

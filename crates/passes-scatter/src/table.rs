@@ -1,4 +1,4 @@
-//! The point-light table G(h, a) (TECHNIQUE.md section 1) built on the CPU in f64 with exactly
+//! The point-light table G(h, a) (docs/technique.md section 1) built on the CPU in f64 with exactly
 //! the algorithm of `shaders/point_light_table.wgsl`, and sampled like the GPU samples it.
 //!
 //! Layout: `size` x `size` texels; column j holds a_j = -D + (j + 1/2) 2D / size (texture u),

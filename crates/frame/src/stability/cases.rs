@@ -1,4 +1,4 @@
-//! The failure cases of TECHNIQUE.md section 7 as sweeps: a shipped scene and a pure function
+//! The failure cases of docs/technique.md section 7 as sweeps: a shipped scene and a pure function
 //! from a sweep position t in [0, 1] (plus a small motion for the temporal figure) to the
 //! scene moved there.
 
@@ -100,12 +100,12 @@ pub enum Sweep {
     },
 }
 
-/// One failure case: which item of TECHNIQUE.md section 7, from which scene, how it moves.
+/// One failure case: which item of docs/technique.md section 7, from which scene, how it moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Case {
     /// Name in the report.
     pub name: &'static str,
-    /// Item of TECHNIQUE.md section 7 it exercises.
+    /// Item of docs/technique.md section 7 it exercises.
     pub item: u32,
     /// Scene file stem in `graphs/scenes/`.
     pub scene: &'static str,

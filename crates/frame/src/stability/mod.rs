@@ -1,4 +1,4 @@
-//! The stability suite: every failure case of TECHNIQUE.md section 7 swept over a range
+//! The stability suite: every failure case of docs/technique.md section 7 swept over a range
 //! (scene mutations in [`cases`]), each frame checked for NaN/Inf and unfilled pixels, its
 //! error against brute force and its frame-to-frame change against brute force's
 //! ([`figures`]), held to a profile's [`bounds`], reported per position ([`report`]); [`run`]

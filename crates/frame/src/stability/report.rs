@@ -9,7 +9,7 @@ use std::fmt::Write;
 pub struct Row {
     /// Case name.
     pub case: &'static str,
-    /// Item of TECHNIQUE.md section 7.
+    /// Item of docs/technique.md section 7.
     pub item: u32,
     /// Scene file stem.
     pub scene: &'static str,
