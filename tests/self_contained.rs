@@ -9,7 +9,10 @@ const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 fn project_files(dir: &Path, out: &mut Vec<PathBuf>) {
     for entry in std::fs::read_dir(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display())) {
         let path = entry.expect("directory entry").path();
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
         if name.starts_with('.') || name == "target" || name == "out" {
             continue;
         }
@@ -63,7 +66,10 @@ fn every_relative_link_of_the_docs_reaches_a_file() {
             pages.push(path);
         }
     }
-    assert!(pages.len() >= 9, "README and the eight docs pages: {pages:?}");
+    assert!(
+        pages.len() >= 9,
+        "README and the eight docs pages: {pages:?}"
+    );
     let mut broken = Vec::new();
     let mut links = 0;
     for page in &pages {
