@@ -1,6 +1,11 @@
 //! `epigraph bench` at 64x36 on lavapipe: the CSV's header and rows, the reference's own
 //! figures, the epipolar error against it, the JSON and the two charts; the frame wall clock
 //! under either clock, and per-pass wall times that add up under `--clock isolated`.
+//!
+//! What each test checks:
+//! - `bench_writes_rows_json_and_charts`: exact CSV header; the reference row's ratio 1, RMSE 0,
+//!   PSNR inf; the epipolar row's PSNR above 30 dB (47.1) and more bytes; JSON stages; chart sizes
+//! - `bench_rejects_unknown_names`: unknown scene (lists the scenes), variant, profile
 
 mod cli_support;
 

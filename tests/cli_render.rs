@@ -1,5 +1,19 @@
 //! `epigraph render` on lavapipe at 128x72: exit codes, the PNG's size, light shafts in the
 //! inscattering EXR against the scene's unshadowed inscattering, positioned errors.
+//!
+//! What each test checks:
+//! - `render_writes_png_and_exrs_with_light_shafts`: exit 0, a 128x72 PNG, and the inscattering
+//!   EXR's luminance over 144 grid pixels between 0.2 and 1.02 of the unshadowed CPU quadrature of
+//!   the same pixels (13.06 against 19.54: the columns' shadows)
+//! - `brute_force_variant_renders_and_names_itself`: 64x36 PNG whose brightest green is above 100
+//!   of 255
+//! - `no_arguments_render_the_default_scene_to_out_render_png`: no arguments: `out/render.png` at
+//!   640x360, variant epipolar
+//! - `no_matching_adapter_is_an_error_that_lists_the_adapters`: `EPIGRAPH_ADAPTER=no-such-adapter`:
+//!   exit 1, the adapters listed
+//! - `bad_scene_is_reported_at_its_position`, `bad_graph_variant_and_size_are_reported`: exit 1
+//!   with `bad.ron:LINE:` of a negative Mie coefficient, `g.ron:3:5:` of an unknown field, the
+//!   variant list, `--size:1:1:`
 
 mod cli_support;
 

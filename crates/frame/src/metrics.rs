@@ -1,6 +1,10 @@
 //! Image error against a reference: RMSE of the linear radiance, and on the tone-mapped
 //! values the back buffer shows (Reinhard per channel, as `shaders/tonemap.wgsl`): PSNR, the
 //! 99th percentile of the per-pixel error and the fraction of pixels off by more than 1/255.
+//!
+//! What each test checks:
+//! - every test: identical images: RMSE 0, PSNR inf; 0 against 1: RMSE 1, PSNR 10 log10 4 = 6.0206 dB, p99
+//!   0.5; p99 and the fraction over 1/255 of a known ramp (0.197, 196/200)
 
 use epigraph_resources::Readback;
 use serde::Serialize;

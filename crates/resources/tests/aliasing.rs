@@ -1,5 +1,11 @@
 //! Aliasing is real and safe: transients sharing a physical texture give the right answer,
 //! and a plan edited to make two live textures share one gives a wrong one.
+//!
+//! What each test checks:
+//! - `transients_sharing_a_texture_give_the_right_answer`: 4 virtual textures in 3 physical ones,
+//!   1536 bytes, exact result
+//! - `a_broken_lifetime_gives_a_wrong_answer`: the plan edited to put two live textures in one
+//!   slot: 127 of 128 texels wrong (55 everywhere)
 
 mod common;
 

@@ -1,5 +1,11 @@
 //! Every kind of binding mismatch produces its error, naming graph file, pass, shader and
 //! binding; all of them come back from one `Executor::new`.
+//!
+//! What each test checks:
+//! - `every_binding_mismatch_is_reported_with_its_names`: 15 errors from one graph: undeclared,
+//!   unused, access, sample type, view dimension, storage format, storage access, sampler kind,
+//!   unknown sampler, buffer access, buffer size, uniform kind, uniform size conflict between
+//!   passes, entry point, WGSL parse error at `mm_parse.wgsl:4:18`
 
 mod common;
 

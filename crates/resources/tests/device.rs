@@ -1,4 +1,8 @@
 //! Device selection: the adapter filter, and features the adapter lacks.
+//!
+//! What each test checks:
+//! - `*`: an unmatched `EPIGRAPH_ADAPTER` lists the adapters; a missing feature is named by
+//!   `Gpu::new` and `Executor::new`
 
 mod common;
 

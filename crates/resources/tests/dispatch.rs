@@ -1,5 +1,9 @@
 //! Indirect dispatch reads arguments a previous pass wrote into the arena, and one dispatch
 //! reads one arena buffer while writing another.
+//!
+//! What each test checks:
+//! - `indirect_dispatch_runs_the_written_group_count`: arguments written on the GPU dispatch 3
+//!   groups; a read-only + read-write arena dispatch sums to 78
 
 mod common;
 

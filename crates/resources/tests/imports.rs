@@ -1,4 +1,8 @@
 //! Host imports are checked against the graph's declarations and bound by name.
+//!
+//! What each test checks:
+//! - `imports_are_checked_and_bound_by_name`: unbound, wrong-size and non-import errors; bound
+//!   imports give exact sums
 
 mod common;
 

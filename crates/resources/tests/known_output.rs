@@ -1,4 +1,9 @@
 //! A graph of compute, fullscreen, buffer and copy passes whose exact output is known.
+//!
+//! What each test checks:
+//! - `compute_fullscreen_and_copy_outputs_match_texel_by_texel`: compute -> fullscreen (uniform,
+//!   `textureLoad`) -> copy, and a storage buffer of row sums: 0 texels differ
+//! - `allocated_bytes_equal_the_plan`: `allocated_bytes()` == `plan.memory.allocated_bytes`
 
 mod common;
 

@@ -1,5 +1,11 @@
 //! Readback of every supported format, a render pass with depth test and write, and PNG/EXR
 //! files written from real readbacks.
+//!
+//! What each test checks:
+//! - `every_format_reads_back_its_values`: exact values in 6 storage formats, sRGB within 0.004,
+//!   depth 0.25 / 1.0, depth test
+//! - `png_and_exr_are_written_from_readbacks`: PNG bytes (124, 124, 255) for linear 0.2; EXR values
+//!   exact
 
 mod common;
 

@@ -1,5 +1,9 @@
 //! Shader hot reload: a rewritten file takes effect; a broken one is reported and the
 //! previous pipeline keeps running.
+//!
+//! What each test checks:
+//! - `reload_picks_up_edited_shaders_and_keeps_the_old_on_error`: an edited shader gives 2.5 after
+//!   `reload`; a broken one is reported at `reload.wgsl:5:` and 2.5 stays
 
 mod common;
 

@@ -1,4 +1,8 @@
 //! The built-in samplers bound by name behave as documented.
+//!
+//! What each test checks:
+//! - `built_in_samplers_filter_clamp_and_compare`: linear 0.5 between texels, point 1.0, clamp 0.0,
+//!   comparison 0 inside and 1 (white border) outside the map
 
 mod common;
 

@@ -1,4 +1,11 @@
 //! GPU timestamps are read back, positive and ordered; a resize reallocates and still renders.
+//!
+//! What each test checks:
+//! - `timestamps_are_positive_and_ordered`: every timed pass ends after it begins and after the
+//!   previous pass ends
+//! - `resize_reallocates_what_changed_and_still_renders`: 16x8 -> 32x16 recreates 3 of 3 textures
+//!   and renders the new size; the same plan again creates 0
+//! - `a_parameter_change_recreates_only_the_textures_it_touches`: 1 texture created, 1 kept
 
 mod common;
 
