@@ -8,7 +8,7 @@ use crate::scene_inputs::{bind_scene, scene_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile, ParamSet};
-use epigraph_resources::{Executor, FrameStats, Gpu, GpuRequest, Readback};
+use epigraph_resources::{texture_descriptor, Executor, FrameStats, Gpu, GpuRequest, Readback};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -253,18 +253,8 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     let ResourceDesc::Texture(desc) = &resource.desc else {
         return None;
     };
-    Some(gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some(BACK_BUFFER),
-        size: wgpu::Extent3d {
-            width: desc.size[0],
-            height: desc.size[1],
-            depth_or_array_layers: desc.size[2],
-        },
-        mip_level_count: desc.mip_level_count,
-        sample_count: 1,
-        dimension: desc.dimension,
-        format: desc.format,
-        usage: desc.usage | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    }))
+    Some(
+        gpu.device
+            .create_texture(&texture_descriptor(desc, BACK_BUFFER)),
+    )
 }

@@ -4,6 +4,7 @@
 //! the error of a frame against the wanted inscattering.
 
 use crate::harness::Harness;
+use epigraph_graph::plan::TextureDesc;
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_passes_scatter::epipolar::uniforms::{EpipolarParams, MarchParams};
 use epigraph_passes_scatter::epipolar::EpipolarConfig;
@@ -68,20 +69,15 @@ pub(crate) fn uniforms(direction: Vec3) -> (CameraUniform, LightUniform, MediumU
 }
 
 fn texture(gpu: &Gpu, format: wgpu::TextureFormat, width: u32, height: u32) -> wgpu::Texture {
-    gpu.device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("import"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
+    let desc = TextureDesc {
         format,
+        dimension: wgpu::TextureDimension::D2,
+        size: [width, height, 1],
+        mip_level_count: 1,
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    })
+    };
+    gpu.device
+        .create_texture(&epigraph_resources::texture_descriptor(&desc, "import"))
 }
 
 /// Direction the sun shines in, for the directional frames.
