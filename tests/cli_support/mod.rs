@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// Runs `epigraph` with `args` from the repository root.
+#[allow(dead_code)] // not every test binary runs from the root
 pub fn epigraph(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_epigraph"))
         .args(args)
