@@ -53,6 +53,33 @@ fn an_installed_copy_renders_the_default_scene_from_an_empty_directory() {
     let (_, _, on_disk) = png_pixels(&here);
     assert_eq!(embedded, on_disk, "the embedded files render another image");
     assert!(embedded.chunks(4).any(|p| p[0] > 16), "the render is black");
+
+    // bench finds the shipped scenes by name, and lists them, without a folder on disk.
+    let bench = |scenes: &str| {
+        Command::new(&installed)
+            .args([
+                "bench",
+                "--scenes",
+                scenes,
+                "--variants",
+                "brute_force,epipolar",
+            ])
+            .args(["--profiles", "lavapipe", "--size", "16x9", "--frames", "1"])
+            .args(["--out", "bench"])
+            .current_dir(&work)
+            .output()
+            .expect("runs")
+    };
+    let out = bench("spot_colonnade");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(work.join("bench/results.csv").is_file());
+    let out = bench("nowhere");
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = text(&out.stderr);
+    assert!(
+        stderr.contains("expected one of: point_room, spot_colonnade, stained_glass"),
+        "{stderr}"
+    );
     let _ = std::fs::remove_dir_all(&home);
 }
 

@@ -247,7 +247,7 @@ fn select_scenes(args: &BenchArgs) -> Result<Vec<(String, Scene)>, String> {
         .iter()
         .map(|name| {
             let path = args.scene_dir.join(format!("{name}.ron"));
-            if !path.exists() {
+            if !epigraph_source::file_exists(&path) {
                 let known = scene_names(&args.scene_dir).unwrap_or_default().join(", ");
                 return Err(format!(
                     "--scenes: no scene `{name}` in {}; expected one of: {known}",
@@ -260,10 +260,18 @@ fn select_scenes(args: &BenchArgs) -> Result<Vec<(String, Scene)>, String> {
 }
 
 fn scene_names(dir: &Path) -> Result<Vec<String>, String> {
-    let entries = std::fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let mut names: Vec<String> = entries
-        .filter_map(|e| e.ok())
-        .map(|e| e.path())
+    // The shipped scenes answer where the folder is not on disk, as every file read does.
+    let paths: Vec<PathBuf> = match std::fs::read_dir(dir) {
+        Ok(entries) => entries.filter_map(|e| e.ok()).map(|e| e.path()).collect(),
+        Err(_) if dir.is_relative() && !dir.exists() => epigraph_source::bundled_paths()
+            .into_iter()
+            .map(PathBuf::from)
+            .filter(|p| p.parent() == Some(dir))
+            .collect(),
+        Err(e) => return Err(format!("{}: {e}", dir.display())),
+    };
+    let mut names: Vec<String> = paths
+        .into_iter()
         .filter(|p| p.extension().is_some_and(|x| x == "ron"))
         .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
         .collect();

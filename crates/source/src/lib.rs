@@ -23,4 +23,4 @@ pub use location::Location;
 pub use map::{DuplicateKey, SourceMap};
 pub use parse::{load_ron, parse_ron, ron_options};
 pub use path::{PathDisplay, PathSeg};
-pub use read::{file_exists, read_text, set_bundle, MAX_FILE_BYTES};
+pub use read::{bundled_paths, file_exists, read_text, set_bundle, MAX_FILE_BYTES};

@@ -44,6 +44,12 @@ pub fn file_exists(path: &Path) -> bool {
     }
 }
 
+/// The relative paths of the registered bundle's files, in the bundle's order.
+pub fn bundled_paths() -> Vec<&'static str> {
+    let bundle = BUNDLE.get().copied().unwrap_or_default();
+    bundle.iter().map(|(name, _)| *name).collect()
+}
+
 fn read_text_from(path: &Path, bundle: &[(&str, &'static str)]) -> Result<String, Error> {
     match std::fs::metadata(path) {
         Ok(meta) => read_regular(path, &meta),
@@ -212,5 +218,6 @@ mod tests {
         assert!(file_exists(Path::new("Cargo.toml")), "on disk");
         assert!(!file_exists(Path::new("src")), "a directory is no file");
         assert!(!file_exists(Path::new("epigraph-source-test/absent.ron")));
+        assert_eq!(bundled_paths(), ["epigraph-source-test/only-bundled.ron"]);
     }
 }
