@@ -48,17 +48,19 @@ fn main() -> ExitCode {
     // Shipped graphs and shaders answer for relative paths that are not on disk.
     epigraph_source::set_bundle(bundle::BUNDLE);
     let cli = Cli::parse();
+    let mut out = cli::console::Console::stdout();
     let result = match cli.command {
-        Some(Command::Plan(args)) => cli::plan::run(&args),
-        Some(Command::Dot(args)) => cli::dot::run(&args),
-        Some(Command::Render(args)) => cli::render::run(&args),
-        Some(Command::Bench(args)) => cli::bench::run(&args),
-        Some(Command::Stability(args)) => cli::stability::run(&args),
-        Some(Command::DebugViews(args)) => cli::debug_views::run(&args),
+        Some(Command::Plan(args)) => cli::plan::run(&args, &mut out),
+        Some(Command::Dot(args)) => cli::dot::run(&args, &mut out),
+        Some(Command::Render(args)) => cli::render::run(&args, &mut out),
+        Some(Command::Bench(args)) => cli::bench::run(&args, &mut out),
+        Some(Command::Stability(args)) => cli::stability::run(&args, &mut out),
+        Some(Command::DebugViews(args)) => cli::debug_views::run(&args, &mut out),
         // No subcommand renders the default scene with every default.
-        None => cli::render::run(&default_render()),
+        None => cli::render::run(&default_render(), &mut out),
     };
-    match result {
+    // A failed command's message wins over a failed write of its report.
+    match result.and_then(|()| out.finish()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("{message}");

@@ -3,7 +3,7 @@
 
 mod cli_support;
 
-use cli_support::{epigraph, scratch, text};
+use cli_support::{epigraph, epigraph_in_env, scratch, text};
 use epigraph_passes_scatter::reference::{inscatter, pixel_ray};
 use std::path::Path;
 
@@ -202,12 +202,11 @@ fn bad_graph_variant_and_size_are_reported() {
 
 #[test]
 fn no_matching_adapter_is_an_error_that_lists_the_adapters() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_epigraph"))
-        .args(["render", "--size", "16x16"])
-        .env("EPIGRAPH_ADAPTER", "no-such-adapter")
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs");
+    let out = epigraph_in_env(
+        &["render", "--size", "16x16"],
+        &[("EPIGRAPH_ADAPTER", "no-such-adapter")],
+        &[],
+    );
     assert_eq!(out.status.code(), Some(1));
     let stderr = text(&out.stderr);
     assert!(

@@ -5,8 +5,11 @@
 use super::bench_charts::{speed_accuracy_chart, stages_chart};
 use super::bench_measure::{measure, Clock, Measured};
 use super::bench_report::{print_table, write_csv, write_json, BenchRow};
+use super::console::Out;
 use super::frame_setup::{load_scene, param_set};
 use super::graph_args::ParamArgs;
+use super::numbers::at_least_one;
+use super::output::{check_dir, write_atomically};
 use clap::Args;
 use epigraph_frame::metrics::compare;
 use epigraph_frame::{open_gpu, FrameSpec, Variant, VARIANTS};
@@ -34,7 +37,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "WxH", default_value = "256x144")]
     pub size: String,
     /// Timed frames per run, after the warm-up.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = at_least_one)]
     pub frames: usize,
     /// Untimed frames first.
     #[arg(long, default_value_t = 1)]
@@ -79,7 +82,8 @@ struct Run {
 
 /// Runs everything and writes `results.csv`, `results.json`, `speed_accuracy.png` and
 /// `stages.png` under `--out`.
-pub fn run(args: &BenchArgs) -> Result<(), String> {
+pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
+    check_dir("--out", &args.out)?;
     let scenes = select_scenes(args)?;
     let profiles = with_sweep(select_profiles(args)?, args.sweep.as_deref())?;
     let requested = select_variants(args)?;
@@ -99,10 +103,12 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let mut rows = Vec::new();
     for run in &runs {
         let (name, scene) = &scenes[run.scene];
-        bar.set_message(format!("{name} {} {}", run.profile, run.variant.name));
+        let label = format!("{name} {} {}", run.profile, run.variant.name);
+        bar.set_message(label.clone());
         let params = profiles_params(args, &run.profile)?;
         let spec = spec_for(args, &params, run.variant);
-        let measured = measure(&gpu, scene, &spec, (args.warmup, args.frames), args.clock)?;
+        let measured = measure(&gpu, scene, &spec, (args.warmup, args.frames), args.clock)
+            .map_err(|e| format!("{label}: {e}"))?;
         let key = (run.scene, run.profile.clone(), run.variant.reference().name);
         if run.reported {
             let reference = match references.get(&key) {
@@ -112,13 +118,19 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             };
             let error = compare(&measured.radiance, &reference.radiance)
                 .ok_or_else(|| format!("{name}: the reference has another size"))?;
+            if !error.rmse.is_finite() {
+                return Err(format!(
+                    "{label}: the error against {} is not finite",
+                    key.2
+                ));
+            }
             rows.push(BenchRow {
                 scene: name.clone(),
                 variant: run.variant.name.to_owned(),
                 profile: run.profile.clone(),
                 width: measured.screen[0],
                 height: measured.screen[1],
-                frames: args.frames.max(1),
+                frames: args.frames,
                 frame_ms: measured.frame_ms,
                 time_vs_brute_force: ratio(measured.frame_ms, reference.frame_ms),
                 wall_ms: measured.wall_ms,
@@ -137,22 +149,29 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         bar.inc(1);
     }
     bar.finish_and_clear();
-    write_outputs(args, &rows, &adapter)
+    write_outputs(args, &rows, &adapter, out)
 }
 
-fn write_outputs(args: &BenchArgs, rows: &[BenchRow], adapter: &str) -> Result<(), String> {
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| format!("{}: cannot create the directory: {e}", args.out.display()))?;
-    let out = |file: &str| args.out.join(file);
-    write_csv(rows, &out("results.csv"))?;
-    write_json(rows, adapter, args.clock, &out("results.json"))?;
-    speed_accuracy_chart(rows, args.clock, &out("speed_accuracy.png"))?;
-    stages_chart(rows, args.clock, &out("stages.png"))?;
-    print_table(rows, adapter, args.clock);
-    println!(
+fn write_outputs(
+    args: &BenchArgs,
+    rows: &[BenchRow],
+    adapter: &str,
+    out: &mut Out,
+) -> Result<(), String> {
+    let file = |name: &str| args.out.join(name);
+    write_csv(rows, &file("results.csv"))?;
+    write_json(rows, adapter, args.clock, &file("results.json"))?;
+    write_atomically(&file("speed_accuracy.png"), |tmp| {
+        speed_accuracy_chart(rows, args.clock, tmp)
+    })?;
+    write_atomically(&file("stages.png"), |tmp| {
+        stages_chart(rows, args.clock, tmp)
+    })?;
+    print_table(rows, adapter, args.clock, out);
+    out.line(format_args!(
         "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png)",
         args.out.display()
-    );
+    ));
     Ok(())
 }
 

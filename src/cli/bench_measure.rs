@@ -1,6 +1,7 @@
 //! One bench run measured under a clock: warm-up, timed frames, per-pass and per-stage
 //! medians, the frame's wall clock, the radiance for the error metrics.
 
+use super::pixel_check::check_frame;
 use clap::ValueEnum;
 use epigraph_frame::stages::{stage_of, STAGES};
 use epigraph_frame::timing::{frame_median_ms, frame_wall_median_ms, pass_medians, PassMedian};
@@ -83,6 +84,7 @@ pub fn measure(
     };
     run(warmup).map_err(|e| e.to_string())?;
     let stats = run(frames.max(1)).map_err(|e| e.to_string())?;
+    check_frame(&driver)?;
     let passes = pass_medians(&stats);
     let stages = stage_times(&passes, |name| stage_of(driver.plan(), name));
     Ok(Measured {

@@ -1,6 +1,8 @@
 //! Bench rows, their CSV and JSON files and the table printed after a bench.
 
 use super::bench_measure::{Clock, StageTime};
+use super::console::Out;
+use super::output::write_file;
 use epigraph_frame::timing::PassMedian;
 use epigraph_frame::ErrorMetrics;
 use std::fmt::Write;
@@ -84,7 +86,7 @@ pub fn csv(rows: &[BenchRow]) -> String {
 
 /// Writes [`csv`] to `path`.
 pub fn write_csv(rows: &[BenchRow], path: &Path) -> Result<(), String> {
-    std::fs::write(path, csv(rows)).map_err(|e| format!("{}: {e}", path.display()))
+    write_file(path, csv(rows))
 }
 
 /// The JSON document: the adapter, the clock and every row with its stages and passes
@@ -131,21 +133,21 @@ pub fn write_json(
 ) -> Result<(), String> {
     let text =
         serde_json::to_string_pretty(&json(rows, adapter, clock)).map_err(|e| e.to_string())?;
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    write_file(path, text)
 }
 
 /// Prints one line per row: timestamp and wall-clock frame times and their ratios to brute
 /// force, the scattering time under the clock, and the error.
-pub fn print_table(rows: &[BenchRow], adapter: &str, clock: Clock) {
-    println!(
+pub fn print_table(rows: &[BenchRow], adapter: &str, clock: Clock, out: &mut Out) {
+    out.line(format_args!(
         "bench on {adapter} ({} clock): {} runs",
         clock.name(),
         rows.len()
-    );
+    ));
     let ms = |v: Option<f64>| v.map_or("-".into(), |ms| format!("{ms:.2}"));
     let times = |v: Option<f64>| v.map_or("-".into(), |r| format!("{r:.3}"));
     for row in rows {
-        println!(
+        out.line(format_args!(
             "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} wall {:>9} ms  x{:<6} scattering {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
             row.scene,
             row.variant,
@@ -158,6 +160,6 @@ pub fn print_table(rows: &[BenchRow], adapter: &str, clock: Clock) {
             times(row.scatter_vs_brute_force),
             row.error.rmse,
             row.error.psnr_db
-        );
+        ));
     }
 }

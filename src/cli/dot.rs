@@ -1,8 +1,10 @@
 //! `epigraph dot`: Graphviz DOT of passes and resources. Culled passes are grey; resources
 //! are coloured by physical slot (one colour per texture slot, one for the buffer arena).
 
+use super::console::Out;
 use super::describe;
 use super::graph_args::GraphArgs;
+use super::output::{check_output, write_file, Kind};
 use clap::Args;
 use epigraph_graph::flat::{DispatchDef, PassKindDef, UseKind};
 use epigraph_graph::plan::{Placement, Plan};
@@ -21,15 +23,16 @@ pub struct DotArgs {
 }
 
 /// Compiles and writes DOT.
-pub fn run(args: &DotArgs) -> Result<(), String> {
+pub fn run(args: &DotArgs, out: &mut Out) -> Result<(), String> {
+    if let Some(path) = &args.output {
+        check_output("--output", path, Kind::Dot)?;
+    }
     let (desc, plan) = args.graph.compile().map_err(|e| e.to_string())?;
     let text = dot(&desc, &plan);
     match &args.output {
-        Some(path) => {
-            std::fs::write(path, text).map_err(|e| format!("{}: cannot write: {e}", path.display()))
-        }
+        Some(path) => write_file(path, text),
         None => {
-            print!("{text}");
+            out.text(text);
             Ok(())
         }
     }

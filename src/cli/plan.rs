@@ -1,5 +1,6 @@
 //! `epigraph plan`: pass order, culled passes, a lifetime timeline, slots and memory.
 
+use super::console::Out;
 use super::describe;
 use super::graph_args::GraphArgs;
 use super::memory_table::memory_table;
@@ -23,18 +24,18 @@ pub struct PlanArgs {
 }
 
 /// Compiles and prints the plan; the error text lists every problem.
-pub fn run(args: &PlanArgs) -> Result<(), String> {
+pub fn run(args: &PlanArgs, out: &mut Out) -> Result<(), String> {
     if args.memory_table {
         let table = memory_table(&args.graph).map_err(|e| e.to_string())?;
-        print!("{table}");
+        out.text(table);
         return Ok(());
     }
     let (_, plan) = args.graph.compile().map_err(|e| e.to_string())?;
     if args.json {
         let text = serde_json::to_string_pretty(&plan_json(&plan)).map_err(|e| e.to_string())?;
-        println!("{text}");
+        out.line(text);
     } else {
-        print!("{}", plan_text(&plan));
+        out.text(plan_text(&plan));
     }
     Ok(())
 }

@@ -1,13 +1,17 @@
 //! `epigraph render`: one scene through the frame graph to a PNG (and linear EXRs), with a
 //! per-pass timing and memory table.
 
+use super::console::Out;
 use super::frame_setup::{load_scene, param_set, timing_table};
 use super::graph_args::ParamArgs;
+use super::numbers::at_least_one;
+use super::output::{check_output, write_atomically, Kind};
+use super::pixel_check::check_frame;
 use clap::Args;
 use epigraph_frame::timing::pass_medians;
 use epigraph_frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
 use epigraph_resources::gpu::describe;
-use epigraph_resources::{save_exr, save_png, Gpu, ToneMap};
+use epigraph_resources::{save_exr, save_png, Gpu, Readback, ToneMap};
 use epigraph_scene::Scene;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::{Path, PathBuf};
@@ -39,12 +43,13 @@ pub struct RenderArgs {
     #[arg(long, value_name = "FILE.exr")]
     pub exr: Option<PathBuf>,
     /// Frames to run (the images are the last one's; the table gives medians).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = at_least_one)]
     pub frames: usize,
 }
 
 /// Renders and writes the images; the error text is positioned where the input is at fault.
-pub fn run(args: &RenderArgs) -> Result<(), String> {
+pub fn run(args: &RenderArgs, out: &mut Out) -> Result<(), String> {
+    check_outputs(args)?;
     let scene = load_scene(&args.scene)?;
     let params = param_set(&args.params)?;
     let variant = match &args.variant {
@@ -64,15 +69,16 @@ pub fn run(args: &RenderArgs) -> Result<(), String> {
         (Err(FrameError::Exec(e)), None) => fallback(&gpu, &scene, &spec, &e.to_string())?,
         (Err(e), _) => return Err(e.to_string()),
     };
-    let frames = args.frames.max(1);
+    let frames = args.frames;
     let bar = progress(frames as u64);
     let stats = driver
         .run_frames(frames, |_| bar.inc(1))
         .map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    write_outputs(&driver, args)?;
+    check_frame(&driver)?;
+    write_outputs(&driver, args, out)?;
     let [w, h] = driver.screen();
-    println!(
+    out.line(format_args!(
         "rendered {} with {} ({}x{}, {frames} frame{}) on {}",
         args.scene.display(),
         driver.variant().name,
@@ -80,11 +86,8 @@ pub fn run(args: &RenderArgs) -> Result<(), String> {
         h,
         if frames == 1 { "" } else { "s" },
         describe(&gpu.info)
-    );
-    print!(
-        "{}",
-        timing_table(driver.plan(), &pass_medians(&stats), frames)
-    );
+    ));
+    out.text(timing_table(driver.plan(), &pass_medians(&stats), frames));
     Ok(())
 }
 
@@ -110,21 +113,39 @@ fn progress(frames: u64) -> ProgressBar {
     bar
 }
 
-fn write_outputs(driver: &FrameDriver, args: &RenderArgs) -> Result<(), String> {
-    let image = driver.final_image().map_err(|e| e.to_string())?;
-    create_parent(&args.out)?;
-    save_png(&image, &args.out, ToneMap::Clamp { exposure: 1.0 }).map_err(|e| e.to_string())?;
-    println!("wrote {}", args.out.display());
+/// The PNG and EXR paths, checked before anything is read or rendered.
+fn check_outputs(args: &RenderArgs) -> Result<(), String> {
+    check_output("--out", &args.out, Kind::Png)?;
     if let Some(exr) = &args.exr {
-        create_parent(exr)?;
-        let radiance = driver.radiance().map_err(|e| e.to_string())?;
-        save_exr(&radiance, exr).map_err(|e| e.to_string())?;
-        let inscatter_path = inscatter_path(exr);
-        let inscatter = driver.inscatter().map_err(|e| e.to_string())?;
-        save_exr(&inscatter, &inscatter_path).map_err(|e| e.to_string())?;
-        println!("wrote {} and {}", exr.display(), inscatter_path.display());
+        check_output("--exr", exr, Kind::Exr)?;
+        check_output("--exr", &inscatter_path(exr), Kind::Exr)?;
     }
     Ok(())
+}
+
+fn write_outputs(driver: &FrameDriver, args: &RenderArgs, out: &mut Out) -> Result<(), String> {
+    let image = driver.final_image().map_err(|e| e.to_string())?;
+    write_atomically(&args.out, |tmp| {
+        save_png(&image, tmp, ToneMap::Clamp { exposure: 1.0 }).map_err(|e| e.to_string())
+    })?;
+    out.line(format_args!("wrote {}", args.out.display()));
+    if let Some(exr) = &args.exr {
+        let radiance = driver.radiance().map_err(|e| e.to_string())?;
+        write_exr(&radiance, exr)?;
+        let inscatter_path = inscatter_path(exr);
+        let inscatter = driver.inscatter().map_err(|e| e.to_string())?;
+        write_exr(&inscatter, &inscatter_path)?;
+        out.line(format_args!(
+            "wrote {} and {}",
+            exr.display(),
+            inscatter_path.display()
+        ));
+    }
+    Ok(())
+}
+
+fn write_exr(image: &Readback, path: &Path) -> Result<(), String> {
+    write_atomically(path, |tmp| save_exr(image, tmp).map_err(|e| e.to_string()))
 }
 
 /// `a/b.exr` -> `a/b.inscatter.exr`.
@@ -134,12 +155,4 @@ pub fn inscatter_path(exr: &Path) -> PathBuf {
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
     exr.with_file_name(format!("{stem}.inscatter.exr"))
-}
-
-fn create_parent(path: &Path) -> Result<(), String> {
-    match path.parent() {
-        Some(dir) if !dir.as_os_str().is_empty() => std::fs::create_dir_all(dir)
-            .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display())),
-        _ => Ok(()),
-    }
 }

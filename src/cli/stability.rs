@@ -2,8 +2,11 @@
 //! row per case and position, the worst frame of each case as PNGs, and a non-zero exit when
 //! any row fails its bound.
 
+use super::console::Out;
 use super::frame_setup::param_set;
 use super::graph_args::ParamArgs;
+use super::numbers::{at_least_one, finite_bound};
+use super::output::{check_dir, write_atomically, write_file};
 use clap::Args;
 use epigraph_frame::stability::report::{csv, summary, Row};
 use epigraph_frame::stability::run::{base_scene, WorstFrame};
@@ -33,18 +36,19 @@ pub struct StabilityArgs {
     #[arg(long, default_value = "epipolar")]
     pub variant: String,
     /// Sweep positions per case.
-    #[arg(long, default_value_t = 7)]
+    #[arg(long, default_value_t = 7, value_parser = at_least_one)]
     pub positions: usize,
     /// Error bound instead of the profile's (inscattering RMSE over the brute-force peak).
-    #[arg(long)]
+    #[arg(long, value_parser = finite_bound)]
     pub error_bound: Option<f64>,
     /// Temporal bound instead of the profile's (variant change over brute-force change).
-    #[arg(long)]
+    #[arg(long, value_parser = finite_bound)]
     pub temporal_bound: Option<f64>,
 }
 
 /// Runs every case, writes the outputs, and fails when a row is outside its bounds.
-pub fn run(args: &StabilityArgs) -> Result<(), String> {
+pub fn run(args: &StabilityArgs, out: &mut Out) -> Result<(), String> {
+    check_dir("--out", &args.out)?;
     let params = param_set(&ParamArgs {
         profile: Some(args.profile.clone()),
         profiles: args.profiles.clone(),
@@ -57,12 +61,10 @@ pub fn run(args: &StabilityArgs) -> Result<(), String> {
         variant: Variant::by_name(&args.variant).map_err(|e| e.to_string())?,
         params,
         size,
-        positions: args.positions.max(1),
+        positions: args.positions,
         bounds: chosen_bounds(args),
     };
     let gpu = open_gpu(features(&settings)?).map_err(|e| e.to_string())?;
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| format!("{}: cannot create the directory: {e}", args.out.display()))?;
     let mut rows: Vec<Row> = Vec::new();
     for case in CASES {
         let run = run_case(&gpu, case, &settings).map_err(|e| format!("{}: {e}", case.name))?;
@@ -72,17 +74,20 @@ pub fn run(args: &StabilityArgs) -> Result<(), String> {
         rows.extend(run.rows);
     }
     let path = args.out.join("stability.csv");
-    std::fs::write(&path, csv(&rows)).map_err(|e| format!("{}: {e}", path.display()))?;
-    println!(
+    write_file(&path, csv(&rows))?;
+    out.line(format_args!(
         "{} at {}x{}, profile {}, on {}",
         settings.variant.name,
         size[0],
         size[1],
         args.profile,
         describe(&gpu.info)
-    );
-    print!("{}", summary(&rows));
-    println!("wrote {} and the worst frames", path.display());
+    ));
+    out.text(summary(&rows));
+    out.line(format_args!(
+        "wrote {} and the worst frames",
+        path.display()
+    ));
     let failed = rows.iter().filter(|r| !r.pass()).count();
     match failed {
         0 => Ok(()),
@@ -118,7 +123,9 @@ fn write_worst(dir: &Path, case: &str, variant: &str, worst: &WorstFrame) -> Res
     let tone = ToneMap::Reinhard { exposure: 1.0 };
     for (name, image) in [(variant, &worst.variant), ("brute_force", &worst.reference)] {
         let path = dir.join(format!("{case}_worst_{name}.png"));
-        save_png(image, &path, tone).map_err(|e| e.to_string())?;
+        write_atomically(&path, |tmp| {
+            save_png(image, tmp, tone).map_err(|e| e.to_string())
+        })?;
     }
     Ok(())
 }

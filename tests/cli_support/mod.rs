@@ -4,13 +4,28 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// `render` at 32x18 on the lavapipe profile, the smallest render the tests run; `--out`
+/// and the rest follow.
+#[allow(dead_code)] // not every test binary renders
+pub const TINY_RENDER: [&str; 5] = ["render", "--profile", "lavapipe", "--size", "32x18"];
+
 /// Runs `epigraph` with `args` from the repository root.
 pub fn epigraph(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_epigraph"))
+    epigraph_in_env(args, &[], &[])
+}
+
+/// Runs `epigraph` like [`epigraph`], with the variables of `set` set and those of `unset`
+/// removed.
+pub fn epigraph_in_env(args: &[&str], set: &[(&str, &str)], unset: &[&str]) -> Output {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_epigraph"));
+    command
         .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs")
+        .envs(set.iter().copied())
+        .current_dir(env!("CARGO_MANIFEST_DIR"));
+    for name in unset {
+        command.env_remove(name);
+    }
+    command.output().expect("runs")
 }
 
 /// Output bytes as text.

@@ -37,6 +37,19 @@ pub enum GpuError {
         /// The adapters that exist, one description each.
         available: String,
     },
+    /// The chosen adapter is GL (no Vulkan adapter was found or chosen) and lacks features
+    /// the plan needs; GL in wgpu does not offer them.
+    #[error(
+        "adapter {adapter:?} (GL) lacks features the graph needs: {missing}; a Vulkan adapter \
+         has them: on Linux without a GPU install the software Vulkan driver: \
+         `apt-get install mesa-vulkan-drivers libvulkan1`"
+    )]
+    GlMissingFeatures {
+        /// Adapter name.
+        adapter: String,
+        /// Missing feature names.
+        missing: String,
+    },
     /// The chosen adapter lacks features the plan needs.
     #[error("adapter {adapter:?} lacks features the graph needs: {missing}")]
     MissingFeatures {
@@ -96,9 +109,10 @@ impl Gpu {
         let info = adapter.get_info();
         let missing = request.features - adapter.features();
         if !missing.is_empty() {
-            return Err(GpuError::MissingFeatures {
-                adapter: info.name.clone(),
-                missing: feature_names(missing),
+            let (adapter, missing) = (info.name.clone(), feature_names(missing));
+            return Err(match info.backend {
+                wgpu::Backend::Gl => GpuError::GlMissingFeatures { adapter, missing },
+                _ => GpuError::MissingFeatures { adapter, missing },
             });
         }
         // Besides the plan's features, the executor's own optional ones: GPU timing and the
@@ -141,7 +155,23 @@ impl fmt::Display for Gpu {
     }
 }
 
+/// Environment variable that turns Mesa's device-select Vulkan layer off.
+const NO_DEVICE_SELECT: &str = "NODEVICE_SELECT";
+
+/// Turns Mesa's device-select layer off unless the user set it: it orders adapters, which
+/// [`choose`] does itself, and on a headless machine its Wayland probe prints
+/// `XDG_RUNTIME_DIR is invalid` on every run.
+fn quiet_device_select() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if std::env::var_os(NO_DEVICE_SELECT).is_none() {
+            std::env::set_var(NO_DEVICE_SELECT, "1");
+        }
+    });
+}
+
 fn enumerate(backends: Backends) -> Vec<Adapter> {
+    quiet_device_select();
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends,
         ..wgpu::InstanceDescriptor::new_without_display_handle()
