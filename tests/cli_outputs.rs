@@ -120,3 +120,60 @@ fn a_frame_with_nan_pixels_is_an_error_and_writes_no_png() {
     assert!(!png.exists());
     assert_eq!(std::fs::read_dir(&dir).expect("dir").count(), 0);
 }
+
+#[test]
+fn bench_and_debug_views_refuse_a_frame_with_nan_pixels_and_write_nothing() {
+    let dir = scratch("outputs_nan_bench");
+    let bench = dir.join("bench");
+    let out = epigraph(&[
+        "bench",
+        "--scenes",
+        "spot_colonnade",
+        "--variants",
+        "epipolar",
+        "--profiles",
+        "lavapipe",
+        "--size",
+        "32x18",
+        "--frames",
+        "1",
+        "--warmup",
+        "0",
+        "--set",
+        "refine_threshold=-1",
+        "--out",
+        bench.to_str().unwrap(),
+    ]);
+    let stderr = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.starts_with(
+            "spot_colonnade lavapipe epipolar: scattering result `scattered_epipolar`: 572 of 576 \
+             pixels NaN or infinite, 0 unfilled; "
+        ),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_dir(&bench).expect("dir").count(), 0);
+
+    let views = dir.join("views");
+    let out = epigraph(&[
+        "debug-views",
+        "--scene",
+        "graphs/scenes/spot_colonnade.ron",
+        "--profile",
+        "lavapipe",
+        "--size",
+        "32x18",
+        "--set",
+        "refine_threshold=-1",
+        "--out",
+        views.to_str().unwrap(),
+    ]);
+    let stderr = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.starts_with("scattering result `scattered_epipolar`: "),
+        "{stderr}"
+    );
+    assert_eq!(std::fs::read_dir(&views).expect("dir").count(), 0);
+}

@@ -2,7 +2,7 @@
 //! timestamps or per-pass wall clock, and always the frame's wall clock) and measured
 //! against brute force; writes CSV, JSON and two charts.
 
-use super::bench_charts::{speed_accuracy_chart, stages_chart};
+use super::bench_charts::{ensure_font, speed_accuracy_chart, stages_chart};
 use super::bench_measure::{measure, Clock, Measured};
 use super::bench_report::{print_table, write_csv, write_json, BenchRow};
 use super::console::Out;
@@ -84,6 +84,8 @@ struct Run {
 /// `stages.png` under `--out`.
 pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
     check_dir("--out", &args.out)?;
+    // The charts' font, before a long bench rather than after it.
+    ensure_font()?;
     let scenes = select_scenes(args)?;
     let profiles = with_sweep(select_profiles(args)?, args.sweep.as_deref())?;
     let requested = select_variants(args)?;

@@ -16,7 +16,7 @@ const FONT_FILES: &[&str] = &[
 ];
 
 /// Registers a system font as plotters' "sans-serif" once; the error says what to install.
-fn ensure_font() -> Result<(), String> {
+pub fn ensure_font() -> Result<(), String> {
     static FONT: OnceLock<Result<(), String>> = OnceLock::new();
     FONT.get_or_init(|| {
         let candidates = std::env::var("EPIGRAPH_FONT")

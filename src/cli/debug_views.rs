@@ -28,6 +28,9 @@ pub struct DebugViewsArgs {
     /// Profile file.
     #[arg(long, default_value = "graphs/profiles.ron")]
     pub profiles: PathBuf,
+    /// Parameter override name=value (repeatable); wins over the profile and --size.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
     /// Draw the line of every k-th slice in the end-point view.
     #[arg(long, default_value_t = 8, value_parser = at_least_one)]
     pub line_every: usize,
@@ -53,7 +56,7 @@ pub fn run(args: &DebugViewsArgs, out: &mut Out) -> Result<(), String> {
         profile: args.profile.clone(),
         profiles: args.profiles.clone(),
         size: Some(args.size.clone()),
-        set: Vec::new(),
+        set: args.set.clone(),
     })?;
     let variant = Variant::by_name("epipolar").map_err(|e| e.to_string())?;
     let mut spec = FrameSpec::new(Path::new("."), variant);
