@@ -7,7 +7,7 @@ use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{bind_scene, scene_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
-use epigraph_graph::{load_and_compile, ParamSet};
+use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
 use epigraph_resources::{Executor, FrameStats, Gpu, GpuRequest, Readback};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
@@ -62,9 +62,18 @@ impl FrameSpec {
             .merged(&self.variant.overrides())
     }
 
-    /// The compiled plan for `scene`.
+    /// The compiled plan for `scene`, within wgpu's default limits (no device needed).
     pub fn compile(&self, scene: &Scene) -> Result<Plan, FrameError> {
-        Ok(load_and_compile(&self.graph, &self.param_set(scene))?)
+        self.compile_for(scene, &Limits::default())
+    }
+
+    /// The compiled plan for `scene`, within `limits` (a device's).
+    pub fn compile_for(&self, scene: &Scene, limits: &Limits) -> Result<Plan, FrameError> {
+        Ok(load_and_compile_with(
+            &self.graph,
+            &self.param_set(scene),
+            limits,
+        )?)
     }
 }
 
@@ -86,10 +95,10 @@ pub struct FrameDriver {
 }
 
 impl FrameDriver {
-    /// Compiles `spec` for `scene`, builds the executor and binds the scene: uniforms,
+    /// Compiles `spec` for `scene` within the device's limits, builds the executor and binds the scene: uniforms,
     /// primitives, the `epipolar` block when a pass reads it, and the back buffer.
     pub fn new(gpu: &Gpu, scene: &Scene, spec: &FrameSpec) -> Result<FrameDriver, FrameError> {
-        let plan = spec.compile(scene)?;
+        let plan = spec.compile_for(scene, &Limits::from(&gpu.device.limits()))?;
         let screen = [
             param(&plan, "screen.w", spec)?,
             param(&plan, "screen.h", spec)?,

@@ -2,8 +2,10 @@
 
 use crate::alias::{assign_offsets, assign_slots, ArenaRequest, Interval, SlotRequest};
 use crate::error::Errors;
+use crate::fit::check_fit;
 use crate::flat::GraphDesc;
 use crate::formats::texture_bytes;
+use crate::limits::Limits;
 use crate::order::schedule;
 use crate::params::{resolve as resolve_params, ParamSet};
 use crate::plan::{
@@ -16,11 +18,17 @@ use std::path::Path;
 /// Alignment of every sub-allocation of the buffer arena (wgpu's storage offset alignment).
 pub const ARENA_ALIGNMENT: u64 = 256;
 
-/// Compiles a flattened description under parameter overrides into a plan, reporting every
-/// error found.
+/// Compiles a flattened description under parameter overrides into a plan that fits wgpu's
+/// default limits, reporting every error found.
 pub fn compile(desc: &GraphDesc, params: &ParamSet) -> Result<Plan, Errors> {
+    compile_with(desc, params, &Limits::default())
+}
+
+/// Compiles a flattened description under parameter overrides into a plan that fits
+/// `limits`, reporting every error found.
+pub fn compile_with(desc: &GraphDesc, params: &ParamSet, limits: &Limits) -> Result<Plan, Errors> {
     let values = resolve_params(desc, params)?;
-    let resolution = resolve(desc, &values)?;
+    let resolution = resolve(desc, &values, limits)?;
     let declared = &resolution.resources;
     let mut culled = Vec::new();
     let mut enabled = Vec::new();
@@ -56,6 +64,7 @@ pub fn compile(desc: &GraphDesc, params: &ParamSet) -> Result<Plan, Errors> {
     set_store_flags(&mut passes, &resources);
     let (texture_slots, arena) = place(&mut resources, passes.len());
     let memory = memory_report(&resources, &texture_slots, &arena, passes.len());
+    check_fit(&resources, declared, &arena, &memory, limits)?;
     let mut uniforms: Vec<String> = passes.iter().flat_map(|p| p.uniforms.clone()).collect();
     uniforms.sort();
     uniforms.dedup();
@@ -72,9 +81,18 @@ pub fn compile(desc: &GraphDesc, params: &ParamSet) -> Result<Plan, Errors> {
     })
 }
 
-/// Loads a graph file (subgraphs included) and compiles it.
+/// Loads a graph file (subgraphs included) and compiles it for wgpu's default limits.
 pub fn load_and_compile(path: &Path, params: &ParamSet) -> Result<Plan, Errors> {
-    compile(&crate::load::load(path)?, params)
+    load_and_compile_with(path, params, &Limits::default())
+}
+
+/// Loads a graph file (subgraphs included) and compiles it for `limits`.
+pub fn load_and_compile_with(
+    path: &Path,
+    params: &ParamSet,
+    limits: &Limits,
+) -> Result<Plan, Errors> {
+    compile_with(&crate::load::load(path)?, params, limits)
 }
 
 fn check_exports_written(

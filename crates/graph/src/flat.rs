@@ -2,7 +2,7 @@
 //! item carrying the file, line and column it was written at. Input of [`crate::compile`].
 
 use crate::plan::Location;
-use crate::schema::{ColorLoad, DepthLoad, DepthWrite, Dimension};
+use crate::schema::{ColorLoad, DepthLoad, DepthWrite, Dimension, RangeDecl};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -49,6 +49,8 @@ pub struct GraphDesc {
     pub file: PathBuf,
     /// One global parameter namespace.
     pub params: BTreeMap<String, ParamDef>,
+    /// Declared parameter ranges, each with where it was written (the first file's wins).
+    pub ranges: BTreeMap<String, At<RangeDecl>>,
     /// Feature names.
     pub features: Vec<At<String>>,
     /// Uniform block names.

@@ -15,12 +15,15 @@ mod compile;
 mod counts;
 mod error;
 mod expr;
+mod fit;
 pub mod flat;
 pub mod formats;
+mod limits;
 mod load;
 mod order;
 mod params;
 pub mod plan;
+mod ranges;
 mod rects;
 mod resolve;
 pub mod schema;
@@ -28,8 +31,11 @@ pub mod schema;
 /// Source positions, RON parsing and bounded file reading, shared with the scene loader.
 pub use epigraph_source as source;
 
-pub use compile::{compile, load_and_compile, ARENA_ALIGNMENT};
+pub use compile::{
+    compile, compile_with, load_and_compile, load_and_compile_with, ARENA_ALIGNMENT,
+};
 pub use error::{Errors, GraphError};
 pub use flat::GraphDesc;
+pub use limits::Limits;
 pub use load::{load, load_str};
 pub use params::ParamSet;

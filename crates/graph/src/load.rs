@@ -29,6 +29,7 @@ pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
         out: GraphDesc {
             file: file.to_path_buf(),
             params: BTreeMap::new(),
+            ranges: BTreeMap::new(),
             features: Vec::new(),
             uniforms: Vec::new(),
             textures: Vec::new(),
@@ -166,6 +167,14 @@ impl Loader {
         for (name, expr) in &g.params {
             let value = s.expr(&expr.0, &[f("params"), PathSeg::key(name)]);
             self.define_param(name, value, 2 * s.depth + 1);
+        }
+        self.duplicate_keys(s, &[f("ranges")], "range");
+        for (name, range) in &g.ranges {
+            let location = s.at(&[f("ranges"), PathSeg::key(name)]);
+            self.out.ranges.entry(name.clone()).or_insert(At {
+                value: *range,
+                location,
+            });
         }
         self.out
             .features

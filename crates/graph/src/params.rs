@@ -5,6 +5,7 @@ use crate::error::{Errors, GraphError};
 use crate::expr::{Ast, ExprError};
 use crate::flat::{ExprAt, GraphDesc};
 use crate::plan::Location;
+use crate::ranges::check_ranges;
 use crate::source::{load_ron, PathSeg};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -194,11 +195,15 @@ pub(crate) fn resolve(desc: &GraphDesc, set: &ParamSet) -> Result<BTreeMap<Strin
         resolver.value(name);
     }
     errors.0.extend(resolver.errors.0);
-    let values = resolver
+    let values: BTreeMap<String, f64> = resolver
         .values
         .into_iter()
         .filter_map(|(k, v)| v.map(|v| (k, v)))
         .collect();
+    let origin = |name: &str| set.values.get(name).map(|o| o.origin.clone());
+    if let Err(e) = check_ranges(desc, &values, origin) {
+        errors.0.extend(e.0);
+    }
     errors.into_result(values)
 }
 

@@ -19,6 +19,10 @@ pub struct GraphFile {
     /// Named parameters with their default values (numbers, booleans or expressions).
     #[serde(default)]
     pub params: BTreeMap<String, Expr>,
+    /// The values a parameter may take, by name (`"samples": (min: 1, integer: true)`):
+    /// overrides and defaults outside them are errors.
+    #[serde(default)]
+    pub ranges: BTreeMap<String, RangeDecl>,
     /// wgpu feature names (snake case, e.g. `"float32_filterable"`) the graph needs.
     #[serde(default)]
     pub features: Vec<String>,
@@ -43,6 +47,21 @@ pub struct GraphFile {
     /// Passes in declaration order (declaration order breaks ordering ties).
     #[serde(default)]
     pub passes: Vec<PassDecl>,
+}
+
+/// The values a parameter may take: bounds inclusive, either may be left out.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RangeDecl {
+    /// Smallest allowed value.
+    #[serde(default)]
+    pub min: Option<f64>,
+    /// Largest allowed value.
+    #[serde(default)]
+    pub max: Option<f64>,
+    /// Only whole numbers.
+    #[serde(default)]
+    pub integer: bool,
 }
 
 /// An arithmetic expression over parameters, written as a RON string, number or boolean.

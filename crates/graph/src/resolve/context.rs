@@ -4,6 +4,7 @@
 use super::declare::Declared;
 use crate::error::{Errors, GraphError};
 use crate::flat::NameRef;
+use crate::limits::Limits;
 use crate::plan::{Features, Location, ResourceId};
 use std::collections::{BTreeMap, HashMap, HashSet};
 
@@ -11,6 +12,7 @@ use std::collections::{BTreeMap, HashMap, HashSet};
 pub(crate) struct PassContext<'a> {
     pub params: &'a BTreeMap<String, f64>,
     pub features: Features,
+    pub limits: &'a Limits,
     pub resources: &'a [Declared],
     pub index: &'a HashMap<String, ResourceId>,
     pub failed: &'a HashSet<&'a str>,

@@ -5,6 +5,7 @@ use crate::counts::{count, count32};
 use crate::error::{Errors, GraphError};
 use crate::flat::{BufferDef, ExprAt, TextureDef};
 use crate::formats::{parse_format, texture_bytes};
+use crate::limits::Limits;
 use crate::plan::{
     BufferDesc, BufferUsages, Features, Location, ResourceDesc, Role, TextureDesc,
     TextureDimension, TextureUsages,
@@ -22,6 +23,8 @@ pub(crate) struct Declared {
     pub exported: bool,
     pub desc: ResourceDesc,
     pub bytes: u64,
+    /// Where the figure its bytes come from was written: a buffer's size, a texture's width.
+    pub size_at: Location,
 }
 
 impl Declared {
@@ -36,6 +39,7 @@ pub(crate) fn texture(
     t: &TextureDef,
     params: &BTreeMap<String, f64>,
     features: Features,
+    limits: &Limits,
     roles: &Roles,
     errors: &mut Errors,
 ) -> Option<Declared> {
@@ -88,6 +92,38 @@ pub(crate) fn texture(
             (TextureDimension::D3, d)
         }
     };
+    let (max, limit) = match dimension {
+        TextureDimension::D3 => (limits.max_texture_dimension_3d, "max_texture_dimension_3d"),
+        _ => (limits.max_texture_dimension_2d, "max_texture_dimension_2d"),
+    };
+    let mut within = true;
+    let mut over = |v: u32, e: &ExprAt, what: &str, max: u32, limit: &str| {
+        if v > max {
+            within = false;
+            errors.push(GraphError::at(
+                &e.location,
+                format!(
+                    "{what} of `{name}` `{}` gives {v}: over the device's {limit} {max}",
+                    e.text
+                ),
+            ));
+        }
+    };
+    over(w, &x.width, "width", max, limit);
+    over(h, &x.height, "height", max, limit);
+    match dimension {
+        TextureDimension::D3 => over(d, &x.depth, "depth", max, limit),
+        _ => over(
+            layers,
+            &x.layers,
+            "layers",
+            limits.max_texture_array_layers,
+            "max_texture_array_layers",
+        ),
+    }
+    if !within {
+        return None;
+    }
     let largest = match dimension {
         TextureDimension::D3 => w.max(h).max(d),
         _ => w.max(h),
@@ -120,6 +156,7 @@ pub(crate) fn texture(
         role,
         exported: roles.exports.contains(name),
         bytes: texture_bytes(format, dimension, size, mips),
+        size_at: x.width.location.clone(),
         desc: ResourceDesc::Texture(TextureDesc {
             format,
             dimension,
@@ -134,6 +171,7 @@ pub(crate) fn texture(
 pub(crate) fn buffer(
     b: &BufferDef,
     params: &BTreeMap<String, f64>,
+    limits: &Limits,
     roles: &Roles,
     errors: &mut Errors,
 ) -> Option<Declared> {
@@ -151,6 +189,16 @@ pub(crate) fn buffer(
             format!("size of `{name}` is {size} bytes: expected a multiple of 4"),
         ));
     }
+    if size > limits.max_buffer_size {
+        errors.push(GraphError::at(
+            &b.size.location,
+            format!(
+                "size of `{name}` `{}` gives {size} bytes: over the device's max_buffer_size {}",
+                b.size.text, limits.max_buffer_size
+            ),
+        ));
+        return None;
+    }
     let role = roles.role(name, b.history, &b.name.location, errors);
     Some(Declared {
         name: name.clone(),
@@ -158,6 +206,7 @@ pub(crate) fn buffer(
         role,
         exported: roles.exports.contains(name),
         bytes: size,
+        size_at: b.size.location.clone(),
         desc: ResourceDesc::Buffer(BufferDesc {
             size,
             usage: BufferUsages::empty(),

@@ -39,6 +39,9 @@ impl PassContext<'_> {
                         let y = num(self, &xyz[1], "dispatch y", 1.0);
                         let z = num(self, &xyz[2], "dispatch z", 1.0);
                         let v = [x?, y?, z?];
+                        if enabled {
+                            self.check_groups(d, xyz, v);
+                        }
                         if matches!(d, DispatchDef::Groups(_)) {
                             Dispatch::Groups(v)
                         } else {
@@ -105,6 +108,36 @@ impl PassContext<'_> {
                     region: region.map(|(rect, _)| rect),
                 })
             }
+        }
+    }
+
+    /// Workgroups along each dimension within the device's limit; a thread count needs at
+    /// least its count over the largest workgroup the device allows.
+    fn check_groups(&mut self, d: &DispatchDef, xyz: &[ExprAt; 3], v: [u32; 3]) {
+        let max = self.limits.max_compute_workgroups_per_dimension;
+        let threads = matches!(d, DispatchDef::Threads(_));
+        for (i, (axis, e)) in ["x", "y", "z"].iter().zip(xyz).enumerate() {
+            let count = v[i];
+            let size = self.limits.max_compute_workgroup_size[i].max(1);
+            let groups = if threads { count.div_ceil(size) } else { count };
+            if groups <= max {
+                continue;
+            }
+            let m = if threads {
+                format!(
+                    "dispatch {axis} `{}` gives {count} threads: at least {groups} workgroups of at most \
+                     {size} (max_compute_workgroup_size_{axis}), over the device's \
+                     max_compute_workgroups_per_dimension {max}",
+                    e.text
+                )
+            } else {
+                format!(
+                    "dispatch {axis} `{}` gives {count} workgroups: over the device's \
+                     max_compute_workgroups_per_dimension {max}",
+                    e.text
+                )
+            };
+            self.err(&e.location, m);
         }
     }
 

@@ -22,6 +22,7 @@ mod uses;
 use crate::error::{Errors, GraphError};
 use crate::flat::{At, GraphDesc};
 use crate::formats::parse_feature;
+use crate::limits::Limits;
 use crate::plan::{Features, Location, PassId, ResourceId};
 use bindings::check_bindings;
 use context::PassContext;
@@ -43,6 +44,7 @@ pub(crate) struct Resolution {
 pub(crate) fn resolve(
     desc: &GraphDesc,
     params: &BTreeMap<String, f64>,
+    limits: &Limits,
 ) -> Result<Resolution, Errors> {
     let mut errors = Errors::default();
     let features = features(desc, &mut errors);
@@ -63,7 +65,7 @@ pub(crate) fn resolve(
     }
     let roles = Roles::new(desc, &seen, &mut errors);
     for t in &desc.textures {
-        if let Some(d) = texture(t, params, features, &roles, &mut errors) {
+        if let Some(d) = texture(t, params, features, limits, &roles, &mut errors) {
             index
                 .entry(d.name.clone())
                 .or_insert(ResourceId(resources.len() as u32));
@@ -71,7 +73,7 @@ pub(crate) fn resolve(
         }
     }
     for b in &desc.buffers {
-        if let Some(d) = buffer(b, params, &roles, &mut errors) {
+        if let Some(d) = buffer(b, params, limits, &roles, &mut errors) {
             index
                 .entry(d.name.clone())
                 .or_insert(ResourceId(resources.len() as u32));
@@ -89,6 +91,7 @@ pub(crate) fn resolve(
     let mut ctx = PassContext {
         params,
         features,
+        limits,
         resources: &resources,
         index: &index,
         failed: &failed,

@@ -81,6 +81,18 @@ impl PassContext<'_> {
                 },
                 UseKind::Uniform => continue,
             };
+            if let UseKind::Depth(DepthLoad::Clear(d), _) = &u.kind {
+                if !(0.0..=1.0).contains(d) {
+                    self.err(
+                        &u.location,
+                        format!(
+                            "pass `{name}` clears depth `{}` to {d}: expected a value in [0, 1]",
+                            u.name.full
+                        ),
+                    );
+                    ok = false;
+                }
+            }
             ok &= self.push_use(&mut uses, &u.name, access, &name);
         }
         let kind = self.kind(p, &mut uses, enabled, &mut ok);
