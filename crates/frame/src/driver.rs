@@ -4,7 +4,7 @@
 use crate::error::FrameError;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
-use crate::scene_inputs::{bind_scene, scene_params};
+use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
@@ -69,6 +69,7 @@ impl FrameSpec {
 
     /// The compiled plan for `scene`, within `limits` (a device's).
     pub fn compile_for(&self, scene: &Scene, limits: &Limits) -> Result<Plan, FrameError> {
+        check_scene_overrides(scene, &self.params)?;
         Ok(load_and_compile_with(
             &self.graph,
             &self.param_set(scene),

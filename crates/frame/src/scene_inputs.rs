@@ -2,7 +2,7 @@
 //! uniform blocks and primitive buffer.
 
 use epigraph_graph::plan::Role;
-use epigraph_graph::ParamSet;
+use epigraph_graph::{Errors, GraphError, ParamSet};
 use epigraph_resources::{ExecError, Executor, Gpu};
 use epigraph_scene::params::graph_params;
 use epigraph_scene::uniforms::{
@@ -10,6 +10,13 @@ use epigraph_scene::uniforms::{
 };
 use epigraph_scene::Scene;
 use wgpu::util::DeviceExt;
+
+/// Parameters the scene implies that the graphs do not read: the point-light table's range
+/// reaches the shaders through the `light` block.
+const NOT_GRAPH_PARAMS: [&str; 1] = ["table_range"];
+
+/// Parameters the scene implies that overrides may still change (a quality setting).
+const OVERRIDABLE: [&str; 1] = ["shadow.size"];
 
 /// The scene's graph parameters (`point_light`, `shadow.size`, ...), the screen size and
 /// `primitives.bytes` as overrides on top of `base`.
@@ -20,9 +27,35 @@ pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet
         .with("screen.h", f64::from(screen[1]))
         .with("primitives.bytes", bytes as f64);
     for (name, value) in graph_params(scene) {
-        set = set.with(&name, value);
+        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) {
+            set = set.with(&name, value);
+        }
     }
     set
+}
+
+/// Every override of a parameter the scene decides (its light kind, glass, tracing distance)
+/// to another value than the scene's: the frame would contradict its own uniforms.
+pub fn check_scene_overrides(scene: &Scene, overrides: &ParamSet) -> Result<(), Errors> {
+    let mut errors = Errors::default();
+    for (name, value) in graph_params(scene) {
+        if OVERRIDABLE.contains(&name.as_str()) {
+            continue;
+        }
+        let (Some(set), Some(at)) = (overrides.get(&name), overrides.origin(&name)) else {
+            continue;
+        };
+        if set != value {
+            errors.push(GraphError::at(
+                at,
+                format!(
+                    "`{name}` is set by the scene (to {value}): overriding it to {set} \
+                     contradicts the scene's light and medium; change the scene file instead"
+                ),
+            ));
+        }
+    }
+    errors.into_result(())
 }
 
 /// Sets every scene uniform block some pass of the executor's plan binds (`camera`, `light`,

@@ -61,6 +61,11 @@ impl ParamSet {
         self.values.get(name).map(|o| o.value)
     }
 
+    /// Where the override of `name` came from (`--set`, a profile, code), if there is one.
+    pub fn origin(&self, name: &str) -> Option<&Location> {
+        self.values.get(name).map(|o| &o.origin)
+    }
+
     /// Every override, by name.
     pub fn iter(&self) -> impl Iterator<Item = (&str, f64)> {
         self.values.iter().map(|(k, o)| (k.as_str(), o.value))

@@ -1,0 +1,113 @@
+//! `epigraph render` with figures over the device's limits, a parameter outside its range and
+//! an override that contradicts the scene: exit 1 with a positioned message, no panic.
+
+mod cli_support;
+
+use cli_support::{epigraph, scratch, text};
+
+const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
+
+/// Renders with `args` after the scene and the lavapipe profile; returns stderr after
+/// checking the exit code is 1 and nothing panicked.
+fn fails(args: &[&str]) -> String {
+    let dir = scratch(&format!(
+        "limits_{}",
+        args.join("_").replace(['=', '.'], "_")
+    ));
+    let png = dir.join("r.png");
+    let mut all = vec!["render", "--scene", SCENE, "--profile", "lavapipe"];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--out", png.to_str().unwrap()]);
+    let out = epigraph(&all);
+    let stderr = text(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    assert!(!png.exists(), "{args:?} wrote an image");
+    stderr
+}
+
+fn first_line(stderr: &str) -> &str {
+    stderr.lines().next().unwrap_or("")
+}
+
+#[test]
+fn a_screen_wider_than_the_2d_limit() {
+    let e = fails(&["--size", "65536x1"]);
+    assert_eq!(
+        first_line(&e),
+        "graphs/frame.ron:26:66: width of `back_buffer` `screen.w` gives 65536: over the \
+         device's max_texture_dimension_2d 8192"
+    );
+}
+
+#[test]
+fn a_screen_over_the_limit_both_ways() {
+    let e = fails(&["--size", "100000x100000"]);
+    assert!(
+        e.contains(
+            "graphs/frame.ron:26:86: height of `back_buffer` `screen.h` gives 100000: over the \
+             device's max_texture_dimension_2d 8192"
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn samples_over_the_2d_limit() {
+    let e = fails(&["--size", "32x18", "--set", "samples=1000000"]);
+    assert_eq!(
+        first_line(&e),
+        "graphs/epipolar.ron:73:60: width of `scatter/coordinates` `samples` gives 1000000: over \
+         the device's max_texture_dimension_2d 8192"
+    );
+}
+
+#[test]
+fn a_shadow_map_over_the_2d_limit() {
+    let e = fails(&["--size", "32x18", "--set", "shadow.size=32768"]);
+    assert_eq!(
+        first_line(&e),
+        "graphs/frame.ron:27:62: width of `shadow_map` `shadow.size` gives 32768: over the \
+         device's max_texture_dimension_2d 8192"
+    );
+}
+
+#[test]
+fn a_point_light_table_over_the_2d_limit() {
+    let e = fails(&["--size", "32x18", "--set", "table.size=100000"]);
+    assert_eq!(
+        first_line(&e),
+        "graphs/frame.ron:33:68: width of `point_light_table` `table.size` gives 100000: over \
+         the device's max_texture_dimension_2d 8192"
+    );
+}
+
+#[test]
+fn a_fixup_list_over_the_storage_binding_limit() {
+    let e = fails(&["--size", "8192x8192"]);
+    assert_eq!(
+        first_line(&e),
+        "graphs/epipolar.ron:94:37: `scatter/fixup_list` is 268435456 bytes and bound as \
+         storage: over the device's max_storage_buffer_binding_size 134217728"
+    );
+}
+
+#[test]
+fn a_negative_refine_threshold_is_outside_its_range() {
+    let e = fails(&["--size", "32x18", "--set", "refine_threshold=-1"]);
+    assert_eq!(
+        first_line(&e),
+        "--set:1:1: parameter `refine_threshold` is -1 (set): expected at least 0 (its range, \
+         declared at graphs/epipolar.ron:45:29)"
+    );
+}
+
+#[test]
+fn the_light_kind_follows_the_scene() {
+    let e = fails(&["--size", "32x18", "--set", "point_light=0"]);
+    assert_eq!(
+        first_line(&e),
+        "--set:1:1: `point_light` is set by the scene (to 1): overriding it to 0 contradicts \
+         the scene's light and medium; change the scene file instead"
+    );
+}
