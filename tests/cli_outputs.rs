@@ -97,11 +97,37 @@ fn directory_outputs_that_are_files_are_refused_before_any_work() {
     assert_eq!(std::fs::read(&dot).expect("still there"), OLD);
 }
 
+/// The shipped graphs copied under `dir` with `refine_threshold`'s declared range taken out,
+/// so that a negative threshold reaches the GPU and leaves NaN there; the host graph's path.
+fn graphs_without_the_threshold_range(dir: &Path) -> String {
+    let copy = dir.join("graphs");
+    std::fs::create_dir_all(&copy).expect("graphs copy");
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("graphs");
+    for name in [
+        "frame.ron",
+        "epipolar.ron",
+        "brute_force.ron",
+        "min_max_levels.ron",
+    ] {
+        let text = std::fs::read_to_string(shipped.join(name)).expect("shipped graph");
+        let range = "\"refine_threshold\": (min: 0),";
+        assert!(
+            name != "epipolar.ron" || text.contains(range),
+            "no range to remove"
+        );
+        std::fs::write(copy.join(name), text.replace(range, "")).expect("write the copy");
+    }
+    copy.join("frame.ron").to_str().unwrap().to_owned()
+}
+
 #[test]
 fn a_frame_with_nan_pixels_is_an_error_and_writes_no_png() {
     let dir = scratch("outputs_nan");
+    let graph = graphs_without_the_threshold_range(&scratch("outputs_nan_graphs"));
     let png = dir.join("nan.png");
     let out = render(&[
+        "--graph",
+        &graph,
         "--set",
         "refine_threshold=-1",
         "--out",
@@ -124,6 +150,7 @@ fn a_frame_with_nan_pixels_is_an_error_and_writes_no_png() {
 #[test]
 fn bench_and_debug_views_refuse_a_frame_with_nan_pixels_and_write_nothing() {
     let dir = scratch("outputs_nan_bench");
+    let graph = graphs_without_the_threshold_range(&scratch("outputs_nan_bench_graphs"));
     let bench = dir.join("bench");
     let out = epigraph(&[
         "bench",
@@ -139,6 +166,8 @@ fn bench_and_debug_views_refuse_a_frame_with_nan_pixels_and_write_nothing() {
         "1",
         "--warmup",
         "0",
+        "--graph",
+        &graph,
         "--set",
         "refine_threshold=-1",
         "--out",
@@ -160,6 +189,8 @@ fn bench_and_debug_views_refuse_a_frame_with_nan_pixels_and_write_nothing() {
         "debug-views",
         "--scene",
         "graphs/scenes/spot_colonnade.ron",
+        "--graph",
+        &graph,
         "--profile",
         "lavapipe",
         "--size",

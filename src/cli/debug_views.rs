@@ -19,6 +19,9 @@ pub struct DebugViewsArgs {
     /// Scene file, e.g. graphs/scenes/spot_colonnade.ron.
     #[arg(long)]
     pub scene: PathBuf,
+    /// Host graph file.
+    #[arg(long, default_value = "graphs/frame.ron")]
+    pub graph: PathBuf,
     /// Screen size WxH.
     #[arg(long, value_name = "WxH", default_value = "256x144")]
     pub size: String,
@@ -60,6 +63,7 @@ pub fn run(args: &DebugViewsArgs, out: &mut Out) -> Result<(), String> {
     })?;
     let variant = Variant::by_name("epipolar").map_err(|e| e.to_string())?;
     let mut spec = FrameSpec::new(Path::new("."), variant);
+    spec.graph = args.graph.clone();
     spec.params = params;
     let plan = spec.compile(&scene).map_err(|e| e.to_string())?;
     let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
