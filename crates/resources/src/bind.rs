@@ -135,22 +135,9 @@ enum Resource {
     Sampler(wgpu::Sampler),
 }
 
-/// Binds every pass of the plan.
-pub fn bind_all(cx: &BindContext, prepared: &[PreparedPass]) -> Result<Vec<BoundPass>, BindError> {
-    let scope = cx.device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let bound: Result<Vec<_>, _> = (0..prepared.len())
-        .map(|i| bind_pass(cx, i, &prepared[i]))
-        .collect();
-    if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(BindError::Wgpu {
-            pass: "(frame)".into(),
-            message: e.to_string(),
-        });
-    }
-    bound
-}
-
-fn bind_pass(
+/// Builds the bind groups, attachment views and work of pass `index`; the caller holds an
+/// error scope for what wgpu reports.
+pub(crate) fn bind_pass(
     cx: &BindContext,
     index: usize,
     prepared: &PreparedPass,

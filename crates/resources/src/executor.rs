@@ -1,7 +1,9 @@
 //! The executor: realises a plan on a device, records and runs frames, reads results back.
 
-use crate::bind::{bind_all, BindContext, BindError, BoundPass};
+use crate::bind::{BindContext, BindError};
+use crate::bind_cache::BindCache;
 use crate::error::{ExecError, LoadErrors};
+use crate::frames::Frames;
 use crate::gpu::{feature_names, Gpu};
 use crate::pool::{Imported, Physical, Pool, PoolError, RebuildStats};
 use crate::prepare::{prepare, Cache, PreparedPass};
@@ -9,12 +11,15 @@ use crate::readback::{decode_f32, decoder, read_buffer, read_texture, Readback};
 use crate::record::RecordContext;
 use crate::samplers::Samplers;
 use crate::shader::ShaderLibrary;
-use crate::timing::Timestamps;
+use crate::timestamps::TimingRing;
 use crate::uniforms::Uniforms;
 use epigraph_graph::plan::{PassKind, Plan};
 use std::path::Path;
 
+mod frame;
 mod run;
+
+pub use frame::FRAMES_IN_FLIGHT;
 
 /// A plan realised on a device: resources, pipelines, bind groups, timing queries.
 #[derive(Debug)]
@@ -26,9 +31,10 @@ pub struct Executor {
     pool: Pool,
     uniforms: Uniforms,
     prepared: Vec<PreparedPass>,
-    bound: Option<Vec<BoundPass>>,
-    timestamps: Option<Timestamps>,
+    binds: BindCache,
+    timestamps: Option<TimingRing>,
     timing: bool,
+    frames: Frames,
     last_rebuild: RebuildStats,
     /// Per pass: the uniform bytes a cached pass last ran with (`None`: must run).
     cached_inputs: Vec<Option<Vec<u8>>>,
@@ -48,9 +54,10 @@ impl Executor {
             pool: Pool::default(),
             uniforms: Uniforms::default(),
             prepared: Vec::new(),
-            bound: None,
+            binds: BindCache::default(),
             timestamps: None,
             timing: true,
+            frames: Frames::default(),
             last_rebuild: RebuildStats::default(),
             cached_inputs: Vec::new(),
             skip: Vec::new(),
@@ -61,7 +68,8 @@ impl Executor {
 
     /// Switches to a new plan (a resize or a profile change): pipelines with unchanged inputs,
     /// textures with unchanged descriptors, the arena and uniform values are kept; the rest
-    /// is created. On error the previous plan stays in place.
+    /// is created. Frames in flight are waited for first (their stats stay to be polled); a
+    /// frame prepared and not encoded is dropped. On error the previous plan stays in place.
     pub fn rebuild(&mut self, plan: &Plan) -> Result<RebuildStats, ExecError> {
         let missing = plan.features - self.gpu.device.features();
         if !missing.is_empty() {
@@ -69,15 +77,17 @@ impl Executor {
                 missing: feature_names(missing),
             });
         }
+        self.finish_frames_keeping_stats()?;
         let features = self.gpu.device.features();
         let (prepared, mut uniforms) =
             prepare(&self.gpu.device, features, &mut self.cache, plan).map_err(LoadErrors)?;
-        uniforms.realise(&self.gpu.device, std::mem::take(&mut self.uniforms));
+        let previous = std::mem::take(&mut self.uniforms);
+        uniforms.realise(&self.gpu.device, previous, self.cache.uniforms_as_storage);
         self.uniforms = uniforms;
         self.prepared = prepared;
         self.plan = plan.clone();
         self.last_rebuild = self.pool.realise(&self.gpu.device, plan);
-        self.bound = None;
+        self.binds.reset(plan);
         // Reallocated history resources hold nothing yet: every cached pass runs again.
         self.cached_inputs = vec![None; plan.passes.len()];
         self.skip = vec![false; plan.passes.len()];
@@ -87,10 +97,13 @@ impl Executor {
                 .iter()
                 .map(|p| !matches!(p.kind, PassKind::Copy { .. }))
                 .collect();
-            Timestamps::new(&self.gpu.device, &self.gpu.queue, &timed)
+            TimingRing::new(&self.gpu.device, &self.gpu.queue, &timed)
         } else {
             None
         };
+        // Frames the old ring timed were collected above; the new ring starts free.
+        self.frames.prepared = None;
+        self.frames.collect(None);
         Ok(self.last_rebuild)
     }
 
@@ -142,14 +155,24 @@ impl Executor {
     }
 
     /// Turns per-pass GPU timing on or off (on by default where the device has
-    /// TIMESTAMP_QUERY); off, a frame records no queries (it still waits for the GPU, for
-    /// its wall-clock time).
+    /// TIMESTAMP_QUERY) from the next prepared frame; off, a frame records no queries
+    /// (`run_frame` still waits for the GPU, for its wall-clock time).
     pub fn set_timing(&mut self, enabled: bool) {
         self.timing = enabled;
     }
 
-    fn active_timestamps(&self) -> Option<&Timestamps> {
-        self.timestamps.as_ref().filter(|_| self.timing)
+    /// Bind groups created since the executor was made: each pass's groups once per plan,
+    /// then again only for the passes using an import that changed to a resource not among
+    /// the last few bound to it.
+    pub fn bind_groups_created(&self) -> u64 {
+        self.binds.created()
+    }
+
+    /// Whether uniform blocks are bound as read-only storage buffers: on lavapipe, which
+    /// would otherwise compile every pipeline again for its uniform values each time it is
+    /// bound and keep each copy (memory growing by every frame).
+    pub fn uniforms_as_storage(&self) -> bool {
+        self.cache.uniforms_as_storage
     }
 
     /// Whether `shadow_compare` clamps to a white border (else to the edge).
@@ -163,7 +186,13 @@ impl Executor {
         name: &str,
         value: &T,
     ) -> Result<(), ExecError> {
-        Ok(self.uniforms.set(name, bytemuck::bytes_of(value))?)
+        self.set_uniform_bytes(name, bytemuck::bytes_of(value))
+    }
+
+    /// Sets uniform block `name` from raw bytes (a layout known only at run time); they
+    /// must be the WGSL struct's size.
+    pub fn set_uniform_bytes(&mut self, name: &str, bytes: &[u8]) -> Result<(), ExecError> {
+        Ok(self.uniforms.set(name, bytes)?)
     }
 
     /// Reflected size of uniform block `name`, `None` if no pass binds it.
@@ -171,19 +200,22 @@ impl Executor {
         self.uniforms.size(name)
     }
 
-    /// Binds a host texture to an import of the graph.
+    /// Binds a host texture to an import of the graph, from the next prepared frame. Only
+    /// the passes using the import are rebound, and only if the texture is not among the
+    /// last few bound to it (a swapchain image seen before costs nothing).
     pub fn import_texture(&mut self, name: &str, texture: wgpu::Texture) -> Result<(), ExecError> {
-        self.pool
-            .import(&self.plan, name, Imported::Texture(texture))?;
-        self.bound = None;
-        Ok(())
+        self.import(name, Imported::Texture(texture))
     }
 
-    /// Binds a host buffer to an import of the graph.
+    /// Binds a host buffer to an import of the graph, priced like [`Self::import_texture`].
     pub fn import_buffer(&mut self, name: &str, buffer: wgpu::Buffer) -> Result<(), ExecError> {
-        self.pool
-            .import(&self.plan, name, Imported::Buffer(buffer))?;
-        self.bound = None;
+        self.import(name, Imported::Buffer(buffer))
+    }
+
+    fn import(&mut self, name: &str, resource: Imported) -> Result<(), ExecError> {
+        if self.pool.import(&self.plan, name, resource)? {
+            self.binds.import_changed(name);
+        }
         Ok(())
     }
 
@@ -208,10 +240,8 @@ impl Executor {
         Ok(self.pool.physical(&self.plan, index)?)
     }
 
+    /// Binds the passes whose imports changed (all of them after a rebuild).
     fn ensure_bound(&mut self) -> Result<(), ExecError> {
-        if self.bound.is_some() {
-            return Ok(());
-        }
         let cx = BindContext {
             device: &self.gpu.device,
             plan: &self.plan,
@@ -220,26 +250,24 @@ impl Executor {
             samplers: &self.samplers,
             pipelines: &self.cache.pipelines,
         };
-        let bound = bind_all(&cx, &self.prepared).map_err(|e| match e {
+        self.binds.ensure(&cx, &self.prepared).map_err(|e| match e {
             BindError::Pool(p) => ExecError::Pool(p),
             other => ExecError::Wgpu {
                 during: "binding".into(),
                 message: other.to_string(),
             },
-        })?;
-        self.bound = Some(bound);
-        Ok(())
+        })
     }
 
-    /// What recording needs, with `timestamps` or none; call [`Self::ensure_bound`] first.
-    fn record_context<'a>(&'a self, timestamps: Option<&'a Timestamps>) -> RecordContext<'a> {
+    /// What recording needs, with a timestamp slot or none; call [`Self::ensure_bound`]
+    /// first.
+    fn record_context(&self, slot: Option<usize>) -> RecordContext<'_> {
         RecordContext {
-            device: &self.gpu.device,
             plan: &self.plan,
             prepared: &self.prepared,
-            bound: self.bound.as_deref().unwrap_or_default(),
+            bound: &self.binds,
             pipelines: &self.cache.pipelines,
-            timestamps,
+            timestamps: self.timestamps.as_ref().zip(slot),
             skip: &self.skip,
         }
     }

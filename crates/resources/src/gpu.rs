@@ -154,6 +154,16 @@ pub fn describe(info: &AdapterInfo) -> String {
     format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
 }
 
+/// Whether the adapter's driver specialises shaders on uniform values: lavapipe (Mesa's
+/// Vulkan on llvmpipe) inlines the uniforms that steer branches and compiles the pipeline
+/// again, each time it is bound in Mesa 22 and per distinct set of values later, keeping
+/// every copy. The executor binds uniform blocks as read-only storage there.
+pub fn specialises_on_uniforms(info: &AdapterInfo) -> bool {
+    info.backend == wgpu::Backend::Vulkan
+        && (info.driver.to_ascii_lowercase().contains("llvmpipe")
+            || info.name.to_ascii_lowercase().contains("llvmpipe"))
+}
+
 /// Space-separated names of a feature set, as wgpu spells them.
 pub(crate) fn feature_names(features: Features) -> String {
     features
@@ -237,6 +247,20 @@ mod tests {
         );
         assert!(matches_filter(&gpu, "discrete"));
         assert!(rank(gpu.device_type) < rank(lvp.device_type));
+    }
+
+    #[test]
+    fn only_vulkan_llvmpipe_specialises_on_uniforms() {
+        let lvp = info("llvmpipe (LLVM 15)", wgpu::Backend::Vulkan, DeviceType::Cpu);
+        assert!(specialises_on_uniforms(&lvp));
+        let gl = info("llvmpipe (LLVM 15)", wgpu::Backend::Gl, DeviceType::Cpu);
+        assert!(!specialises_on_uniforms(&gl));
+        let gpu = info(
+            "NVIDIA H100",
+            wgpu::Backend::Vulkan,
+            DeviceType::DiscreteGpu,
+        );
+        assert!(!specialises_on_uniforms(&gpu));
     }
 
     #[test]

@@ -4,19 +4,31 @@
 //!
 //! ```text
 //! Gpu::new(&GpuRequest) -> Executor::new(&gpu, &plan, shader_root)
-//!     -> set_uniform / import_texture / import_buffer -> run_frame() -> FrameStats
-//!     -> read_f32(name) -> save_png / save_exr;  rebuild(&new_plan) on resize
+//!     -> set_uniform / import_texture / import_buffer       (any time; priced per frame)
+//!     -> one of three frame loops:
+//!        batch     run_frame() -> FrameStats                 (submits and waits)
+//!        pipelined submit_frame() -> FrameId                 (<= FRAMES_IN_FLIGHT on the GPU)
+//!        embedded  prepare_frame() -> FrameId                (uniforms, cached passes, binds)
+//!                  host encoder: host passes, encode_frame(&mut encoder), host passes
+//!                  queue.submit(host's command buffers)
+//!     -> poll_stats() -> [(FrameId, FrameStats)]             (never waits; TIMING_RING deep)
+//!     -> finish_frames() at the end; read_f32(name) -> save_png / save_exr
+//!     -> rebuild(&new_plan) on resize
 //! ```
 //!
-//! Everything a user calls is re-exported here; the modules [`gpu`], [`readback`] and
-//! [`shader`] are public for their free functions (adapter descriptions, raw readback,
-//! loading one shader outside a plan).
+//! An import that changes rebinds only the passes using it, and bindings are kept for the
+//! last few resources imported under each name ([`Executor::bind_groups_created`] counts
+//! what is built). Everything a user calls is re-exported here; the modules [`gpu`],
+//! [`readback`] and [`shader`] are public for their free functions (adapter descriptions,
+//! raw readback, loading one shader outside a plan).
 
 mod bind;
+mod bind_cache;
 mod binding_check;
 mod constants;
 mod error;
 mod executor;
+mod frames;
 pub mod gpu;
 mod image_io;
 mod pipelines;
@@ -27,16 +39,19 @@ mod record;
 mod reflect;
 mod samplers;
 pub mod shader;
+mod timestamps;
 mod timing;
 mod uniforms;
 
 pub use binding_check::{BindingError, Problem};
 pub use error::{ExecError, LoadError, LoadErrors};
-pub use executor::Executor;
+pub use executor::{Executor, FRAMES_IN_FLIGHT};
+pub use frames::{FrameId, STATS_KEPT};
 pub use gpu::{Gpu, GpuError, GpuRequest};
 pub use image_io::{save_exr, save_png, ToneMap};
 pub use pool::{texture_descriptor, PoolError, RebuildStats};
 pub use readback::Readback;
 pub use shader::{load_shader, Shader, ShaderError, ShaderLibrary};
+pub use timestamps::TIMING_RING;
 pub use timing::{FrameStats, GpuSpan, PassStats};
 pub use uniforms::UniformError;

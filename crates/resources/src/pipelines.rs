@@ -51,7 +51,8 @@ pub enum Stages {
 pub struct PipelineKey {
     /// Shader path relative to the shader root.
     pub shader: PathBuf,
-    /// Read-only storage globals widened to read-write (see [`widened_globals`]).
+    /// Globals rewritten in the IR: read-only storage widened to read-write
+    /// ([`widened_globals`]) and uniform blocks read as storage ([`uniforms_as_storage`]).
     pub widened: Vec<String>,
     /// Entry points.
     pub stages: Stages,
@@ -127,14 +128,45 @@ pub fn widened_globals(
     widened
 }
 
-/// A copy of `module` with the named read-only storage globals made read-write.
+/// Uniform blocks bound as read-only storage buffers instead, on devices that specialise
+/// shaders on uniform values ([`crate::gpu::specialises_on_uniforms`]); the names of the
+/// globals moved, for [`widen_module`].
+///
+/// Lavapipe compiles a pipeline again for the values of the uniforms that steer its branches
+/// each time the pipeline is bound (Mesa 22; later versions once per distinct set of values)
+/// and keeps every copy: hundreds of kilobytes per pass and frame, and an LLVM compile. A
+/// storage binding of the same bytes reads the same values (WGSL lays out both address
+/// spaces alike) and is never specialised.
+pub fn uniforms_as_storage(bindings: &mut [ReflectedBinding]) -> Vec<String> {
+    let mut moved = Vec::new();
+    for b in bindings {
+        if let BindingKind::Uniform { size } = b.kind {
+            b.kind = BindingKind::Storage {
+                read_only: true,
+                size,
+            };
+            moved.push(b.name.clone());
+        }
+    }
+    moved
+}
+
+/// A copy of `module` with the named globals rewritten: read-only storage made read-write
+/// ([`widened_globals`]), uniform blocks made read-only storage ([`uniforms_as_storage`]).
 pub fn widen_module(module: &naga::Module, widened: &[String]) -> naga::Module {
     let mut module = module.clone();
     for (_, var) in module.global_variables.iter_mut() {
-        if let naga::AddressSpace::Storage { access } = &mut var.space {
-            if var.name.as_ref().is_some_and(|n| widened.contains(n)) {
-                *access |= naga::StorageAccess::STORE;
+        if !var.name.as_ref().is_some_and(|n| widened.contains(n)) {
+            continue;
+        }
+        match &mut var.space {
+            naga::AddressSpace::Storage { access } => *access |= naga::StorageAccess::STORE,
+            naga::AddressSpace::Uniform => {
+                var.space = naga::AddressSpace::Storage {
+                    access: naga::StorageAccess::LOAD,
+                }
             }
+            _ => {}
         }
     }
     module

@@ -6,8 +6,8 @@ use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role, TextureDesc};
 use std::collections::BTreeMap;
 use wgpu::{BufferUsages, Extent3d, TextureDimension, TextureFormat, TextureUsages};
 
-/// A resource the host hands in.
-#[derive(Debug, Clone)]
+/// A resource the host hands in; equal when it is the same wgpu object.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Imported {
     /// A texture.
     Texture(wgpu::Texture),
@@ -159,11 +159,22 @@ impl Pool {
     }
 
     /// Binds a host texture or buffer to an import of the plan, checked against its
-    /// declaration.
-    pub fn import(&mut self, plan: &Plan, name: &str, resource: Imported) -> Result<(), PoolError> {
+    /// declaration; whether it differs from the resource bound before.
+    pub fn import(
+        &mut self,
+        plan: &Plan,
+        name: &str,
+        resource: Imported,
+    ) -> Result<bool, PoolError> {
         check_import(plan, name, &resource)?;
+        let changed = self.imports.get(name) != Some(&resource);
         self.imports.insert(name.to_owned(), resource);
-        Ok(())
+        Ok(changed)
+    }
+
+    /// The host resource bound to import `name`, if any.
+    pub fn imported(&self, name: &str) -> Option<&Imported> {
+        self.imports.get(name)
     }
 
     /// The memory of a resource of `plan`.

@@ -5,8 +5,8 @@ use crate::binding_check::{check_pass, BindingSource};
 use crate::constants::check_constants;
 use crate::error::LoadError;
 use crate::pipelines::{
-    build_pipeline, layout_entries, widen_module, widened_globals, BuiltPipeline, PipelineKey,
-    Stages,
+    build_pipeline, layout_entries, uniforms_as_storage, widen_module, widened_globals,
+    BuiltPipeline, PipelineKey, Stages,
 };
 use crate::reflect::{reflect, BindingKind, ReflectedBinding};
 use crate::shader::{Shader, ShaderLibrary};
@@ -40,6 +40,8 @@ pub struct Cache {
     pub fullscreen_vs: wgpu::ShaderModule,
     /// Every pipeline built so far; a plan reuses equal keys.
     pub pipelines: Vec<BuiltPipeline>,
+    /// Uniform blocks are bound as read-only storage ([`uniforms_as_storage`]).
+    pub uniforms_as_storage: bool,
 }
 
 impl Cache {
@@ -61,6 +63,7 @@ impl Cache {
             modules: HashMap::new(),
             fullscreen_vs,
             pipelines: Vec::new(),
+            uniforms_as_storage: crate::gpu::specialises_on_uniforms(&adapter.get_info()),
         }
     }
 }
@@ -154,7 +157,7 @@ fn prepare_pass(
         return Err(constant_errors);
     }
     let mut bindings = reflection.bindings;
-    let widened = widened_globals(plan, pass, &mut bindings, &sources);
+    let mut widened = widened_globals(plan, pass, &mut bindings, &sources);
     for (b, source) in bindings.iter().zip(&sources) {
         if let (BindingSource::Uniform(name), BindingKind::Uniform { size }) = (source, &b.kind) {
             uniforms
@@ -167,6 +170,9 @@ fn prepare_pass(
                     }]
                 })?;
         }
+    }
+    if cache.uniforms_as_storage {
+        widened.extend(uniforms_as_storage(&mut bindings));
     }
     let key = PipelineKey {
         shader: shader_ref.path.clone(),

@@ -1,61 +1,52 @@
-//! Recording one frame: a labelled compute or render pass per plan pass, copies, and the
-//! timestamp writes around each pass.
+//! Recording passes into an encoder: a labelled compute or render pass per plan pass,
+//! copies, and the timestamp writes around each pass.
 
-use crate::bind::{BoundCopy, BoundDispatch, BoundPass, BoundWork, INDIRECT_ARGS_BYTES};
+use crate::bind::{BoundCopy, BoundDispatch, BoundWork, INDIRECT_ARGS_BYTES};
+use crate::bind_cache::BindCache;
 use crate::pipelines::{BuiltPipeline, Pipeline};
 use crate::prepare::PreparedPass;
-use crate::timing::Timestamps;
+use crate::timestamps::TimingRing;
 use epigraph_graph::plan::Plan;
 use std::time::Instant;
 
 /// Inputs of recording.
-pub struct RecordContext<'a> {
-    /// The device.
-    pub device: &'a wgpu::Device,
+pub(crate) struct RecordContext<'a> {
     /// The plan.
-    pub plan: &'a Plan,
+    pub(crate) plan: &'a Plan,
     /// Per-pass load-time data.
-    pub prepared: &'a [PreparedPass],
-    /// Per-pass bind groups and attachments.
-    pub bound: &'a [BoundPass],
+    pub(crate) prepared: &'a [PreparedPass],
+    /// Per-pass bind groups and attachments, brought up to date.
+    pub(crate) bound: &'a BindCache,
     /// The pipeline cache.
-    pub pipelines: &'a [BuiltPipeline],
-    /// Timestamp queries, if timing.
-    pub timestamps: Option<&'a Timestamps>,
+    pub(crate) pipelines: &'a [BuiltPipeline],
+    /// Timestamp queries and the frame's slot among them, if timed.
+    pub(crate) timestamps: Option<(&'a TimingRing, usize)>,
     /// Passes not recorded this frame (cached passes whose inputs did not change).
-    pub skip: &'a [bool],
+    pub(crate) skip: &'a [bool],
 }
 
-/// Records the frame; returns the command buffer and each pass's CPU record time in µs.
-pub fn record(cx: &RecordContext) -> (wgpu::CommandBuffer, Vec<f64>) {
-    record_range(cx, 0..cx.bound.len())
-}
-
-/// Records the passes `range` of the plan order into one command buffer (timestamps resolved
-/// only when the range covers the whole frame).
-pub fn record_range(
+/// Records the passes `range` of the plan order into `encoder`; each pass's CPU record time
+/// in µs (0 for a skipped pass). A pass not bound yet is an error of the caller: it is left
+/// out.
+pub(crate) fn record_range(
     cx: &RecordContext,
+    encoder: &mut wgpu::CommandEncoder,
     range: std::ops::Range<usize>,
-) -> (wgpu::CommandBuffer, Vec<f64>) {
-    let mut encoder = cx
-        .device
-        .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("frame"),
-        });
-    let whole = range == (0..cx.bound.len());
+) -> Vec<f64> {
     let mut cpu_us = Vec::with_capacity(range.len());
     for i in range {
-        if cx.skip.get(i).copied().unwrap_or(false) {
-            cpu_us.push(0.0);
-            continue;
-        }
-        let bound = &cx.bound[i];
+        let bound = match cx.bound.bound(i) {
+            Some(b) if !cx.skip.get(i).copied().unwrap_or(false) => b,
+            _ => {
+                cpu_us.push(0.0);
+                continue;
+            }
+        };
         let start = Instant::now();
         let label = cx.plan.passes[i].name.as_str();
         let queries = cx
             .timestamps
-            .filter(|_| whole)
-            .and_then(|t| t.queries_of(i));
+            .and_then(|(ring, slot)| ring.queries_of(slot, i));
         let pipeline = cx.prepared[i].pipeline.map(|p| &cx.pipelines[p].pipeline);
         match (&bound.work, pipeline) {
             (BoundWork::Compute(dispatch), Some(Pipeline::Compute(pipeline))) => {
@@ -140,7 +131,7 @@ pub fn record_range(
             }
             (BoundWork::Copy(copy), _) => {
                 encoder.push_debug_group(label);
-                record_copy(&mut encoder, copy);
+                record_copy(encoder, copy);
                 encoder.pop_debug_group();
             }
             // Prepare pairs compute work with compute pipelines and draws with render ones.
@@ -148,10 +139,7 @@ pub fn record_range(
         }
         cpu_us.push(start.elapsed().as_secs_f64() * 1e6);
     }
-    if let Some(t) = cx.timestamps.filter(|_| whole) {
-        t.resolve(&mut encoder);
-    }
-    (encoder.finish(), cpu_us)
+    cpu_us
 }
 
 fn record_copy(encoder: &mut wgpu::CommandEncoder, copy: &BoundCopy) {

@@ -1,4 +1,4 @@
-//! Per-pass GPU time from timestamp queries, CPU record time, and the frame summary.
+//! What a frame cost: per-pass GPU spans and CPU record times, and the frame summary.
 
 use std::fmt;
 
@@ -37,12 +37,14 @@ pub struct PassStats {
 pub struct FrameStats {
     /// Passes in execution order.
     pub passes: Vec<PassStats>,
-    /// CPU time of recording the whole frame (encoder to finished command buffer), microseconds.
+    /// CPU time of recording the whole frame into its encoder, microseconds.
     pub cpu_record_us: f64,
     /// Whether GPU times were measured.
     pub timestamps: bool,
-    /// Submit-to-completion wall-clock milliseconds of the frame (in isolated mode, the sum
-    /// of the passes').
+    /// Milliseconds the frame took: from submit to completion for `run_frame`, the sum of the
+    /// passes' for `run_frame_isolated`, the GPU span from the first pass's start to the
+    /// last one's end for a frame encoded into the host's encoder (0 untimed: no clock sees
+    /// such a frame finish without waiting for it).
     pub wall_ms: f64,
 }
 
@@ -97,94 +99,6 @@ impl fmt::Display for FrameStats {
             )?;
         }
         Ok(())
-    }
-}
-
-/// Timestamp queries for the passes of one plan: a begin and an end query per timed pass.
-#[derive(Debug)]
-pub struct Timestamps {
-    queries: wgpu::QuerySet,
-    resolve: wgpu::Buffer,
-    read: wgpu::Buffer,
-    /// Query pair index per pass, `None` for untimed passes (copies).
-    slots: Vec<Option<u32>>,
-    period_ns: f64,
-}
-
-impl Timestamps {
-    /// Query sets for `timed[i]` passes; `None` when nothing is timed.
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, timed: &[bool]) -> Option<Self> {
-        let mut next = 0;
-        let slots: Vec<Option<u32>> = timed
-            .iter()
-            .map(|&t| {
-                t.then(|| {
-                    next += 1;
-                    next - 1
-                })
-            })
-            .collect();
-        if next == 0 {
-            return None;
-        }
-        let count = next * 2;
-        let bytes = u64::from(count) * 8;
-        Some(Timestamps {
-            queries: device.create_query_set(&wgpu::QuerySetDescriptor {
-                label: Some("pass timestamps"),
-                ty: wgpu::QueryType::Timestamp,
-                count,
-            }),
-            resolve: device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("timestamp resolve"),
-                size: bytes,
-                usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
-                mapped_at_creation: false,
-            }),
-            read: device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("timestamp readback"),
-                size: bytes,
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            }),
-            slots,
-            period_ns: f64::from(queue.get_timestamp_period()),
-        })
-    }
-
-    /// The begin/end query indices of a pass.
-    pub fn queries_of(&self, pass: usize) -> Option<(&wgpu::QuerySet, u32, u32)> {
-        self.slots[pass].map(|s| (&self.queries, s * 2, s * 2 + 1))
-    }
-
-    /// Resolves every query into the readback buffer at the end of the frame.
-    pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
-        let count = self.resolve.size() as u32 / 8;
-        encoder.resolve_query_set(&self.queries, 0..count, &self.resolve, 0);
-        encoder.copy_buffer_to_buffer(&self.resolve, 0, &self.read, 0, self.resolve.size());
-    }
-
-    /// Waits for the frame and returns each pass's span relative to the earliest begin.
-    pub fn read(&self, device: &wgpu::Device) -> Result<Vec<Option<GpuSpan>>, String> {
-        let bytes = crate::readback::map_read(device, &self.read)?;
-        let ticks: Vec<u64> = bytes
-            .chunks_exact(8)
-            .map(|c| u64::from_le_bytes(c.try_into().unwrap_or([0; 8])))
-            .collect();
-        let origin = ticks.iter().step_by(2).copied().min().unwrap_or(0);
-        Ok(self
-            .slots
-            .iter()
-            .map(|slot| {
-                slot.map(|s| {
-                    let at = |i: usize| ticks[i].wrapping_sub(origin) as f64 * self.period_ns;
-                    GpuSpan {
-                        begin_ns: at(s as usize * 2),
-                        end_ns: at(s as usize * 2 + 1),
-                    }
-                })
-            })
-            .collect())
     }
 }
 

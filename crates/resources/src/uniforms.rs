@@ -89,8 +89,13 @@ impl Uniforms {
     }
 
     /// Creates the buffers of declared blocks, keeping values (and buffers) from `previous`
-    /// where name and size match.
-    pub fn realise(&mut self, device: &wgpu::Device, previous: Uniforms) {
+    /// where name and size match; `as_storage` adds STORAGE usage for blocks bound as
+    /// read-only storage.
+    pub fn realise(&mut self, device: &wgpu::Device, previous: Uniforms, as_storage: bool) {
+        let mut usage = wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST;
+        if as_storage {
+            usage |= wgpu::BufferUsages::STORAGE;
+        }
         let mut previous = previous.blocks;
         for (name, block) in &mut self.blocks {
             if let Some(old) = previous.remove(name).filter(|o| o.size == block.size) {
@@ -102,7 +107,7 @@ impl Uniforms {
                 block.buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some(name),
                     size: block.size,
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    usage,
                     mapped_at_creation: false,
                 }));
             }

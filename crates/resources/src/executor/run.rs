@@ -3,52 +3,32 @@
 
 use super::Executor;
 use crate::error::ExecError;
-use crate::record::{record, record_range};
+use crate::record::record_range;
 use crate::timing::{FrameStats, GpuSpan, PassStats};
 use std::time::Instant;
 
 impl Executor {
-    /// Records a frame without submitting it (bind groups are built on first use after a
-    /// rebuild or an import). Returns the command buffer and per-pass CPU record times (µs).
-    pub fn record_frame(&mut self) -> Result<(wgpu::CommandBuffer, Vec<f64>), ExecError> {
-        self.ensure_bound()?;
-        Ok(record(&self.record_context(self.active_timestamps())))
-    }
-
-    /// Writes changed uniforms, records, submits, waits for the GPU (the frame's wall clock,
-    /// submit to completion) and reads the GPU times of every pass where timing is on.
+    /// Runs a frame and waits for it: [`Self::prepare_frame`], [`Self::encode_frame`] into
+    /// an encoder of its own, submit, wait (the frame's wall clock, submit to completion),
+    /// and the frame's stats with the GPU time of every pass where timing is on. Stats of
+    /// earlier pipelined frames stay for [`Self::poll_stats`].
     pub fn run_frame(&mut self) -> Result<FrameStats, ExecError> {
-        self.uniforms.upload(&self.gpu.queue)?;
-        self.plan_skips();
-        let (cpu_record_us, cpu, wall_ms) = self.validated(|ex| {
-            let start = Instant::now();
-            let (commands, cpu) = ex.record_frame()?;
-            let cpu_record_us = start.elapsed().as_secs_f64() * 1e6;
-            Ok((cpu_record_us, cpu, ex.submit_and_wait(commands)?))
+        // Earlier frames holding every timestamp slot are waited for, so that this one is timed.
+        if self.timing && self.frames.prepared.is_none() && self.ring_full() {
+            self.finish_frames_keeping_stats()?;
+        }
+        let (id, wall_ms) = self.validated(|ex| {
+            let mut encoder = ex.frame_encoder();
+            let id = ex.encode_frame(&mut encoder)?;
+            Ok((id, ex.submit_and_wait(encoder.finish())?))
         })?;
-        let spans = match self.active_timestamps() {
-            Some(t) => t
-                .read(&self.gpu.device)
-                .map_err(|message| ExecError::Wgpu {
-                    during: "timestamp readback".into(),
-                    message,
-                })?,
-            None => vec![None; self.plan.passes.len()],
-        };
-        // A skipped pass wrote no timestamps.
-        let spans = spans
-            .into_iter()
-            .enumerate()
-            .map(|(i, s)| s.filter(|_| !self.skipped(i)))
-            .collect();
-        self.note_cached_runs();
-        let walls = vec![None; self.plan.passes.len()];
-        Ok(FrameStats {
-            passes: self.pass_stats(cpu, spans, walls),
-            cpu_record_us,
-            timestamps: self.has_timestamps(),
-            wall_ms,
-        })
+        self.frames.collect(self.timestamps.as_mut());
+        let mut stats = self.frames.take(id).ok_or_else(|| ExecError::Wgpu {
+            during: "timestamp readback".into(),
+            message: format!("the GPU times of {id} did not arrive"),
+        })?;
+        stats.wall_ms = wall_ms;
+        Ok(stats)
     }
 
     /// Runs the frame one pass at a time, each recorded alone, submitted and waited for,
@@ -72,9 +52,13 @@ impl Executor {
                     walls.push(None);
                     continue;
                 }
-                let (commands, us) = record_range(&ex.record_context(None), i..i + 1);
-                cpu.extend(us);
-                walls.push(Some(ex.submit_and_wait(commands)?));
+                let mut encoder = ex.frame_encoder();
+                cpu.extend(record_range(
+                    &ex.record_context(None),
+                    &mut encoder,
+                    i..i + 1,
+                ));
+                walls.push(Some(ex.submit_and_wait(encoder.finish())?));
             }
             Ok((cpu, walls))
         })?;
@@ -92,7 +76,7 @@ impl Executor {
 
     /// Runs `work` inside a validation error scope: its own error first, else what wgpu
     /// reported during it.
-    fn validated<T>(
+    pub(super) fn validated<T>(
         &mut self,
         work: impl FnOnce(&mut Self) -> Result<T, ExecError>,
     ) -> Result<T, ExecError> {
@@ -121,7 +105,19 @@ impl Executor {
         Ok(start.elapsed().as_secs_f64() * 1e3)
     }
 
-    fn wait(&self) -> Result<(), ExecError> {
+    /// Waits for the GPU; the stats of what finished stay for [`Self::poll_stats`].
+    pub(super) fn finish_frames_keeping_stats(&mut self) -> Result<(), ExecError> {
+        self.wait()?;
+        self.frames.submissions.clear();
+        self.frames.collect(self.timestamps.as_mut());
+        Ok(())
+    }
+
+    fn ring_full(&self) -> bool {
+        self.timestamps.as_ref().is_some_and(|r| !r.has_free())
+    }
+
+    pub(super) fn wait(&self) -> Result<(), ExecError> {
         self.gpu
             .device
             .poll(wgpu::PollType::wait_indefinitely())
@@ -133,7 +129,7 @@ impl Executor {
     }
 
     /// Per-pass stats in plan order from the per-pass CPU record times, spans and walls.
-    fn pass_stats(
+    pub(super) fn pass_stats(
         &self,
         cpu: Vec<f64>,
         gpu: Vec<Option<GpuSpan>>,

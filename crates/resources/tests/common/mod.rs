@@ -75,3 +75,5 @@ impl Shade {
         }
     }
 }
+
+pub mod frame_loop;
