@@ -18,9 +18,32 @@
 //!
 //! An import that changes rebinds only the passes using it, and bindings are kept for the
 //! last few resources imported under each name ([`Executor::bind_groups_created`] counts
-//! what is built). Everything a user calls is re-exported here; the modules [`gpu`],
-//! [`readback`] and [`shader`] are public for their free functions (adapter descriptions,
-//! raw readback, loading one shader outside a plan).
+//! what is built). A frame prepared while all [`TIMING_RING`] timestamp slots still wait
+//! for earlier frames is recorded untimed rather than waiting.
+//!
+//! A host with passes of its own records the frame into its encoder and submits once:
+//!
+//! ```no_run
+//! # use epigraph_resources::{ExecError, Executor, Gpu};
+//! # fn frame(ex: &mut Executor, gpu: &Gpu, swapchain: wgpu::Texture) -> Result<(), ExecError> {
+//! ex.import_texture("back_buffer", swapchain)?; // this frame's image: rebinds one pass
+//! ex.prepare_frame()?; // uniforms, cached passes, bindings, a timestamp slot
+//! let mut encoder = gpu.device.create_command_encoder(&Default::default());
+//! // ... the host's passes that fill the graph's imports ...
+//! ex.encode_frame(&mut encoder)?; // every pass of the plan, timestamps resolved
+//! // ... the host's passes that read its exports (UI, the blit to the swapchain) ...
+//! gpu.queue.submit([encoder.finish()]);
+//! for (id, stats) in ex.poll_stats()? {
+//!     // Frames finished since the last poll, a frame or two behind; never waits.
+//!     println!("{id}: {:.3} ms on the GPU", stats.gpu_ms().unwrap_or(0.0));
+//! }
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! Everything a user calls is re-exported here; the modules [`gpu`], [`readback`] and
+//! [`shader`] are public for their free functions (adapter descriptions, raw readback,
+//! loading one shader outside a plan).
 
 mod bind;
 mod bind_cache;
