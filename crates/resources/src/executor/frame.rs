@@ -51,8 +51,9 @@ impl Executor {
     /// whatever it records next. Submitting the encoder runs the frame; its timestamps are
     /// resolved into the frame's readback slot, mapped once the submission is done, and
     /// reach [`Self::poll_stats`] frames later. The frame counts as run for the cached-pass
-    /// decision; an encoder dropped unsubmitted loses only its GPU times. wgpu reports
-    /// validation errors of the recorded commands when the host finishes the encoder.
+    /// decision, so an encoder dropped unsubmitted loses its GPU times and leaves a cached
+    /// pass unrun until its uniforms change or a rebuild. wgpu reports validation errors of
+    /// the recorded commands when the host finishes the encoder.
     pub fn encode_frame(
         &mut self,
         encoder: &mut wgpu::CommandEncoder,
