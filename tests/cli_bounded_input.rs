@@ -4,31 +4,17 @@
 
 mod cli_support;
 
-use cli_support::{scratch, text};
+use cli_support::{run_bounded, scratch, text};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
 
 /// Far beyond what a refused file takes; a read of `/dev/zero` or a FIFO would never end.
 const DEADLINE: Duration = Duration::from_secs(60);
 
-fn run_bounded(args: &[&str]) -> (Option<i32>, String) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_epigraph"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("runs");
-    let start = Instant::now();
-    while child.try_wait().expect("waits").is_none() {
-        if start.elapsed() > DEADLINE {
-            let _ = child.kill();
-            panic!("{args:?} still running after {DEADLINE:?}");
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    let out = child.wait_with_output().expect("output");
+fn run(args: &[&str]) -> (Option<i32>, String) {
+    let out = run_bounded(args, DEADLINE)
+        .unwrap_or_else(|| panic!("{args:?} still running after {DEADLINE:?}"));
     (out.status.code(), text(&out.stderr))
 }
 
@@ -51,7 +37,7 @@ fn hostile_files() -> (PathBuf, PathBuf, PathBuf) {
 
 fn assert_refused(flag: &str, path: &Path, why: &str) {
     let path_text = path.to_str().expect("UTF-8");
-    let (code, stderr) = run_bounded(&["render", flag, path_text, "--size", "16x9"]);
+    let (code, stderr) = run(&["render", flag, path_text, "--size", "16x9"]);
     assert_eq!(code, Some(1), "{flag} {path_text}: {stderr}");
     let expected = format!("{path_text}:1:1: cannot read the file: {why}");
     assert!(
@@ -72,7 +58,7 @@ fn endless_devices_fifos_folders_and_huge_files_are_refused_at_once() {
     assert_refused("--scene", &big, too_large);
     assert_refused("--graph", &fifo, not_regular);
     assert_refused("--graph", &big, too_large);
-    let (code, stderr) = run_bounded(&[
+    let (code, stderr) = run(&[
         "render",
         "--profile",
         "lavapipe",

@@ -4,8 +4,7 @@
 
 mod cli_support;
 
-use cli_support::{epigraph, epigraph_in_env, scratch, text, TINY_RENDER};
-use std::process::{Command, Stdio};
+use cli_support::{epigraph, epigraph_in_env, scratch, spawn, text, TINY_RENDER};
 
 #[test]
 fn counts_of_zero_are_usage_errors() {
@@ -66,13 +65,7 @@ fn bounds_that_are_not_finite_or_negative_are_usage_errors() {
 /// Runs `epigraph args` with its standard output a pipe whose reader is gone before the
 /// first write.
 fn with_closed_pipe(args: &[&str]) -> std::process::Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_epigraph"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("runs");
+    let mut child = spawn(args);
     drop(child.stdout.take());
     child.wait_with_output().expect("exits")
 }

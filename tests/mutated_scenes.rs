@@ -6,10 +6,9 @@
 
 mod cli_support;
 
-use cli_support::{scratch, text};
+use cli_support::{run_bounded, scratch, text};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Mutations per shipped scene.
 const CASES_PER_SCENE: usize = 10;
@@ -99,29 +98,6 @@ fn mutate(text: &str, rng: &mut Rng) -> (String, String) {
     }
 }
 
-/// Runs the binary with a deadline; `None` when it had to be killed.
-fn run_bounded(args: &[&str]) -> Option<std::process::Output> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_epigraph"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("runs");
-    let start = Instant::now();
-    loop {
-        if child.try_wait().expect("waits").is_some() {
-            return Some(child.wait_with_output().expect("output"));
-        }
-        if start.elapsed() > DEADLINE {
-            let _ = child.kill();
-            let _ = child.wait();
-            return None;
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-}
-
 /// Whether a message starts at a position in `file`: `file:LINE:COLUMN: `.
 fn positioned(stderr: &str, file: &Path) -> bool {
     let prefix = format!("{}:", file.display());
@@ -188,7 +164,7 @@ fn mutated_scenes_render_finite_images_or_fail_at_a_position() {
                 exr.to_str().expect("UTF-8"),
             ];
             let label = format!("{} ({what})", file.display());
-            let Some(out) = run_bounded(&args) else {
+            let Some(out) = run_bounded(&args, DEADLINE) else {
                 failures.push(format!("{label}: still running after {DEADLINE:?}"));
                 continue;
             };

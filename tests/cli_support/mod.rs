@@ -2,7 +2,8 @@
 //! scratch directory per test.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 /// `render` at 32x18 on the lavapipe profile, the smallest render the tests run; `--out`
 /// and the rest follow.
@@ -41,4 +42,33 @@ pub fn scratch(test: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("scratch dir");
     dir
+}
+
+/// Starts `epigraph` with `args` from the repository root, both outputs piped.
+#[allow(dead_code)] // not every test binary needs the process itself
+pub fn spawn(args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_epigraph"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("runs")
+}
+
+/// Runs `epigraph` with `args` from the repository root; `None` when it was still running
+/// after `deadline` and had to be killed (a hang).
+#[allow(dead_code)] // not every test binary guards against hangs
+pub fn run_bounded(args: &[&str], deadline: Duration) -> Option<Output> {
+    let mut child = spawn(args);
+    let start = Instant::now();
+    while child.try_wait().expect("waits").is_none() {
+        if start.elapsed() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    Some(child.wait_with_output().expect("output"))
 }
