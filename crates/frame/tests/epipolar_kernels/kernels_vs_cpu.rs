@@ -13,15 +13,7 @@ use glam::{Mat4, Vec4};
 use wgpu::TextureFormat;
 
 /// The sampling most kernels run at: 256 x 144, 64 slices of 128 samples.
-const CONFIG: EpipolarConfig = EpipolarConfig {
-    width: 256,
-    height: 144,
-    slices: 64,
-    samples: 128,
-    initial_step: 16,
-    epipole_density: 4,
-    refine_threshold: 0.5,
-};
+const CONFIG: EpipolarConfig = EpipolarConfig::SMALL;
 
 /// Short rows for the refine and mark kernels: 8 slices of 200 samples (not a multiple of
 /// the step, so the last segment is short).

@@ -75,24 +75,26 @@ impl EpipolarConfig {
     }
 }
 
-/// The configuration the tests share: 256 x 144, 64 slices of 128 samples.
-#[cfg(test)]
-pub(crate) const TEST_CONFIG: EpipolarConfig = EpipolarConfig {
-    width: 256,
-    height: 144,
-    slices: 64,
-    samples: 128,
-    initial_step: 16,
-    epipole_density: 4,
-    refine_threshold: 0.5,
-};
+impl EpipolarConfig {
+    /// A small configuration for checks on a software device: 256 x 144, 64 slices of 128
+    /// samples, every 16th sample marched.
+    pub const SMALL: EpipolarConfig = EpipolarConfig {
+        width: 256,
+        height: 144,
+        slices: 64,
+        samples: 128,
+        initial_step: 16,
+        epipole_density: 4,
+        refine_threshold: 0.5,
+    };
+}
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn base() -> EpipolarConfig {
-        TEST_CONFIG
+        EpipolarConfig::SMALL
     }
 
     #[test]

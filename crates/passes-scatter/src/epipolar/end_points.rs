@@ -123,7 +123,7 @@ pub fn all_slice_ends(light_ndc: Vec2, config: &EpipolarConfig) -> Vec<Option<Sl
 mod tests {
     use super::*;
 
-    use crate::epipolar::config::TEST_CONFIG as CONFIG;
+    const CONFIG: crate::epipolar::EpipolarConfig = crate::epipolar::EpipolarConfig::SMALL;
 
     fn valid_count(light: Vec2) -> usize {
         all_slice_ends(light, &CONFIG).iter().flatten().count()
