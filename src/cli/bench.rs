@@ -8,6 +8,7 @@ use super::bench_report::{print_table, write_csv, write_json, BenchRow};
 use super::console::Out;
 use super::frame_setup::{load_scene, param_set};
 use super::graph_args::ParamArgs;
+use super::limit_args::LimitArgs;
 use super::numbers::at_least_one;
 use super::output::{check_dir, write_atomically};
 use clap::Args;
@@ -69,6 +70,9 @@ pub struct BenchArgs {
     /// but right where timestamps are not, e.g. lavapipe's around compute dispatches).
     #[arg(long, value_enum, default_value_t = Clock::Timestamps)]
     pub clock: Clock,
+    /// Another device's limits and an allocation budget, for every run.
+    #[command(flatten)]
+    pub limits: LimitArgs,
 }
 
 /// One scene x profile x variant to run.
@@ -94,7 +98,7 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
         return Err("nothing to run: no selected variant applies to the selected scenes".into());
     }
     let first = &runs[0];
-    let spec = spec(args, &profiles_params(args, &first.profile)?, first.variant);
+    let spec = run_spec(args, &profiles_params(args, &first.profile)?, first.variant)?;
     let plan = spec
         .compile(&scenes[first.scene].1)
         .map_err(|e| e.to_string())?;
@@ -108,7 +112,7 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
         let label = format!("{name} {} {}", run.profile, run.variant.name);
         bar.set_message(label.clone());
         let params = profiles_params(args, &run.profile)?;
-        let spec = spec_for(args, &params, run.variant);
+        let spec = run_spec(args, &params, run.variant)?;
         let measured = measure(&gpu, scene, &spec, (args.warmup, args.frames), args.clock)
             .map_err(|e| format!("{label}: {e}"))?;
         let key = (run.scene, run.profile.clone(), run.variant.reference().name);
@@ -181,17 +185,18 @@ fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
     Some(a? / b?)
 }
 
-fn spec(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> FrameSpec {
-    spec_for(args, params, variant)
-}
-
-fn spec_for(args: &BenchArgs, params: &ParamSet, variant: &'static Variant) -> FrameSpec {
-    FrameSpec {
+fn run_spec(
+    args: &BenchArgs,
+    params: &ParamSet,
+    variant: &'static Variant,
+) -> Result<FrameSpec, String> {
+    Ok(FrameSpec {
         graph: args.graph.clone(),
         shader_root: args.shaders.clone(),
         variant,
         params: params.clone(),
-    }
+        limits: args.limits.limits().map_err(|e| e.to_string())?,
+    })
 }
 
 /// The parameters of a profile label: the profile, `--set`, then the label's swept value.

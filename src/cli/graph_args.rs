@@ -1,8 +1,9 @@
 //! The arguments every graph-compiling subcommand takes: graph, profile, size, overrides.
 
+use super::limit_args::LimitArgs;
 use clap::Args;
 use epigraph_graph::plan::{Location, Plan};
-use epigraph_graph::{compile, load, Errors, GraphDesc, GraphError, ParamSet};
+use epigraph_graph::{compile_with, load, Errors, GraphDesc, GraphError, ParamSet};
 use std::path::PathBuf;
 
 /// Which graph to compile and under which parameters.
@@ -13,6 +14,9 @@ pub struct GraphArgs {
     /// Profile, size and overrides.
     #[command(flatten)]
     pub params: ParamArgs,
+    /// Another device's limits and an allocation budget.
+    #[command(flatten)]
+    pub limits: LimitArgs,
 }
 
 /// The parameter arguments every frame-running or graph-compiling subcommand shares.
@@ -64,8 +68,9 @@ impl GraphArgs {
     /// culled passes too.
     pub fn compile(&self) -> Result<(GraphDesc, Plan), Errors> {
         let params = self.params.params()?;
+        let limits = self.limits.limits()?.unwrap_or_default();
         let desc = load(&self.graph)?;
-        let plan = compile(&desc, &params)?;
+        let plan = compile_with(&desc, &params, &limits)?;
         Ok((desc, plan))
     }
 }

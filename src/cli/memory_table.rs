@@ -32,6 +32,7 @@ pub fn memory_table(args: &GraphArgs) -> Result<String, Errors> {
                 profile: Some(name.clone()),
                 ..args.params.clone()
             },
+            limits: args.limits.clone(),
         };
         let (_, plan) = one.compile()?;
         let memory = rule.technique(&plan);

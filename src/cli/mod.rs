@@ -10,6 +10,7 @@ pub mod describe;
 pub mod dot;
 pub mod frame_setup;
 pub mod graph_args;
+pub mod limit_args;
 pub mod memory_table;
 pub mod numbers;
 pub mod output;

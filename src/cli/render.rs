@@ -4,6 +4,7 @@
 use super::console::Out;
 use super::frame_setup::{load_scene, param_set, timing_table};
 use super::graph_args::ParamArgs;
+use super::limit_args::LimitArgs;
 use super::numbers::at_least_one;
 use super::output::{check_output, write_atomically, Kind};
 use super::pixel_check::check_frame;
@@ -36,6 +37,9 @@ pub struct RenderArgs {
     /// Profile, size (default: the profile's, else 640x360) and overrides.
     #[command(flatten)]
     pub params: ParamArgs,
+    /// Another device's limits and an allocation budget.
+    #[command(flatten)]
+    pub limits: LimitArgs,
     /// Tone-mapped PNG of the back buffer.
     #[arg(long, default_value = "out/render.png")]
     pub out: PathBuf,
@@ -61,6 +65,7 @@ pub fn run(args: &RenderArgs, out: &mut Out) -> Result<(), String> {
         shader_root: args.shaders.clone(),
         variant,
         params,
+        limits: args.limits.limits().map_err(|e| e.to_string())?,
     };
     let plan = spec.compile(&scene).map_err(|e| e.to_string())?;
     let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;

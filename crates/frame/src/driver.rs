@@ -8,7 +8,9 @@ use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
-use epigraph_resources::{texture_descriptor, Executor, FrameStats, Gpu, GpuRequest, Readback};
+use epigraph_resources::{
+    texture_descriptor, Executor, FrameId, FrameStats, Gpu, GpuRequest, Readback,
+};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -33,6 +35,9 @@ pub struct FrameSpec {
     pub variant: &'static Variant,
     /// Overrides on top of the scene's parameters.
     pub params: ParamSet,
+    /// Limits (and a budget) the plan must fit besides the device's: another device to plan
+    /// for. `None`: the device's alone (wgpu's defaults without a device).
+    pub limits: Option<Limits>,
 }
 
 impl FrameSpec {
@@ -43,6 +48,7 @@ impl FrameSpec {
             shader_root: root.join("shaders"),
             variant,
             params: ParamSet::default(),
+            limits: None,
         }
     }
 
@@ -62,19 +68,29 @@ impl FrameSpec {
             .merged(&self.variant.overrides())
     }
 
-    /// The compiled plan for `scene`, within wgpu's default limits (no device needed).
+    /// The compiled plan for `scene`, within [`Self::limits`] or else wgpu's default limits
+    /// (no device needed).
     pub fn compile(&self, scene: &Scene) -> Result<Plan, FrameError> {
-        self.compile_for(scene, &Limits::default())
-    }
-
-    /// The compiled plan for `scene`, within `limits` (a device's).
-    pub fn compile_for(&self, scene: &Scene, limits: &Limits) -> Result<Plan, FrameError> {
+        let limits = self.limits.unwrap_or_default();
         check_scene_overrides(scene, &self.params)?;
         Ok(load_and_compile_with(
             &self.graph,
             &self.param_set(scene),
-            limits,
+            &limits,
         )?)
+    }
+
+    /// The compiled plan for `scene`, within `device`'s limits and [`Self::limits`].
+    pub fn compile_for(&self, scene: &Scene, device: &Limits) -> Result<Plan, FrameError> {
+        let limits = match &self.limits {
+            Some(l) => device.min(l),
+            None => *device,
+        };
+        let spec = FrameSpec {
+            limits: Some(limits),
+            ..self.clone()
+        };
+        spec.compile(scene)
     }
 }
 
@@ -150,6 +166,36 @@ impl FrameDriver {
     /// Runs one frame.
     pub fn run_frame(&mut self) -> Result<FrameStats, FrameError> {
         Ok(self.executor.run_frame()?)
+    }
+
+    /// Prepares the next frame for a host that encodes it itself ([`Executor::prepare_frame`]).
+    pub fn prepare_frame(&mut self) -> Result<FrameId, FrameError> {
+        Ok(self.executor.prepare_frame()?)
+    }
+
+    /// Records the prepared frame into the host's encoder ([`Executor::encode_frame`]).
+    pub fn encode_frame(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<FrameId, FrameError> {
+        Ok(self.executor.encode_frame(encoder)?)
+    }
+
+    /// Submits a frame without waiting for it ([`Executor::submit_frame`]).
+    pub fn submit_frame(&mut self) -> Result<FrameId, FrameError> {
+        Ok(self.executor.submit_frame()?)
+    }
+
+    /// The stats of frames finished since the last call; never waits
+    /// ([`Executor::poll_stats`]).
+    pub fn poll_stats(&mut self) -> Result<Vec<(FrameId, FrameStats)>, FrameError> {
+        Ok(self.executor.poll_stats()?)
+    }
+
+    /// Waits for every submitted frame and returns the stats not yet polled
+    /// ([`Executor::finish_frames`]).
+    pub fn finish_frames(&mut self) -> Result<Vec<(FrameId, FrameStats)>, FrameError> {
+        Ok(self.executor.finish_frames()?)
     }
 
     /// Runs `count` frames, calling `after` with each frame's index, and returns their stats.

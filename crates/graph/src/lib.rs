@@ -19,6 +19,7 @@ mod fit;
 pub mod flat;
 pub mod formats;
 mod limits;
+mod limits_file;
 mod load;
 mod order;
 mod params;
@@ -37,5 +38,6 @@ pub use compile::{
 pub use error::{Errors, GraphError};
 pub use flat::GraphDesc;
 pub use limits::Limits;
+pub use limits_file::LIMIT_SETS;
 pub use load::{load, load_str};
 pub use params::ParamSet;

@@ -259,6 +259,15 @@ pub struct Use {
     pub origin: Location,
 }
 
+/// An expression of the graph file as written, and where.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Written {
+    /// The text.
+    pub text: String,
+    /// Where its first character is.
+    pub at: Location,
+}
+
 /// A resolved compute dispatch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dispatch {
@@ -358,6 +367,9 @@ pub struct Pass {
     pub constants: Vec<Constant>,
     /// The stage it belongs to, as its `stage` field names it, for per-stage timing.
     pub stage: Option<String>,
+    /// A direct compute dispatch's x, y and z as written, for what only the shader's
+    /// workgroup size decides (empty for other passes).
+    pub dispatch_at: Vec<Written>,
     /// It reads no resource and writes only history resources, so its output depends on its
     /// uniform blocks alone: the executor runs it again only when their bytes change (and
     /// after a rebuild).

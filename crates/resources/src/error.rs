@@ -70,6 +70,16 @@ pub enum LoadError {
         /// What is wrong.
         message: String,
     },
+    /// A figure only the shader decides is over a device limit.
+    #[error("{}:{}:{}: pass `{pass}`: {message}", origin.file.display(), origin.line, origin.column)]
+    Limit {
+        /// The expression that produced it, or the pass's declaration.
+        origin: Location,
+        /// Pass name.
+        pass: String,
+        /// The figure, the limit and its value.
+        message: String,
+    },
     /// Something the plan asks for that the executor cannot record.
     #[error("{}:{}:{}: pass `{pass}`: {message}", origin.file.display(), origin.line, origin.column)]
     Unsupported {

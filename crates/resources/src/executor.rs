@@ -10,6 +10,7 @@ use crate::prepare::{prepare, Cache, PreparedPass};
 use crate::readback::{decode_f32, decoder, read_buffer, read_texture, Readback};
 use crate::record::RecordContext;
 use crate::samplers::Samplers;
+use crate::scoped::scoped;
 use crate::shader::ShaderLibrary;
 use crate::timestamps::TimingRing;
 use crate::uniforms::Uniforms;
@@ -81,30 +82,50 @@ impl Executor {
         let features = self.gpu.device.features();
         let (prepared, mut uniforms) =
             prepare(&self.gpu.device, features, &mut self.cache, plan).map_err(LoadErrors)?;
-        let previous = std::mem::take(&mut self.uniforms);
-        uniforms.realise(&self.gpu.device, previous, self.cache.uniforms_as_storage);
+        // Allocation works on copies sharing the old objects, so a failure keeps the old plan.
+        let mut pool = self.pool.clone();
+        let device = &self.gpu.device;
+        let ((stats, timestamps), failed) = scoped(device, || {
+            uniforms.realise(
+                device,
+                self.uniforms.clone(),
+                self.cache.uniforms_as_storage,
+            );
+            (pool.realise(device, plan), self.timing_ring(plan))
+        });
+        if let Some(e) = failed {
+            return Err(ExecError::Wgpu {
+                during: "creating the plan's textures and buffers".into(),
+                message: e.to_string(),
+            });
+        }
         self.uniforms = uniforms;
+        self.pool = pool;
         self.prepared = prepared;
         self.plan = plan.clone();
-        self.last_rebuild = self.pool.realise(&self.gpu.device, plan);
+        self.last_rebuild = stats;
+        self.timestamps = timestamps;
         self.binds.reset(plan);
         // Reallocated history resources hold nothing yet: every cached pass runs again.
         self.cached_inputs = vec![None; plan.passes.len()];
         self.skip = vec![false; plan.passes.len()];
-        self.timestamps = if self.gpu.has_timestamps() {
-            let timed: Vec<bool> = plan
-                .passes
-                .iter()
-                .map(|p| !matches!(p.kind, PassKind::Copy { .. }))
-                .collect();
-            TimingRing::new(&self.gpu.device, &self.gpu.queue, &timed)
-        } else {
-            None
-        };
         // Frames the old ring timed were collected above; the new ring starts free.
         self.frames.prepared = None;
         self.frames.collect(None);
         Ok(self.last_rebuild)
+    }
+
+    /// Timestamp queries for every pass but copies, where the device has them.
+    fn timing_ring(&self, plan: &Plan) -> Option<TimingRing> {
+        if !self.gpu.has_timestamps() {
+            return None;
+        }
+        let timed: Vec<bool> = plan
+            .passes
+            .iter()
+            .map(|p| !matches!(p.kind, PassKind::Copy { .. }))
+            .collect();
+        TimingRing::new(&self.gpu.device, &self.gpu.queue, &timed)
     }
 
     /// Reads every shader file again and rebuilds with `plan` (shader hot reload). On error

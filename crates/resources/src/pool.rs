@@ -83,8 +83,8 @@ pub enum PoolError {
     },
 }
 
-/// The physical resources of the current plan.
-#[derive(Debug, Default)]
+/// The physical resources of the current plan; a clone shares the same wgpu objects.
+#[derive(Debug, Default, Clone)]
 pub struct Pool {
     slots: Vec<(TextureDesc, wgpu::Texture)>,
     arena: Option<(u64, BufferUsages, wgpu::Buffer)>,

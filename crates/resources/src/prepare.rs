@@ -10,6 +10,7 @@ use crate::pipelines::{
 };
 use crate::reflect::{reflect, BindingKind, ReflectedBinding};
 use crate::shader::{Shader, ShaderLibrary};
+use crate::shader_limits::{check_dispatch, check_uniform};
 use crate::uniforms::Uniforms;
 use epigraph_graph::plan::{Access, Pass, PassKind, Plan, ResourceDesc};
 use std::collections::HashMap;
@@ -155,6 +156,20 @@ fn prepare_pass(
     let constant_errors = check_constants(pass, &shader_ref.path, &shader.module);
     if !constant_errors.is_empty() {
         return Err(constant_errors);
+    }
+    let limits = device.limits();
+    let mut limit_errors = check_dispatch(pass, reflection.workgroup_size, &limits);
+    limit_errors.extend(reflection.bindings.iter().filter_map(|b| {
+        check_uniform(
+            pass,
+            &shader_ref.path,
+            b,
+            cache.uniforms_as_storage,
+            &limits,
+        )
+    }));
+    if !limit_errors.is_empty() {
+        return Err(limit_errors);
     }
     let mut bindings = reflection.bindings;
     let mut widened = widened_globals(plan, pass, &mut bindings, &sources);

@@ -45,7 +45,7 @@ pub enum UniformError {
     },
 }
 
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 struct Block {
     size: u64,
     first_pass: String,
@@ -54,8 +54,8 @@ struct Block {
     dirty: bool,
 }
 
-/// The uniform blocks of a plan.
-#[derive(Debug, Default)]
+/// The uniform blocks of a plan; a clone shares the same buffers.
+#[derive(Debug, Default, Clone)]
 pub struct Uniforms {
     blocks: BTreeMap<String, Block>,
 }

@@ -2,9 +2,9 @@
 
 use super::constants::eval_constants;
 use super::context::PassContext;
-use crate::flat::{PassDef, UseKind};
+use crate::flat::{DispatchDef, PassDef, PassKindDef, UseKind};
 use crate::params::eval;
-use crate::plan::{Access, LoadOp, Pass, PassId, ShaderRef};
+use crate::plan::{Access, LoadOp, Pass, PassId, ShaderRef, Written};
 use crate::schema::{ColorLoad, DepthLoad, DepthWrite};
 use std::path::PathBuf;
 
@@ -137,8 +137,23 @@ impl PassContext<'_> {
             viewport,
             constants,
             stage: p.stage.as_ref().map(|s| s.value.clone()),
+            dispatch_at: dispatch_written(&p.kind),
             cached: false,
         };
         ok.then_some(Resolved { pass, disabled_by })
+    }
+}
+
+/// A direct dispatch's three expressions as written.
+fn dispatch_written(kind: &PassKindDef) -> Vec<Written> {
+    match kind {
+        PassKindDef::Compute(DispatchDef::Groups(xyz) | DispatchDef::Threads(xyz)) => xyz
+            .iter()
+            .map(|e| Written {
+                text: e.text.clone(),
+                at: e.location.clone(),
+            })
+            .collect(),
+        _ => Vec::new(),
     }
 }
