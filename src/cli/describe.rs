@@ -33,6 +33,13 @@ fn work(plan: &Plan, kind: &PassKind) -> String {
             vertices,
             instances,
         } => format!("render {vertices} vertices x {instances}"),
+        PassKind::Draw(draw) => {
+            let only = draw
+                .only
+                .as_ref()
+                .map_or(String::new(), |tag| format!(" only {tag}"));
+            format!("draw {}{only}", plan.geometry[draw.geometry].name)
+        }
         PassKind::Copy { from, to, region } => {
             let at = region.map_or(String::new(), |r| format!(" {}", rect(&r)));
             format!("copy {} -> {}{at}", name(*from), name(*to))

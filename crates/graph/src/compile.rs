@@ -72,6 +72,7 @@ pub fn compile_with(desc: &GraphDesc, params: &ParamSet, limits: &Limits) -> Res
         params: values,
         features: resolution.features,
         uniforms,
+        geometry: resolution.geometry,
         resources,
         passes,
         culled,

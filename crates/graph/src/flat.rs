@@ -55,6 +55,8 @@ pub struct GraphDesc {
     pub features: Vec<At<String>>,
     /// Uniform block names.
     pub uniforms: Vec<At<String>>,
+    /// Geometry declarations (host-registered, not prefixed by subgraph).
+    pub geometry: Vec<GeometryDef>,
     /// Every texture, full names.
     pub textures: Vec<TextureDef>,
     /// Every buffer, full names.
@@ -67,6 +69,38 @@ pub struct GraphDesc {
     pub passes: Vec<PassDef>,
     /// Subgraph imports and the parent resources that feed them, checked by the compiler.
     pub bindings: Vec<ImportBinding>,
+}
+
+/// A geometry declaration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeometryDef {
+    /// Name and where it was declared.
+    pub name: At<String>,
+    /// Attribute names and format names.
+    pub attributes: Vec<(At<String>, At<String>)>,
+    /// Index format name.
+    pub index: Option<At<String>>,
+}
+
+/// A `Draw` pass as declared.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DrawDef {
+    /// The geometry's name.
+    pub geometry: At<String>,
+    /// The draw tag it is restricted to.
+    pub only: Option<String>,
+    /// Primitive assembly.
+    pub topology: crate::schema::Topology,
+    /// Faces discarded.
+    pub cull: crate::schema::Cull,
+    /// Front-face winding.
+    pub front_face: crate::schema::FrontFace,
+    /// Constant depth bias.
+    pub depth_bias: ExprAt,
+    /// Slope-scaled depth bias.
+    pub slope_bias: ExprAt,
+    /// Colour blending.
+    pub blend: crate::schema::Blend,
 }
 
 /// A texture declaration.
@@ -178,6 +212,8 @@ pub enum PassKindDef {
         /// Instance count.
         instances: ExprAt,
     },
+    /// Draws of host geometry (boxed: the other variants are small).
+    Draw(Box<DrawDef>),
     /// Copy.
     Copy {
         /// Source.

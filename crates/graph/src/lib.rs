@@ -41,3 +41,4 @@ pub use limits::Limits;
 pub use limits_file::LIMIT_SETS;
 pub use load::{load, load_str};
 pub use params::ParamSet;
+pub use resolve::vertex_format_name;

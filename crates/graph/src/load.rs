@@ -2,8 +2,8 @@
 
 use crate::error::{Errors, GraphError};
 use crate::flat::{
-    At, BufferDef, DispatchDef, ExprAt, GraphDesc, ImportBinding, NameRef, ParamDef, PassDef,
-    PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
+    At, BufferDef, DispatchDef, DrawDef, ExprAt, GeometryDef, GraphDesc, ImportBinding, NameRef,
+    ParamDef, PassDef, PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
 };
 use crate::plan::Location;
 use crate::schema::{
@@ -32,6 +32,7 @@ pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
             ranges: BTreeMap::new(),
             features: Vec::new(),
             uniforms: Vec::new(),
+            geometry: Vec::new(),
             textures: Vec::new(),
             buffers: Vec::new(),
             imports: Vec::new(),
@@ -182,6 +183,42 @@ impl Loader {
         self.out
             .uniforms
             .extend(located(&g.uniforms, "uniforms", s));
+        for (i, geometry) in g.geometry.iter().enumerate() {
+            let at = |segs: &[PathSeg]| {
+                let mut path = vec![f("geometry"), PathSeg::Index(i)];
+                path.extend_from_slice(segs);
+                s.at(&path)
+            };
+            let attributes = geometry
+                .attributes
+                .iter()
+                .enumerate()
+                .map(|(j, a)| {
+                    let attr = [f("attributes"), PathSeg::Index(j)];
+                    (
+                        At {
+                            value: a.name.clone(),
+                            location: at(&[attr[0].clone(), attr[1].clone(), f("name")]),
+                        },
+                        At {
+                            value: a.format.clone(),
+                            location: at(&[attr[0].clone(), attr[1].clone(), f("format")]),
+                        },
+                    )
+                })
+                .collect();
+            self.out.geometry.push(GeometryDef {
+                name: At {
+                    value: geometry.name.clone(),
+                    location: at(&[f("name")]),
+                },
+                attributes,
+                index: geometry.index.as_ref().map(|index| At {
+                    value: index.clone(),
+                    location: at(&[f("index")]),
+                }),
+            });
+        }
         if s.is_root() {
             self.out.imports.extend(located(&g.imports, "imports", s));
             self.out.exports.extend(located(&g.exports, "exports", s));
@@ -481,6 +518,28 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
             vertices: s.expr(&vertices.0, &join(&kind_path, &[f("vertices")])),
             instances: s.expr(&instances.0, &join(&kind_path, &[f("instances")])),
         },
+        PassKindDecl::Draw {
+            geometry,
+            only,
+            topology,
+            cull,
+            front_face,
+            depth_bias,
+            slope_bias,
+            blend,
+        } => PassKindDef::Draw(Box::new(DrawDef {
+            geometry: At {
+                value: geometry.clone(),
+                location: s.at(&join(&kind_path, &[f("geometry")])),
+            },
+            only: only.clone(),
+            topology: *topology,
+            cull: *cull,
+            front_face: *front_face,
+            depth_bias: s.expr(&depth_bias.0, &join(&kind_path, &[f("depth_bias")])),
+            slope_bias: s.expr(&slope_bias.0, &join(&kind_path, &[f("slope_bias")])),
+            blend: *blend,
+        })),
         PassKindDecl::Copy { from, to, region } => PassKindDef::Copy {
             from: s.name_ref(from, &join(&kind_path, &[f("from")])),
             to: s.name_ref(to, &join(&kind_path, &[f("to")])),

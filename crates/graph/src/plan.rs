@@ -23,6 +23,8 @@ pub struct Plan {
     pub features: Features,
     /// Uniform block names used by live passes.
     pub uniforms: Vec<String>,
+    /// Every declared geometry, in declaration order (`Draw` passes index it).
+    pub geometry: Vec<GeometryLayout>,
     /// Every declared resource after flattening; culled-only ones have no lifetime.
     pub resources: Vec<Resource>,
     /// Live passes in execution order.
@@ -298,6 +300,8 @@ pub enum PassKind {
         /// Instance count.
         instances: u32,
     },
+    /// Draws of host geometry.
+    Draw(Box<DrawPass>),
     /// Whole-resource copy, or of a texture rectangle to the same place.
     Copy {
         /// Source.
@@ -307,6 +311,51 @@ pub enum PassKind {
         /// The rectangle of mip 0, layer 0 (textures); `None` copies everything.
         region: Option<Rect>,
     },
+}
+
+/// A geometry's vertex layout as the graph declares it: the host registers buffers that match.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeometryLayout {
+    /// The name the host registers it under.
+    pub name: String,
+    /// One vertex buffer per attribute, in declaration order.
+    pub attributes: Vec<VertexAttribute>,
+    /// Index format of indexed draws.
+    pub index: Option<wgpu_types::IndexFormat>,
+    /// Where it was declared.
+    pub origin: Location,
+}
+
+/// One vertex attribute of a geometry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VertexAttribute {
+    /// The vertex shader input that reads it.
+    pub name: String,
+    /// Its format.
+    pub format: wgpu_types::VertexFormat,
+    /// Where it was declared.
+    pub origin: Location,
+}
+
+/// A resolved `Draw` pass: which geometry, which of its draws, and the fixed-function state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DrawPass {
+    /// Index into [`Plan::geometry`].
+    pub geometry: usize,
+    /// Only draws tagged so; all when `None`.
+    pub only: Option<String>,
+    /// Primitive assembly.
+    pub topology: wgpu_types::PrimitiveTopology,
+    /// Faces discarded.
+    pub cull: Option<wgpu_types::Face>,
+    /// Front-face winding.
+    pub front_face: wgpu_types::FrontFace,
+    /// Constant depth bias.
+    pub depth_bias: i32,
+    /// Slope-scaled depth bias.
+    pub slope_bias: f32,
+    /// Colour blending of every colour target; `None` overwrites.
+    pub blend: Option<wgpu_types::BlendState>,
 }
 
 /// A rectangle of texels.

@@ -29,6 +29,10 @@ pub struct GraphFile {
     /// Uniform blocks the host registers by name (plain `bytemuck` structs).
     #[serde(default)]
     pub uniforms: Vec<String>,
+    /// Geometry the host registers by name (vertex and index buffers and a draw list) for
+    /// `Draw` passes.
+    #[serde(default)]
+    pub geometry: Vec<GeometryDecl>,
     /// Texture declarations.
     #[serde(default)]
     pub textures: Vec<TextureDecl>,
@@ -228,6 +232,80 @@ pub struct RectDecl {
     pub height: Expr,
 }
 
+/// A geometry's vertex layout: one vertex buffer per attribute, an optional index buffer.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeometryDecl {
+    /// The name the host registers it under.
+    pub name: String,
+    /// Attributes by name, each in its own buffer: the vertex shader's inputs of the same
+    /// names read them.
+    pub attributes: Vec<AttributeDecl>,
+    /// `"uint16"` or `"uint32"` for indexed draws; none draws vertex ranges.
+    #[serde(default)]
+    pub index: Option<String>,
+}
+
+/// One vertex attribute.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AttributeDecl {
+    /// The vertex shader input's name.
+    pub name: String,
+    /// wgpu's vertex format name in snake case (`"float32x3"`, `"unorm8x4"`, `"uint32"`).
+    pub format: String,
+}
+
+/// Primitive assembly of a `Draw` pass.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+pub enum Topology {
+    /// Independent triangles.
+    #[default]
+    TriangleList,
+    /// A triangle strip.
+    TriangleStrip,
+    /// Independent lines.
+    LineList,
+    /// A line strip.
+    LineStrip,
+    /// Points.
+    PointList,
+}
+
+/// Which faces a `Draw` pass discards.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+pub enum Cull {
+    /// Draw both.
+    #[default]
+    None,
+    /// Discard front faces.
+    Front,
+    /// Discard back faces.
+    Back,
+}
+
+/// The winding of front faces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+pub enum FrontFace {
+    /// Counter-clockwise.
+    #[default]
+    Ccw,
+    /// Clockwise.
+    Cw,
+}
+
+/// How a `Draw` pass combines its colour with the attachment's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+pub enum Blend {
+    /// Overwrite.
+    #[default]
+    Replace,
+    /// Source over, by the source alpha.
+    Alpha,
+    /// Add.
+    Additive,
+}
+
 /// Pass kinds.
 #[derive(Debug, Clone, Deserialize)]
 pub enum PassKindDecl {
@@ -245,6 +323,33 @@ pub enum PassKindDecl {
         /// Instance count.
         #[serde(default = "Expr::one")]
         instances: Expr,
+    },
+    /// The host's geometry: each of its draws (or those tagged `only`) with the pass's
+    /// vertex and fragment entry points.
+    Draw {
+        /// A geometry declared in `geometry`.
+        geometry: String,
+        /// Only the draws the host tagged so (e.g. `"shadow_casters"`); all by default.
+        #[serde(default)]
+        only: Option<String>,
+        /// Primitive assembly.
+        #[serde(default)]
+        topology: Topology,
+        /// Faces discarded.
+        #[serde(default)]
+        cull: Cull,
+        /// Front-face winding.
+        #[serde(default)]
+        front_face: FrontFace,
+        /// Constant depth bias, in the depth format's smallest steps.
+        #[serde(default = "Expr::zero")]
+        depth_bias: Expr,
+        /// Depth bias per unit of depth slope.
+        #[serde(default = "Expr::zero")]
+        slope_bias: Expr,
+        /// Colour blending.
+        #[serde(default)]
+        blend: Blend,
     },
     /// A whole-resource copy, or of one texture rectangle to the same place in another.
     Copy {

@@ -632,7 +632,7 @@ fn shader_kinds_and_entries() {
     assert_one(
         &errors(&render),
         pos(&render, "(name: \"p2\"", 0),
-        "pass `p2` is a Render pass: it needs a `vertex_entry`",
+        "pass `p2` draws with a vertex shader: it needs a `vertex_entry`",
     );
 }
 
@@ -761,7 +761,7 @@ fn only_draws_take_a_viewport() {
     assert_one(
         &errors(&src),
         pos(&src, "(x: 0", 0),
-        "pass `p1` does not draw: a viewport applies to Fullscreen and Render passes",
+        "pass `p1` does not draw: a viewport applies to Fullscreen, Render and Draw passes",
     );
 }
 

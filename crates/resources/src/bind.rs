@@ -68,6 +68,16 @@ pub enum BoundWork {
         /// The attachment rectangle drawn to (viewport and scissor).
         viewport: Option<Rect>,
     },
+    /// The draws of a host geometry (looked up when recording, so a new geometry needs no
+    /// rebinding).
+    Mesh {
+        /// Index into the plan's geometry.
+        geometry: usize,
+        /// Only draws with this tag.
+        only: Option<String>,
+        /// The attachment rectangle drawn to.
+        viewport: Option<Rect>,
+    },
     /// A copy.
     Copy(BoundCopy),
 }
@@ -306,6 +316,11 @@ pub(crate) fn bind_pass(
         } => BoundWork::Draw {
             vertices,
             instances,
+            viewport: pass.viewport,
+        },
+        PassKind::Draw(ref draw) => BoundWork::Mesh {
+            geometry: draw.geometry,
+            only: draw.only.clone(),
             viewport: pass.viewport,
         },
         PassKind::Copy { from, to, region } => {

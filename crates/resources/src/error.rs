@@ -1,6 +1,7 @@
 //! The executor's error values.
 
 use crate::binding_check::BindingError;
+use crate::geometry::GeometryError;
 use crate::pool::PoolError;
 use crate::shader::ShaderError;
 use crate::uniforms::UniformError;
@@ -70,6 +71,16 @@ pub enum LoadError {
         /// What is wrong.
         message: String,
     },
+    /// A vertex shader input and the pass's geometry disagree.
+    #[error("{}:{}:{}: pass `{pass}`: {message}", origin.file.display(), origin.line, origin.column)]
+    Vertex {
+        /// The pass's declaration.
+        origin: Location,
+        /// Pass name.
+        pass: String,
+        /// Which input, which attribute, and where each is declared.
+        message: String,
+    },
     /// A figure only the shader decides is over a device limit.
     #[error("{}:{}:{}: pass `{pass}`: {message}", origin.file.display(), origin.line, origin.column)]
     Limit {
@@ -123,6 +134,9 @@ pub enum ExecError {
     /// Resources or imports.
     #[error(transparent)]
     Pool(#[from] PoolError),
+    /// Host geometry.
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
     /// Uniform blocks.
     #[error(transparent)]
     Uniform(#[from] UniformError),

@@ -4,6 +4,7 @@ use crate::bind::{BindContext, BindError};
 use crate::bind_cache::BindCache;
 use crate::error::{ExecError, LoadErrors};
 use crate::frames::Frames;
+use crate::geometry::{check, Geometry, GeometryError, Stored};
 use crate::gpu::{feature_names, Gpu};
 use crate::pool::{Imported, Physical, Pool, PoolError, RebuildStats};
 use crate::prepare::{prepare, Cache, PreparedPass};
@@ -15,6 +16,7 @@ use crate::shader::ShaderLibrary;
 use crate::timestamps::TimingRing;
 use crate::uniforms::Uniforms;
 use epigraph_graph::plan::{PassKind, Plan};
+use std::collections::BTreeMap;
 use std::path::Path;
 
 mod frame;
@@ -41,6 +43,8 @@ pub struct Executor {
     cached_inputs: Vec<Option<Vec<u8>>>,
     /// Per pass: skipped in the frame being recorded.
     skip: Vec<bool>,
+    /// Host geometry by name, checked against the plan's layouts.
+    geometry: BTreeMap<String, Stored>,
 }
 
 impl Executor {
@@ -62,6 +66,7 @@ impl Executor {
             last_rebuild: RebuildStats::default(),
             cached_inputs: Vec::new(),
             skip: Vec::new(),
+            geometry: BTreeMap::new(),
         };
         executor.rebuild(plan)?;
         Ok(executor)
@@ -82,6 +87,7 @@ impl Executor {
         let features = self.gpu.device.features();
         let (prepared, mut uniforms) =
             prepare(&self.gpu.device, features, &mut self.cache, plan).map_err(LoadErrors)?;
+        let previous_layouts = self.plan.geometry.clone();
         // Allocation works on copies sharing the old objects, so a failure keeps the old plan.
         let mut pool = self.pool.clone();
         let device = &self.gpu.device;
@@ -106,6 +112,11 @@ impl Executor {
         self.last_rebuild = stats;
         self.timestamps = timestamps;
         self.binds.reset(plan);
+        // Geometry whose layout changed must be registered again.
+        self.geometry.retain(|name, _| {
+            let layout = plan.geometry.iter().find(|g| g.name == *name);
+            layout.is_some_and(|l| previous_layouts.iter().any(|p| p == l))
+        });
         // Reallocated history resources hold nothing yet: every cached pass runs again.
         self.cached_inputs = vec![None; plan.passes.len()];
         self.skip = vec![false; plan.passes.len()];
@@ -126,6 +137,43 @@ impl Executor {
             .map(|p| !matches!(p.kind, PassKind::Copy { .. }))
             .collect();
         TimingRing::new(&self.gpu.device, &self.gpu.queue, &timed)
+    }
+
+    /// Registers (or replaces) the geometry `name` that `Draw` passes draw, checked against
+    /// the graph's declared layout; priced per frame like an import (nothing is rebound).
+    pub fn set_geometry(&mut self, name: &str, geometry: Geometry) -> Result<(), ExecError> {
+        let Some(layout) = self.plan.geometry.iter().find(|g| g.name == name) else {
+            let declared: Vec<&str> = self.plan.geometry.iter().map(|g| g.name.as_str()).collect();
+            return Err(GeometryError::Unknown {
+                name: name.to_owned(),
+                declared: if declared.is_empty() {
+                    "none".to_owned()
+                } else {
+                    declared.join(", ")
+                },
+            }
+            .into());
+        };
+        let stored = check(layout, &geometry)?;
+        self.geometry.insert(name.to_owned(), stored);
+        Ok(())
+    }
+
+    /// An error naming the first `Draw` pass whose geometry is not registered.
+    fn check_geometry_set(&self) -> Result<(), ExecError> {
+        for pass in &self.plan.passes {
+            if let PassKind::Draw(draw) = &pass.kind {
+                let name = &self.plan.geometry[draw.geometry].name;
+                if !self.geometry.contains_key(name) {
+                    return Err(GeometryError::Missing {
+                        name: name.clone(),
+                        pass: pass.name.clone(),
+                    }
+                    .into());
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Reads every shader file again and rebuilds with `plan` (shader hot reload). On error
@@ -290,6 +338,7 @@ impl Executor {
             pipelines: &self.cache.pipelines,
             timestamps: self.timestamps.as_ref().zip(slot),
             skip: &self.skip,
+            geometry: &self.geometry,
         }
     }
 

@@ -64,6 +64,23 @@ pub struct PipelineKey {
     pub depth: Option<(TextureFormat, bool)>,
     /// Pipeline-overridable constants of the pass's module: name and `f64::to_bits`.
     pub constants: Vec<(String, u64)>,
+    /// Vertex buffers in slot order: each one attribute's format and shader location.
+    pub vertex: Vec<(wgpu::VertexFormat, u32)>,
+    /// Primitive, depth-bias and blend state.
+    pub raster: Raster,
+}
+
+/// The fixed-function state of a draw; the default is what Fullscreen and Render passes use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Raster {
+    /// Primitive assembly and culling.
+    pub primitive: wgpu::PrimitiveState,
+    /// Constant depth bias.
+    pub depth_bias: i32,
+    /// Slope-scaled depth bias as `f32::to_bits`.
+    pub slope_bias_bits: u32,
+    /// Blend state of every colour target.
+    pub blend: Option<wgpu::BlendState>,
 }
 
 impl PipelineKey {
@@ -331,7 +348,36 @@ fn render_pipeline(
     let targets: Vec<Option<wgpu::ColorTargetState>> = key
         .colors
         .iter()
-        .map(|format| Some((*format).into()))
+        .map(|format| {
+            Some(wgpu::ColorTargetState {
+                format: *format,
+                blend: key.raster.blend,
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        })
+        .collect();
+    let attributes: Vec<[wgpu::VertexAttribute; 1]> = key
+        .vertex
+        .iter()
+        .map(|&(format, shader_location)| {
+            [wgpu::VertexAttribute {
+                format,
+                offset: 0,
+                shader_location,
+            }]
+        })
+        .collect();
+    let buffers: Vec<Option<wgpu::VertexBufferLayout>> = key
+        .vertex
+        .iter()
+        .zip(&attributes)
+        .map(|(&(format, _), attributes)| {
+            Some(wgpu::VertexBufferLayout {
+                array_stride: format.size(),
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes,
+            })
+        })
         .collect();
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(label),
@@ -340,15 +386,19 @@ fn render_pipeline(
             module: vertex.0,
             entry_point: Some(vertex.1),
             compilation_options: vertex.2,
-            buffers: &[],
+            buffers: &buffers,
         },
-        primitive: wgpu::PrimitiveState::default(),
+        primitive: key.raster.primitive,
         depth_stencil: key.depth.map(|(format, write)| wgpu::DepthStencilState {
             format,
             depth_write_enabled: Some(write),
             depth_compare: Some(wgpu::CompareFunction::LessEqual),
             stencil: Default::default(),
-            bias: Default::default(),
+            bias: wgpu::DepthBiasState {
+                constant: key.raster.depth_bias,
+                slope_scale: f32::from_bits(key.raster.slope_bias_bits),
+                clamp: 0.0,
+            },
         }),
         multisample: Default::default(),
         fragment: Some(wgpu::FragmentState {

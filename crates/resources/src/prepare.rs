@@ -6,12 +6,13 @@ use crate::constants::check_constants;
 use crate::error::LoadError;
 use crate::pipelines::{
     build_pipeline, layout_entries, uniforms_as_storage, widen_module, widened_globals,
-    BuiltPipeline, PipelineKey, Stages,
+    BuiltPipeline, PipelineKey, Raster, Stages,
 };
 use crate::reflect::{reflect, BindingKind, ReflectedBinding};
 use crate::shader::{Shader, ShaderLibrary};
 use crate::shader_limits::{check_dispatch, check_uniform};
 use crate::uniforms::Uniforms;
+use crate::vertex_layout::{match_inputs, vertex_inputs};
 use epigraph_graph::plan::{Access, Pass, PassKind, Plan, ResourceDesc};
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -28,6 +29,8 @@ pub struct PreparedPass {
     pub pipeline: Option<usize>,
     /// Reflected workgroup size of a compute entry point.
     pub workgroup_size: [u32; 3],
+    /// A `Draw` pass's vertex buffers: the geometry attribute each slot binds.
+    pub vertex_slots: Vec<usize>,
 }
 
 /// Shader modules and pipelines kept across plans.
@@ -115,13 +118,13 @@ fn prepare_pass(
         (PassKind::Fullscreen, _) => Stages::Fullscreen {
             fragment: shader_ref.entry.clone(),
         },
-        (PassKind::Render { .. }, Some(vertex)) => Stages::Render {
+        (PassKind::Render { .. } | PassKind::Draw(_), Some(vertex)) => Stages::Render {
             vertex: vertex.clone(),
             fragment: shader_ref.entry.clone(),
         },
-        (PassKind::Render { .. }, None) => {
+        (PassKind::Render { .. } | PassKind::Draw(_), None) => {
             return Err(vec![unsupported(
-                "a Render pass needs a vertex entry point".into(),
+                "a Render or Draw pass needs a vertex entry point".into(),
             )])
         }
         (PassKind::Copy { .. }, _) => {
@@ -171,6 +174,7 @@ fn prepare_pass(
     if !limit_errors.is_empty() {
         return Err(limit_errors);
     }
+    let (vertex_slots, vertex, raster) = draw_inputs(plan, pass, &shader, &stages)?;
     let mut bindings = reflection.bindings;
     let mut widened = widened_globals(plan, pass, &mut bindings, &sources);
     for (b, source) in bindings.iter().zip(&sources) {
@@ -201,6 +205,8 @@ fn prepare_pass(
             .iter()
             .map(|c| (c.name.clone(), c.value.to_bits()))
             .collect(),
+        vertex,
+        raster,
     };
     let pipeline = pipeline_for(device, cache, &shader, key, pass)?;
     Ok(PreparedPass {
@@ -208,7 +214,50 @@ fn prepare_pass(
         sources,
         pipeline: Some(pipeline),
         workgroup_size: reflection.workgroup_size,
+        vertex_slots,
     })
+}
+
+/// Draw passes only: the attribute each vertex buffer slot binds, the pipeline's vertex
+/// layout (format and location per slot) and the fixed-function state.
+type DrawInputs = (Vec<usize>, Vec<(wgpu::VertexFormat, u32)>, Raster);
+
+fn draw_inputs(
+    plan: &Plan,
+    pass: &Pass,
+    shader: &Shader,
+    stages: &Stages,
+) -> Result<DrawInputs, Vec<LoadError>> {
+    let (PassKind::Draw(draw), Stages::Render { vertex, .. }) = (&pass.kind, stages) else {
+        return Ok((Vec::new(), Vec::new(), Raster::default()));
+    };
+    let layout = &plan.geometry[draw.geometry];
+    let inputs = vertex_inputs(&shader.module, vertex);
+    let slots = match_inputs(pass, &shader.path, vertex, &inputs, layout)?;
+    let formats = slots
+        .iter()
+        .zip(&inputs)
+        .map(|(&a, input)| (layout.attributes[a].format, input.location))
+        .collect();
+    let raster = Raster {
+        primitive: wgpu::PrimitiveState {
+            topology: draw.topology,
+            // Strips restart at the index format's largest value, as WebGPU requires.
+            strip_index_format: match draw.topology {
+                wgpu::PrimitiveTopology::TriangleStrip | wgpu::PrimitiveTopology::LineStrip => {
+                    layout.index
+                }
+                _ => None,
+            },
+            front_face: draw.front_face,
+            cull_mode: draw.cull,
+            ..Default::default()
+        },
+        depth_bias: draw.depth_bias,
+        slope_bias_bits: draw.slope_bias.to_bits(),
+        blend: draw.blend,
+    };
+    Ok((slots, formats, raster))
 }
 
 fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, Vec<LoadError>> {
@@ -232,6 +281,7 @@ fn prepare_copy(plan: &Plan, pass: &Pass) -> Result<PreparedPass, Vec<LoadError>
         sources: Vec::new(),
         pipeline: None,
         workgroup_size: [1, 1, 1],
+        vertex_slots: Vec::new(),
     })
 }
 

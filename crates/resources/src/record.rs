@@ -1,12 +1,14 @@
 //! Recording passes into an encoder: a labelled compute or render pass per plan pass,
 //! copies, and the timestamp writes around each pass.
 
-use crate::bind::{BoundCopy, BoundDispatch, BoundWork, INDIRECT_ARGS_BYTES};
+use crate::bind::{BoundCopy, BoundDispatch, BoundPass, BoundWork, INDIRECT_ARGS_BYTES};
 use crate::bind_cache::BindCache;
+use crate::geometry::Stored;
 use crate::pipelines::{BuiltPipeline, Pipeline};
 use crate::prepare::PreparedPass;
 use crate::timestamps::TimingRing;
-use epigraph_graph::plan::Plan;
+use epigraph_graph::plan::{Plan, Rect};
+use std::collections::BTreeMap;
 use std::time::Instant;
 
 /// Inputs of recording.
@@ -23,6 +25,8 @@ pub(crate) struct RecordContext<'a> {
     pub(crate) timestamps: Option<(&'a TimingRing, usize)>,
     /// Passes not recorded this frame (cached passes whose inputs did not change).
     pub(crate) skip: &'a [bool],
+    /// Host geometry by name.
+    pub(crate) geometry: &'a BTreeMap<String, Stored>,
 }
 
 /// Records the passes `range` of the plan order into `encoder`; each pass's CPU record time
@@ -85,49 +89,41 @@ pub(crate) fn record_range(
                 },
                 Some(Pipeline::Render(pipeline)),
             ) => {
-                let colors: Vec<Option<wgpu::RenderPassColorAttachment>> = bound
-                    .colors
-                    .iter()
-                    .map(|(view, ops)| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: *ops,
-                        })
-                    })
-                    .collect();
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some(label),
-                    color_attachments: &colors,
-                    depth_stencil_attachment: bound.depth.as_ref().map(|(view, ops)| {
-                        wgpu::RenderPassDepthStencilAttachment {
-                            view,
-                            depth_ops: Some(*ops),
-                            stencil_ops: None,
-                        }
-                    }),
-                    timestamp_writes: queries.map(|(query_set, b, e)| {
-                        wgpu::RenderPassTimestampWrites {
-                            query_set,
-                            beginning_of_pass_write_index: Some(b),
-                            end_of_pass_write_index: Some(e),
-                        }
-                    }),
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
+                let mut pass = begin_draw(encoder, bound, label, queries, pipeline, *viewport);
                 pass.set_pipeline(pipeline);
-                for (g, group) in bound.groups.iter().enumerate() {
-                    pass.set_bind_group(g as u32, group, &[]);
-                }
-                if let Some(r) = viewport {
-                    let (x, y, w, h) = (r.x as f32, r.y as f32, r.width as f32, r.height as f32);
-                    pass.set_viewport(x, y, w, h, 0.0, 1.0);
-                    // Rasterisers may touch texels just outside the viewport; the scissor may not.
-                    pass.set_scissor_rect(r.x, r.y, r.width, r.height);
-                }
                 pass.draw(0..*vertices, 0..*instances);
+            }
+            (
+                BoundWork::Mesh {
+                    geometry,
+                    only,
+                    viewport,
+                },
+                Some(Pipeline::Render(pipeline)),
+            ) => {
+                // Frames start only once every drawn geometry is set.
+                let Some(stored) = cx.geometry.get(&cx.plan.geometry[*geometry].name) else {
+                    cpu_us.push(0.0);
+                    continue;
+                };
+                let mut pass = begin_draw(encoder, bound, label, queries, pipeline, *viewport);
+                for (slot, &attribute) in cx.prepared[i].vertex_slots.iter().enumerate() {
+                    pass.set_vertex_buffer(slot as u32, stored.attributes[attribute].slice(..));
+                }
+                if let Some((buffer, format)) = &stored.index {
+                    pass.set_index_buffer(buffer.slice(..), *format);
+                }
+                let selected = stored
+                    .draws
+                    .iter()
+                    .filter(|d| only.as_ref().is_none_or(|tag| d.tags.contains(tag)));
+                for d in selected {
+                    let range = d.first..d.first + d.count;
+                    match stored.index {
+                        Some(_) => pass.draw_indexed(range, d.base_vertex, d.instances.clone()),
+                        None => pass.draw(range, d.instances.clone()),
+                    }
+                }
             }
             (BoundWork::Copy(copy), _) => {
                 encoder.push_debug_group(label);
@@ -140,6 +136,59 @@ pub(crate) fn record_range(
         cpu_us.push(start.elapsed().as_secs_f64() * 1e6);
     }
     cpu_us
+}
+
+/// Begins a pass's render pass on its attachments with its pipeline, bind groups and
+/// viewport set.
+fn begin_draw<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    bound: &BoundPass,
+    label: &str,
+    queries: Option<(&wgpu::QuerySet, u32, u32)>,
+    pipeline: &wgpu::RenderPipeline,
+    viewport: Option<Rect>,
+) -> wgpu::RenderPass<'e> {
+    let colors: Vec<Option<wgpu::RenderPassColorAttachment>> = bound
+        .colors
+        .iter()
+        .map(|(view, ops)| {
+            Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: *ops,
+            })
+        })
+        .collect();
+    let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &colors,
+        depth_stencil_attachment: bound.depth.as_ref().map(|(view, ops)| {
+            wgpu::RenderPassDepthStencilAttachment {
+                view,
+                depth_ops: Some(*ops),
+                stencil_ops: None,
+            }
+        }),
+        timestamp_writes: queries.map(|(query_set, b, e)| wgpu::RenderPassTimestampWrites {
+            query_set,
+            beginning_of_pass_write_index: Some(b),
+            end_of_pass_write_index: Some(e),
+        }),
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    pass.set_pipeline(pipeline);
+    for (g, group) in bound.groups.iter().enumerate() {
+        pass.set_bind_group(g as u32, group, &[]);
+    }
+    if let Some(r) = viewport {
+        let (x, y, w, h) = (r.x as f32, r.y as f32, r.width as f32, r.height as f32);
+        pass.set_viewport(x, y, w, h, 0.0, 1.0);
+        // Rasterisers may touch texels just outside the viewport; the scissor may not.
+        pass.set_scissor_rect(r.x, r.y, r.width, r.height);
+    }
+    pass.forget_lifetime()
 }
 
 fn record_copy(encoder: &mut wgpu::CommandEncoder, copy: &BoundCopy) {

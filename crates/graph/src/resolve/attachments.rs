@@ -46,10 +46,13 @@ impl PassContext<'_> {
         attachment: Option<(String, [u32; 2])>,
     ) -> Option<Rect> {
         let pass = &p.name.value;
-        if !matches!(p.kind, PassKindDef::Fullscreen | PassKindDef::Render { .. }) {
+        if !matches!(
+            p.kind,
+            PassKindDef::Fullscreen | PassKindDef::Render { .. } | PassKindDef::Draw(_)
+        ) {
             self.err(
                 &r.location,
-                format!("pass `{pass}` does not draw: a viewport applies to Fullscreen and Render passes"),
+                format!("pass `{pass}` does not draw: a viewport applies to Fullscreen, Render and Draw passes"),
             );
             return None;
         }

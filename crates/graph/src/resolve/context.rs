@@ -5,7 +5,7 @@ use super::declare::Declared;
 use crate::error::{Errors, GraphError};
 use crate::flat::NameRef;
 use crate::limits::Limits;
-use crate::plan::{Features, Location, ResourceId};
+use crate::plan::{Features, GeometryLayout, Location, ResourceId};
 use std::collections::{BTreeMap, HashMap, HashSet};
 
 /// The resolved resources and names a pass may refer to.
@@ -17,6 +17,8 @@ pub(crate) struct PassContext<'a> {
     pub index: &'a HashMap<String, ResourceId>,
     pub failed: &'a HashSet<&'a str>,
     pub uniforms: &'a HashSet<&'a str>,
+    pub geometry: &'a [GeometryLayout],
+    pub failed_geometry: &'a [String],
     pub errors: &'a mut Errors,
 }
 

@@ -2,9 +2,11 @@
 //! counts, copies of whole resources and of texture rectangles.
 
 use super::context::PassContext;
+use super::geometry::draw_pass;
 use crate::counts::count32;
 use crate::flat::{DispatchDef, ExprAt, NameRef, PassDef, PassKindDef};
 use crate::formats::format_name;
+use crate::params::eval;
 use crate::plan::{Access, Dispatch, Location, PassKind, Rect, ResourceDesc, ResourceId, Use};
 use crate::rects::{eval_rect, outside};
 
@@ -74,6 +76,39 @@ impl PassContext<'_> {
                     instances: i?,
                 })
             }
+            PassKindDef::Draw(draw) => {
+                let Some(index) = self
+                    .geometry
+                    .iter()
+                    .position(|g| g.name == draw.geometry.value)
+                else {
+                    if self.failed_geometry.contains(&draw.geometry.value) {
+                        return None;
+                    }
+                    let known: Vec<&str> = self.geometry.iter().map(|g| g.name.as_str()).collect();
+                    self.err(
+                        &draw.geometry.location,
+                        format!(
+                            "pass `{pass}` draws unknown geometry `{}` (declared: {})",
+                            draw.geometry.value,
+                            if known.is_empty() {
+                                "none".to_owned()
+                            } else {
+                                known.join(", ")
+                            }
+                        ),
+                    );
+                    return None;
+                };
+                let bias = if enabled {
+                    self.bias(&draw.depth_bias, &draw.slope_bias, &pass)?
+                } else {
+                    (0, 0.0)
+                };
+                Some(PassKind::Draw(Box::new(draw_pass(
+                    draw, index, bias.0, bias.1,
+                ))))
+            }
             PassKindDef::Copy { from, to, region } => {
                 *ok &= self.push_use(uses, from, Access::CopySrc, &p.name.value);
                 let dst = match region {
@@ -109,6 +144,42 @@ impl PassContext<'_> {
                 })
             }
         }
+    }
+
+    /// A `Draw` pass's constant bias (a whole number in i32) and slope bias (finite in f32).
+    fn bias(&mut self, depth: &ExprAt, slope: &ExprAt, pass: &str) -> Option<(i32, f32)> {
+        let value = |this: &mut Self, e: &ExprAt| match eval(e, this.params) {
+            Ok(v) => Some(v),
+            Err(err) => {
+                this.errors.push(err);
+                None
+            }
+        };
+        let d = value(self, depth);
+        let s = value(self, slope);
+        let (d, s) = (d?, s?);
+        let mut ok = true;
+        if d.fract() != 0.0 || d.abs() > f64::from(i32::MAX) {
+            self.err(
+                &depth.location,
+                format!(
+                    "depth_bias `{}` of pass `{pass}` gives {d}: must be a whole number within i32",
+                    depth.text
+                ),
+            );
+            ok = false;
+        }
+        if !s.is_finite() || s.abs() > f64::from(f32::MAX) {
+            self.err(
+                &slope.location,
+                format!(
+                    "slope_bias `{}` of pass `{pass}` gives {s}: must be a finite f32",
+                    slope.text
+                ),
+            );
+            ok = false;
+        }
+        ok.then_some((d as i32, s as f32))
     }
 
     /// Workgroups along each dimension within the device's limit; a thread count needs at

@@ -13,6 +13,9 @@ mod capabilities;
 mod constants;
 mod context;
 mod declare;
+mod geometry;
+
+pub use geometry::vertex_format_name;
 mod kind;
 mod pass;
 mod requirements;
@@ -23,6 +26,7 @@ use crate::error::{Errors, GraphError};
 use crate::flat::{At, GraphDesc};
 use crate::formats::parse_feature;
 use crate::limits::Limits;
+use crate::plan::GeometryLayout;
 use crate::plan::{Features, Location, PassId, ResourceId};
 use bindings::check_bindings;
 use context::PassContext;
@@ -36,6 +40,7 @@ pub(crate) use pass::Resolved;
 /// Everything resolution produced.
 pub(crate) struct Resolution {
     pub features: Features,
+    pub geometry: Vec<GeometryLayout>,
     pub resources: Vec<Declared>,
     pub passes: Vec<Resolved>,
 }
@@ -88,7 +93,10 @@ pub(crate) fn resolve(
         .map(String::as_str)
         .collect();
     let uniforms: HashSet<&str> = desc.uniforms.iter().map(|u| u.value.as_str()).collect();
+    let (geometry, failed_geometry) = geometry::geometry_layouts(&desc.geometry, &mut errors);
     let mut ctx = PassContext {
+        geometry: &geometry,
+        failed_geometry: &failed_geometry,
         params,
         features,
         limits,
@@ -111,6 +119,7 @@ pub(crate) fn resolve(
     check_bindings(desc, &resources, &index, &failed, &mut errors);
     errors.into_result(Resolution {
         features,
+        geometry,
         resources,
         passes,
     })

@@ -52,14 +52,19 @@ impl PassContext<'_> {
                     "pass `{pass}` is a compute pass: it cannot have Color or Depth attachments"
                 ),
             ),
-            PassKindDef::Fullscreen | PassKindDef::Render { .. } if attachments == 0 => self.err(
-                &p.name.location,
-                format!("pass `{pass}` draws: it needs at least one Color or Depth attachment"),
-            ),
-            PassKindDef::Render { .. } if p.vertex_entry.is_none() => self.err(
-                &p.name.location,
-                format!("pass `{pass}` is a Render pass: it needs a `vertex_entry`"),
-            ),
+            PassKindDef::Fullscreen | PassKindDef::Render { .. } | PassKindDef::Draw(_)
+                if attachments == 0 =>
+            {
+                self.err(
+                    &p.name.location,
+                    format!("pass `{pass}` draws: it needs at least one Color or Depth attachment"),
+                )
+            }
+            PassKindDef::Render { .. } | PassKindDef::Draw(_) if p.vertex_entry.is_none() => self
+                .err(
+                    &p.name.location,
+                    format!("pass `{pass}` draws with a vertex shader: it needs a `vertex_entry`"),
+                ),
             _ => {}
         }
     }

@@ -20,6 +20,7 @@ impl Executor {
     /// frame is then untimed). Called again before [`Self::encode_frame`], it prepares the
     /// same frame again, with the latest uniforms and imports.
     pub fn prepare_frame(&mut self) -> Result<FrameId, ExecError> {
+        self.check_geometry_set()?;
         self.uniforms.upload(&self.gpu.queue)?;
         self.plan_skips();
         self.ensure_bound()?;
