@@ -14,13 +14,16 @@ pub mod light;
 pub mod limits;
 pub mod load;
 pub mod medium;
+pub mod mesh;
 pub mod params;
 mod peak;
 pub mod primitive;
 pub mod ranges;
 pub mod scene;
+mod tessellate;
 pub mod uniforms;
 pub mod validate;
 
 pub use load::{load, parse};
 pub use scene::Scene;
+pub use tessellate::ROUND_SEGMENTS;
