@@ -21,7 +21,7 @@
 @group(0) @binding(7) var light_color: texture_2d<f32>;
 @group(0) @binding(8) var linear_clamp: sampler;
 @group(0) @binding(9) var scene_radiance: texture_2d<f32>;
-@group(0) @binding(10) var scattered: texture_storage_2d<rgba16float, write>;
+@group(0) @binding(10) var scattered: texture_storage_2d<rgba32float, write>;
 
 // Longest march in steps (a ray crossing the whole map diagonally takes about 1.5 x size).
 const MAX_STEPS: u32 = 16384u;
@@ -90,11 +90,15 @@ fn clip_to_frustum(ray: ViewRay) -> vec2<f32> {
 }
 
 // Part of the ray inside a spot light's cone (one nappe is convex: one interval at most).
-fn clip_to_cone(ray: ViewRay, range: vec2<f32>) -> vec2<f32> {
+// Solved in s' = s - t_c from the ray's point nearest the light: near the apex the two roots
+// are close, and coefficients of the camera's size would round them by far more than h.
+fn clip_to_cone(ray: ViewRay, range_camera: vec2<f32>) -> vec2<f32> {
     let axis = light.direction.xyz;
     let cos2 = light.direction.w * light.direction.w;
-    let o = ray.origin - light.position.xyz;
     let v = ray.dir;
+    let t_c = dot(light.position.xyz - ray.origin, v);
+    let o = ray.origin + v * t_c - light.position.xyz;
+    let range = range_camera - t_c;
     let a = dot(v, axis) * dot(v, axis) - cos2;
     let b = 2.0 * (dot(o, axis) * dot(v, axis) - cos2 * dot(o, v));
     let c = dot(o, axis) * dot(o, axis) - cos2 * dot(o, o);
@@ -128,7 +132,7 @@ fn clip_to_cone(ray: ViewRay, range: vec2<f32>) -> vec2<f32> {
     if hi <= lo {
         return vec2(1.0, 0.0);
     }
-    return vec2(lo, hi);
+    return vec2(lo, hi) + t_c;
 }
 
 // Integral from s to infinity, up to the per-ray factor: exp(-beta s) (sun) or

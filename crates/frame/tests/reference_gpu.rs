@@ -106,8 +106,15 @@ fn gpu_table_matches_the_cpu_table() {
         .iter()
         .map(|t| t.max_element())
         .fold(0.0, f64::max);
+    // A look-up at |a| <= D interpolates texels with a + r up to about 16 D (the columns
+    // next to theta = pi/2 are up to 8 times apart in a); beyond, f32 cannot hold the
+    // exponent beta (a + r) the texel's value is counted from, and nothing reads them.
+    let reach = 16.0 * cpu.range;
     let mut worst = (0.0, 0);
     for (k, texel) in cpu.texels.iter().enumerate() {
+        if cpu.texel_a_plus_r(k / cpu.size, k % cpu.size) > reach {
+            continue;
+        }
         let g = rgb(&frame.table, k);
         for c in 0..3 {
             if texel[c] > 1e-6 * max {

@@ -1,5 +1,5 @@
-//! Prints the largest relative error of the CPU point-light table against f64 quadrature over
-//! every texel, for the medium and table range of each scene given (or all point/spot scenes).
+//! Prints the largest relative error of the sampled CPU point-light table against f64
+//! quadrature over a 200 x 201 lattice of (h, a), for the medium and table range of each scene given (or all point/spot scenes).
 //!
 //!     cargo run --release -p epigraph-passes-scatter --example table_error [scene.ron ...]
 
@@ -28,13 +28,13 @@ fn main() {
             continue;
         }
         let table = PointLightTable::build(&scene.medium, scene.table_range(), TABLE_SIZE);
-        let (err, row, column) = max_relative_error(&table, &scene.medium, 1, 1e-6);
+        let (err, h, a) = max_relative_error(&table, &scene.medium, 200, 1e-6);
         println!(
-            "{}: D = {} m, max relative error {err:.3e} at row {row} (h = {:.3}), column {column} (a = {:.3})",
-            file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default(),
+            "{}: D = {} m, max relative error {err:.3e} at h = {h:.3e}, a = {a:.3}",
+            file.file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default(),
             scene.table_range(),
-            table.row_h(row),
-            table.column_a(column),
         );
     }
 }
