@@ -3,10 +3,15 @@
 // a = signed coordinate from the light's projection onto the ray.
 #include "common/point_light_lookup.wgsl"
 
+const EPIPOLE_FOOTPRINT: f32 = 0.25;
+
 fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
     let to_light = light.position.xyz - ray.origin;
     let t_light = dot(to_light, ray.dir);
-    let h = length(to_light - ray.dir * t_light);
+    // A sample stands for its pixel: closer to the light than a fraction of the pixel's
+    // footprint there, the 1/h peak of the one ray would spread through the interpolation.
+    let footprint = abs(t_light) * 2.0 * camera.clip.z * camera.screen.w;
+    let h = max(length(to_light - ray.dir * t_light), EPIPOLE_FOOTPRINT * footprint);
     return transmittance(medium, s) * point_light_g(h, s - t_light);
 }
 

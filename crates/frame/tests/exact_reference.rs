@@ -278,3 +278,18 @@ fn brute_force_spot_light_matches_quadrature() {
 fn brute_force_directional_light_matches_quadrature() {
     brute_force_is_exact("unshadowed_directional");
 }
+
+/// The epipolar pipeline at `high_quality` on the same scenes and metric: its sampling and
+/// interpolation error, measured against the same quadrature.
+#[test]
+fn epipolar_high_quality_against_quadrature() {
+    for name in [
+        "unshadowed_point",
+        "unshadowed_spot",
+        "unshadowed_directional",
+    ] {
+        let (median, p99, _) = measure(name, "epipolar", "high_quality");
+        assert!(median <= 2e-3, "{name}: median relative error {median:e}");
+        assert!(p99 <= 2e-2, "{name}: p99 relative error {p99:e}");
+    }
+}
