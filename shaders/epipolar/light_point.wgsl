@@ -3,13 +3,14 @@
 // a = signed coordinate from the light's projection onto the ray.
 #include "common/point_light_lookup.wgsl"
 
-const EPIPOLE_FOOTPRINT: f32 = 0.25;
+const EPIPOLE_FOOTPRINT: f32 = 0.4;
 
 fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
     let to_light = light.position.xyz - ray.origin;
     let t_light = dot(to_light, ray.dir);
-    // A sample stands for its pixel: closer to the light than a fraction of the pixel's
-    // footprint there, the 1/h peak of the one ray would spread through the interpolation.
+    // A sample stands for its pixel: closer to the light than 0.4 of the pixel's footprint
+    // there, the 1/h peak of the one ray would spread through the interpolation (0.4 keeps
+    // the on-screen light's own pixel and those round it within 0.58 .. 1.31 of exact).
     let footprint = abs(t_light) * 2.0 * camera.clip.z * camera.screen.w;
     let h = max(length(to_light - ray.dir * t_light), EPIPOLE_FOOTPRINT * footprint);
     return transmittance(medium, s) * point_light_g(h, s - t_light);
