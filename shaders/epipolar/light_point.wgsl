@@ -3,16 +3,20 @@
 // a = signed coordinate from the light's projection onto the ray.
 #include "common/point_light_lookup.wgsl"
 
-const EPIPOLE_FOOTPRINT: f32 = 0.4;
+// Fractions of the pixel footprint at the light below which h is floored: a point light's
+// own pixel (and those round it) stays within 0.58 .. 1.31 of exact at 0.4; a spot light's
+// apex, whose lit stretch is shorter than a pixel, flickers between frames below about 2.
+const EPIPOLE_FOOTPRINT_POINT: f32 = 0.4;
+const EPIPOLE_FOOTPRINT_SPOT: f32 = 2.0;
 
 fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
     let to_light = light.position.xyz - ray.origin;
     let t_light = dot(to_light, ray.dir);
-    // A sample stands for its pixel: closer to the light than 0.4 of the pixel's footprint
-    // there, the 1/h peak of the one ray would spread through the interpolation (0.4 keeps
-    // the on-screen light's own pixel and those round it within 0.58 .. 1.31 of exact).
+    // A sample stands for its pixel: closer to the light than a fraction of the pixel's
+    // footprint there, the 1/h peak of the one ray would spread through the interpolation.
+    let fraction = select(EPIPOLE_FOOTPRINT_POINT, EPIPOLE_FOOTPRINT_SPOT, light.kind.x == LIGHT_SPOT);
     let footprint = abs(t_light) * 2.0 * camera.clip.z * camera.screen.w;
-    let h = max(length(to_light - ray.dir * t_light), EPIPOLE_FOOTPRINT * footprint);
+    let h = max(length(to_light - ray.dir * t_light), fraction * footprint);
     return transmittance(medium, s) * point_light_g(h, s - t_light);
 }
 
