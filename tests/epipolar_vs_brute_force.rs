@@ -13,7 +13,7 @@ use std::path::PathBuf;
 /// The test resolution.
 const SIZE: [u32; 2] = [160, 90];
 
-const SCENES: [&str; 7] = [
+const SCENES: [&str; 10] = [
     "spot_colonnade",
     "sun_occluders",
     "point_room",
@@ -21,6 +21,9 @@ const SCENES: [&str; 7] = [
     "unshadowed_directional",
     "unshadowed_point",
     "unshadowed_spot",
+    "unshadowed_directional_floor",
+    "unshadowed_point_floor",
+    "unshadowed_spot_floor",
 ];
 
 fn root() -> PathBuf {
@@ -205,9 +208,10 @@ fn every_tree_build_gives_the_same_tree_bit_for_bit() {
     }
 }
 
-/// `unshadowed_point` with its light at `position` (written as in the scene file).
+/// `unshadowed_point_floor` (the march runs; nothing above the floor is shadowed) with its
+/// light at `position` (written as in the scene file).
 fn point_light_at(position: &str) -> Scene {
-    let path = root().join("graphs/scenes/unshadowed_point.ron");
+    let path = root().join("graphs/scenes/unshadowed_point_floor.ron");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
     let light = "position: (1.0, 2.5, 0.0)";
     assert!(text.contains(light), "{}: no `{light}`", path.display());
@@ -232,7 +236,7 @@ fn every_pixel_receives_inscattering_wherever_the_light_is() {
         let radiance = radiance(&epi);
         let bad = radiance.data.iter().filter(|v| !v.is_finite()).count();
         assert_eq!(bad, 0, "{place}: {bad} values are NaN or infinite");
-        // Open air: every view ray gains inscattering, so an unfilled pixel reads 0 of the
+        // Nothing above the floor is shadowed: every view ray gains inscattering, so an unfilled pixel reads 0 of the
         // reference; interpolation near the epipole may err either way, not by half.
         let (mut lowest, mut highest) = (f32::INFINITY, 0.0f32);
         for (x, y) in b.data.chunks(4).zip(e.data.chunks(4)) {

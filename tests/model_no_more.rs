@@ -1,47 +1,40 @@
 //! A frame models no more than its scene needs: the plans compiled from `graphs/frame.ron`
 //! with each shipped scene's parameters allocate no point-light table for a sun, no
-//! light-colour texture without stained glass, and cull the passes the scene does not run.
+//! light-colour texture without stained glass, and cull the passes the scene does not run
+//! (the scenes nothing shadows: `tests/unshadowed_plan.rs`).
 //! Pure compilation, no GPU.
+
+mod plan_support;
 
 use epigraph_frame::scene_inputs::scene_params;
 use epigraph_graph::plan::{CullReason, Placement, Plan};
 use epigraph_graph::{load_and_compile, ParamSet};
 use epigraph_scene::Scene;
-use std::path::PathBuf;
+use plan_support::{placement, root, scene};
 
 const SCREEN: [u32; 2] = [256, 144];
 
-/// (scene, light kind, stained glass)
+/// (scene, light kind, stained glass): the scenes whose light something shadows.
 const SCENES: [(&str, &str, bool); 7] = [
     ("spot_colonnade", "point", false),
     ("sun_occluders", "directional", false),
     ("point_room", "point", false),
     ("stained_glass", "point", true),
-    ("unshadowed_directional", "directional", false),
-    ("unshadowed_point", "point", false),
-    ("unshadowed_spot", "point", false),
+    ("unshadowed_directional_floor", "directional", false),
+    ("unshadowed_point_floor", "point", false),
+    ("unshadowed_spot_floor", "point", false),
 ];
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scene(name: &str) -> Scene {
-    epigraph_scene::load(&root().join(format!("graphs/scenes/{name}.ron")))
-        .unwrap_or_else(|e| panic!("{e}"))
-}
+/// (scene, light kind): nothing shadows the light, so no shadow map or march.
+const UNSHADOWED: [(&str, &str); 3] = [
+    ("unshadowed_directional", "directional"),
+    ("unshadowed_point", "point"),
+    ("unshadowed_spot", "point"),
+];
 
 fn plan(scene: &Scene, overrides: &ParamSet) -> Plan {
     let params = scene_params(scene, SCREEN, ParamSet::default()).merged(overrides);
     load_and_compile(&root().join("graphs/frame.ron"), &params).unwrap_or_else(|e| panic!("{e}"))
-}
-
-fn placement(plan: &Plan, name: &str) -> Placement {
-    plan.resources
-        .iter()
-        .find(|r| r.name == name)
-        .unwrap_or_else(|| panic!("no resource `{name}`"))
-        .placement
 }
 
 fn live(plan: &Plan) -> Vec<&str> {
@@ -89,7 +82,8 @@ fn each_scene_runs_exactly_its_light_kind_and_colour_variant() {
 
 #[test]
 fn a_directional_scene_holds_no_point_light_table() {
-    for (name, kind, _) in SCENES {
+    let all = SCENES.iter().map(|&(n, k, _)| (n, k)).chain(UNSHADOWED);
+    for (name, kind) in all {
         let s = scene(name);
         let p = plan(&s, &ParamSet::default());
         let table_live = placement(&p, "point_light_table") != Placement::Unused;
@@ -179,4 +173,17 @@ fn the_reference_culls_every_epipolar_pass_and_resource() {
     assert_eq!(epipolar_live, Vec::<&str>::new());
     assert_eq!(placement(&p, "scattered_epipolar"), Placement::Unused);
     assert_eq!(placement(&p, "point_light_table"), Placement::Unused);
+}
+
+#[test]
+fn an_unshadowed_scene_allocates_no_light_colour_texture_even_when_forced() {
+    for (name, _) in UNSHADOWED {
+        let s = scene(name);
+        let p = plan(&s, &ParamSet::default());
+        assert_eq!(placement(&p, "light_color"), Placement::Unused, "{name}");
+        // Forced on, the light-colour pass has no consumer: nothing marches the glass.
+        let q = plan(&s, &ParamSet::default().with("colored_shafts", 1.0));
+        assert_eq!(placement(&q, "light_color"), Placement::Unused, "{name}");
+        assert_eq!(q.memory.requested_bytes, p.memory.requested_bytes, "{name}");
+    }
 }

@@ -13,6 +13,7 @@ pub const STAGES: &[&str] = &[
     "ray march",
     "interpolation",
     "unwarp + fix-up",
+    "unshadowed scattering",
     "brute force",
     "tonemap",
 ];

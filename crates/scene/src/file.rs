@@ -77,6 +77,10 @@ pub enum LightDesc {
         /// Linear RGB colour.
         #[serde(default = "white")]
         color: [f64; 3],
+        /// Whether the primitives shadow this light (default true); `false` lights every
+        /// point of the medium and every surface facing it, with no shadow map.
+        #[serde(default = "yes")]
+        casts_shadows: bool,
     },
     /// Spot light with a hard circular cone; outside the cone there is no light.
     Spot {
@@ -91,6 +95,10 @@ pub enum LightDesc {
         /// Linear RGB colour.
         #[serde(default = "white")]
         color: [f64; 3],
+        /// Whether the primitives shadow this light (default true); `false` lights every
+        /// point of the medium and every surface facing it, with no shadow map.
+        #[serde(default = "yes")]
+        casts_shadows: bool,
     },
     /// Directional light (sun) with an orthographic shadow box.
     Directional {
@@ -105,11 +113,19 @@ pub enum LightDesc {
         shadow_center: [f64; 3],
         /// Half-width of the shadow box; its depth range is twice this along `direction`.
         shadow_extent: f64,
+        /// Whether the primitives shadow this light (default true); `false` lights every
+        /// point of the medium and every surface facing it, with no shadow map.
+        #[serde(default = "yes")]
+        casts_shadows: bool,
     },
 }
 
 fn default_point_fov() -> f64 {
     120.0
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn white() -> [f64; 3] {

@@ -49,6 +49,8 @@ pub struct Light {
     pub near: f64,
     /// Far plane of the shadow projection (perspective lights): the farthest traced point.
     pub far: f64,
+    /// Whether the primitives shadow it (the scene file's `casts_shadows`).
+    pub casts_shadows: bool,
 }
 
 impl LightKind {
@@ -156,6 +158,7 @@ mod tests {
             radiance: DVec3::ONE,
             near: 0.1,
             far: 100.0,
+            casts_shadows: true,
         };
         // A point on the cone boundary straight "right" of the axis in light view.
         let right = light.view().inverse().transform_vector3(DVec3::X);
@@ -178,6 +181,7 @@ mod tests {
             radiance: DVec3::ONE,
             near: 0.0,
             far: 40.0,
+            casts_shadows: true,
         };
         let axis = light.kind.axis();
         let c = light.shadow_coords(DVec3::new(3.0, 0.0, -1.0)).unwrap();

@@ -56,6 +56,14 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         .glass
         .as_ref()
         .map(|g| c.field("glass", |c| c.glass(g)));
+    if glass.is_some() && !light.casts_shadows {
+        // The glass colours the light through the shadow map's pass: without one, no colour.
+        c.field("light", |c| {
+            c.field("casts_shadows", |c| {
+                c.fail("a light that casts no shadows cannot shine through stained glass")
+            })
+        });
+    }
     if c.errors.is_empty() {
         let scene = Scene {
             camera,
@@ -64,6 +72,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
                 radiance: light.color * light.power,
                 near: 0.0,
                 far: 0.0,
+                casts_shadows: light.casts_shadows,
             },
             medium,
             shadow_size,
@@ -85,6 +94,7 @@ struct LightFields {
     color: DVec3,
     /// Field of the power: `intensity` or `irradiance`.
     power_field: &'static str,
+    casts_shadows: bool,
 }
 
 /// Sets the tracing distance and the light's shadow range, and checks what the whole scene
@@ -164,13 +174,14 @@ impl Checker<'_> {
 
     fn light(&mut self, d: &LightDesc, camera: &Camera) -> LightFields {
         let errors = self.errors.len();
-        let (kind, power, power_field, color) = match *d {
+        let (kind, power, power_field, color, casts_shadows) = match *d {
             LightDesc::Point {
                 position,
                 target,
                 shadow_fov_degrees,
                 intensity,
                 color,
+                casts_shadows,
             } => {
                 let (position, target) = self.aim(position, target);
                 let shadow_fov =
@@ -180,7 +191,7 @@ impl Checker<'_> {
                     target,
                     shadow_fov,
                 };
-                (kind, intensity, "intensity", color)
+                (kind, intensity, "intensity", color, casts_shadows)
             }
             LightDesc::Spot {
                 position,
@@ -188,6 +199,7 @@ impl Checker<'_> {
                 cone_half_angle_degrees,
                 intensity,
                 color,
+                casts_shadows,
             } => {
                 let (position, target) = self.aim(position, target);
                 let cone_half_angle = self.field("cone_half_angle_degrees", |c| {
@@ -198,7 +210,7 @@ impl Checker<'_> {
                     target,
                     cone_half_angle,
                 };
-                (kind, intensity, "intensity", color)
+                (kind, intensity, "intensity", color, casts_shadows)
             }
             LightDesc::Directional {
                 direction,
@@ -206,13 +218,14 @@ impl Checker<'_> {
                 color,
                 shadow_center,
                 shadow_extent,
+                casts_shadows,
             } => {
                 let kind = LightKind::Directional {
                     direction: self.field("direction", |c| c.direction(direction)),
                     shadow_center: self.field("shadow_center", |c| c.point(shadow_center)),
                     shadow_extent: self.field("shadow_extent", |c| c.length(shadow_extent)),
                 };
-                (kind, irradiance, "irradiance", color)
+                (kind, irradiance, "irradiance", color, casts_shadows)
             }
         };
         let power = self.field(power_field, |c| c.non_negative(power));
@@ -235,6 +248,7 @@ impl Checker<'_> {
             power,
             color,
             power_field,
+            casts_shadows,
         }
     }
 

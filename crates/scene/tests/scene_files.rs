@@ -23,7 +23,7 @@ fn every_scene_file_loads() {
         .filter(|n| n.ends_with(".ron"))
         .collect();
     names.sort();
-    assert!(names.len() >= 7, "{names:?}");
+    assert!(names.len() >= 10, "{names:?}");
     for n in &names {
         let s = scene(n);
         assert!(s.shadow_size >= 256, "{n}");

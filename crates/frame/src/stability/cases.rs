@@ -140,7 +140,7 @@ pub const CASES: &[Case] = &[
     Case {
         name: "light_behind_camera",
         item: 3,
-        scene: "unshadowed_point",
+        scene: "unshadowed_point_floor",
         sweep: Sweep::LightAlongViewAxis {
             from: 3.0,
             to: -3.0,
@@ -166,13 +166,13 @@ pub const CASES: &[Case] = &[
     Case {
         name: "looking_at_the_light",
         item: 5,
-        scene: "unshadowed_point",
+        scene: "unshadowed_point_floor",
         sweep: Sweep::TowardsTheLight { from: 8.0, to: 0.4 },
     },
     Case {
         name: "light_on_the_view_axis",
         item: 6,
-        scene: "unshadowed_point",
+        scene: "unshadowed_point_floor",
         sweep: Sweep::LightAlongViewAxis {
             from: -4.0,
             to: -0.5,

@@ -1,0 +1,22 @@
+// Scene passes for a light nothing shadows (`shadow_casters` 0): the camera pass without the
+// shadow map, its surfaces lit wherever the light reaches (the spot cone alone limits it), and
+// for the brute-force reference, which still marches, a shadow map with nothing in it.
+#include "scene/camera.wgsl"
+
+@fragment
+fn camera_unshadowed_main(in: FullscreenIn) -> Shaded {
+    let s = camera_surface(in.uv);
+    if !s.hit {
+        return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
+    }
+    let e = irradiance_at(s.p);
+    let cos_n = max(dot(s.n, e[1]), 0.0);
+    let direct = s.albedo / PI * e[0] * (cos_n * in_cone(s.p));
+    return Shaded(vec4(direct + s.albedo * surfaces.ambient.x, 1.0), s.depth);
+}
+
+// Depth 1 everywhere: what the shadow map holds where no primitive is hit.
+@fragment
+fn shadow_map_cleared_main() -> @builtin(frag_depth) f32 {
+    return 1.0;
+}

@@ -1,0 +1,121 @@
+//! The unshadowed pass against the brute-force march on the three scenes nothing shadows and
+//! on the colonnade with `casts_shadows: false` (96 x 54, the lavapipe profile): per channel,
+//! |render - reference| / max(reference, 1e-3 x peak), its median and 99th percentile over
+//! every pixel. The march telescopes to the same table differences, so most channels agree to
+//! the last bit of the rgba16float result. Figures print with `--nocapture`.
+
+mod plan_support;
+
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_graph::ParamSet;
+use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::Scene;
+use plan_support::{root, scene};
+
+const SIZE: [u32; 2] = [96, 54];
+
+/// Bounds on the median and the 99th percentile of the relative error: measured 0 and 0 (max
+/// 6.9e-3, at the spot cone's edge); one rgba16float step is 2^-10 = 9.8e-4 relative.
+const MEDIAN: f64 = 1e-3;
+const P99: f64 = 2e-3;
+
+/// The colonnade with a light that casts no shadows: surfaces and medium lit by the cone alone.
+fn colonnade_without_shadows() -> Scene {
+    let path = root().join("graphs/scenes/spot_colonnade.ron");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let line = "intensity: 900.0,";
+    assert!(text.contains(line), "{}: no `{line}`", path.display());
+    let edited = text.replacen(line, &format!("{line} casts_shadows: false,"), 1);
+    epigraph_scene::parse(&path, &edited).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn spec(variant: &str) -> FrameSpec {
+    let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
+    let mut spec = FrameSpec::new(&root(), variant);
+    spec.params = ParamSet::profile(&root().join("graphs/profiles.ron"), "lavapipe")
+        .unwrap_or_else(|e| panic!("{e}"))
+        .with("screen.w", f64::from(SIZE[0]))
+        .with("screen.h", f64::from(SIZE[1]));
+    spec
+}
+
+fn render(gpu: &Gpu, scene: &Scene, variant: &str) -> (Readback, Vec<String>) {
+    let mut driver = FrameDriver::new(gpu, scene, &spec(variant)).unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    let passes = driver
+        .plan()
+        .passes
+        .iter()
+        .map(|p| p.name.clone())
+        .collect();
+    (driver.radiance().unwrap_or_else(|e| panic!("{e}")), passes)
+}
+
+/// The value at rank `q` (nearest rank) of sorted `v`.
+fn quantile(v: &[f64], q: f64) -> f64 {
+    v[((q * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1]
+}
+
+/// Per-channel relative errors of `image` against `reference`, sorted.
+fn relative_errors(image: &Readback, reference: &Readback) -> Vec<f64> {
+    let rgb = |r: &Readback| -> Vec<f64> {
+        r.data
+            .chunks(r.channels as usize)
+            .flat_map(|t| t[..3].iter().map(|&v| f64::from(v)))
+            .collect()
+    };
+    let (a, b) = (rgb(image), rgb(reference));
+    let peak = b.iter().copied().fold(0.0, f64::max);
+    let mut errors: Vec<f64> = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x - y).abs() / y.max(1e-3 * peak))
+        .collect();
+    errors.sort_by(f64::total_cmp);
+    errors
+}
+
+#[test]
+fn the_unshadowed_pass_matches_brute_force() {
+    let first = scene("unshadowed_point");
+    let plan = spec("epipolar")
+        .compile(&first)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let gpu = open_gpu(plan.features).unwrap_or_else(|e| panic!("no GPU adapter: {e}"));
+    for (name, pass, s) in [
+        (
+            "unshadowed_point",
+            "scatter/unshadowed_point",
+            scene("unshadowed_point"),
+        ),
+        (
+            "unshadowed_spot",
+            "scatter/unshadowed_point",
+            scene("unshadowed_spot"),
+        ),
+        (
+            "unshadowed_directional",
+            "scatter/unshadowed_directional",
+            scene("unshadowed_directional"),
+        ),
+        (
+            "colonnade, no shadows",
+            "scatter/unshadowed_point",
+            colonnade_without_shadows(),
+        ),
+    ] {
+        let (reference, _) = render(&gpu, &s, "brute_force");
+        let (image, passes) = render(&gpu, &s, "epipolar");
+        assert!(passes.iter().any(|p| p == pass), "{name}: {passes:?}");
+        assert!(passes.iter().any(|p| p == "camera_unshadowed"), "{name}");
+        let peak = reference.data.iter().copied().fold(0.0f32, f32::max);
+        assert!(peak > 0.0, "{name}: a black reference");
+        let errors = relative_errors(&image, &reference);
+        assert_eq!(errors.len(), (SIZE[0] * SIZE[1] * 3) as usize);
+        let (median, p99) = (quantile(&errors, 0.5), quantile(&errors, 0.99));
+        let max = errors[errors.len() - 1];
+        println!("{name:<24} relative error: median {median:.2e}, p99 {p99:.2e}, max {max:.2e}");
+        assert!(median <= MEDIAN, "{name}: median {median:e}");
+        assert!(p99 <= P99, "{name}: p99 {p99:e}");
+    }
+}
