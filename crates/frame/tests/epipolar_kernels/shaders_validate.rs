@@ -78,6 +78,11 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
                 "fixup_directional_colored_main",
             ],
         ),
+        ("unshadowed_point.wgsl", &["unshadowed_point_main"]),
+        (
+            "unshadowed_directional.wgsl",
+            &["unshadowed_directional_main"],
+        ),
     ];
     for (file, entries) in want {
         assert_eq!(entry_points(&load(file)), *entries, "{file}");
@@ -89,6 +94,7 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         "march_core.wgsl",
         "light_point.wgsl",
         "light_directional.wgsl",
+        "unshadowed_core.wgsl",
     ];
     let mut on_disk: Vec<String> = std::fs::read_dir(shader_root().join("epipolar"))
         .unwrap()
