@@ -5,6 +5,7 @@ use crate::error::FrameError;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params};
+use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes, raster_meshes};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
@@ -61,11 +62,17 @@ impl FrameSpec {
         ]
     }
 
-    /// Scene parameters, then the overrides, then the variant's switches.
+    /// Scene parameters, then the overrides, then the variant's switches; with `raster` set,
+    /// the bytes of the meshes' instance buffer.
     pub fn param_set(&self, scene: &Scene) -> ParamSet {
-        scene_params(scene, self.screen(), ParamSet::default())
+        let set = scene_params(scene, self.screen(), ParamSet::default())
             .merged(&self.params)
-            .merged(&self.variant.overrides())
+            .merged(&self.variant.overrides());
+        if set.get("raster") == Some(1.0) {
+            let bytes = instance_bytes(&raster_meshes(scene));
+            return set.with("instances.bytes", bytes as f64);
+        }
+        set
     }
 
     /// The compiled plan for `scene`, within [`Self::limits`] or else wgpu's default limits
@@ -130,6 +137,9 @@ impl FrameDriver {
         if executor.uniform_size("epipolar").is_some() {
             let (_, block) = from_plan_params(&plan.params, scene.max_distance())?;
             executor.set_uniform("epipolar", &block)?;
+        }
+        if draws_meshes(&executor) {
+            bind_meshes(&mut executor, gpu, &raster_meshes(scene))?;
         }
         if let Some(texture) = back_buffer(gpu, &plan) {
             executor.import_texture(BACK_BUFFER, texture)?;

@@ -24,6 +24,7 @@ mod inscatter;
 pub mod metrics;
 pub mod plan_params;
 pub mod scene_inputs;
+pub mod scene_meshes;
 pub mod stability;
 pub mod stages;
 pub mod timing;

@@ -173,7 +173,12 @@ mod tests {
 
     #[test]
     fn the_reference_is_compared_at_half_precision() {
-        let r = half_precision(&image(&[[1.0 + 1.0 / 4096.0, 1.0 + 3.0 / 4096.0, 3.0, 1.0]]));
+        let r = half_precision(&image(&[[
+            1.0 + 1.0 / 4096.0,
+            1.0 + 3.0 / 4096.0,
+            3.0,
+            1.0,
+        ]]));
         // 1 + 2^-12 rounds down to 1, 1 + 3 x 2^-12 up to 1 + 2^-10; 3 is exact.
         assert_eq!(r.data[..3], [1.0, 1.0 + 1.0 / 1024.0, 3.0]);
     }

@@ -1,0 +1,113 @@
+//! The scene's meshes for the rasterised scene passes: the geometry `scene_meshes` (positions
+//! and normals, u32 indices, one draw per instance, tagged `shadow_casters` when it casts
+//! shadows) and the `instances` storage buffer the shaders index by instance.
+
+use epigraph_graph::plan::PassKind;
+use epigraph_resources::{DrawRange, ExecError, Executor, Geometry, Gpu};
+use epigraph_scene::mesh::{InstanceGpu, MeshSet};
+use epigraph_scene::Scene;
+use wgpu::util::DeviceExt;
+
+/// The geometry the rasterised scene passes draw.
+pub const GEOMETRY: &str = "scene_meshes";
+
+/// The per-instance storage buffer they read.
+pub const INSTANCES: &str = "instances";
+
+/// The tag of draws that go into the shadow map.
+pub const SHADOW_CASTERS: &str = "shadow_casters";
+
+/// What a rasteriser draws of `scene`: its primitives tessellated.
+pub fn raster_meshes(scene: &Scene) -> MeshSet {
+    scene.tessellated()
+}
+
+/// Bytes of the `instances` buffer for `set` (one record even without instances: a buffer
+/// is never empty).
+pub fn instance_bytes(set: &MeshSet) -> u64 {
+    (set.instances.len().max(1) * std::mem::size_of::<InstanceGpu>()) as u64
+}
+
+/// Whether some pass of the executor's plan draws the scene's meshes.
+pub fn draws_meshes(ex: &Executor) -> bool {
+    let plan = ex.plan();
+    plan.passes.iter().any(|p| match &p.kind {
+        PassKind::Draw(d) => plan.geometry[d.geometry].name == GEOMETRY,
+        _ => false,
+    })
+}
+
+/// Uploads `set` and registers it as the geometry and the instance buffer.
+pub fn bind_meshes(ex: &mut Executor, gpu: &Gpu, set: &MeshSet) -> Result<(), ExecError> {
+    let flat = set.flatten();
+    let buffer = |label: &str, bytes: &[u8], usage: wgpu::BufferUsages| {
+        gpu.device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: bytes,
+                usage,
+            })
+    };
+    // A buffer is never empty: a scene without meshes uploads one unused element each.
+    let positions = if flat.positions.is_empty() {
+        vec![[0.0f32; 3]]
+    } else {
+        flat.positions
+    };
+    let normals = if flat.normals.is_empty() {
+        vec![[0.0f32, 1.0, 0.0]]
+    } else {
+        flat.normals
+    };
+    let indices = if flat.indices.is_empty() {
+        vec![0u32]
+    } else {
+        flat.indices
+    };
+    let mut instances = flat.instances;
+    if instances.is_empty() {
+        instances.push(bytemuck::Zeroable::zeroed());
+    }
+    let vertex = wgpu::BufferUsages::VERTEX;
+    let draws = flat
+        .draws
+        .iter()
+        .map(|d| DrawRange {
+            first: d.first_index,
+            count: d.index_count,
+            base_vertex: d.base_vertex,
+            instances: d.instance..d.instance + 1,
+            tags: if d.casts_shadows {
+                vec![SHADOW_CASTERS.to_owned()]
+            } else {
+                Vec::new()
+            },
+        })
+        .collect();
+    ex.set_geometry(
+        GEOMETRY,
+        Geometry {
+            attributes: vec![
+                (
+                    "position".into(),
+                    buffer("positions", bytemuck::cast_slice(&positions), vertex),
+                ),
+                (
+                    "normal".into(),
+                    buffer("normals", bytemuck::cast_slice(&normals), vertex),
+                ),
+            ],
+            index: Some(buffer(
+                "indices",
+                bytemuck::cast_slice(&indices),
+                wgpu::BufferUsages::INDEX,
+            )),
+            draws,
+        },
+    )?;
+    let storage = wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST;
+    ex.import_buffer(
+        INSTANCES,
+        buffer(INSTANCES, bytemuck::cast_slice(&instances), storage),
+    )
+}
