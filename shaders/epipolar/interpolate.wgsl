@@ -1,24 +1,27 @@
-// Interpolation along slices: every valid sample blends the inscattering of its two
-// interpolation sources (a ray-marching sample copies its own); invalid samples get zero.
-// Near a point or spot light the inscattering falls off as 1 / h (h: the ray's distance to the
-// light), about 1 / r in the sample's screen distance r to the epipole, so r times the
-// inscattering is what varies linearly between sources there. Rule: interpolate.rs.
-#include "epipolar/common.wgsl"
+// Interpolation along slices, in the ratio of marched to unshadowed inscattering: every valid
+// sample blends the shadowed fractions (1 - ratio) of its two interpolation sources (a
+// ray-marching sample keeps its own) and stores it with, in alpha, whether it is defined (1)
+// or its sources see no unshadowed light (0); unwarp multiplies 1 - fraction back by the
+// pixel's own unshadowed value. Near a point or spot light the inscattering falls off as
+// 1 / h and across a cone's edge it jumps, while the ratio stays smooth. Invalid samples get
+// zero.
+// Rule: interpolate.rs.
+#include "epipolar/unshadowed.wgsl"
 
 @group(0) @binding(3) var interpolation_source: texture_2d<u32>;
 @group(0) @binding(4) var epipolar_z: texture_2d<f32>;
 @group(0) @binding(5) var initial_inscatter: texture_2d<f32>;
 @group(0) @binding(6) var interpolated_inscatter: texture_storage_2d<rgba16float, write>;
 @group(0) @binding(7) var coordinates: texture_2d<f32>;
+@group(0) @binding(8) var<uniform> medium: Medium;
+@group(0) @binding(9) var point_light_table: texture_2d<f32>;
+@group(0) @binding(10) var linear_clamp: sampler;
 
-// Screen distance of a sample to the epipole, in pixels, at least half a pixel; 1 (plain
-// linear interpolation) for a directional light, whose inscattering has no 1 / h.
-fn falloff_distance(epipole: vec2<f32>, texel: vec2<u32>) -> f32 {
-    if light.position.w == 0.0 {
-        return 1.0;
-    }
-    let p = textureLoad(coordinates, texel, 0).xy;
-    return max(length((p - epipole) * pixels_per_ndc()), 0.5);
+// The shadowed fraction of ray-marching sample `index` of the slice.
+fn source_fraction(index: u32, slice: u32) -> vec4<f32> {
+    let texel = vec2(index, slice);
+    let ray = view_ray(textureLoad(coordinates, texel, 0).xy, textureLoad(epipolar_z, texel, 0).x);
+    return shadowed_fraction(textureLoad(initial_inscatter, texel, 0).xyz, ray);
 }
 
 @compute @workgroup_size(64, 1)
@@ -31,17 +34,25 @@ fn interpolate_main(@builtin(global_invocation_id) id: vec3<u32>) {
         let source = textureLoad(interpolation_source, id.xy, 0).x;
         let left = source & 0xFFFFu;
         let right = source >> 16u;
-        let a = textureLoad(initial_inscatter, vec2(left, id.y), 0);
-        let b = textureLoad(initial_inscatter, vec2(right, id.y), 0);
+        let a = source_fraction(left, id.y);
+        var b = a;
         var w = 0.0;
         if right > left {
+            b = source_fraction(right, id.y);
             w = f32(id.x - left) / f32(right - left);
         }
-        let epipole = light_screen_position(light_clip());
-        let r = falloff_distance(epipole, id.xy);
-        let r_a = falloff_distance(epipole, vec2(left, id.y));
-        let r_b = falloff_distance(epipole, vec2(right, id.y));
-        value = (a * (r_a * (1.0 - w)) + b * (r_b * w)) / r;
+        value = blend_fractions(a, b, w);
     }
     textureStore(interpolated_inscatter, id.xy, value);
+}
+
+// Blends two shadowed fractions by w; one that is not defined gives way to the other.
+fn blend_fractions(a: vec4<f32>, b: vec4<f32>, w: f32) -> vec4<f32> {
+    if a.w == 0.0 {
+        return b;
+    }
+    if b.w == 0.0 {
+        return a;
+    }
+    return mix(a, b, w);
 }

@@ -1,10 +1,11 @@
 // Unwarp: one thread per pixel finds its epipolar line (through the epipole and the pixel),
 // the two slices either side of it and its position along each, and filters the 2x2
-// neighbourhood bilaterally: bilinear weights times (T / max(|dz|, T))^4. The result is
-// composited over the attenuated scene radiance; pixels whose total weight is below the
-// fix-up minimum are listed for the fix-up pass (list, length, dispatch arguments).
-#include "epipolar/common.wgsl"
-#include "common/medium.wgsl"
+// neighbourhood's shadowed fractions (interpolate.wgsl) bilaterally: bilinear weights times
+// (T / max(|dz|, T))^4, over the samples where it is defined. 1 - fraction times the pixel's
+// own unshadowed inscattering is composited over the attenuated scene radiance; a pixel that
+// sees no unshadowed light gets none, and one whose defined weight is below the fix-up
+// minimum is listed for the fix-up pass (list, length, dispatch arguments).
+#include "epipolar/unshadowed.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var camera_z: texture_2d<f32>;
@@ -16,6 +17,8 @@
 @group(0) @binding(10) var<storage, read_write> fixup_args: IndirectArgs;
 @group(0) @binding(11) var<storage, read_write> fixup_list: array<u32>;
 @group(0) @binding(12) var<storage, read_write> fixup_count: atomic<u32>;
+@group(0) @binding(13) var point_light_table: texture_2d<f32>;
+@group(0) @binding(14) var linear_clamp: sampler;
 
 // Threads per fix-up workgroup (the ray_march_*.wgsl fix-up entries).
 const FIXUP_GROUP_SIZE: u32 = 64u;
@@ -105,17 +108,22 @@ fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
             let texel = vec2(i0 + i, slice);
             let dz = abs(z - textureLoad(epipolar_z, texel, 0).x);
             let w_depth = pow(threshold / max(dz, threshold), 4.0);
-            let w = w_slice * select(1.0 - fi, fi, i == 1u) * w_depth;
-            sum += w * textureLoad(interpolated_inscatter, texel, 0).xyz;
+            let shadowed = textureLoad(interpolated_inscatter, texel, 0);
+            // Alpha 0: no defined fraction to contribute.
+            let w = w_slice * select(1.0 - fi, fi, i == 1u) * w_depth * shadowed.w;
+            sum += w * shadowed.xyz;
             total += w;
         }
     }
     let background = textureLoad(scene_radiance, id.xy, 0);
     let ray = view_ray(p, z);
     var radiance = background.xyz * transmittance(medium, ray.length);
-    if total >= epipolar.thresholds.z {
-        radiance += sum / total;
-    } else {
+    let lit = unshadowed(ray);
+    // Outside the cone (or with no medium in front) there is nothing to add or fix up.
+    let sees_light = any(lit > vec3(0.0));
+    if sees_light && total >= epipolar.thresholds.z {
+        radiance += lit * (vec3(1.0) - sum / total);
+    } else if sees_light {
         let index = atomicAdd(&fixup_count, 1u);
         fixup_list[index] = id.y * size.x + id.x;
         if index % FIXUP_GROUP_SIZE == 0u {

@@ -27,6 +27,7 @@ fn entry_points(shader: &Shader) -> Vec<&str> {
 fn every_epipolar_shader_validates_and_has_its_entry_points() {
     let want: &[(&str, &[&str])] = &[
         ("common.wgsl", &[]),
+        ("cone_interval.wgsl", &[]),
         ("slice_end_points.wgsl", &["slice_end_points_main"]),
         ("coordinates.wgsl", &["coordinates_main"]),
         ("refine.wgsl", &["refine_main"]),
@@ -89,6 +90,7 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         "march_core.wgsl",
         "light_point.wgsl",
         "light_directional.wgsl",
+        "unshadowed.wgsl",
     ];
     let mut on_disk: Vec<String> = std::fs::read_dir(shader_root().join("epipolar"))
         .unwrap()

@@ -1,73 +1,94 @@
-//! Interpolation along a slice (`shaders/epipolar/interpolate.wgsl`): a sample between its
-//! two ray-marching sources blends them by its position, and near a point or spot light it
-//! blends r times the inscattering, r the screen distance to the epipole, because there the
-//! inscattering falls off as 1 / h (h: the view ray's distance to the light), close to 1 / r.
+//! Interpolation along a slice (`shaders/epipolar/interpolate.wgsl`) and the unwarp's
+//! filtering are done in the lit ratio: the marched inscattering over the ray's unshadowed
+//! inscattering (`unshadowed.wgsl`), the fraction of the unshadowed light that reaches the
+//! ray. Near a point or spot light the inscattering falls off as 1 / h (h: the ray's distance
+//! to the light) and across a cone's edge it jumps to zero, while the ratio stays smooth
+//! wherever nothing casts a shadow; the pixel multiplies the filtered ratio back by its own
+//! exact unshadowed value, so an unshadowed pixel is exact and one outside the cone is dark.
 
-/// Smallest epipole distance used, in pixels (the sample at the epipole itself is marched).
-pub const MIN_FALLOFF_PIXELS: f32 = 0.5;
+/// A sample's lit ratio per channel and whether it is defined (its ray sees some
+/// unshadowed light; alpha in the texture).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LitRatio {
+    /// Marched over unshadowed inscattering, per channel, in [0, 1].
+    pub ratio: [f32; 3],
+    /// False where every channel's unshadowed inscattering is zero.
+    pub defined: bool,
+}
 
-/// The distance the blend is weighted by: the epipole distance in pixels (at least
-/// [`MIN_FALLOFF_PIXELS`]) for a positional light, 1 for a directional one.
-pub fn falloff_distance(epipole_pixels: f32, positional: bool) -> f32 {
-    if positional {
-        epipole_pixels.max(MIN_FALLOFF_PIXELS)
-    } else {
-        1.0
+/// The lit ratio of a ray-marching sample: `marched` over `unshadowed` per channel, clamped
+/// to [0, 1] (f16 storage and the cone's two clippings may overshoot 1 slightly), zero in a
+/// channel without unshadowed light.
+pub fn lit_ratio(marched: [f32; 3], unshadowed: [f32; 3]) -> LitRatio {
+    let ratio = std::array::from_fn(|c| {
+        if unshadowed[c] > 0.0 {
+            (marched[c] / unshadowed[c].max(1e-30)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    });
+    LitRatio {
+        ratio,
+        defined: unshadowed.iter().any(|&u| u > 0.0),
     }
 }
 
-/// One source: its inscattering and its falloff distance.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Source {
-    /// Index of the ray-marching sample along the slice.
-    pub index: u32,
-    /// Its inscattering (one channel).
-    pub value: f32,
-    /// Its [`falloff_distance`].
-    pub r: f32,
-}
-
-/// The value at sample `i` (falloff distance `r`) between `left` and `right`.
-pub fn interpolate(i: u32, r: f32, left: Source, right: Source) -> f32 {
-    let w = if right.index > left.index {
-        (i - left.index) as f32 / (right.index - left.index) as f32
-    } else {
-        0.0
-    };
-    (left.value * (left.r * (1.0 - w)) + right.value * (right.r * w)) / r
+/// The ratio at sample `i` between its sources at `left` and `right`: linear in the sample
+/// index; a source without a defined ratio gives way to the other.
+pub fn interpolate(i: u32, left: (u32, LitRatio), right: (u32, LitRatio)) -> LitRatio {
+    let ((l, a), (r, b)) = (left, right);
+    if !a.defined || r <= l {
+        return if a.defined { a } else { b };
+    }
+    if !b.defined {
+        return a;
+    }
+    let w = (i - l) as f32 / (r - l) as f32;
+    LitRatio {
+        ratio: std::array::from_fn(|c| a.ratio[c] * (1.0 - w) + b.ratio[c] * w),
+        defined: true,
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn source(index: u32, value: f32, r: f32) -> Source {
-        Source { index, value, r }
+    fn lit(v: f32) -> LitRatio {
+        LitRatio {
+            ratio: [v; 3],
+            defined: true,
+        }
     }
 
     #[test]
-    fn a_one_over_r_falloff_is_reproduced_exactly() {
-        // Samples one pixel apart from an epipole 3 pixels before sample 0.
+    fn an_unshadowed_one_over_r_falloff_comes_back_exactly() {
+        // Samples one pixel apart from an epipole 3 pixels before sample 0: the marched
+        // value equals the unshadowed one at both sources, so every ratio is 1 and the pixel
+        // gets its own unshadowed value, where a linear blend of the values is 2.12 times
+        // too bright half-way.
         let f = |i: u32| 1.0 / (i as f32 + 3.0);
-        let (l, r) = (source(0, f(0), 3.0), source(16, f(16), 19.0));
+        let l = lit_ratio([f(0); 3], [f(0); 3]);
+        let r = lit_ratio([f(16); 3], [f(16); 3]);
         for i in 0..=16 {
-            let got = interpolate(i, i as f32 + 3.0, l, r);
+            let got = interpolate(i, (0, l), (16, r)).ratio[0] * f(i);
             assert!((got - f(i)).abs() < 1e-7, "{i}: {got} vs {}", f(i));
         }
-        // Plain linear interpolation of the same sources is 2.12 times too bright half-way.
-        let linear = interpolate(8, 1.0, source(0, f(0), 1.0), source(16, f(16), 1.0));
+        let linear = 0.5 * (f(0) + f(16));
         assert!((linear / f(8) - 2.1228).abs() < 1e-3, "{}", linear / f(8));
     }
 
     #[test]
-    fn directional_lights_interpolate_linearly_and_sources_copy_themselves() {
-        let d = falloff_distance(40.0, false);
-        assert_eq!(d, 1.0);
-        assert_eq!(interpolate(4, d, source(0, 2.0, d), source(8, 4.0, d)), 3.0);
-        assert_eq!(
-            interpolate(5, 7.0, source(5, 2.5, 7.0), source(5, 2.5, 7.0)),
-            2.5
-        );
-        assert_eq!(falloff_distance(0.1, true), MIN_FALLOFF_PIXELS);
+    fn samples_outside_the_cone_give_way_and_ratios_blend_linearly() {
+        let outside = lit_ratio([0.0; 3], [0.0; 3]);
+        assert!(!outside.defined);
+        assert_eq!(interpolate(3, (0, outside), (8, lit(0.5))), lit(0.5));
+        assert_eq!(interpolate(3, (0, lit(0.25)), (8, outside)), lit(0.25));
+        assert!(!interpolate(3, (0, outside), (8, outside)).defined);
+        assert_eq!(interpolate(2, (0, lit(0.0)), (8, lit(1.0))), lit(0.25));
+        assert_eq!(interpolate(5, (5, lit(0.75)), (5, lit(0.75))), lit(0.75));
+        // Overshoot from f16 rounding is clamped; a channel without light is zero.
+        let r = lit_ratio([2.001, 0.3, 0.0], [2.0, 0.6, 0.0]);
+        assert_eq!((r.ratio, r.defined), ([1.0, 0.5, 0.0], true));
     }
 }
