@@ -5,35 +5,40 @@
 //! to the light) and across a cone's edge it jumps to zero, while the ratio stays smooth
 //! wherever nothing casts a shadow; the pixel multiplies the filtered ratio back by its own
 //! exact unshadowed value, so an unshadowed pixel is exact and one outside the cone is dark.
+//! The texture holds the shadowed fraction 1 - ratio: f16 keeps it to 2^-11 of itself, where
+//! a ratio just under 1 would lose 2^-11 absolute.
 
-/// A sample's lit ratio per channel and whether it is defined (its ray sees some
+/// Largest lit ratio kept: f16 storage of the marched value and the cone's two clippings
+/// (UV circle, quadric) may put it slightly above 1.
+pub const MAX_LIT_RATIO: f32 = 1.00390625;
+
+/// A sample's shadowed fraction per channel and whether it is defined (its ray sees some
 /// unshadowed light; alpha in the texture).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LitRatio {
-    /// Marched over unshadowed inscattering, per channel, in [0, 1].
-    pub ratio: [f32; 3],
+    /// 1 - marched / unshadowed inscattering, per channel.
+    pub shadowed: [f32; 3],
     /// False where every channel's unshadowed inscattering is zero.
     pub defined: bool,
 }
 
-/// The lit ratio of a ray-marching sample: `marched` over `unshadowed` per channel, clamped
-/// to [0, 1] (f16 storage and the cone's two clippings may overshoot 1 slightly), zero in a
-/// channel without unshadowed light.
+/// The shadowed fraction of a ray-marching sample: 1 - `marched` / `unshadowed` per channel,
+/// the ratio clamped to [0, [`MAX_LIT_RATIO`]], zero in a channel without unshadowed light.
 pub fn lit_ratio(marched: [f32; 3], unshadowed: [f32; 3]) -> LitRatio {
-    let ratio = std::array::from_fn(|c| {
+    let shadowed = std::array::from_fn(|c| {
         if unshadowed[c] > 0.0 {
-            (marched[c] / unshadowed[c].max(1e-30)).clamp(0.0, 1.0)
+            1.0 - (marched[c] / unshadowed[c].max(1e-30)).clamp(0.0, MAX_LIT_RATIO)
         } else {
             0.0
         }
     });
     LitRatio {
-        ratio,
+        shadowed,
         defined: unshadowed.iter().any(|&u| u > 0.0),
     }
 }
 
-/// The ratio at sample `i` between its sources at `left` and `right`: linear in the sample
+/// The fraction at sample `i` between its sources at `left` and `right`: linear in the sample
 /// index; a source without a defined ratio gives way to the other.
 pub fn interpolate(i: u32, left: (u32, LitRatio), right: (u32, LitRatio)) -> LitRatio {
     let ((l, a), (r, b)) = (left, right);
@@ -45,7 +50,7 @@ pub fn interpolate(i: u32, left: (u32, LitRatio), right: (u32, LitRatio)) -> Lit
     }
     let w = (i - l) as f32 / (r - l) as f32;
     LitRatio {
-        ratio: std::array::from_fn(|c| a.ratio[c] * (1.0 - w) + b.ratio[c] * w),
+        shadowed: std::array::from_fn(|c| a.shadowed[c] * (1.0 - w) + b.shadowed[c] * w),
         defined: true,
     }
 }
@@ -56,7 +61,7 @@ mod tests {
 
     fn lit(v: f32) -> LitRatio {
         LitRatio {
-            ratio: [v; 3],
+            shadowed: [1.0 - v; 3],
             defined: true,
         }
     }
@@ -71,7 +76,7 @@ mod tests {
         let l = lit_ratio([f(0); 3], [f(0); 3]);
         let r = lit_ratio([f(16); 3], [f(16); 3]);
         for i in 0..=16 {
-            let got = interpolate(i, (0, l), (16, r)).ratio[0] * f(i);
+            let got = (1.0 - interpolate(i, (0, l), (16, r)).shadowed[0]) * f(i);
             assert!((got - f(i)).abs() < 1e-7, "{i}: {got} vs {}", f(i));
         }
         let linear = 0.5 * (f(0) + f(16));
@@ -88,7 +93,8 @@ mod tests {
         assert_eq!(interpolate(2, (0, lit(0.0)), (8, lit(1.0))), lit(0.25));
         assert_eq!(interpolate(5, (5, lit(0.75)), (5, lit(0.75))), lit(0.75));
         // Overshoot from f16 rounding is clamped; a channel without light is zero.
-        let r = lit_ratio([2.001, 0.3, 0.0], [2.0, 0.6, 0.0]);
-        assert_eq!((r.ratio, r.defined), ([1.0, 0.5, 0.0], true));
+        let r = lit_ratio([2.5, 0.3, 0.0], [2.0, 0.6, 0.0]);
+        assert_eq!(r.shadowed, [1.0 - MAX_LIT_RATIO, 0.5, 0.0]);
+        assert!(r.defined);
     }
 }
