@@ -17,33 +17,36 @@
 @group(0) @binding(9) var point_light_table: texture_2d<f32>;
 @group(0) @binding(10) var linear_clamp: sampler;
 
-// The shadowed fraction of ray-marching sample `index` of the slice.
-fn source_fraction(index: u32, slice: u32) -> vec4<f32> {
-    let texel = vec2(index, slice);
-    let ray = view_ray(textureLoad(coordinates, texel, 0).xy, textureLoad(epipolar_z, texel, 0).x);
-    return shadowed_fraction(textureLoad(initial_inscatter, texel, 0).xyz, ray);
+// A sample's two interpolation sources and its weight between them; `valid` false for an
+// invalid sample (stored as zero).
+struct Sources {
+    valid: bool,
+    left: u32,
+    right: u32,
+    w: f32,
 }
 
-@compute @workgroup_size(64, 1)
-fn interpolate_main(@builtin(global_invocation_id) id: vec3<u32>) {
-    if id.x >= epipolar.counts.y || id.y >= epipolar.counts.x {
-        return;
+fn sources(id: vec2<u32>) -> Sources {
+    var s = Sources(false, 0u, 0u, 0.0);
+    if !sample_valid(textureLoad(epipolar_z, id, 0).x) {
+        return s;
     }
-    var value = vec4(0.0);
-    if sample_valid(textureLoad(epipolar_z, id.xy, 0).x) {
-        let source = textureLoad(interpolation_source, id.xy, 0).x;
-        let left = source & 0xFFFFu;
-        let right = source >> 16u;
-        let a = source_fraction(left, id.y);
-        var b = a;
-        var w = 0.0;
-        if right > left {
-            b = source_fraction(right, id.y);
-            w = f32(id.x - left) / f32(right - left);
-        }
-        value = blend_fractions(a, b, w);
+    let packed = textureLoad(interpolation_source, id, 0).x;
+    s = Sources(true, packed & 0xFFFFu, packed >> 16u, 0.0);
+    if s.right > s.left {
+        s.w = f32(id.x - s.left) / f32(s.right - s.left);
     }
-    textureStore(interpolated_inscatter, id.xy, value);
+    return s;
+}
+
+// The view ray of ray-marching sample `index` of the slice, and its marched inscattering.
+fn source_ray(index: u32, slice: u32) -> ViewRay {
+    let texel = vec2(index, slice);
+    return view_ray(textureLoad(coordinates, texel, 0).xy, textureLoad(epipolar_z, texel, 0).x);
+}
+
+fn source_marched(index: u32, slice: u32) -> vec3<f32> {
+    return textureLoad(initial_inscatter, vec2(index, slice), 0).xyz;
 }
 
 // Blends two shadowed fractions by w; one that is not defined gives way to the other.
@@ -55,4 +58,35 @@ fn blend_fractions(a: vec4<f32>, b: vec4<f32>, w: f32) -> vec4<f32> {
         return a;
     }
     return mix(a, b, w);
+}
+
+// Stores the blend of the sources' fractions, given their unshadowed inscattering (the
+// entry points differ only in how that is computed).
+fn store_fraction(id: vec2<u32>, s: Sources, u_left: vec3<f32>, u_right: vec3<f32>) {
+    if id.x >= epipolar.counts.y || id.y >= epipolar.counts.x {
+        return;
+    }
+    var value = vec4(0.0);
+    if s.valid {
+        let a = shadowed_fraction(source_marched(s.left, id.y), u_left);
+        let b = shadowed_fraction(source_marched(s.right, id.y), u_right);
+        value = blend_fractions(a, b, s.w);
+    }
+    textureStore(interpolated_inscatter, id, value);
+}
+
+// Point and spot lights: the unshadowed values come from the table.
+@compute @workgroup_size(64, 1)
+fn interpolate_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let s = sources(id.xy);
+    let u_left = unshadowed_positional(source_ray(s.left, id.y));
+    store_fraction(id.xy, s, u_left, unshadowed_positional(source_ray(s.right, id.y)));
+}
+
+// A directional light: closed-form unshadowed values, no table bound.
+@compute @workgroup_size(64, 1)
+fn interpolate_directional_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let s = sources(id.xy);
+    let u_left = unshadowed_directional(source_ray(s.left, id.y));
+    store_fraction(id.xy, s, u_left, unshadowed_directional(source_ray(s.right, id.y)));
 }

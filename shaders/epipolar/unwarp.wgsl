@@ -71,12 +71,14 @@ fn border_exit_through(epipole: vec2<f32>, p: vec2<f32>, border: vec2<f32>) -> v
     return epipole + d * t_out;
 }
 
-@compute @workgroup_size(8, 8)
-fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let size = vec2<u32>(camera.screen.xy);
-    if id.x >= size.x || id.y >= size.y {
-        return;
-    }
+// A pixel's view ray and the bilateral sums over its neighbourhood's defined fractions.
+struct Neighbourhood {
+    ray: ViewRay,
+    sum: vec3<f32>,
+    total: f32,
+}
+
+fn neighbourhood(id: vec2<u32>) -> Neighbourhood {
     let slices = epipolar.counts.x;
     let n = epipolar.counts.y;
     let border = screen_border();
@@ -115,14 +117,22 @@ fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
             total += w;
         }
     }
-    let background = textureLoad(scene_radiance, id.xy, 0);
-    let ray = view_ray(p, z);
-    var radiance = background.xyz * transmittance(medium, ray.length);
-    let lit = unshadowed(ray);
+    return Neighbourhood(view_ray(p, z), sum, total);
+}
+
+// Composites the pixel given its unshadowed inscattering `lit` (the entry points differ only
+// in how that is computed), or lists it for the fix-up.
+fn composite(id: vec2<u32>, n: Neighbourhood, lit: vec3<f32>) {
+    let size = vec2<u32>(camera.screen.xy);
+    if id.x >= size.x || id.y >= size.y {
+        return;
+    }
+    let background = textureLoad(scene_radiance, id, 0);
+    var radiance = background.xyz * transmittance(medium, n.ray.length);
     // Outside the cone (or with no medium in front) there is nothing to add or fix up.
     let sees_light = any(lit > vec3(0.0));
-    if sees_light && total >= epipolar.thresholds.z {
-        radiance += lit * (vec3(1.0) - sum / total);
+    if sees_light && n.total >= epipolar.thresholds.z {
+        radiance += lit * (vec3(1.0) - n.sum / n.total);
     } else if sees_light {
         let index = atomicAdd(&fixup_count, 1u);
         fixup_list[index] = id.y * size.x + id.x;
@@ -130,5 +140,19 @@ fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
             atomicAdd(&fixup_args.groups, 1u);
         }
     }
-    textureStore(scattered, id.xy, vec4(radiance, background.w));
+    textureStore(scattered, id, vec4(radiance, background.w));
+}
+
+// Point and spot lights: the unshadowed value comes from the table.
+@compute @workgroup_size(8, 8)
+fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let n = neighbourhood(id.xy);
+    composite(id.xy, n, unshadowed_positional(n.ray));
+}
+
+// A directional light: closed-form unshadowed value, no table bound.
+@compute @workgroup_size(8, 8)
+fn unwarp_directional_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let n = neighbourhood(id.xy);
+    composite(id.xy, n, unshadowed_directional(n.ray));
 }

@@ -44,8 +44,18 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         ),
         ("min_max_level_compute.wgsl", &["min_max_level_main"]),
         ("reconstruct_z.wgsl", &["reconstruct_z_main"]),
-        ("interpolate.wgsl", &["interpolate_main"]),
-        ("unwarp.wgsl", &["clear_fixup_args_main", "unwarp_main"]),
+        (
+            "interpolate.wgsl",
+            &["interpolate_main", "interpolate_directional_main"],
+        ),
+        (
+            "unwarp.wgsl",
+            &[
+                "clear_fixup_args_main",
+                "unwarp_main",
+                "unwarp_directional_main",
+            ],
+        ),
         (
             "ray_march_point.wgsl",
             &[
