@@ -4,8 +4,8 @@
 // or its sources see no unshadowed light (0); unwarp multiplies 1 - fraction back by the
 // pixel's own unshadowed value. Near a point or spot light the inscattering falls off as
 // 1 / h and across a cone's edge it jumps, while the ratio stays smooth. Invalid samples get
-// zero.
-// Rule: interpolate.rs.
+// zero. One entry point per light family: point and spot (table), the sun (closed form, no
+// table bound). Rule: interpolate.rs.
 #include "epipolar/unshadowed.wgsl"
 
 @group(0) @binding(3) var interpolation_source: texture_2d<u32>;

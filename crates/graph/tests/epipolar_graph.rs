@@ -185,7 +185,7 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
 #[test]
 fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     let desc = load(&graph("frame.ron")).expect("loads");
-    assert_eq!(desc.passes.len(), 53);
+    assert_eq!(desc.passes.len(), 55);
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
     let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");
