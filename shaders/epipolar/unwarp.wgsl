@@ -4,7 +4,8 @@
 // (T / max(|dz|, T))^4, over the samples where it is defined. 1 - fraction times the pixel's
 // own unshadowed inscattering is composited over the attenuated scene radiance; a pixel that
 // sees no unshadowed light gets none, and one whose defined weight is below the fix-up
-// minimum is listed for the fix-up pass (list, length, dispatch arguments).
+// minimum, or that lies next to a point or spot light's epipole, is listed for the fix-up
+// pass (list, length, dispatch arguments).
 #include "epipolar/unshadowed.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
@@ -71,11 +72,19 @@ fn border_exit_through(epipole: vec2<f32>, p: vec2<f32>, border: vec2<f32>) -> v
     return epipole + d * t_out;
 }
 
-// A pixel's view ray and the bilateral sums over its neighbourhood's defined fractions.
+// Pixels whose centre lies within this many pixels of a point or spot light's epipole are
+// marched along their own ray: their inscattering is the 1 / h peak a fraction of a pixel
+// away, which no sample stands for, and a fraction borrowed from neighbouring samples times
+// that peak flickers as the slices move.
+const OWN_MARCH_PIXELS: f32 = 1.5;
+
+// A pixel's view ray, the bilateral sums over its neighbourhood's defined fractions and its
+// distance to the epipole in pixels.
 struct Neighbourhood {
     ray: ViewRay,
     sum: vec3<f32>,
     total: f32,
+    epipole_pixels: f32,
 }
 
 fn neighbourhood(id: vec2<u32>) -> Neighbourhood {
@@ -117,12 +126,12 @@ fn neighbourhood(id: vec2<u32>) -> Neighbourhood {
             total += w;
         }
     }
-    return Neighbourhood(view_ray(p, z), sum, total);
+    return Neighbourhood(view_ray(p, z), sum, total, length((p - epipole) * pixels_per_ndc()));
 }
 
 // Composites the pixel given its unshadowed inscattering `lit` (the entry points differ only
-// in how that is computed), or lists it for the fix-up.
-fn composite(id: vec2<u32>, n: Neighbourhood, lit: vec3<f32>) {
+// in how that is computed), or lists it for the fix-up (as well when `own` says so).
+fn composite(id: vec2<u32>, n: Neighbourhood, lit: vec3<f32>, own: bool) {
     let size = vec2<u32>(camera.screen.xy);
     if id.x >= size.x || id.y >= size.y {
         return;
@@ -131,7 +140,7 @@ fn composite(id: vec2<u32>, n: Neighbourhood, lit: vec3<f32>) {
     var radiance = background.xyz * transmittance(medium, n.ray.length);
     // Outside the cone (or with no medium in front) there is nothing to add or fix up.
     let sees_light = any(lit > vec3(0.0));
-    if sees_light && n.total >= epipolar.thresholds.z {
+    if sees_light && n.total >= epipolar.thresholds.z && !own {
         radiance += lit * (vec3(1.0) - n.sum / n.total);
     } else if sees_light {
         let index = atomicAdd(&fixup_count, 1u);
@@ -147,12 +156,12 @@ fn composite(id: vec2<u32>, n: Neighbourhood, lit: vec3<f32>) {
 @compute @workgroup_size(8, 8)
 fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let n = neighbourhood(id.xy);
-    composite(id.xy, n, unshadowed_positional(n.ray));
+    composite(id.xy, n, unshadowed_positional(n.ray), n.epipole_pixels < OWN_MARCH_PIXELS);
 }
 
 // A directional light: closed-form unshadowed value, no table bound.
 @compute @workgroup_size(8, 8)
 fn unwarp_directional_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let n = neighbourhood(id.xy);
-    composite(id.xy, n, unshadowed_directional(n.ray));
+    composite(id.xy, n, unshadowed_directional(n.ray), false);
 }
