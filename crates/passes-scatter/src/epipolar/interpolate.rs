@@ -10,7 +10,7 @@
 
 /// Largest lit ratio kept: f16 storage of the marched value and the cone's two clippings
 /// (UV circle, quadric) may put it slightly above 1.
-pub const MAX_LIT_RATIO: f32 = 1.00390625;
+pub const MAX_LIT_RATIO: f32 = 1.0 + 1.0 / 256.0;
 
 /// A sample's shadowed fraction per channel and whether it is defined (its ray sees some
 /// unshadowed light; alpha in the texture).
