@@ -43,9 +43,10 @@ fn plan_prints_order_culled_timeline_and_memory() {
             .any(|l| l.trim_start().starts_with("0 reconstruct_z")),
         "{stdout}"
     );
-    // 11 variant passes, the one-dispatch build, the 10 fragment-build passes and the
-    // compute build's levels 4 ..= 8 (minmax_build 2, max_step 8).
-    assert!(stdout.contains("culled (27):"), "{stdout}");
+    // 13 variant passes (the sun's interpolation and unwarp among them), the one-dispatch
+    // build, the 10 fragment-build passes and the compute build's levels 4 ..= 8
+    // (minmax_build 2, max_step 8).
+    assert!(stdout.contains("culled (29):"), "{stdout}");
     assert!(
         stdout
             .lines()
@@ -81,7 +82,7 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
     assert_eq!(v["passes"][0]["stage"], "coordinates");
     // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 8 are culled.
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(25));
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(27));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()
