@@ -43,8 +43,9 @@ fn plan_prints_order_culled_timeline_and_memory() {
             .any(|l| l.trim_start().starts_with("0 reconstruct_z")),
         "{stdout}"
     );
-    // 11 variant passes, the 2 unshadowed passes, the one-dispatch build, the 10
-    // fragment-build passes and the compute build's levels 4 ..= 8 (minmax_build 2, max_step 8).
+    // 13 variant passes (the sun's interpolation and unwarp among them), the 2 unshadowed
+    // passes, the one-dispatch build, the 10 fragment-build passes and the compute build's
+    // levels 4 ..= 8 (minmax_build 2, max_step 8).
     assert!(stdout.contains("culled (29):"), "{stdout}");
     assert!(
         stdout

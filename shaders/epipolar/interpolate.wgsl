@@ -1,47 +1,92 @@
-// Interpolation along slices: every valid sample blends the inscattering of its two
-// interpolation sources (a ray-marching sample copies its own); invalid samples get zero.
-// Near a point or spot light the inscattering falls off as 1 / h (h: the ray's distance to the
-// light), about 1 / r in the sample's screen distance r to the epipole, so r times the
-// inscattering is what varies linearly between sources there. Rule: interpolate.rs.
-#include "epipolar/common.wgsl"
+// Interpolation along slices, in the ratio of marched to unshadowed inscattering: every valid
+// sample blends the shadowed fractions (1 - ratio) of its two interpolation sources (a
+// ray-marching sample keeps its own) and stores it with, in alpha, whether it is defined (1)
+// or its sources see no unshadowed light (0); unwarp multiplies 1 - fraction back by the
+// pixel's own unshadowed value. Near a point or spot light the inscattering falls off as
+// 1 / h and across a cone's edge it jumps, while the ratio stays smooth. Invalid samples get
+// zero. One entry point per light family: point and spot (table), the sun (closed form, no
+// table bound). Rule: interpolate.rs.
+#include "epipolar/unshadowed.wgsl"
 
 @group(0) @binding(3) var interpolation_source: texture_2d<u32>;
 @group(0) @binding(4) var epipolar_z: texture_2d<f32>;
 @group(0) @binding(5) var initial_inscatter: texture_2d<f32>;
 @group(0) @binding(6) var interpolated_inscatter: texture_storage_2d<rgba16float, write>;
 @group(0) @binding(7) var coordinates: texture_2d<f32>;
+@group(0) @binding(8) var<uniform> medium: Medium;
+@group(0) @binding(9) var point_light_table: texture_2d<f32>;
+@group(0) @binding(10) var linear_clamp: sampler;
 
-// Screen distance of a sample to the epipole, in pixels, at least half a pixel; 1 (plain
-// linear interpolation) for a directional light, whose inscattering has no 1 / h.
-fn falloff_distance(epipole: vec2<f32>, texel: vec2<u32>) -> f32 {
-    if light.position.w == 0.0 {
-        return 1.0;
-    }
-    let p = textureLoad(coordinates, texel, 0).xy;
-    return max(length((p - epipole) * pixels_per_ndc()), 0.5);
+// A sample's two interpolation sources and its weight between them; `valid` false for an
+// invalid sample (stored as zero).
+struct Sources {
+    valid: bool,
+    left: u32,
+    right: u32,
+    w: f32,
 }
 
-@compute @workgroup_size(64, 1)
-fn interpolate_main(@builtin(global_invocation_id) id: vec3<u32>) {
+fn sources(id: vec2<u32>) -> Sources {
+    var s = Sources(false, 0u, 0u, 0.0);
+    if !sample_valid(textureLoad(epipolar_z, id, 0).x) {
+        return s;
+    }
+    let packed = textureLoad(interpolation_source, id, 0).x;
+    s = Sources(true, packed & 0xFFFFu, packed >> 16u, 0.0);
+    if s.right > s.left {
+        s.w = f32(id.x - s.left) / f32(s.right - s.left);
+    }
+    return s;
+}
+
+// The view ray of ray-marching sample `index` of the slice, and its marched inscattering.
+fn source_ray(index: u32, slice: u32) -> ViewRay {
+    let texel = vec2(index, slice);
+    return view_ray(textureLoad(coordinates, texel, 0).xy, textureLoad(epipolar_z, texel, 0).x);
+}
+
+fn source_marched(index: u32, slice: u32) -> vec3<f32> {
+    return textureLoad(initial_inscatter, vec2(index, slice), 0).xyz;
+}
+
+// Blends two shadowed fractions by w; one that is not defined gives way to the other.
+fn blend_fractions(a: vec4<f32>, b: vec4<f32>, w: f32) -> vec4<f32> {
+    if a.w == 0.0 {
+        return b;
+    }
+    if b.w == 0.0 {
+        return a;
+    }
+    return mix(a, b, w);
+}
+
+// Stores the blend of the sources' fractions, given their unshadowed inscattering (the
+// entry points differ only in how that is computed).
+fn store_fraction(id: vec2<u32>, s: Sources, u_left: vec3<f32>, u_right: vec3<f32>) {
     if id.x >= epipolar.counts.y || id.y >= epipolar.counts.x {
         return;
     }
     var value = vec4(0.0);
-    if sample_valid(textureLoad(epipolar_z, id.xy, 0).x) {
-        let source = textureLoad(interpolation_source, id.xy, 0).x;
-        let left = source & 0xFFFFu;
-        let right = source >> 16u;
-        let a = textureLoad(initial_inscatter, vec2(left, id.y), 0);
-        let b = textureLoad(initial_inscatter, vec2(right, id.y), 0);
-        var w = 0.0;
-        if right > left {
-            w = f32(id.x - left) / f32(right - left);
-        }
-        let epipole = light_screen_position(light_clip());
-        let r = falloff_distance(epipole, id.xy);
-        let r_a = falloff_distance(epipole, vec2(left, id.y));
-        let r_b = falloff_distance(epipole, vec2(right, id.y));
-        value = (a * (r_a * (1.0 - w)) + b * (r_b * w)) / r;
+    if s.valid {
+        let a = shadowed_fraction(source_marched(s.left, id.y), u_left);
+        let b = shadowed_fraction(source_marched(s.right, id.y), u_right);
+        value = blend_fractions(a, b, s.w);
     }
-    textureStore(interpolated_inscatter, id.xy, value);
+    textureStore(interpolated_inscatter, id, value);
+}
+
+// Point and spot lights: the unshadowed values come from the table.
+@compute @workgroup_size(64, 1)
+fn interpolate_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let s = sources(id.xy);
+    let u_left = unshadowed_positional(source_ray(s.left, id.y));
+    store_fraction(id.xy, s, u_left, unshadowed_positional(source_ray(s.right, id.y)));
+}
+
+// A directional light: closed-form unshadowed values, no table bound.
+@compute @workgroup_size(64, 1)
+fn interpolate_directional_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let s = sources(id.xy);
+    let u_left = unshadowed_directional(source_ray(s.left, id.y));
+    store_fraction(id.xy, s, u_left, unshadowed_directional(source_ray(s.right, id.y)));
 }

@@ -1,10 +1,12 @@
 // Unwarp: one thread per pixel finds its epipolar line (through the epipole and the pixel),
 // the two slices either side of it and its position along each, and filters the 2x2
-// neighbourhood bilaterally: bilinear weights times (T / max(|dz|, T))^4. The result is
-// composited over the attenuated scene radiance; pixels whose total weight is below the
-// fix-up minimum are listed for the fix-up pass (list, length, dispatch arguments).
-#include "epipolar/common.wgsl"
-#include "common/medium.wgsl"
+// neighbourhood's shadowed fractions (interpolate.wgsl) bilaterally: bilinear weights times
+// (T / max(|dz|, T))^4, over the samples where it is defined. 1 - fraction times the pixel's
+// own unshadowed inscattering is composited over the attenuated scene radiance; a pixel that
+// sees no unshadowed light gets none, and one whose defined weight is below the fix-up
+// minimum, or that lies next to a point or spot light's epipole, is listed for the fix-up
+// pass (list, length, dispatch arguments).
+#include "epipolar/unshadowed.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var camera_z: texture_2d<f32>;
@@ -16,6 +18,8 @@
 @group(0) @binding(10) var<storage, read_write> fixup_args: IndirectArgs;
 @group(0) @binding(11) var<storage, read_write> fixup_list: array<u32>;
 @group(0) @binding(12) var<storage, read_write> fixup_count: atomic<u32>;
+@group(0) @binding(13) var point_light_table: texture_2d<f32>;
+@group(0) @binding(14) var linear_clamp: sampler;
 
 // Threads per fix-up workgroup (the ray_march_*.wgsl fix-up entries).
 const FIXUP_GROUP_SIZE: u32 = 64u;
@@ -68,12 +72,22 @@ fn border_exit_through(epipole: vec2<f32>, p: vec2<f32>, border: vec2<f32>) -> v
     return epipole + d * t_out;
 }
 
-@compute @workgroup_size(8, 8)
-fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
-    let size = vec2<u32>(camera.screen.xy);
-    if id.x >= size.x || id.y >= size.y {
-        return;
-    }
+// Pixels whose centre lies within this many pixels of a point or spot light's epipole are
+// marched along their own ray: their inscattering is the 1 / h peak a fraction of a pixel
+// away, which no sample stands for, and a fraction borrowed from neighbouring samples times
+// that peak flickers as the slices move.
+const OWN_MARCH_PIXELS: f32 = 1.5;
+
+// A pixel's view ray, the bilateral sums over its neighbourhood's defined fractions and its
+// distance to the epipole in pixels.
+struct Neighbourhood {
+    ray: ViewRay,
+    sum: vec3<f32>,
+    total: f32,
+    epipole_pixels: f32,
+}
+
+fn neighbourhood(id: vec2<u32>) -> Neighbourhood {
     let slices = epipolar.counts.x;
     let n = epipolar.counts.y;
     let border = screen_border();
@@ -105,22 +119,49 @@ fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
             let texel = vec2(i0 + i, slice);
             let dz = abs(z - textureLoad(epipolar_z, texel, 0).x);
             let w_depth = pow(threshold / max(dz, threshold), 4.0);
-            let w = w_slice * select(1.0 - fi, fi, i == 1u) * w_depth;
-            sum += w * textureLoad(interpolated_inscatter, texel, 0).xyz;
+            let shadowed = textureLoad(interpolated_inscatter, texel, 0);
+            // Alpha 0: no defined fraction to contribute.
+            let w = w_slice * select(1.0 - fi, fi, i == 1u) * w_depth * shadowed.w;
+            sum += w * shadowed.xyz;
             total += w;
         }
     }
-    let background = textureLoad(scene_radiance, id.xy, 0);
-    let ray = view_ray(p, z);
-    var radiance = background.xyz * transmittance(medium, ray.length);
-    if total >= epipolar.thresholds.z {
-        radiance += sum / total;
-    } else {
+    return Neighbourhood(view_ray(p, z), sum, total, length((p - epipole) * pixels_per_ndc()));
+}
+
+// Composites the pixel given its unshadowed inscattering `lit` (the entry points differ only
+// in how that is computed), or lists it for the fix-up (as well when `own` says so).
+fn composite(id: vec2<u32>, n: Neighbourhood, lit: vec3<f32>, own: bool) {
+    let size = vec2<u32>(camera.screen.xy);
+    if id.x >= size.x || id.y >= size.y {
+        return;
+    }
+    let background = textureLoad(scene_radiance, id, 0);
+    var radiance = background.xyz * transmittance(medium, n.ray.length);
+    // Outside the cone (or with no medium in front) there is nothing to add or fix up.
+    let sees_light = any(lit > vec3(0.0));
+    if sees_light && n.total >= epipolar.thresholds.z && !own {
+        radiance += lit * (vec3(1.0) - n.sum / n.total);
+    } else if sees_light {
         let index = atomicAdd(&fixup_count, 1u);
         fixup_list[index] = id.y * size.x + id.x;
         if index % FIXUP_GROUP_SIZE == 0u {
             atomicAdd(&fixup_args.groups, 1u);
         }
     }
-    textureStore(scattered, id.xy, vec4(radiance, background.w));
+    textureStore(scattered, id, vec4(radiance, background.w));
+}
+
+// Point and spot lights: the unshadowed value comes from the table.
+@compute @workgroup_size(8, 8)
+fn unwarp_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let n = neighbourhood(id.xy);
+    composite(id.xy, n, unshadowed_positional(n.ray), n.epipole_pixels < OWN_MARCH_PIXELS);
+}
+
+// A directional light: closed-form unshadowed value, no table bound.
+@compute @workgroup_size(8, 8)
+fn unwarp_directional_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let n = neighbourhood(id.xy);
+    composite(id.xy, n, unshadowed_directional(n.ray), false);
 }

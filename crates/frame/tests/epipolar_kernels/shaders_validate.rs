@@ -27,6 +27,7 @@ fn entry_points(shader: &Shader) -> Vec<&str> {
 fn every_epipolar_shader_validates_and_has_its_entry_points() {
     let want: &[(&str, &[&str])] = &[
         ("common.wgsl", &[]),
+        ("cone_interval.wgsl", &[]),
         ("slice_end_points.wgsl", &["slice_end_points_main"]),
         ("coordinates.wgsl", &["coordinates_main"]),
         ("refine.wgsl", &["refine_main"]),
@@ -43,8 +44,18 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         ),
         ("min_max_level_compute.wgsl", &["min_max_level_main"]),
         ("reconstruct_z.wgsl", &["reconstruct_z_main"]),
-        ("interpolate.wgsl", &["interpolate_main"]),
-        ("unwarp.wgsl", &["clear_fixup_args_main", "unwarp_main"]),
+        (
+            "interpolate.wgsl",
+            &["interpolate_main", "interpolate_directional_main"],
+        ),
+        (
+            "unwarp.wgsl",
+            &[
+                "clear_fixup_args_main",
+                "unwarp_main",
+                "unwarp_directional_main",
+            ],
+        ),
         (
             "ray_march_point.wgsl",
             &[
@@ -95,6 +106,7 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         "light_point.wgsl",
         "light_directional.wgsl",
         "unshadowed_core.wgsl",
+        "unshadowed.wgsl",
     ];
     let mut on_disk: Vec<String> = std::fs::read_dir(shader_root().join("epipolar"))
         .unwrap()
