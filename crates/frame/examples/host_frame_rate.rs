@@ -4,7 +4,7 @@
 //! alternating blocks on two drivers of one plan, so both see the same machine load; each
 //! round's ratio compares neighbouring blocks. Wall clock over whole blocks.
 //!
-//! `cargo run --release -p epigraph-frame --example frame_rate -- [PROFILE] [WxH] [ROUNDS] [FRAMES]`
+//! `cargo run --release -p epigraph-frame --example host_frame_rate -- [PROFILE] [WxH] [ROUNDS] [FRAMES]`
 //! (defaults: lavapipe 640x360 7 20)
 
 #[path = "../benches/common/mod.rs"]
