@@ -90,22 +90,6 @@ pub fn mean_change(a: &Readback, b: &Readback) -> f64 {
     sum / (3 * n.max(1)) as f64
 }
 
-/// A frame with every value rounded to the nearest of 11 significant bits, as a 16-bit
-/// float holds it (within its exponent range, which the frames here stay in).
-fn half_precision(a: &Readback) -> Readback {
-    let round = |v: f32| {
-        if !v.is_finite() {
-            return v;
-        }
-        // Keep 10 of f32's 23 mantissa bits, rounding half away from zero.
-        f32::from_bits((v.to_bits() + 0x1000) & !0x1fff)
-    };
-    Readback {
-        data: a.data.iter().map(|&v| round(v)).collect(),
-        ..a.clone()
-    }
-}
-
 /// Mean RGB value of a frame.
 fn mean(a: &Readback) -> f64 {
     let n = pixels(a);
@@ -116,16 +100,13 @@ fn mean(a: &Readback) -> f64 {
         / (3 * n.max(1)) as f64
 }
 
-/// The variant's frame-to-frame change over the brute force's between the same two scenes,
-/// the reference seen at the precision the variant stores its result in (rgba16float: 11
-/// significant bits), so that rounding a value moves both alike. Changes below a thousandth
-/// of the reference's mean count as that thousandth, so a still reference does not divide by
-/// zero.
+/// The variant's frame-to-frame change over the brute force's between the same two scenes.
+/// Changes below a thousandth of the reference's mean count as that thousandth, so a still
+/// reference does not divide by zero.
 pub fn temporal_ratio(variant: [&Readback; 2], reference: [&Readback; 2]) -> f64 {
     let floor = 1e-3 * mean(reference[0]).abs();
-    let stored = [half_precision(reference[0]), half_precision(reference[1])];
     let v = mean_change(variant[0], variant[1]).max(floor);
-    let b = mean_change(&stored[0], &stored[1]).max(floor);
+    let b = mean_change(reference[0], reference[1]).max(floor);
     if v == 0.0 && b == 0.0 {
         1.0
     } else {
@@ -169,18 +150,6 @@ mod tests {
         let f = frame_figures(&variant, &variant, &reference, &bright);
         assert_eq!(f.scale, 5.0);
         assert!((f.error - want * 2.0 / 5.0).abs() < 1e-7, "{}", f.error);
-    }
-
-    #[test]
-    fn the_reference_is_compared_at_half_precision() {
-        let r = half_precision(&image(&[[
-            1.0 + 1.0 / 4096.0,
-            1.0 + 3.0 / 4096.0,
-            3.0,
-            1.0,
-        ]]));
-        // 1 + 2^-12 rounds down to 1, 1 + 3 x 2^-12 up to 1 + 2^-10; 3 is exact.
-        assert_eq!(r.data[..3], [1.0, 1.0 + 1.0 / 1024.0, 3.0]);
     }
 
     #[test]
