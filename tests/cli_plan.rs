@@ -46,7 +46,7 @@ fn plan_prints_order_culled_timeline_and_memory() {
     // 13 variant passes (the sun's interpolation and unwarp among them), the 2 unshadowed
     // passes, the one-dispatch build, the 10 fragment-build passes and the compute build's
     // levels 4 ..= 8 (minmax_build 2, max_step 8).
-    assert!(stdout.contains("culled (29):"), "{stdout}");
+    assert!(stdout.contains("culled (31):"), "{stdout}");
     assert!(
         stdout
             .lines()
@@ -83,7 +83,7 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(v["passes"][0]["stage"], "coordinates");
     // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 8 are culled (with the
     // variants and the 2 unshadowed passes).
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(27));
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(29));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()
