@@ -3,9 +3,8 @@
 // for the brute-force reference, which still marches, a shadow map with nothing in it.
 #include "scene/camera.wgsl"
 
-@fragment
-fn camera_unshadowed_main(in: FullscreenIn) -> Shaded {
-    let s = camera_surface(in.uv);
+// A surface lit wherever the light reaches; the sky is black.
+fn shade_unshadowed(s: Surface) -> Shaded {
     if !s.hit {
         return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
     }
@@ -13,6 +12,11 @@ fn camera_unshadowed_main(in: FullscreenIn) -> Shaded {
     let cos_n = max(dot(s.n, e[1]), 0.0);
     let direct = s.albedo / PI * e[0] * (cos_n * in_cone(s.p));
     return Shaded(vec4(direct + s.albedo * surfaces.ambient.x, 1.0), s.depth);
+}
+
+@fragment
+fn camera_unshadowed_main(in: FullscreenIn) -> Shaded {
+    return shade_unshadowed(camera_surface(in.uv));
 }
 
 // Depth 1 everywhere: what the shadow map holds where no primitive is hit.

@@ -73,3 +73,24 @@ fn brute_force_variants() {
         );
     }
 }
+
+#[test]
+fn rasterised_scene_passes() {
+    let mut entries = entry_points("scene/raster.wgsl");
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    let (v, f) = (naga::ShaderStage::Vertex, naga::ShaderStage::Fragment);
+    let expected: Vec<(String, naga::ShaderStage)> = [
+        ("camera_fs", f),
+        ("camera_main", f),
+        ("camera_unshadowed_fs", f),
+        ("camera_unshadowed_main", f),
+        ("camera_vs", v),
+        ("shadow_fs", f),
+        ("shadow_map_cleared_main", f),
+        ("shadow_vs", v),
+    ]
+    .iter()
+    .map(|(n, s)| (n.to_string(), *s))
+    .collect();
+    assert_eq!(entries, expected);
+}

@@ -185,9 +185,9 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
 #[test]
 fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     let desc = load(&graph("frame.ron")).expect("loads");
-    // Counting the unshadowed scene passes, the two unshadowed scattering passes and the
-    // sun's own interpolation and unwarp.
-    assert_eq!(desc.passes.len(), 59);
+    // Counting the unshadowed scene passes, the two unshadowed scattering passes, the sun's
+    // own interpolation and unwarp, and the three rasterised scene passes.
+    assert_eq!(desc.passes.len(), 62);
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
     let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");
