@@ -15,7 +15,7 @@
 
 mod cli_support;
 
-use cli_support::{epigraph, scratch, text};
+use cli_support::{epigraph, position, scratch, text};
 use std::path::Path;
 
 const GRAPH: &str = "graphs/frame.ron";
@@ -38,18 +38,6 @@ fn accepted(args: &[&str]) -> String {
         text(&out.stderr)
     );
     text(&out.stdout)
-}
-
-/// `file:line:column` of `needle` on the line that also holds `on_line` (1-based).
-fn position(file: &str, on_line: &str, needle: &str) -> String {
-    let source = std::fs::read_to_string(file).unwrap();
-    let (i, line) = source
-        .lines()
-        .enumerate()
-        .find(|(_, l)| l.contains(on_line))
-        .unwrap_or_else(|| panic!("no line with {on_line} in {file}"));
-    let column = line.find(needle).unwrap() + 1;
-    format!("{file}:{}:{column}", i + 1)
 }
 
 /// Where frame.ron's back buffer takes its width from `screen.w`.

@@ -3,7 +3,7 @@
 
 mod cli_support;
 
-use cli_support::{epigraph, scratch, text};
+use cli_support::{epigraph, position, scratch, text};
 
 const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
 
@@ -35,8 +35,11 @@ fn a_screen_wider_than_the_2d_limit() {
     let e = fails(&["--size", "65536x1"]);
     assert_eq!(
         first_line(&e),
-        "graphs/frame.ron:26:66: width of `back_buffer` `screen.w` gives 65536: over the \
-         device's max_texture_dimension_2d 8192"
+        format!(
+            "{}: width of `back_buffer` `screen.w` gives 65536: over the \
+         device's max_texture_dimension_2d 8192",
+            position("graphs/frame.ron", "name: \"back_buffer\"", "screen.w\"")
+        )
     );
 }
 
@@ -44,10 +47,11 @@ fn a_screen_wider_than_the_2d_limit() {
 fn a_screen_over_the_limit_both_ways() {
     let e = fails(&["--size", "100000x100000"]);
     assert!(
-        e.contains(
-            "graphs/frame.ron:26:86: height of `back_buffer` `screen.h` gives 100000: over the \
-             device's max_texture_dimension_2d 8192"
-        ),
+        e.contains(&format!(
+            "{}: height of `back_buffer` `screen.h` gives 100000: over the \
+             device's max_texture_dimension_2d 8192",
+            position("graphs/frame.ron", "name: \"back_buffer\"", "screen.h\"")
+        )),
         "{e}"
     );
 }
@@ -67,8 +71,15 @@ fn a_shadow_map_over_the_2d_limit() {
     let e = fails(&["--size", "32x18", "--set", "shadow.size=32768"]);
     assert_eq!(
         first_line(&e),
-        "graphs/frame.ron:27:62: width of `shadow_map` `shadow.size` gives 32768: over the \
-         device's max_texture_dimension_2d 8192"
+        format!(
+            "{}: width of `shadow_map` `shadow.size` gives 32768: over the \
+         device's max_texture_dimension_2d 8192",
+            position(
+                "graphs/frame.ron",
+                "name: \"shadow_map\", format",
+                "shadow.size\""
+            )
+        )
     );
 }
 
@@ -77,8 +88,15 @@ fn a_point_light_table_over_the_2d_limit() {
     let e = fails(&["--size", "32x18", "--set", "table.size=100000"]);
     assert_eq!(
         first_line(&e),
-        "graphs/frame.ron:33:68: width of `point_light_table` `table.size` gives 100000: over \
-         the device's max_texture_dimension_2d 8192"
+        format!(
+            "{}: width of `point_light_table` `table.size` gives 100000: over \
+         the device's max_texture_dimension_2d 8192",
+            position(
+                "graphs/frame.ron",
+                "name: \"point_light_table\", format",
+                "table.size\""
+            )
+        )
     );
 }
 

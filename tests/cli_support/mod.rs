@@ -72,3 +72,20 @@ pub fn run_bounded(args: &[&str], deadline: Duration) -> Option<Output> {
     }
     Some(child.wait_with_output().expect("output"))
 }
+
+/// `file:line:column` of `needle` on the first line of `file` that holds `on_line` (1-based),
+/// so tests name positions without hard-coding line numbers.
+#[allow(dead_code)]
+pub fn position(file: &str, on_line: &str, needle: &str) -> String {
+    let source = std::fs::read_to_string(file).unwrap();
+    let (i, line) = source
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.contains(on_line))
+        .unwrap_or_else(|| panic!("no line with {on_line} in {file}"));
+    let column = line
+        .find(needle)
+        .unwrap_or_else(|| panic!("no {needle} on line {} of {file}", i + 1))
+        + 1;
+    format!("{file}:{}:{column}", i + 1)
+}
