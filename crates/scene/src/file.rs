@@ -12,10 +12,12 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
-    /// The viewer.
-    pub camera: CameraDesc,
-    /// The one light.
-    pub light: LightDesc,
+    /// The viewer; may be left out when `gltf` brings a camera (this one wins when both do).
+    #[serde(default)]
+    pub camera: Option<CameraDesc>,
+    /// The one light; may be left out when `gltf` brings a light (this one wins when both do).
+    #[serde(default)]
+    pub light: Option<LightDesc>,
     /// The homogeneous participating medium.
     pub medium: MediumDesc,
     /// The light's shadow map.
@@ -30,6 +32,78 @@ pub struct SceneFile {
     /// A stained-glass pane that tints the light behind it (coloured shafts).
     #[serde(default)]
     pub glass: Option<GlassDesc>,
+    /// A glTF 2.0 file whose meshes join the scene's meshes, and whose camera and light serve
+    /// where the scene gives none.
+    #[serde(default)]
+    pub gltf: Option<GltfDesc>,
+    /// Meshes built from parameters on load (no large file to ship).
+    #[serde(default)]
+    pub generated: Vec<GeneratedDesc>,
+}
+
+/// A reference to a glTF 2.0 file (`.gltf` JSON or `.glb`).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GltfDesc {
+    /// The file, relative to the scene file.
+    pub path: String,
+    /// Index into the glTF `cameras`; default: the first camera a node places.
+    #[serde(default)]
+    pub camera: Option<usize>,
+    /// Index into the glTF `KHR_lights_punctual` lights; default: the first light a node places.
+    #[serde(default)]
+    pub light: Option<usize>,
+}
+
+/// A procedural mesh generator; every parameter has a default.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub enum GeneratedDesc {
+    /// A walled court with arched openings, columns and a hanging lattice
+    /// ([`crate::atrium::AtriumParams`] documents each parameter and its default).
+    Atrium {
+        /// Half width (x) and half depth (z) of the floor inside the walls, in metres.
+        #[serde(default)]
+        half_size: Option<[f64; 2]>,
+        /// Wall height in metres.
+        #[serde(default)]
+        height: Option<f64>,
+        /// Wall thickness in metres.
+        #[serde(default)]
+        wall_thickness: Option<f64>,
+        /// Rows of openings stacked up each wall.
+        #[serde(default)]
+        rows: Option<u32>,
+        /// Arched openings per row on each wall.
+        #[serde(default)]
+        openings: Option<u32>,
+        /// Width of an opening as a fraction of its bay, in (0, 1).
+        #[serde(default)]
+        opening_width: Option<f64>,
+        /// Segments of each semicircular arch (even).
+        #[serde(default)]
+        arch_segments: Option<u32>,
+        /// Columns across (x) and deep (z).
+        #[serde(default)]
+        columns: Option<[u32; 2]>,
+        /// Column radius in metres.
+        #[serde(default)]
+        column_radius: Option<f64>,
+        /// Column height in metres.
+        #[serde(default)]
+        column_height: Option<f64>,
+        /// Segments around a column.
+        #[serde(default)]
+        column_segments: Option<u32>,
+        /// Lattice cells across (x), up (y) and deep (z).
+        #[serde(default)]
+        lattice_cells: Option<[u32; 3]>,
+        /// Height of the lattice's lowest and highest bars, in metres.
+        #[serde(default)]
+        lattice_heights: Option<[f64; 2]>,
+        /// Width of a lattice bar's square section, in metres.
+        #[serde(default)]
+        bar_width: Option<f64>,
+    },
 }
 
 /// A perspective camera.

@@ -6,10 +6,16 @@
 //! clip depth in [0, 1] with 0 at the near plane (camera and shadow map alike, cleared to 1);
 //! shadow-map UV has its origin at the top left.
 
+pub mod atrium;
+mod atrium_wall;
+pub mod base64;
 pub mod camera;
 mod checker;
 pub mod file;
 pub mod glass;
+pub mod gltf_export;
+pub mod gltf_load;
+mod gltf_read;
 pub mod light;
 pub mod limits;
 pub mod load;

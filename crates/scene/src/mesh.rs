@@ -130,6 +130,20 @@ impl MeshSet {
         bounds
     }
 
+    /// Moves `other`'s meshes, materials and instances after this set's, renumbering its
+    /// instances' mesh and material indices.
+    pub fn append(&mut self, other: MeshSet) {
+        let (meshes, materials) = (self.meshes.len(), self.materials.len());
+        self.meshes.extend(other.meshes);
+        self.materials.extend(other.materials);
+        self.instances
+            .extend(other.instances.into_iter().map(|i| Instance {
+                mesh: i.mesh + meshes,
+                material: i.material + materials,
+                ..i
+            }));
+    }
+
     /// The arrays a rasteriser uploads.
     pub fn flatten(&self) -> Flattened {
         let mut out = Flattened::default();

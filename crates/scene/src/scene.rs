@@ -4,6 +4,7 @@ use crate::camera::Camera;
 use crate::glass::Glass;
 use crate::light::Light;
 use crate::medium::Medium;
+use crate::mesh::MeshSet;
 use crate::primitive::Primitive;
 
 /// A checked scene (see [`crate::load`]).
@@ -23,6 +24,8 @@ pub struct Scene {
     pub primitives: Vec<Primitive>,
     /// Optional stained glass (coloured shafts).
     pub glass: Option<Glass>,
+    /// Meshes the file brings (glTF, generated); empty for scenes of analytic primitives only.
+    pub meshes: MeshSet,
 }
 
 impl Scene {
@@ -36,5 +39,13 @@ impl Scene {
     /// load), so |s_c| <= far and the surface coordinate s_o = s_c + S <= 2 far.
     pub fn table_range(&self) -> f64 {
         2.0 * self.camera.far
+    }
+
+    /// What a rasteriser draws: [`Scene::meshes`] followed by the tessellated primitives
+    /// ([`Scene::tessellated`]), in one set.
+    pub fn raster_meshes(&self) -> MeshSet {
+        let mut set = self.meshes.clone();
+        set.append(self.tessellated());
+        set
     }
 }

@@ -53,28 +53,28 @@ impl Scene {
 
 /// Accumulates vertices and counter-clockwise triangles.
 #[derive(Default)]
-struct Builder {
+pub(crate) struct Builder {
     mesh: Mesh,
 }
 
 impl Builder {
-    fn vertex(&mut self, p: DVec3, n: DVec3) -> u32 {
+    pub fn vertex(&mut self, p: DVec3, n: DVec3) -> u32 {
         self.mesh.positions.push(p.as_vec3().to_array());
         self.mesh.normals.push(n.normalize().as_vec3().to_array());
         self.mesh.positions.len() as u32 - 1
     }
 
-    fn triangle(&mut self, a: u32, b: u32, c: u32) {
+    pub fn triangle(&mut self, a: u32, b: u32, c: u32) {
         self.mesh.indices.extend_from_slice(&[a, b, c]);
     }
 
     /// A quad a, b, c, d counter-clockwise.
-    fn quad(&mut self, a: u32, b: u32, c: u32, d: u32) {
+    pub fn quad(&mut self, a: u32, b: u32, c: u32, d: u32) {
         self.triangle(a, b, c);
         self.triangle(a, c, d);
     }
 
-    fn done(mut self, name: &str) -> Mesh {
+    pub fn done(mut self, name: &str) -> Mesh {
         self.mesh.name = name.to_owned();
         self.mesh
     }
@@ -101,7 +101,7 @@ fn plane(n: DVec3, center: DVec3, half: f64) -> Mesh {
     m.done("plane")
 }
 
-fn cuboid(center: DVec3, half: DVec3) -> Mesh {
+pub(crate) fn cuboid(center: DVec3, half: DVec3) -> Mesh {
     let mut m = Builder::default();
     for n in [
         DVec3::X,
@@ -148,7 +148,7 @@ fn sphere(center: DVec3, radius: f64, segments: u32) -> Mesh {
     m.done("sphere")
 }
 
-fn cylinder(center: DVec3, radius: f64, half_height: f64, segments: u32) -> Mesh {
+pub(crate) fn cylinder(center: DVec3, radius: f64, half_height: f64, segments: u32) -> Mesh {
     let mut m = Builder::default();
     let around = |s: u32| {
         let a = TAU * f64::from(s) / f64::from(segments);

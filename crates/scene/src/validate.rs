@@ -3,14 +3,17 @@
 //! in [`crate::limits`]); a scene whose values all pass then has its derived ranges checked:
 //! depth resolution of the camera and the shadow map, and the brightest radiance it forms.
 
+use crate::atrium::generate;
 use crate::camera::Camera;
 use crate::checker::{num, Checker};
 use crate::file::{
     CameraDesc, GlassDesc, LightDesc, MediumDesc, PhaseDesc, PrimitiveDesc, SceneFile,
 };
 use crate::glass::{Glass, MAX_GLASS_COLORS};
+use crate::gltf_load::{self, fit_shadow_box};
 use crate::light::{Light, LightKind};
 use crate::medium::{Medium, Phase};
+use crate::mesh::MeshSet;
 use crate::peak::{check_peak, PeakInputs};
 use crate::primitive::{Primitive, Shape};
 use crate::ranges::{check_camera_depth, nearest_surface, shadow_depth_range, tracing_distance};
@@ -31,8 +34,55 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         errors: Vec::new(),
         at: Vec::new(),
     };
-    let camera = c.field("camera", |c| c.camera(&file.camera));
-    let light = c.field("light", |c| c.light(&file.light, &camera));
+    let want = (file.camera.is_none(), file.light.is_none());
+    let imported = file
+        .gltf
+        .as_ref()
+        .and_then(|g| c.field("gltf", |c| gltf_load::import(c, path, g, want.0, want.1)));
+    let (mut meshes, gltf_camera, gltf_light) = match imported {
+        Some(i) => (i.meshes, i.camera, i.light),
+        None => (MeshSet::default(), None, None),
+    };
+    c.field("generated", |c| {
+        for (i, g) in file.generated.iter().enumerate() {
+            if let Some(set) = c.index(i, |c| generate(c, g)) {
+                meshes.append(set);
+            }
+        }
+    });
+    let camera = match (&file.camera, gltf_camera) {
+        (Some(d), _) => Some(c.field("camera", |c| c.camera(d))),
+        (None, Some(d)) => Some(c.field("gltf", |c| c.camera(&d))),
+        (None, None) => {
+            if file.gltf.is_none() {
+                c.field("camera", |c| {
+                    c.fail("the scene has no camera: give `camera`, or a `gltf` file with one")
+                });
+            }
+            None
+        }
+    };
+    let light = match (&file.light, gltf_light) {
+        (Some(d), _) => Some(c.field("light", |c| c.light(d, camera.as_ref()))),
+        (None, Some(mut d)) => c.field("gltf", |c| {
+            if matches!(d, LightDesc::Directional { .. }) {
+                let Some(bounds) = meshes.bounds() else {
+                    c.fail("a directional glTF light's shadow box fits the meshes, and there are none; give the scene a `light`");
+                    return None;
+                };
+                fit_shadow_box(&mut d, bounds);
+            }
+            Some(c.light(&d, camera.as_ref()))
+        }),
+        (None, None) => {
+            if file.gltf.is_none() {
+                c.field("light", |c| {
+                    c.fail("the scene has no light: give `light`, or a `gltf` file with one")
+                });
+            }
+            None
+        }
+    };
     let medium = c.field("medium", |c| c.medium(&file.medium));
     let shadow_size = file.shadow.size;
     if shadow_size == 0 || shadow_size > MAX_SHADOW_SIZE {
@@ -56,6 +106,9 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         .glass
         .as_ref()
         .map(|g| c.field("glass", |c| c.glass(g)));
+    let (Some(camera), Some(light)) = (camera, light) else {
+        return Err(Errors(c.errors));
+    };
     if glass.is_some() && !light.casts_shadows {
         // The glass colours the light through the shadow map's pass: without one, no colour.
         c.field("light", |c| {
@@ -79,6 +132,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             ambient,
             primitives,
             glass,
+            meshes,
         };
         if let Some(scene) = derive(&mut c, scene, &light) {
             return Ok(scene);
@@ -113,7 +167,15 @@ fn derive(c: &mut Checker, mut scene: Scene, light: &LightFields) -> Option<Scen
     let albedo = scene
         .primitives
         .iter()
-        .fold(DVec3::ZERO, |a, p| a.max(p.albedo));
+        .map(|p| p.albedo)
+        .chain(
+            scene
+                .meshes
+                .materials
+                .iter()
+                .map(|m| m.base_color.map(f64::from).into()),
+        )
+        .fold(DVec3::ZERO, DVec3::max);
     let peak = PeakInputs {
         kind: &light.kind,
         color: light.color,
@@ -172,7 +234,7 @@ impl Checker<'_> {
         (p, t)
     }
 
-    fn light(&mut self, d: &LightDesc, camera: &Camera) -> LightFields {
+    fn light(&mut self, d: &LightDesc, camera: Option<&Camera>) -> LightFields {
         let errors = self.errors.len();
         let (kind, power, power_field, color, casts_shadows) = match *d {
             LightDesc::Point {
@@ -231,7 +293,9 @@ impl Checker<'_> {
         let power = self.field(power_field, |c| c.non_negative(power));
         let color = self.field("color", |c| c.non_negative_rgb(color));
         // Distances from values already reported would only repeat those errors.
-        if let (Some(p), true) = (kind.position(), self.errors.len() == errors) {
+        if let (Some(p), Some(camera), true) =
+            (kind.position(), camera, self.errors.len() == errors)
+        {
             let d = (p - camera.position).length();
             if d > camera.far {
                 self.field("position", |c| {
