@@ -29,6 +29,8 @@ enum Command {
     Stability(cli::stability::StabilityArgs),
     /// Render one epipolar frame and write its sample classification, slice end points and fix-up mask.
     DebugViews(cli::debug_views::DebugViewsArgs),
+    /// Write a scene's meshes (with its primitives tessellated), materials, camera and light as glTF 2.0.
+    ExportGltf(cli::export::ExportArgs),
 }
 
 /// `epigraph render` with no arguments.
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Some(Command::Bench(args)) => cli::bench::run(&args, &mut out),
         Some(Command::Stability(args)) => cli::stability::run(&args, &mut out),
         Some(Command::DebugViews(args)) => cli::debug_views::run(&args, &mut out),
+        Some(Command::ExportGltf(args)) => cli::export::run(&args, &mut out),
         // No subcommand renders the default scene with every default.
         None => cli::render::run(&default_render(), &mut out),
     };

@@ -8,6 +8,7 @@ pub mod console;
 pub mod debug_views;
 pub mod describe;
 pub mod dot;
+pub mod export;
 pub mod frame_setup;
 pub mod graph_args;
 pub mod limit_args;

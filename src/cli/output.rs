@@ -13,6 +13,8 @@ pub enum Kind {
     Exr,
     /// Graphviz DOT text.
     Dot,
+    /// glTF 2.0 JSON.
+    Gltf,
 }
 
 impl Kind {
@@ -22,6 +24,7 @@ impl Kind {
             Kind::Png => &["png"],
             Kind::Exr => &["exr"],
             Kind::Dot => &["dot", "gv"],
+            Kind::Gltf => &["gltf"],
         }
     }
 }
