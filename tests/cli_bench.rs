@@ -182,8 +182,9 @@ fn bench_rejects_unknown_names() {
     assert_eq!(out.status.code(), Some(1));
     let stderr = text(&out.stderr);
     assert!(
-        stderr
-            .contains("--scenes: no scene `nowhere` in graphs/scenes; expected one of: point_room"),
+        stderr.contains(
+            "--scenes: no scene `nowhere` in graphs/scenes; expected one of: atrium, point_room"
+        ),
         "{stderr}"
     );
 

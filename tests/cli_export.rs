@@ -1,6 +1,7 @@
-//! `epigraph export-gltf` round trip: every shipped scene with something to draw is exported,
-//! a scene file referencing the export (with the original's medium, shadow and ambient) is
-//! loaded, and its meshes, materials, camera and light are the original's.
+//! `epigraph export-gltf` round trip: every shipped scene with something to draw (primitives
+//! or meshes) is exported, a scene file referencing the export (with the original's medium,
+//! shadow and ambient) is loaded, and its meshes, materials, camera and light are the
+//! original's.
 
 mod cli_support;
 
@@ -68,7 +69,7 @@ fn assert_meshes_match(name: &str, got: &MeshSet, want: &MeshSet) {
         assert_eq!((g.mesh, g.material), (w.mesh, w.material), "{name}");
         let (a, b) = (g.world.to_cols_array(), w.world.to_cols_array());
         assert!(
-            a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-6),
+            a.iter().zip(b).all(|(x, y)| near(*x, y)),
             "{name}: {a:?} {b:?}"
         );
     }
@@ -196,13 +197,13 @@ fn every_shipped_scene_round_trips_through_gltf() {
             &Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("graphs/scenes/{name}.ron")),
         )
         .unwrap_or_else(|e| panic!("{e}"));
-        if s.primitives.is_empty() {
+        if s.raster_meshes().instances.is_empty() {
             continue;
         }
         round_trip(&dir, name);
         exported += 1;
     }
-    assert!(exported >= 7, "{exported} of {names:?}");
+    assert!(exported >= 8, "{exported} of {names:?}");
 }
 
 #[test]
