@@ -225,3 +225,21 @@ fn a_wrong_extension_is_refused_before_the_scene_is_read() {
     );
     assert!(!out.exists());
 }
+
+#[test]
+fn the_atrium_renders_at_a_tiny_size_and_exports_its_generated_triangles() {
+    let dir = scratch("cli_export_atrium");
+    let png = dir.join("atrium.png");
+    let mut args = cli_support::TINY_RENDER.to_vec();
+    let png_arg = png.to_string_lossy().into_owned();
+    args.extend(["--scene", "graphs/scenes/atrium.ron", "--out", &png_arg]);
+    let run = epigraph(&args);
+    assert_eq!(run.status.code(), Some(0), "{}", text(&run.stderr));
+    assert!(png.is_file());
+    let scene = epigraph_scene::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("graphs/scenes/atrium.ron"),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let want = epigraph_scene::atrium::AtriumParams::default().triangle_count();
+    assert_eq!(scene.raster_meshes().triangle_count() as u64, want);
+}

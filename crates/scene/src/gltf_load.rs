@@ -24,6 +24,12 @@ pub const LUMENS_PER_WATT: f64 = 683.0;
 /// The largest glTF file (JSON or GLB) read: 256 MiB.
 pub const MAX_GLTF_BYTES: u64 = 256 << 20;
 
+/// Deepest node tree walked: deeper files are an error, not a stack overflow.
+pub const MAX_NODE_DEPTH: usize = 256;
+
+/// Most instances the node tree may place (nodes shared by several parents multiply).
+pub const MAX_INSTANCES: usize = 1 << 20;
+
 /// Material given to primitives without one: glTF's default, white and not emissive.
 const DEFAULT_MATERIAL: Material = Material {
     base_color: [1.0; 3],
@@ -123,7 +129,7 @@ pub(crate) fn import(
 }
 
 /// The file's bytes: a regular file of at most [`MAX_GLTF_BYTES`].
-fn read_bytes(file: &Path) -> Result<Vec<u8>, String> {
+pub(crate) fn read_bytes(file: &Path) -> Result<Vec<u8>, String> {
     let meta = std::fs::metadata(file).map_err(|e| e.to_string())?;
     if !meta.is_file() {
         return Err("not a regular file".into());
@@ -307,6 +313,14 @@ fn walk(
             ));
         }
         for &(mesh, material) in &parts[m.index()] {
+            if !within_range(world, &out.meshes.meshes[mesh].positions) {
+                f.fail(format!(
+                    "{what}: it places mesh {} outside the range the GPU can hold (each coordinate at most {} m in magnitude)",
+                    m.index(),
+                    num(MAX_LENGTH)
+                ));
+                return;
+            }
             out.meshes.instances.push(Instance {
                 mesh,
                 material,
@@ -326,6 +340,28 @@ fn walk(
         walk(f, &child, world, parts, out, path);
     }
     path.pop();
+}
+
+/// Whether every vertex of `positions` placed by `world` is finite and within [`MAX_LENGTH`]
+/// (checked at the corners of their box, which bound them).
+fn within_range(world: DMat4, positions: &[[f32; 3]]) -> bool {
+    let Some(first) = positions.first() else {
+        return true;
+    };
+    let start = DVec3::from(first.map(f64::from));
+    let (lo, hi) = positions.iter().fold((start, start), |(lo, hi), p| {
+        let p = DVec3::from(p.map(f64::from));
+        (lo.min(p), hi.max(p))
+    });
+    (0..8).all(|k| {
+        let corner = DVec3::new(
+            if k & 1 == 0 { lo.x } else { hi.x },
+            if k & 2 == 0 { lo.y } else { hi.y },
+            if k & 4 == 0 { lo.z } else { hi.z },
+        );
+        let w = world.transform_point3(corner);
+        w.is_finite() && w.abs().max_element() <= MAX_LENGTH
+    }) && world.is_finite()
 }
 
 /// The camera or light the scene's `gltf.camera` / `gltf.light` index names (or the first

@@ -4,7 +4,7 @@
 
 use crate::base64;
 use crate::checker::num;
-use crate::gltf_load::{named, InFile};
+use crate::gltf_load::{named, read_bytes, InFile};
 use crate::limits::MAX_LENGTH;
 use crate::mesh::Mesh;
 use gltf::accessor::{DataType, Dimensions};
@@ -50,7 +50,7 @@ fn from_uri(gltf: &Path, uri: &str) -> Result<Vec<u8>, String> {
         return base64::decode(payload).map_err(|e| format!("data URI: {e}"));
     }
     let file = gltf.parent().unwrap_or(Path::new("")).join(uri);
-    std::fs::read(&file).map_err(|e| format!("{}: {e}", file.display()))
+    read_bytes(&file).map_err(|e| format!("{}: {e}", file.display()))
 }
 
 /// Reads accessors out of loaded buffers.
@@ -113,8 +113,9 @@ impl Accessors<'_> {
                 a.dimensions()
             ));
         }
-        let mut out = Vec::with_capacity(a.count());
-        for (i, e) in self.elements(a)?.into_iter().enumerate() {
+        let elements = self.elements(a)?;
+        let mut out = Vec::with_capacity(elements.len());
+        for (i, e) in elements.into_iter().enumerate() {
             let v: [f32; 3] = std::array::from_fn(|k| {
                 f32::from_le_bytes(e[4 * k..4 * k + 4].try_into().unwrap_or_default())
             });

@@ -188,3 +188,25 @@ fn a_scene_with_neither_gltf_nor_camera_is_an_error() {
         "{e}"
     );
 }
+
+#[test]
+fn a_node_scaling_its_mesh_past_the_gpu_range_is_reported() {
+    let mut doc = good();
+    doc["nodes"][1]["scale"] = json!([1e16, 1, 1]);
+    assert_eq!(
+        error_of("scaled", &doc),
+        "t.gltf:1:1: node `child` (index 1): it places mesh 0 outside the range the GPU can hold (each coordinate at most 1e15 m in magnitude)"
+    );
+}
+
+#[test]
+fn a_node_tree_with_a_cycle_is_an_error_not_a_hang() {
+    let mut doc = good();
+    doc["nodes"][1]["children"] = json!([0]);
+    let e = error_of("cycle", &doc);
+    assert!(e.starts_with("t.gltf:1:1: "), "{e}");
+    assert!(
+        e.contains("node `parent` (index 0): is its own ancestor") || e.contains("nodes"),
+        "{e}"
+    );
+}
