@@ -68,7 +68,8 @@ impl FrameSpec {
         let set = scene_params(scene, self.screen(), ParamSet::default())
             .merged(&self.params)
             .merged(&self.variant.overrides());
-        if set.get("raster") == Some(1.0) {
+        let raster = set.get("raster").or(set.get("scene_meshes"));
+        if raster == Some(1.0) {
             let bytes = instance_bytes(&raster_meshes(scene));
             return set.with("instances.bytes", bytes as f64);
         }

@@ -1,6 +1,7 @@
 //! Feeding a scene to a graph: the parameter overrides it implies and, on an executor, its
 //! uniform blocks and primitive buffer.
 
+use crate::scene_meshes::has_meshes;
 use epigraph_graph::plan::Role;
 use epigraph_graph::{Errors, GraphError, ParamSet};
 use epigraph_resources::{ExecError, Executor, Gpu};
@@ -31,6 +32,10 @@ pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet
             set = set.with(&name, value);
         }
     }
+    // Only graphs that draw meshes declare it; a scene without meshes leaves the default.
+    if has_meshes(scene) {
+        set = set.with("scene_meshes", 1.0);
+    }
     set
 }
 
@@ -54,6 +59,19 @@ pub fn check_scene_overrides(scene: &Scene, overrides: &ParamSet) -> Result<(), 
                 ),
             ));
         }
+    }
+    // The meshes are drawn by the rasterised scene passes alone.
+    if let (true, Some(0.0), Some(at)) = (
+        has_meshes(scene),
+        overrides.get("raster"),
+        overrides.origin("raster"),
+    ) {
+        errors.push(GraphError::at(
+            at,
+            "`raster` 0 would ray-cast the scene's analytic primitives alone: the scene brings \
+             meshes, which only the rasterised scene passes draw"
+                .to_owned(),
+        ));
     }
     errors.into_result(())
 }

@@ -17,9 +17,14 @@ pub const INSTANCES: &str = "instances";
 /// The tag of draws that go into the shadow map.
 pub const SHADOW_CASTERS: &str = "shadow_casters";
 
-/// What a rasteriser draws of `scene`: its primitives tessellated.
+/// What a rasteriser draws of `scene`: its meshes and its primitives tessellated.
 pub fn raster_meshes(scene: &Scene) -> MeshSet {
-    scene.tessellated()
+    scene.raster_meshes()
+}
+
+/// Whether the scene brings meshes, which only the rasterised scene passes draw.
+pub fn has_meshes(scene: &Scene) -> bool {
+    !scene.meshes.instances.is_empty()
 }
 
 /// Bytes of the `instances` buffer for `set` (one record even without instances: a buffer

@@ -9,8 +9,9 @@ use std::collections::BTreeMap;
 /// - `point_light`: 1 for point and spot lights (table look-ups), 0 for directional;
 /// - `spot_light`, `directional_light`: 1 for that kind;
 /// - `colored_shafts`: 1 with stained glass (a light-colour texture is rendered);
-/// - `shadow_casters`: 1 when something can shadow the light (primitives or glass, and the
-///   light's `casts_shadows`); 0 lets the frame skip the shadow map and the march;
+/// - `shadow_casters`: 1 when something can shadow the light (primitives, glass or a mesh that
+///   casts shadows, and the light's `casts_shadows`); 0 lets the frame skip the shadow map and
+///   the march;
 /// - `shadow.size`: shadow-map width and height in texels;
 /// - `max_distance`: maximum tracing distance (the camera's far plane);
 /// - `table_range`: the point-light table's range D.
@@ -41,5 +42,7 @@ pub fn graph_params(scene: &Scene) -> BTreeMap<String, f64> {
 /// Whether anything shadows the light: with nothing, every point it reaches is lit, so the
 /// inscattering along a ray is the unshadowed integral.
 pub fn has_shadow_casters(scene: &Scene) -> bool {
-    scene.light.casts_shadows && (!scene.primitives.is_empty() || scene.glass.is_some())
+    let casting_mesh = scene.meshes.instances.iter().any(|i| i.casts_shadows);
+    scene.light.casts_shadows
+        && (!scene.primitives.is_empty() || scene.glass.is_some() || casting_mesh)
 }

@@ -1,0 +1,134 @@
+//! Scenes of meshes through the rasterised scene passes: the colonnade exported to glTF and
+//! loaded back renders as the analytic colonnade does, and the procedural atrium's epipolar
+//! frame matches its brute force (160x90, lavapipe profile).
+//!
+//! What each test checks:
+//! - `the_colonnade_from_its_gltf_export_renders_as_the_analytic_one`: the glTF scene (no
+//!   primitives, drawn rasterised) against the shipped colonnade (ray-cast), epipolar and
+//!   brute force: camera depth within 2e-4 on 99.5% of the pixels both hit, and the final
+//!   image at least 40 dB PSNR
+//! - `the_atrium_matches_its_brute_force`: epipolar high quality against brute force on the
+//!   atrium's 85k triangles, at least 40 dB PSNR; the plan draws the meshes
+
+use epigraph_frame::metrics::compare;
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_graph::ParamSet;
+use epigraph_resources::Gpu;
+use epigraph_scene::Scene;
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn gpu() -> &'static Gpu {
+    static GPU: OnceLock<Gpu> = OnceLock::new();
+    GPU.get_or_init(|| {
+        open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+            .unwrap_or_else(|e| panic!("GPU tests need an adapter: {e}"))
+    })
+}
+
+fn frame(scene: &Scene, variant: &str, profile: &str) -> FrameDriver {
+    let root = repo();
+    let profile = ParamSet::profile(&root.join("graphs/profiles.ron"), profile).unwrap();
+    let mut spec = FrameSpec::new(&root, Variant::by_name(variant).unwrap());
+    spec.params = profile.with("screen.w", 160.0).with("screen.h", 90.0);
+    let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    driver
+}
+
+/// The colonnade exported to glTF, with a scene file carrying its medium, shadow and ambient.
+fn gltf_colonnade(dir: &Path) -> Scene {
+    let source = repo().join("graphs/scenes/spot_colonnade.ron");
+    let original = epigraph_scene::load(&source).unwrap();
+    std::fs::create_dir_all(dir).unwrap();
+    std::fs::write(
+        dir.join("colonnade.gltf"),
+        epigraph_scene::gltf_export::to_gltf(&original),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(&source).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let from = lines
+        .iter()
+        .position(|l| l.starts_with("    medium:"))
+        .unwrap();
+    let to = lines
+        .iter()
+        .position(|l| l.starts_with("    ambient:"))
+        .unwrap();
+    let carried = lines[from..=to].join("\n");
+    let scene = dir.join("colonnade.ron");
+    std::fs::write(
+        &scene,
+        format!("(\n    gltf: (path: \"colonnade.gltf\", camera: 0, light: 0),\n{carried}\n)\n"),
+    )
+    .unwrap();
+    epigraph_scene::load(&scene).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn the_colonnade_from_its_gltf_export_renders_as_the_analytic_one() {
+    let dir = std::env::temp_dir().join(format!("epigraph-gltf-colonnade-{}", std::process::id()));
+    let meshes = gltf_colonnade(&dir);
+    assert!(meshes.primitives.is_empty() && !meshes.meshes.instances.is_empty());
+    let analytic = epigraph_scene::load(&repo().join("graphs/scenes/spot_colonnade.ron")).unwrap();
+    for variant in ["epipolar", "brute_force"] {
+        let cast = frame(&analytic, variant, "lavapipe");
+        let drawn = frame(&meshes, variant, "lavapipe");
+        assert!(drawn
+            .plan()
+            .passes
+            .iter()
+            .any(|p| p.name == "camera_raster"));
+        let (a, b) = (
+            drawn.read("camera_depth").unwrap(),
+            cast.read("camera_depth").unwrap(),
+        );
+        let both: Vec<(f32, f32)> = a
+            .data
+            .iter()
+            .zip(&b.data)
+            .map(|(x, y)| (*x, *y))
+            .filter(|(x, y)| *x < 1.0 && *y < 1.0)
+            .collect();
+        let close = both.iter().filter(|(x, y)| (x - y).abs() <= 2e-4).count();
+        let agree = close as f64 / both.len().max(1) as f64;
+        let m = compare(&drawn.final_image().unwrap(), &cast.final_image().unwrap()).unwrap();
+        println!(
+            "glTF colonnade {variant}: depth within 2e-4 on {:.2}% of {} hit pixels, {:.2} dB",
+            agree * 100.0,
+            both.len(),
+            m.psnr_db
+        );
+        assert!(both.len() > 1000, "{variant}");
+        assert!(agree >= 0.995, "{variant}: {agree}");
+        assert!(m.psnr_db >= 40.0, "{variant}: {:.2} dB", m.psnr_db);
+    }
+    std::fs::remove_dir_all(dir).unwrap();
+}
+
+#[test]
+fn the_atrium_matches_its_brute_force() {
+    let atrium = epigraph_scene::load(&repo().join("graphs/scenes/atrium.ron")).unwrap();
+    let epipolar = frame(&atrium, "epipolar", "high_quality");
+    assert!(epipolar
+        .plan()
+        .passes
+        .iter()
+        .any(|p| p.name == "shadow_map_raster"));
+    let brute = frame(&atrium, "brute_force", "high_quality");
+    let m = compare(
+        &epipolar.final_image().unwrap(),
+        &brute.final_image().unwrap(),
+    )
+    .unwrap();
+    println!(
+        "atrium: epipolar high_quality against brute force {:.2} dB",
+        m.psnr_db
+    );
+    assert!(m.psnr_db >= 40.0, "{:.2} dB", m.psnr_db);
+}
