@@ -9,12 +9,20 @@
 //!   image at least 40 dB PSNR
 //! - `the_atrium_matches_its_brute_force`: epipolar high quality against brute force on the
 //!   atrium's 85k triangles, at least 40 dB PSNR; the plan draws the meshes
+//! - `the_cpu_reference_traces_a_mesh_scene_from_its_depth`: on the atrium (lavapipe
+//!   profile), the brute force's inscattering at 84 pixels against the CPU f64 integral along
+//!   the ray the read-back camera depth ends, with the read-back shadow map: within 1% plus
+//!   the march's per-step visibility bound and a 16-bit rounding of the radiance
 
 use epigraph_frame::metrics::compare;
 use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
+use epigraph_passes_scatter::reference::{
+    inscatter, pixel_ray_at_depth, step_visibility_bound, ShadowMap,
+};
 use epigraph_resources::Gpu;
 use epigraph_scene::Scene;
+use glam::DVec3;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -131,4 +139,52 @@ fn the_atrium_matches_its_brute_force() {
         m.psnr_db
     );
     assert!(m.psnr_db >= 40.0, "{:.2} dB", m.psnr_db);
+}
+
+#[test]
+fn the_cpu_reference_traces_a_mesh_scene_from_its_depth() {
+    let atrium = epigraph_scene::load(&repo().join("graphs/scenes/atrium.ron")).unwrap();
+    let brute = frame(&atrium, "brute_force", "lavapipe");
+    let shadow = brute.read("shadow_map").unwrap();
+    let shadow = ShadowMap {
+        size: shadow.width,
+        depth: shadow.data,
+    };
+    let depth = brute.read("camera_depth").unwrap();
+    let gpu = brute.inscatter().unwrap();
+    let radiance = brute.radiance().unwrap();
+    let mut scene = atrium.clone();
+    scene.shadow_size = shadow.size;
+    let rgb = |data: &[f32], i: usize| {
+        DVec3::new(
+            f64::from(data[i * 4]),
+            f64::from(data[i * 4 + 1]),
+            f64::from(data[i * 4 + 2]),
+        )
+    };
+    let (mut checked, mut hits, mut worst) = (0, 0, 0.0f64);
+    for y in (4..90).step_by(13) {
+        for x in (5..160).step_by(13) {
+            let i = (y * 160 + x) as usize;
+            let ray = pixel_ray_at_depth(&scene, [x, y], [160, 90], f64::from(depth.data[i]));
+            let cpu = inscatter(&scene, Some(&shadow), &ray, 1e-6);
+            let bound = step_visibility_bound(&scene, &shadow, &ray);
+            let g = rgb(&gpu.data, i);
+            let allowed =
+                cpu.abs() * 0.01 + bound + rgb(&radiance.data, i).abs() * 2f64.powi(-10) + 1e-7;
+            let excess = ((g - cpu).abs() - allowed).max_element();
+            assert!(
+                excess <= 0.0,
+                "[{x}, {y}]: GPU {g} against CPU {cpu} (allowed {allowed})"
+            );
+            if cpu.min_element() > 1e-4 {
+                worst = worst.max(((g - cpu).abs() / cpu).max_element());
+            }
+            checked += 1;
+            hits += usize::from(ray.hit);
+        }
+    }
+    println!("atrium: {checked} pixels ({hits} on surfaces), worst relative {worst:.3e}");
+    assert_eq!(checked, 84);
+    assert!(hits > 40, "{hits} of the pixels hit a surface");
 }

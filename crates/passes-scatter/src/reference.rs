@@ -82,6 +82,35 @@ pub fn pixel_ray(scene: &Scene, pixel: [u32; 2], size: [u32; 2]) -> PixelRay {
     }
 }
 
+/// The ray through the centre of `pixel` ending where a read-back camera depth puts its
+/// surface (`depth` 1: nothing hit): what a scene of meshes, which has no primitives to cast,
+/// is traced with.
+pub fn pixel_ray_at_depth(scene: &Scene, pixel: [u32; 2], size: [u32; 2], depth: f64) -> PixelRay {
+    let c = &scene.camera;
+    let dir = c.ray_direction([f64::from(pixel[0]), f64::from(pixel[1])], size);
+    if depth >= 1.0 {
+        return PixelRay {
+            origin: c.position,
+            dir,
+            length: c.far,
+            hit: false,
+        };
+    }
+    let (w, h) = (f64::from(size[0]), f64::from(size[1]));
+    let ndc = DVec3::new(
+        (f64::from(pixel[0]) + 0.5) / w * 2.0 - 1.0,
+        1.0 - (f64::from(pixel[1]) + 0.5) / h * 2.0,
+        depth,
+    );
+    let surface = c.view_projection(w / h).inverse().project_point3(ndc);
+    PixelRay {
+        origin: c.position,
+        dir,
+        length: (surface - c.position).length().min(c.far),
+        hit: true,
+    }
+}
+
 /// Whether p lies inside the light's clip volume (its shadow frustum or box).
 fn in_frustum(scene: &Scene, p: DVec3) -> bool {
     let clip = scene.light.view_projection() * p.extend(1.0);
