@@ -5,7 +5,11 @@ use super::Executor;
 use crate::error::ExecError;
 use crate::record::record_range;
 use crate::timing::{FrameStats, GpuSpan, PassStats};
-use std::time::Instant;
+use std::time::{Duration, Instant};
+
+/// How long a finished frame's timestamps may take to arrive when another thread polls the
+/// device and runs their map callback.
+const MAP_CALLBACK_WAIT: Duration = Duration::from_secs(2);
 
 impl Executor {
     /// Runs a frame and waits for it: [`Self::prepare_frame`], [`Self::encode_frame`] into
@@ -23,7 +27,17 @@ impl Executor {
             Ok((id, ex.submit_and_wait(encoder.finish())?))
         })?;
         self.frames.collect(self.timestamps.as_mut());
-        let mut stats = self.frames.take(id).ok_or_else(|| ExecError::Wgpu {
+        let mut stats = self.frames.take(id);
+        // Another thread polling the same device may be running this frame's map callback
+        // right now: its times arrive moments later, so wait for them a bounded while.
+        let deadline = Instant::now() + MAP_CALLBACK_WAIT;
+        while stats.is_none() && Instant::now() < deadline {
+            std::thread::yield_now();
+            self.wait()?;
+            self.frames.collect(self.timestamps.as_mut());
+            stats = self.frames.take(id);
+        }
+        let mut stats = stats.ok_or_else(|| ExecError::Wgpu {
             during: "timestamp readback".into(),
             message: format!("the GPU times of {id} did not arrive"),
         })?;
