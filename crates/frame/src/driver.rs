@@ -5,7 +5,7 @@ use crate::error::FrameError;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params};
-use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes, raster_meshes};
+use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
@@ -70,7 +70,7 @@ impl FrameSpec {
             .merged(&self.variant.overrides());
         let raster = set.get("raster").or(set.get("scene_meshes"));
         if raster == Some(1.0) {
-            let bytes = instance_bytes(&raster_meshes(scene));
+            let bytes = instance_bytes(scene);
             return set.with("instances.bytes", bytes as f64);
         }
         set
@@ -140,7 +140,7 @@ impl FrameDriver {
             executor.set_uniform("epipolar", &block)?;
         }
         if draws_meshes(&executor) {
-            bind_meshes(&mut executor, gpu, &raster_meshes(scene))?;
+            bind_meshes(&mut executor, gpu, &scene.raster_meshes())?;
         }
         if let Some(texture) = back_buffer(gpu, &plan) {
             executor.import_texture(BACK_BUFFER, texture)?;

@@ -17,20 +17,17 @@ pub const INSTANCES: &str = "instances";
 /// The tag of draws that go into the shadow map.
 pub const SHADOW_CASTERS: &str = "shadow_casters";
 
-/// What a rasteriser draws of `scene`: its meshes and its primitives tessellated.
-pub fn raster_meshes(scene: &Scene) -> MeshSet {
-    scene.raster_meshes()
-}
-
 /// Whether the scene brings meshes, which only the rasterised scene passes draw.
 pub fn has_meshes(scene: &Scene) -> bool {
     !scene.meshes.instances.is_empty()
 }
 
-/// Bytes of the `instances` buffer for `set` (one record even without instances: a buffer
-/// is never empty).
-pub fn instance_bytes(set: &MeshSet) -> u64 {
-    (set.instances.len().max(1) * std::mem::size_of::<InstanceGpu>()) as u64
+/// Bytes of the `instances` buffer for `scene`'s raster meshes, counted without building
+/// them: its mesh instances and one per tessellated primitive (one record even without
+/// instances: a buffer is never empty).
+pub fn instance_bytes(scene: &Scene) -> u64 {
+    let instances = scene.meshes.instances.len() + scene.primitives.len();
+    (instances.max(1) * std::mem::size_of::<InstanceGpu>()) as u64
 }
 
 /// Whether some pass of the executor's plan draws the scene's meshes.

@@ -2,7 +2,15 @@
 //! loaded back renders as the analytic colonnade does, and the procedural atrium's epipolar
 //! frame matches its brute force (160x90, lavapipe profile).
 //!
+//! The rasterised scene passes also replace the ray-cast ones on analytic scenes (`raster: 1`:
+//! the primitives tessellated and drawn as meshes).
+//!
 //! What each test checks:
+//! - `rasterised_scenes_match_the_ray_cast_ones`: for the epipolar variant and the brute
+//!   force, camera depth agrees on 99.5% of the pixels both hit (within 2e-4) and the final
+//!   image is at least 55 dB PSNR against the ray-cast frame (measured: every hit pixel, and
+//!   69-75 dB)
+//! - `the_rasterised_plan_draws_and_the_ray_cast_plan_does_not`: pass names of both plans
 //! - `the_colonnade_from_its_gltf_export_renders_as_the_analytic_one`: the glTF scene (no
 //!   primitives, drawn rasterised) against the shipped colonnade (ray-cast), epipolar and
 //!   brute force: camera depth within 2e-4 on 99.5% of the pixels both hit, and the final
@@ -16,11 +24,12 @@
 
 use epigraph_frame::metrics::compare;
 use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_graph::plan::Plan;
 use epigraph_graph::ParamSet;
 use epigraph_passes_scatter::reference::{
     inscatter, pixel_ray_at_depth, step_visibility_bound, ShadowMap,
 };
-use epigraph_resources::Gpu;
+use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
 use glam::DVec3;
 use std::path::{Path, PathBuf};
@@ -39,13 +48,50 @@ fn gpu() -> &'static Gpu {
 }
 
 fn frame(scene: &Scene, variant: &str, profile: &str) -> FrameDriver {
+    frame_with(scene, variant, profile, ParamSet::default())
+}
+
+/// A driver for `scene` at 160x90 with `variant`, `profile` and `extra` overrides, after one
+/// frame.
+fn frame_with(scene: &Scene, variant: &str, profile: &str, extra: ParamSet) -> FrameDriver {
     let root = repo();
     let profile = ParamSet::profile(&root.join("graphs/profiles.ron"), profile).unwrap();
     let mut spec = FrameSpec::new(&root, Variant::by_name(variant).unwrap());
-    spec.params = profile.with("screen.w", 160.0).with("screen.h", 90.0);
+    spec.params = profile
+        .with("screen.w", 160.0)
+        .with("screen.h", 90.0)
+        .merged(&extra);
     let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
     driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
     driver
+}
+
+/// A shipped scene through the lavapipe profile, rasterised or ray-cast.
+fn shipped_frame(scene: &str, variant: &str, raster: bool) -> FrameDriver {
+    let scene = epigraph_scene::load(&repo().join("graphs/scenes").join(scene))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let raster = ParamSet::default().with("raster", if raster { 1.0 } else { 0.0 });
+    frame_with(&scene, variant, "lavapipe", raster)
+}
+
+/// Of the pixels both depths hit (< 1), the fraction within `tolerance`, and their count.
+fn depth_agreement(a: &Readback, b: &Readback, tolerance: f32) -> (f64, usize) {
+    let both: Vec<(f32, f32)> = a
+        .data
+        .iter()
+        .zip(&b.data)
+        .map(|(x, y)| (*x, *y))
+        .filter(|(x, y)| *x < 1.0 && *y < 1.0)
+        .collect();
+    let close = both
+        .iter()
+        .filter(|(x, y)| (x - y).abs() <= tolerance)
+        .count();
+    (close as f64 / both.len().max(1) as f64, both.len())
+}
+
+fn pass_names(plan: &Plan) -> Vec<&str> {
+    plan.passes.iter().map(|p| p.name.as_str()).collect()
 }
 
 /// The colonnade exported to glTF, with a scene file carrying its medium, shadow and ambient.
@@ -92,27 +138,19 @@ fn the_colonnade_from_its_gltf_export_renders_as_the_analytic_one() {
             .passes
             .iter()
             .any(|p| p.name == "camera_raster"));
-        let (a, b) = (
-            drawn.read("camera_depth").unwrap(),
-            cast.read("camera_depth").unwrap(),
+        let (agree, hits) = depth_agreement(
+            &drawn.read("camera_depth").unwrap(),
+            &cast.read("camera_depth").unwrap(),
+            2e-4,
         );
-        let both: Vec<(f32, f32)> = a
-            .data
-            .iter()
-            .zip(&b.data)
-            .map(|(x, y)| (*x, *y))
-            .filter(|(x, y)| *x < 1.0 && *y < 1.0)
-            .collect();
-        let close = both.iter().filter(|(x, y)| (x - y).abs() <= 2e-4).count();
-        let agree = close as f64 / both.len().max(1) as f64;
         let m = compare(&drawn.final_image().unwrap(), &cast.final_image().unwrap()).unwrap();
         println!(
             "glTF colonnade {variant}: depth within 2e-4 on {:.2}% of {} hit pixels, {:.2} dB",
             agree * 100.0,
-            both.len(),
+            hits,
             m.psnr_db
         );
-        assert!(both.len() > 1000, "{variant}");
+        assert!(hits > 1000, "{variant}");
         assert!(agree >= 0.995, "{variant}: {agree}");
         assert!(m.psnr_db >= 40.0, "{variant}: {:.2} dB", m.psnr_db);
     }
@@ -187,4 +225,44 @@ fn the_cpu_reference_traces_a_mesh_scene_from_its_depth() {
     println!("atrium: {checked} pixels ({hits} on surfaces), worst relative {worst:.3e}");
     assert_eq!(checked, 84);
     assert!(hits > 40, "{hits} of the pixels hit a surface");
+}
+
+#[test]
+fn rasterised_scenes_match_the_ray_cast_ones() {
+    for scene in ["spot_colonnade.ron", "sun_occluders.ron"] {
+        for variant in ["epipolar", "brute_force"] {
+            let cast = shipped_frame(scene, variant, false);
+            let drawn = shipped_frame(scene, variant, true);
+            let (agree, hits) = depth_agreement(
+                &drawn.read("camera_depth").unwrap(),
+                &cast.read("camera_depth").unwrap(),
+                2e-4,
+            );
+            assert!(hits > 1000, "{scene} {variant}: {hits} pixels hit");
+            assert!(
+                agree >= 0.995,
+                "{scene} {variant}: depth agrees on {agree:.4} of {hits}"
+            );
+            let m = compare(&drawn.final_image().unwrap(), &cast.final_image().unwrap())
+                .expect("same size");
+            println!(
+                "{scene} {variant}: depth within 2e-4 on {:.2}% of {hits} hit pixels, final image {:.2} dB",
+                agree * 100.0,
+                m.psnr_db
+            );
+            assert!(m.psnr_db >= 55.0, "{scene} {variant}: {:.2} dB", m.psnr_db);
+        }
+    }
+}
+
+#[test]
+fn the_rasterised_plan_draws_and_the_ray_cast_plan_does_not() {
+    let drawn = shipped_frame("spot_colonnade.ron", "epipolar", true);
+    let names = pass_names(drawn.plan());
+    assert!(names.contains(&"shadow_map_raster") && names.contains(&"camera_raster"));
+    assert!(!names.contains(&"shadow_map") && !names.contains(&"camera"));
+    let cast = shipped_frame("spot_colonnade.ron", "epipolar", false);
+    let names = pass_names(cast.plan());
+    assert!(names.contains(&"shadow_map") && names.contains(&"camera"));
+    assert!(!names.iter().any(|n| n.ends_with("_raster")));
 }
