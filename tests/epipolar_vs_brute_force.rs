@@ -93,7 +93,9 @@ fn every_scene_is_close_to_brute_force_at_high_quality() {
             "{name}: RMSE {:.3e}",
             m.rmse
         );
-        assert!(m.p99 <= 0.006, "{name}: p99 {:.4}", m.p99);
+        // stained_glass has the largest: 0.0064 since each sample's ray ends at the nearest
+        // of the four pixel depths around it (never past a surface), 0.0059 before.
+        assert!(m.p99 <= 0.007, "{name}: p99 {:.4}", m.p99);
         assert!(m.frac_over <= 0.02, "{name}: {:.4} over 1/255", m.frac_over);
         worst_psnr = worst_psnr.min(m.psnr_db);
     }
@@ -120,20 +122,33 @@ fn trees_march_exactly_what_the_plain_march_does() {
         let peak = brightest(&plain);
         assert!(peak > 0.0, "{name}: nothing marched");
         // Both variants march the same samples (refinement does not depend on the trees);
-        // the texels of the others are never written and read zero in both.
-        let mut worst = 0.0f32;
-        let mut marched = 0;
-        for (a, b) in trees.data.chunks(4).zip(plain.data.chunks(4)) {
+        // the texels of the others are never written and read zero in both. The walk sums
+        // whole sections where the plain march sums texels, so the f32 sums may round to
+        // neighbouring f16 values; anything more is a wrong visibility.
+        let (mut marched, mut off_by_one, mut beyond) = (0, 0, Vec::new());
+        for (i, (a, b)) in trees.data.chunks(4).zip(plain.data.chunks(4)).enumerate() {
             marched += usize::from(b[3] == 1.0);
             for c in 0..3 {
-                worst = worst.max((a[c] - b[c]).abs() / b[c].abs().max(1e-3 * peak));
+                let steps = f16_steps(a[c], b[c]);
+                off_by_one += usize::from(steps == 1);
+                if steps > 1 && (a[c] - b[c]).abs() > 1e-3 * peak {
+                    beyond.push((i, c, a[c], b[c]));
+                }
             }
         }
-        println!("{name:<16} trees vs plain: {worst:.2e} relative over {marched} marched samples");
+        println!(
+            "{name:<16} trees vs plain: {} channels beyond one f16 step, {off_by_one} one step \
+             apart, over {marched} marched samples",
+            beyond.len()
+        );
         assert!(marched > 100, "{name}: {marched} marched samples");
         assert!(
-            worst <= 1e-4,
-            "{name}: trees differ from the plain march by {worst:.3e}"
+            beyond.is_empty(),
+            "{name}: trees differ from the plain march: {beyond:?}"
+        );
+        assert!(
+            off_by_one * 100 <= marched,
+            "{name}: {off_by_one} values one step apart"
         );
     }
 }
@@ -287,4 +302,15 @@ fn debug_views_count_the_samples_the_ray_march_listed() {
         (views.samples_screen.width, views.samples_screen.height),
         (SIZE[0], SIZE[1])
     );
+}
+
+/// How many f16 steps apart two values read back from an f16 texture are (0 when equal).
+fn f16_steps(a: f32, b: f32) -> u32 {
+    if a == b {
+        return 0;
+    }
+    let larger = a.abs().max(b.abs());
+    // Spacing of normal f16 values at `larger` (subnormals: 2^-24).
+    let step = (larger.log2().floor() - 10.0).exp2().max(2f32.powi(-24));
+    ((a - b).abs() / step).round() as u32
 }

@@ -8,11 +8,23 @@
 @group(0) @binding(5) var coordinates: texture_storage_2d<rg32float, write>;
 @group(0) @binding(6) var epipolar_z: texture_storage_2d<r32float, write>;
 
-// Camera z of the pixel containing p (nearest: no in-between depth at an edge).
+// Camera z of a pixel, clamped at the screen's edges.
+fn z_texel(t: vec2<i32>) -> f32 {
+    let size = vec2<i32>(textureDimensions(camera_z));
+    return textureLoad(camera_z, clamp(t, vec2(0), size - vec2(1)), 0).x;
+}
+
+// Camera z at p: the nearest of the four pixel centres around it. On a surface the depth
+// between pixel centres lies within theirs, so the sample's ray ends at or before the surface
+// it looks at: a ray that ran past it would cross shadowed medium behind the surface and
+// darken the shadowed fraction every pixel near it borrows. At an edge it takes the front
+// side's depth, never one in between that no surface has.
 fn camera_z_at(p: vec2<f32>) -> f32 {
     let size = vec2<i32>(textureDimensions(camera_z));
-    let t = vec2<i32>(floor(vec2(p.x * 0.5 + 0.5, 0.5 - p.y * 0.5) * vec2<f32>(size)));
-    return textureLoad(camera_z, clamp(t, vec2(0), size - vec2(1)), 0).x;
+    let t = vec2<i32>(floor(vec2(p.x * 0.5 + 0.5, 0.5 - p.y * 0.5) * vec2<f32>(size) - 0.5));
+    let top = min(z_texel(t), z_texel(t + vec2(1, 0)));
+    let bottom = min(z_texel(t + vec2(0, 1)), z_texel(t + vec2(1, 1)));
+    return min(top, bottom);
 }
 
 @compute @workgroup_size(64, 1)

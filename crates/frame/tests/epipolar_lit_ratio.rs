@@ -21,14 +21,10 @@ use std::path::PathBuf;
 /// Every pixel of the measured size (160 x 90 in the test profile's optimised build).
 const SIZE: [u32; 2] = [160, 90];
 
-/// Bounds every scene must meet: the median and, over pixels whose ray does not end on the
-/// floor, the 99th percentile.
+/// Bounds every scene must meet over every pixel, the floor's included: the median and the
+/// 99th percentile.
 const MAX_MEDIAN: f64 = 1e-3;
-const MAX_P99_OPEN: f64 = 1e-2;
-/// The 99th percentile over every pixel: rays that graze the floor run for a long way within
-/// a shadow-map texel of it, where the 2x2 PCF of the floor's own depths shadows the medium
-/// (up to 2.5e-2 with the sun, the same with `initial_step=1`: the march, not interpolation).
-const MAX_P99: f64 = 3e-2;
+const MAX_P99: f64 = 1e-2;
 /// Largest inscattering outside a spot cone, as a fraction of the image peak.
 const MAX_OUTSIDE: f64 = 1e-3;
 
@@ -201,12 +197,7 @@ fn high_quality_above_a_floor_is_close_to_the_quadrature() {
             "{name:<24} median {:.2e}  p99 {:.2e} (off the floor {:.2e})  outside the light {:.2e} of the peak ({} of {} dark pixels lit)  brightest pixel {:.4} vs {:.4}",
             f.median, f.p99, f.p99_open, f.outside, f.leaks, f.dark, f.at_peak.0, f.at_peak.1
         );
-        if f.median > MAX_MEDIAN
-            || f.p99 > MAX_P99
-            || f.p99_open > MAX_P99_OPEN
-            || f.outside > MAX_OUTSIDE
-            || f.leaks > 0
-        {
+        if f.median > MAX_MEDIAN || f.p99 > MAX_P99 || f.outside > MAX_OUTSIDE || f.leaks > 0 {
             failures.push(name);
         }
         // The spot scene must have pixels outside the cone for the leak check to mean anything.

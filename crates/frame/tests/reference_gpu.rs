@@ -295,9 +295,34 @@ fn room_camera_depth_matches_the_cpu_cast() {
     camera_depth_matches_the_cpu_cast("point_room.ron");
 }
 
-/// Every 4th shadow-map texel's depth against the CPU cast of the light ray through its centre:
-/// at most 0.5% of texels (silhouettes, where f32 and f64 pick different primitives) may
-/// disagree on what is hit; the rest agree to 1e-5 in depth.
+/// The slope bias `shaders/scene/shadow_map.wgsl` adds to a hit at `p` with normal `n` seen
+/// through light NDC `ndc`: 2 x the larger depth change of its tangent plane over one texel.
+fn slope_bias(
+    light: &epigraph_scene::light::Light,
+    ndc: [f64; 2],
+    texel: f64,
+    p: DVec3,
+    n: DVec3,
+    z: f64,
+) -> f64 {
+    let inverse = light.view_projection().inverse();
+    let step = |dx: f64, dy: f64| {
+        let a = inverse.project_point3(DVec3::new(ndc[0] + dx, ndc[1] + dy, 0.0));
+        let b = inverse.project_point3(DVec3::new(ndc[0] + dx, ndc[1] + dy, 1.0));
+        let d = (b - a).normalize();
+        let denom = d.dot(n);
+        if denom.abs() < 1e-6 {
+            return 0.0;
+        }
+        let q = a + d * ((p - a).dot(n) / denom);
+        light.shadow_coords(q).map_or(0.0, |c| (c.z - z).abs())
+    };
+    2.0 * step(texel, 0.0).max(step(0.0, texel))
+}
+
+/// Every 4th shadow-map texel's depth against the CPU cast of the light ray through its centre
+/// plus the slope bias: at most 0.5% of texels (silhouettes, where f32 and f64 pick different
+/// primitives) may disagree on what is hit; the rest agree to 1e-5 in depth.
 #[test]
 fn shadow_map_matches_the_cpu_light_rays() {
     for scene_file in ["spot_colonnade.ron", "sun_occluders.ron", "point_room.ron"] {
@@ -313,14 +338,19 @@ fn shadow_map_matches_the_cpu_light_rays() {
                 let a = inverse.project_point3(DVec3::new(ndc_x, ndc_y, 0.0));
                 let b = inverse.project_point3(DVec3::new(ndc_x, ndc_y, 1.0));
                 let dir = (b - a).normalize();
+                let texel = 2.0 / f64::from(n);
                 let cpu = epigraph_scene::primitive::cast(&frame.scene.primitives, a, dir, 0.0)
-                    .and_then(|(_, h)| light.shadow_coords(a + dir * h.t))
-                    .map(|c| c.z)
-                    .filter(|&z| z <= 1.0);
+                    .and_then(|(_, h)| {
+                        let p = a + dir * h.t;
+                        let z = light.shadow_coords(p)?.z;
+                        Some((z, slope_bias(light, [ndc_x, ndc_y], texel, p, h.normal, z)))
+                    })
+                    .filter(|&(z, _)| z <= 1.0)
+                    .map(|(z, bias)| (z + bias).min(1.0));
                 let gpu = f64::from(frame.shadow.depth[(ty * n + tx) as usize]);
                 match cpu {
                     // Beyond 1e-5 the two casters hit different primitives at a silhouette.
-                    Some(z) if gpu < 1.0 && (gpu - z).abs() <= 1e-5 => {
+                    Some(z) if (gpu - z).abs() <= 1e-5 => {
                         hits += 1;
                         worst = worst.max((gpu - z).abs());
                     }

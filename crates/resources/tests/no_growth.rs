@@ -7,7 +7,7 @@ mod common;
 
 use common::frame_loop::{host_buffer, host_input, loop_executor, target, HostBuffer, HostInput};
 use common::{gpu, Shade};
-use epigraph_resources::Executor;
+use epigraph_resources::{Executor, FRAMES_IN_FLIGHT};
 
 /// Frames after warm-up, and the resident growth allowed over them (7 KiB a frame): lavapipe
 /// compiling the steered pass again at every bind grew 159 KiB a frame here.
@@ -100,8 +100,23 @@ fn hundreds_of_frames_keep_objects_and_memory_flat() {
         run(&mut ex, &host, mode, 0..60);
         let (objects, rss, groups) = (live(), rss_kib(), ex.bind_groups_created());
         run(&mut ex, &host, mode, 60..60 + FRAMES);
+        let after = live();
+        // wgpu keeps finished command encoders in a pool for reuse, as large as the most
+        // submissions that were ever unfinished at once: the machine's load decides that, up
+        // to the executor's frames in flight (each with its timestamp resolve), not the count
+        // of frames.
+        let pool_bound = objects.command_encoders + 2 * FRAMES_IN_FLIGHT as isize;
+        assert!(
+            after.command_encoders <= pool_bound,
+            "{mode:?}: {} command encoders after, {} after warm-up",
+            after.command_encoders,
+            objects.command_encoders
+        );
         assert_eq!(
-            live(),
+            Live {
+                command_encoders: objects.command_encoders,
+                ..after
+            },
             objects,
             "{mode:?}: wgpu objects alive after warm-up and after"
         );

@@ -21,11 +21,9 @@ pub fn for_profile(name: &str) -> Bounds {
             error: 0.06,
             temporal: 2.5,
         },
-        // Against the exact f32 reference, which no longer flickers with the technique on
-        // short traces, `short_traces` reads 3.15 here (1.02 against the old f16 one).
         _ => Bounds {
             error: 0.08,
-            temporal: 3.5,
+            temporal: 3.0,
         },
     }
 }

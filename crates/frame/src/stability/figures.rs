@@ -100,11 +100,23 @@ fn mean(a: &Readback) -> f64 {
         / (3 * n.max(1)) as f64
 }
 
+/// Relative resolution of the radiance the variant stores (f16, 2^-11): a change of the
+/// recovered inscattering below it at the frame's radiance is rounding of the stored image.
+pub const STORED_RESOLUTION: f64 = 1.0 / 2048.0;
+
 /// The variant's frame-to-frame change over the brute force's between the same two scenes.
-/// Changes below a thousandth of the reference's mean count as that thousandth, so a still
-/// reference does not divide by zero.
-pub fn temporal_ratio(variant: [&Readback; 2], reference: [&Readback; 2]) -> f64 {
-    let floor = 1e-3 * mean(reference[0]).abs();
+/// Changes below a floor count as the floor, so that a still reference does not divide by
+/// zero: a thousandth of the reference's mean inscattering, or [`STORED_RESOLUTION`] of its
+/// mean radiance (`reference_radiance`) where that is larger, since the variant's
+/// inscattering is recovered from f16 radiance and cannot change by less than its rounding
+/// (rays a few centimetres long in front of a lit surface).
+pub fn temporal_ratio(
+    variant: [&Readback; 2],
+    reference: [&Readback; 2],
+    reference_radiance: &Readback,
+) -> f64 {
+    let floor =
+        (1e-3 * mean(reference[0]).abs()).max(STORED_RESOLUTION * mean(reference_radiance).abs());
     let v = mean_change(variant[0], variant[1]).max(floor);
     let b = mean_change(reference[0], reference[1]).max(floor);
     if v == 0.0 && b == 0.0 {
@@ -157,10 +169,27 @@ mod tests {
         let a = image(&[[1.0, 1.0, 1.0, 1.0]; 2]);
         let b = image(&[[1.2, 1.2, 1.2, 1.0]; 2]);
         let c = image(&[[1.1, 1.1, 1.1, 1.0]; 2]);
+        let dark = image(&[[0.0, 0.0, 0.0, 1.0]; 2]);
         // Variant changes by 0.2, reference by 0.1.
-        assert!((temporal_ratio([&a, &b], [&a, &c]) - 2.0).abs() < 1e-6);
+        assert!((temporal_ratio([&a, &b], [&a, &c], &dark) - 2.0).abs() < 1e-6);
         // A still reference and a still variant: 1; a still reference alone: change / floor.
-        assert_eq!(temporal_ratio([&a, &a], [&a, &a]), 1.0);
-        assert!((temporal_ratio([&a, &c], [&a, &a]) - 0.1 / 1e-3).abs() < 1e-3);
+        assert_eq!(temporal_ratio([&a, &a], [&a, &a], &dark), 1.0);
+        assert!((temporal_ratio([&a, &c], [&a, &a], &dark) - 0.1 / 1e-3).abs() < 1e-3);
+    }
+
+    #[test]
+    fn changes_below_the_stored_radiance_resolution_are_not_flicker() {
+        // Inscattering 1e-4 in front of radiance 1: the variant moves by 2e-4, under one f16
+        // step of the radiance (2^-11), the reference by 1e-5.
+        let radiance = image(&[[1.0, 1.0, 1.0, 1.0]; 2]);
+        let v0 = image(&[[1e-4, 1e-4, 1e-4, 1.0]; 2]);
+        let v1 = image(&[[3e-4, 3e-4, 3e-4, 1.0]; 2]);
+        let r1 = image(&[[1.1e-4, 1.1e-4, 1.1e-4, 1.0]; 2]);
+        assert_eq!(temporal_ratio([&v0, &v1], [&v0, &r1], &radiance), 1.0);
+        // Over the resolution it counts: 2e-3 against the floor of 2^-11.
+        let v2 = image(&[[2.1e-3, 2.1e-3, 2.1e-3, 1.0]; 2]);
+        let want = 2e-3 / STORED_RESOLUTION;
+        let got = temporal_ratio([&v0, &v2], [&v0, &r1], &radiance);
+        assert!((got - want).abs() < 1e-3 * want, "{got} vs {want}");
     }
 }

@@ -102,6 +102,7 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
             temporal: temporal_ratio(
                 [&v0.inscatter, &v1.inscatter],
                 [&b0.inscatter, &b1.inscatter],
+                &b0.radiance,
             ),
             bounds: settings.bounds,
         };

@@ -16,15 +16,22 @@ pub fn on_screen(p: Vec2) -> bool {
     p.x.abs() <= 1.0 && p.y.abs() <= 1.0
 }
 
-/// Camera z of the pixel containing an NDC position (row 0 on top, clamped at the edges).
-/// Nearest, not bilinear: a sample straddling a depth edge takes one side's depth instead of
-/// a depth in between that no surface has, which the bilateral unwarp would then trust.
+/// Camera z at an NDC position (row 0 on top): the nearest of the four pixel centres around
+/// it, clamped at the edges. On a surface the depth between pixel centres lies within theirs,
+/// so a sample's ray ends at or before the surface it looks at instead of running past it into
+/// the shadowed medium behind (which would darken the shadowed fraction its neighbours
+/// borrow); at a depth edge it takes the front side's depth, never one in between.
 pub fn camera_z_at(camera_z: &[f32], width: u32, height: u32, p: Vec2) -> f32 {
-    let x = ((p.x * 0.5 + 0.5) * width as f32).floor() as i64;
-    let y = ((0.5 - p.y * 0.5) * height as f32).floor() as i64;
-    let xi = x.clamp(0, width as i64 - 1) as usize;
-    let yi = y.clamp(0, height as i64 - 1) as usize;
-    camera_z[yi * width as usize + xi]
+    let x = ((p.x * 0.5 + 0.5) * width as f32 - 0.5).floor() as i64;
+    let y = ((0.5 - p.y * 0.5) * height as f32 - 0.5).floor() as i64;
+    let at = |x: i64, y: i64| {
+        let xi = x.clamp(0, width as i64 - 1) as usize;
+        let yi = y.clamp(0, height as i64 - 1) as usize;
+        camera_z[yi * width as usize + xi]
+    };
+    at(x, y)
+        .min(at(x + 1, y))
+        .min(at(x, y + 1).min(at(x + 1, y + 1)))
 }
 
 /// The two N x S textures, row-major by slice.
@@ -124,16 +131,39 @@ mod tests {
     }
 
     #[test]
-    fn camera_z_is_the_containing_pixels() {
+    fn camera_z_is_the_nearest_of_the_four_pixel_centres_around() {
         let z = ramp();
-        // Column 3 spans x in [3/16 - 1, 4/16 - 1).
-        let c3 = 3.0 / 16.0 - 1.0;
+        // Column 3's centre is at x = 3.5 / 16 - 1.
+        let c3 = 3.5 / 16.0 - 1.0;
         assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3, 0.0)), 3.0);
-        assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3 + 0.06, 0.3)), 3.0);
+        assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3 - 0.0001, 0.3)), 2.0);
+        assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3 + 0.0624, 0.3)), 3.0);
         assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(c3 + 0.0626, 0.3)), 4.0);
         // Clamped at the edges.
         assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(-1.0, 0.0)), 0.0);
         assert_eq!(camera_z_at(&z, 32, 16, Vec2::new(1.0, 0.0)), 31.0);
+    }
+
+    #[test]
+    fn camera_z_on_a_plane_never_runs_past_it() {
+        // A floor seen at a slant: 1 / z is affine in screen position on any plane.
+        let (w, h) = (32u32, 16u32);
+        let inv_z = |x: f32, y: f32| 0.02 + 0.01 * x + 0.03 * y;
+        let z: Vec<f32> = (0..h)
+            .flat_map(|y| (0..w).map(move |x| 1.0 / inv_z(x as f32 + 0.5, y as f32 + 0.5)))
+            .collect();
+        let mut below = 0;
+        for i in 0..400 {
+            let (fx, fy) = ((i % 20) as f32 / 20.0, (i / 20) as f32 / 20.0);
+            let p = Vec2::new(fx * 1.8 - 0.9, 0.9 - fy * 1.8);
+            let (x, y) = ((p.x * 0.5 + 0.5) * w as f32, (0.5 - p.y * 0.5) * h as f32);
+            let exact = 1.0 / inv_z(x, y);
+            let got = camera_z_at(&z, w, h, p);
+            assert!(got <= exact * (1.0 + 1e-6), "{p}: {got} past {exact}");
+            below += usize::from(got < exact * 0.999);
+        }
+        // It is the nearest corner, not the exact depth, almost everywhere.
+        assert!(below > 300, "{below}");
     }
 
     #[test]
