@@ -44,9 +44,10 @@ fn plan_prints_order_culled_timeline_and_memory() {
         "{stdout}"
     );
     // 13 variant passes (the sun's interpolation and unwarp among them), the 2 unshadowed
-    // passes, the one-dispatch build, the 10 fragment-build passes and the compute build's
-    // levels 4 ..= 8 (minmax_build 2, max_step 8).
-    assert!(stdout.contains("culled (31):"), "{stdout}");
+    // passes, the one-dispatch build, the fragment build's 36 repeated passes (levels 2 ..= 13,
+    // their odd twins and copies) and the compute build's levels 4 ..= 13 (minmax_build 2,
+    // max_step 8).
+    assert!(stdout.contains("culled (62):"), "{stdout}");
     assert!(
         stdout
             .lines()
@@ -81,9 +82,9 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
     assert_eq!(v["passes"][0]["stage"], "coordinates");
-    // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 8 are culled (with the
-    // variants and the 2 unshadowed passes).
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(29));
+    // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 13 are culled (with the
+    // variants, the 2 unshadowed passes and the other builds' repeated passes).
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(60));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()

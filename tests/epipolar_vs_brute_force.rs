@@ -314,3 +314,74 @@ fn f16_steps(a: f32, b: f32) -> u32 {
     let step = (larger.log2().floor() - 10.0).exp2().max(2f32.powi(-24));
     ((a - b).abs() / step).round() as u32
 }
+
+/// Ten tree levels (a 1024^2 map, max_step 1024), past the eight the level passes were once
+/// written out for: the three builds give the same nodes, with the pass counts the repeats
+/// unroll to, and the walk over them marches what the plain march does.
+#[test]
+fn ten_tree_levels_build_alike_and_walk_as_the_plain_march() {
+    let params = params("lavapipe", SIZE)
+        .with("shadow.size", 1024.0)
+        .with("minmax_res", 1024.0)
+        .with("max_step", 1024.0);
+    let s = scene("spot_colonnade");
+    let gpu = gpu(&s, &params);
+    let build = |b: f64| {
+        render(
+            &gpu,
+            &s,
+            "epipolar",
+            &params.clone().with("minmax_build", b),
+        )
+    };
+    let tree = |d: &FrameDriver| {
+        let count = d
+            .plan()
+            .passes
+            .iter()
+            .filter(|p| p.name.contains("tree_levels/"))
+            .count();
+        let bytes = d
+            .read_bytes("scatter/min_max_tree_b")
+            .unwrap_or_else(|e| panic!("{e}"));
+        (bytes, count)
+    };
+    let reference = build(0.0);
+    let (one_dispatch, passes) = tree(&reference);
+    assert_eq!(passes, 1);
+    // Level 10's one node per slice, at x = R - 2: the bounds of the whole row.
+    let r = 1024;
+    let rows = one_dispatch.len() / 4 / r;
+    let coarsest = (0..rows)
+        .filter(|row| one_dispatch[4 * (row * r + r - 2)..][..4] != [0; 4])
+        .count();
+    assert!(
+        coarsest * 2 > rows,
+        "{coarsest} of {rows} slices have a level-10 node"
+    );
+    // Build 1: the level-1 copy, levels 2..=10 and a copy of each odd level (3, 5, 7, 9).
+    for (b, want) in [(1.0, 1 + 9 + 4), (2.0, 1 + 9)] {
+        let (nodes, count) = tree(&build(b));
+        assert_eq!(count, want, "build {b} pass count");
+        let differing = (0..one_dispatch.len() / 4)
+            .filter(|&i| one_dispatch[4 * i..4 * i + 4] != nodes[4 * i..4 * i + 4])
+            .count();
+        assert_eq!(differing, 0, "build {b} differs in {differing} nodes");
+    }
+    let read = |d: &FrameDriver| {
+        d.read("scatter/initial_inscatter")
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let (trees, plain) = (
+        read(&reference),
+        read(&render(&gpu, &s, "epipolar_no_trees", &params)),
+    );
+    let peak = brightest(&plain);
+    let beyond = trees
+        .data
+        .iter()
+        .zip(&plain.data)
+        .filter(|(a, b)| f16_steps(**a, **b) > 1 && (*a - *b).abs() > 1e-3 * peak)
+        .count();
+    assert_eq!(beyond, 0, "{beyond} channels differ beyond one f16 step");
+}

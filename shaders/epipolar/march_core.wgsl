@@ -1,4 +1,4 @@
-// The ray-march core shared by the ray_march_*.wgsl variants (ray marching samples and the
+// The ray-march core of ray_march.wgsl and its permutations (ray marching samples and the
 // fix-up pass): the view ray of a sample, its part inside the light's frustum (and spot cone)
 // in shadow-map space with perspective-correct interpolation, PCF visibility, the plain march
 // (one shadow-map texel per step; epipolar samples step their slice's texels, the fix-up the

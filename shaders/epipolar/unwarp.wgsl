@@ -21,7 +21,7 @@
 @group(0) @binding(13) var point_light_table: texture_2d<f32>;
 @group(0) @binding(14) var linear_clamp: sampler;
 
-// Threads per fix-up workgroup (the ray_march_*.wgsl fix-up entries).
+// Threads per fix-up workgroup (ray_march.wgsl's fix-up entry).
 const FIXUP_GROUP_SIZE: u32 = 64u;
 
 @compute @workgroup_size(1)

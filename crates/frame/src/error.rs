@@ -67,20 +67,6 @@ pub enum PlanParamsError {
     /// `minmax_build` names no build.
     #[error("minmax_build = {0}: expected 0 (one dispatch), 1 (fragment per level) or 2 (compute per level)")]
     TreeBuild(f64),
-    /// A one-pass-per-level build has passes declared for so many levels only.
-    #[error(
-        "minmax_build = {build} declares levels up to {deepest} (max_step {}) in \
-         graphs/min_max_levels.ron; max_step = {max_step}",
-        1u32 << deepest
-    )]
-    TreeBuildDepth {
-        /// The build asked for.
-        build: u32,
-        /// Largest step.
-        max_step: u32,
-        /// The deepest level with passes.
-        deepest: u32,
-    },
     /// The values make no configuration or tree the kernels can run.
     #[error("{0}")]
     Epipolar(#[from] EpipolarError),

@@ -58,10 +58,7 @@ pub fn from_plan_params(
     };
     config.validate()?;
     let layout = TreeLayout::new(count(params, "minmax_res")?, count(params, "max_step")?)?;
-    check_tree_build(
-        params.get("minmax_build").copied().unwrap_or(0.0),
-        layout.max_step,
-    )?;
+    check_tree_build(params.get("minmax_build").copied().unwrap_or(0.0))?;
     let march = MarchParams {
         min_max_resolution: layout.resolution,
         max_step: layout.max_step,
@@ -73,20 +70,15 @@ pub fn from_plan_params(
     Ok((config, EpipolarParams::new(&config, &march)))
 }
 
-/// The deepest level graphs/min_max_levels.ron declares passes for (builds 1 and 2).
-pub const DEEPEST_LEVEL_PASS: u32 = 8;
+/// The deepest level graphs/min_max_levels.ron's repeats unroll passes for (builds 1 and 2):
+/// max_step 8192, the largest min/max resolution (what the one-dispatch build holds in
+/// workgroup memory), so every build reaches every level a tree can have.
+pub const DEEPEST_LEVEL_PASS: u32 = 13;
 
-/// `build` is one of the three, and a per-level build has passes down to `max_step`.
-fn check_tree_build(build: f64, max_step: u32) -> Result<(), PlanParamsError> {
+/// `build` is one of the three.
+fn check_tree_build(build: f64) -> Result<(), PlanParamsError> {
     if ![0.0, 1.0, 2.0].contains(&build) {
         return Err(PlanParamsError::TreeBuild(build));
-    }
-    if build != 0.0 && max_step > 1 << DEEPEST_LEVEL_PASS {
-        return Err(PlanParamsError::TreeBuildDepth {
-            build: build as u32,
-            max_step,
-            deepest: DEEPEST_LEVEL_PASS,
-        });
     }
     Ok(())
 }
@@ -149,20 +141,14 @@ mod tests {
     }
 
     #[test]
-    fn per_level_builds_stop_where_their_passes_do() {
+    fn every_build_takes_the_deepest_tree_and_no_fourth_build_exists() {
         let mut params = graph_params();
-        params.insert("minmax_build".into(), 1.0);
-        params.insert("max_step".into(), 512.0);
-        assert_eq!(
-            from_plan_params(&params, 1.0).unwrap_err().to_string(),
-            "minmax_build = 1 declares levels up to 8 (max_step 256) in \
-             graphs/min_max_levels.ron; max_step = 512"
-        );
-        params.insert("minmax_build".into(), 0.0);
-        assert!(
-            from_plan_params(&params, 1.0).is_ok(),
-            "one dispatch has no such limit"
-        );
+        params.insert("max_step".into(), 8192.0);
+        params.insert("minmax_res".into(), 8192.0);
+        for build in [0.0, 1.0, 2.0] {
+            params.insert("minmax_build".into(), build);
+            assert!(from_plan_params(&params, 1.0).is_ok(), "build {build}");
+        }
         params.insert("minmax_build".into(), 3.0);
         assert_eq!(
             from_plan_params(&params, 1.0).unwrap_err(),
@@ -176,11 +162,15 @@ mod tests {
         for (build, kind) in [(1.0, "fragment"), (2.0, "compute")] {
             let set = ParamSet::default()
                 .with("minmax_build", build)
-                .with("max_step", f64::from(1u32 << DEEPEST_LEVEL_PASS));
+                .with("max_step", f64::from(1u32 << DEEPEST_LEVEL_PASS))
+                .with("minmax_res", f64::from(1u32 << DEEPEST_LEVEL_PASS))
+                .with("shadow.size", f64::from(1u32 << DEEPEST_LEVEL_PASS));
             let plan = load_and_compile(&graph, &set).unwrap_or_else(|e| panic!("{e}"));
             let has = |level: u32| {
+                // The fragment build's odd levels are their own repeated pass.
                 let name = format!("tree_levels/min_max_level_{level}_{kind}");
-                plan.passes.iter().any(|p| p.name == name)
+                let odd = format!("{name}_odd");
+                plan.passes.iter().any(|p| p.name == name || p.name == odd)
             };
             assert!(
                 (2..=DEEPEST_LEVEL_PASS).all(has),

@@ -49,28 +49,46 @@ fn point_light_table_pass() {
     );
 }
 
+/// The brute force's one file in its four permutations: one entry each, the table bound only
+/// for point and spot lights and the light colour only through glass.
 #[test]
-fn brute_force_variants() {
-    for (file, entry) in [
-        ("brute_force/point.wgsl", "brute_force_point_main"),
-        (
-            "brute_force/point_colored.wgsl",
-            "brute_force_point_colored_main",
-        ),
-        (
-            "brute_force/directional.wgsl",
-            "brute_force_directional_main",
-        ),
-        (
-            "brute_force/directional_colored.wgsl",
-            "brute_force_directional_colored_main",
-        ),
-    ] {
-        assert_eq!(
-            entry_points(file),
-            vec![(entry.to_owned(), naga::ShaderStage::Compute)],
-            "{file}"
-        );
+fn brute_force_permutations() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
+    for point in [0.0, 1.0] {
+        for colored in [0.0, 1.0] {
+            let defines = [
+                ("COLORED".to_owned(), colored),
+                ("POINT_LIGHT".to_owned(), point),
+            ];
+            let shader = epigraph_resources::shader::load_shader_defined(
+                &root,
+                "brute_force/pixel_march.wgsl".as_ref(),
+                &defines,
+            )
+            .unwrap_or_else(|e| panic!("{defines:?}: {e}"));
+            let entries: Vec<_> = shader
+                .module
+                .entry_points
+                .iter()
+                .map(|e| (e.name.as_str(), e.stage))
+                .collect();
+            assert_eq!(
+                entries,
+                [("brute_force_main", naga::ShaderStage::Compute)],
+                "{defines:?}"
+            );
+            let used = |name: &str| {
+                let (handle, _) = shader
+                    .module
+                    .global_variables
+                    .iter()
+                    .find(|(_, g)| g.name.as_deref() == Some(name))
+                    .unwrap_or_else(|| panic!("no global {name}"));
+                !shader.info.get_entry_point(0)[handle].is_empty()
+            };
+            assert_eq!(used("point_light_table"), point == 1.0, "{defines:?}");
+            assert_eq!(used("light_color"), colored == 1.0, "{defines:?}");
+        }
     }
 }
 

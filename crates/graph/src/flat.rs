@@ -255,6 +255,8 @@ pub struct PassDef {
     pub viewport: Option<RectDef>,
     /// Pipeline-overridable constants: name (where written) and value.
     pub constants: Vec<(At<String>, ExprAt)>,
+    /// Preprocessor defines: name (where written) and value.
+    pub defines: Vec<(At<String>, ExprAt)>,
     /// Stage name for per-stage timing.
     pub stage: Option<At<String>>,
 }

@@ -7,8 +7,8 @@ use crate::flat::{
 };
 use crate::plan::Location;
 use crate::schema::{
-    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, SubgraphDecl,
-    TextureDecl, UseDecl, SCHEMA_VERSION,
+    BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, RepeatDecl,
+    SubgraphDecl, TextureDecl, UseDecl, SCHEMA_VERSION,
 };
 use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
@@ -52,6 +52,7 @@ pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
                 map: &map,
                 names: Names::default(),
                 depth: 0,
+                index: Default::default(),
             };
             loader.file(&graph, &scope);
         }
@@ -89,6 +90,8 @@ struct Scope<'a> {
     map: &'a SourceMap,
     names: Names,
     depth: usize,
+    /// The repeat index and its value while a repeated pass is unrolled.
+    index: std::cell::RefCell<Option<(String, i64)>>,
 }
 
 impl Scope<'_> {
@@ -106,8 +109,12 @@ impl Scope<'_> {
             .map
             .locate_text(path)
             .unwrap_or_else(|| self.map.locate_nearest(path));
+        let text = match &*self.index.borrow() {
+            Some((name, value)) => bind_index(text, name, *value),
+            None => text.to_owned(),
+        };
         ExprAt {
-            text: text.to_owned(),
+            text,
             location: Location {
                 file: self.file.to_path_buf(),
                 line,
@@ -230,15 +237,62 @@ impl Loader {
             self.buffer(b, &[f("buffers"), PathSeg::Index(i)], s);
         }
         // A file's own passes come before its subgraphs' in declaration order.
-        for (i, p) in g.passes.iter().enumerate() {
-            let pass = pass(p, &[f("passes"), PathSeg::Index(i)], s);
-            self.out.passes.push(pass);
+        let mut i = 0;
+        while i < g.passes.len() {
+            let Some(repeat) = &g.passes[i].repeat else {
+                let pass = pass(&g.passes[i], &[f("passes"), PathSeg::Index(i)], s);
+                self.out.passes.push(pass);
+                i += 1;
+                continue;
+            };
+            let run = g.passes[i..]
+                .iter()
+                .take_while(|p| p.repeat.as_ref() == Some(repeat))
+                .count();
+            self.repeated(&g.passes[i..i + run], i, repeat, s);
+            i += run;
         }
         for (i, sub) in g.subgraphs.iter().enumerate() {
             let path = [f("subgraphs"), PathSeg::Index(i)];
             declared.extend(self.subgraph(sub, &path, s));
         }
         declared
+    }
+
+    /// Unrolls a run of passes with the same repeat (the first at declaration index `first`),
+    /// value by value.
+    fn repeated(&mut self, run: &[PassDecl], first: usize, repeat: &RepeatDecl, s: &Scope) {
+        let at = s.at(&[f("passes"), PathSeg::Index(first), f("repeat")]);
+        let count = repeat.to.saturating_sub(repeat.from).saturating_add(1);
+        if !is_identifier(&repeat.index) {
+            self.errors.push(GraphError::at(
+                &at,
+                format!("repeat index `{}`: expected an identifier", repeat.index),
+            ));
+            return;
+        }
+        if !(1..=MAX_REPEAT).contains(&count) {
+            self.errors.push(GraphError::at(
+                &at,
+                format!(
+                    "repeat `{}` from {} to {}: expected 1 to {MAX_REPEAT} values",
+                    repeat.index, repeat.from, repeat.to
+                ),
+            ));
+            return;
+        }
+        for value in repeat.from..=repeat.to {
+            *s.index.borrow_mut() = Some((repeat.index.clone(), value));
+            for (k, p) in run.iter().enumerate() {
+                let mut p = p.clone();
+                p.name = p
+                    .name
+                    .replace(&format!("{{{}}}", repeat.index), &value.to_string());
+                let pass = pass(&p, &[f("passes"), PathSeg::Index(first + k)], s);
+                self.out.passes.push(pass);
+            }
+        }
+        *s.index.borrow_mut() = None;
     }
 
     /// Whether a subgraph mapping names one of the child's imports or exports (`what`).
@@ -402,6 +456,7 @@ impl Loader {
             map: &map,
             names,
             depth: s.depth + 1,
+            index: Default::default(),
         };
         self.stack.push(key);
         let declared = self.file(&child, &scope);
@@ -573,19 +628,28 @@ fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
             .viewport
             .as_ref()
             .map(|r| rect(r, &join(path, &[f("viewport")]), s)),
-        constants: p
-            .constants
-            .iter()
-            .map(|(name, e)| {
-                let at = join(path, &[f("constants"), PathSeg::key(name)]);
-                let name = At {
-                    value: name.clone(),
-                    location: s.at(&at),
-                };
-                (name, s.expr(&e.0, &at))
-            })
-            .collect(),
+        constants: named_exprs(&p.constants, "constants", path, s),
+        defines: named_exprs(&p.defines, "defines", path, s),
     }
+}
+
+/// A map of named expressions (`constants`, `defines`), each with its position.
+fn named_exprs(
+    map: &BTreeMap<String, crate::schema::Expr>,
+    field: &'static str,
+    path: &[PathSeg],
+    s: &Scope,
+) -> Vec<(At<String>, ExprAt)> {
+    map.iter()
+        .map(|(name, e)| {
+            let at = join(path, &[f(field), PathSeg::key(name)]);
+            let name = At {
+                value: name.clone(),
+                location: s.at(&at),
+            };
+            (name, s.expr(&e.0, &at))
+        })
+        .collect()
 }
 
 fn rect(r: &RectDecl, path: &[PathSeg], s: &Scope) -> RectDef {
@@ -627,5 +691,62 @@ fn use_def(u: &UseDecl, path: &[PathSeg], s: &Scope) -> UseDef {
         kind,
         name,
         location: s.at(path),
+    }
+}
+
+/// Most copies one repeat may make.
+const MAX_REPEAT: i64 = 1024;
+
+fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// `text` with every whole name `index` replaced by `value` (names may hold dots, as
+/// `screen.w` does, so `l` in `l.x` is not the index).
+fn bind_index(text: &str, index: &str, value: i64) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(start) = rest.find(|c: char| c.is_ascii_alphabetic() || c == '_') {
+        let (before, from) = rest.split_at(start);
+        out.push_str(before);
+        let end = from
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'))
+            .unwrap_or(from.len());
+        let name = &from[..end];
+        // A name right after a digit is part of a number (`1e5`).
+        let in_number = before.ends_with(|c: char| c.is_ascii_digit() || c == '.');
+        if name == index && !in_number {
+            out.push_str(&format!("({value})"));
+        } else {
+            out.push_str(name);
+        }
+        rest = &from[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+#[cfg(test)]
+mod repeat_tests {
+    use super::bind_index;
+
+    #[test]
+    fn only_the_whole_index_name_is_bound() {
+        assert_eq!(bind_index("l", "l", 3), "(3)");
+        assert_eq!(
+            bind_index("pow(2, l - 1) + l", "l", 3),
+            "pow(2, (3) - 1) + (3)"
+        );
+        // Other names that contain it, dotted names and exponents keep theirs.
+        assert_eq!(
+            bind_index("log2(level) + l.x + ll", "l", 3),
+            "log2(level) + l.x + ll"
+        );
+        assert_eq!(bind_index("1e5 * e", "e", 2), "1e5 * (2)");
+        assert_eq!(bind_index("-l", "l", -4), "-(-4)");
     }
 }

@@ -391,6 +391,8 @@ pub struct ShaderRef {
     pub entry: String,
     /// Vertex entry point of a `Render` pass.
     pub vertex_entry: Option<String>,
+    /// Preprocessor defines (name, value), sorted by name: which permutation of the file.
+    pub defines: Vec<(String, f64)>,
 }
 
 /// A live pass.

@@ -212,10 +212,33 @@ pub struct PassDecl {
     /// Values of the shader's pipeline-overridable constants (WGSL `override`), by name.
     #[serde(default)]
     pub constants: BTreeMap<String, Expr>,
+    /// Preprocessor defines the shader's `#if NAME` / `#if !NAME` test (non-zero is true), by
+    /// name: one file serves every permutation, each binding only what it reads.
+    #[serde(default)]
+    pub defines: BTreeMap<String, Expr>,
     /// The stage the pass belongs to (`"ray march"`), a free name: per-stage timing sums the
     /// passes of one stage. A subgraph's passes keep their own.
     #[serde(default)]
     pub stage: Option<String>,
+    /// Unrolls the pass once per value of an index: `{index}` in its name becomes the value,
+    /// and so does the index wherever its expressions name it. Consecutive passes with the
+    /// same repeat unroll together, value by value (all of them for the first value, then for
+    /// the next).
+    #[serde(default)]
+    pub repeat: Option<RepeatDecl>,
+}
+
+/// The index of a repeated pass and its values, `from ..= to` (integers fixed when the file is
+/// read; copies the parameters do not need are culled by their `enabled_if`).
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RepeatDecl {
+    /// The index's name, an identifier; within the pass it hides a parameter of that name.
+    pub index: String,
+    /// First value.
+    pub from: i64,
+    /// Last value (inclusive).
+    pub to: i64,
 }
 
 /// A rectangle of texels of mip 0, layer 0.

@@ -186,8 +186,9 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
 fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     let desc = load(&graph("frame.ron")).expect("loads");
     // Counting the unshadowed scene passes, the two unshadowed scattering passes, the sun's
-    // own interpolation and unwarp, and the three rasterised scene passes.
-    assert_eq!(desc.passes.len(), 62);
+    // own interpolation and unwarp, the three rasterised scene passes, and the min/max level
+    // builds' repeated passes unrolled for levels 2 ..= 13 (48).
+    assert_eq!(desc.passes.len(), 93);
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
     let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");

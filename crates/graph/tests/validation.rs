@@ -815,3 +815,133 @@ fn constants_are_identifiers_with_finite_values() {
         "constant `ok` of pass `p2` gives inf: expected a finite number"
     );
 }
+
+#[test]
+fn defines_reach_the_shader_reference_sorted_and_evaluated() {
+    let src = draw_with("defines: { \"ZED\": \"w / 32\", \"ALPHA\": 0 },\n         ");
+    let desc = load_str(Path::new("t.ron"), &src).expect("loads");
+    let plan = compile(&desc, &ParamSet::default()).expect("compiles");
+    let draw = plan.passes.iter().find(|p| p.name == "p2").expect("p2");
+    let shader = draw.shader.as_ref().expect("a shader");
+    assert_eq!(
+        shader.defines,
+        [("ALPHA".to_owned(), 0.0), ("ZED".to_owned(), 2.0)],
+        "sorted by name"
+    );
+}
+
+#[test]
+fn defines_are_identifiers_with_finite_values() {
+    let src = draw_with("defines: { \"a-b\": 1, \"OK\": \"0 / 0\" },\n         ");
+    let mut found = errors(&src);
+    found.sort();
+    assert_eq!(found.len(), 2, "{found:#?}");
+    // A define is located at its value, as a constant is.
+    let at = pos(&src, "1, \"OK\"", 0);
+    assert_eq!(
+        (found[0].0, found[0].1, found[0].2.as_str()),
+        (
+            at.0,
+            at.1,
+            "define `a-b` of pass `p2`: expected a WGSL identifier"
+        )
+    );
+    let at = pos(&src, "\"0 / 0\"", 1);
+    assert_eq!(
+        (found[1].0, found[1].1, found[1].2.as_str()),
+        (
+            at.0,
+            at.1,
+            "define `OK` of pass `p2` gives NaN: expected a finite number"
+        )
+    );
+}
+
+#[test]
+fn a_copy_takes_no_defines() {
+    let src = copy_with(", region: (x: 0, y: 0, width: 8, height: 8)").replacen(
+        "kind: Copy(",
+        "defines: { \"A\": 1 },\n         kind: Copy(",
+        1,
+    );
+    assert_one(
+        &errors(&src),
+        // At the define's value, where a define is located.
+        pos(&src, "\"A\": 1", 5),
+        "pass `p2` has no shader for its defines to select from",
+    );
+}
+
+/// BASE with a repeated pair updating `args` in turn before `p1`, which reads it (`repeat`
+/// as given).
+fn repeated_with(repeat: &str) -> String {
+    edit(
+        "(name: \"p1\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1)), shader: \"s.wgsl\", entry: \"main\",\n         uses: [Uniform(\"u\"), StorageWrite(\"a\")]),",
+        &format!(
+            "(name: \"init\", kind: Compute(dispatch: Threads(1, 1, 1)), shader: \"s.wgsl\", entry: \"main\",\n         \
+             uses: [StorageWrite(\"args\")]),\n        \
+             (name: \"step_{{i}}\", repeat: {repeat}, kind: Compute(dispatch: Threads(\"w * i\", \"h\", 1)),\n         \
+             shader: \"s.wgsl\", entry: \"main\", constants: {{ \"K\": \"i * 10\" }}, enabled_if: \"i != 2\",\n         \
+             uses: [Uniform(\"u\"), StorageReadWrite(\"args\")]),\n        \
+             (name: \"mix_{{i}}\", repeat: {repeat}, kind: Compute(dispatch: Threads(\"w\", \"h\", 1)),\n         \
+             shader: \"s.wgsl\", entry: \"main\", uses: [StorageReadWrite(\"args\")]),\n        \
+             (name: \"p1\", kind: Compute(dispatch: Threads(\"w\", \"h\", 1)), shader: \"s.wgsl\", entry: \"main\",\n         \
+             uses: [Uniform(\"u\"), StorageRead(\"args\"), StorageWrite(\"a\")]),"
+        ),
+    )
+}
+
+#[test]
+fn repeated_passes_unroll_value_by_value_with_the_index_bound() {
+    let src = repeated_with("(index: \"i\", from: 1, to: 3)");
+    let desc = load_str(Path::new("t.ron"), &src).expect("loads");
+    let plan = compile(&desc, &ParamSet::default()).expect("compiles");
+    let names: Vec<&str> = plan.passes.iter().map(|p| p.name.as_str()).collect();
+    // The pair unrolls together; step_2 is culled by its condition.
+    assert_eq!(
+        names,
+        ["init", "step_1", "mix_1", "mix_2", "step_3", "mix_3", "p1", "p2"]
+    );
+    let step_3 = plan
+        .passes
+        .iter()
+        .find(|p| p.name == "step_3")
+        .expect("step_3");
+    assert_eq!(step_3.constants[0].value, 30.0);
+    assert_eq!(step_3.dispatch_at[0].text, "w * (3)");
+    let culled: Vec<&str> = plan.culled.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(culled, ["step_2"]);
+}
+
+#[test]
+fn a_repeat_needs_an_identifier_and_a_bounded_range() {
+    let src = repeated_with("(index: \"2i\", from: 1, to: 3)");
+    let found = errors(&src);
+    assert_eq!(found.len(), 1, "{found:#?}");
+    assert_eq!(found[0].2, "repeat index `2i`: expected an identifier");
+    assert_eq!((found[0].0, found[0].1), pos(&src, "(index: \"2i\"", 0));
+    let src = repeated_with("(index: \"i\", from: 1, to: 5000)");
+    assert_eq!(
+        errors(&src)[0].2,
+        "repeat `i` from 1 to 5000: expected 1 to 1024 values"
+    );
+    let src = repeated_with("(index: \"i\", from: 3, to: 2)");
+    assert_eq!(
+        errors(&src)[0].2,
+        "repeat `i` from 3 to 2: expected 1 to 1024 values"
+    );
+}
+
+#[test]
+fn an_error_in_a_copy_points_at_the_template_with_the_value() {
+    // w * 0 threads: the copy for i = 0 fails at the template's dispatch expression.
+    let src = repeated_with("(index: \"i\", from: 0, to: 1)");
+    let found = errors(&src);
+    let at = pos(&src, "\"w * i\"", 1);
+    assert!(
+        found
+            .iter()
+            .any(|(l, c, m)| (*l, *c) == at && m.contains("`w * (0)`")),
+        "{found:#?}"
+    );
+}

@@ -79,7 +79,7 @@ pub use gpu::{Gpu, GpuError, GpuRequest};
 pub use image_io::{save_exr, save_png, ToneMap};
 pub use pool::{texture_descriptor, PoolError, RebuildStats};
 pub use readback::Readback;
-pub use shader::{load_shader, Shader, ShaderError, ShaderLibrary};
+pub use shader::{load_shader, load_shader_defined, Defines, Shader, ShaderError, ShaderLibrary};
 pub use timestamps::TIMING_RING;
 pub use timing::{FrameStats, GpuSpan, PassStats};
 pub use uniforms::UniformError;

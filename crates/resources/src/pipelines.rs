@@ -51,6 +51,8 @@ pub enum Stages {
 pub struct PipelineKey {
     /// Shader path relative to the shader root.
     pub shader: PathBuf,
+    /// Its preprocessor defines: name and `f64::to_bits`.
+    pub defines: Vec<(String, u64)>,
     /// Globals rewritten in the IR: read-only storage widened to read-write
     /// ([`widened_globals`]) and uniform blocks read as storage ([`uniforms_as_storage`]).
     pub widened: Vec<String>,

@@ -9,7 +9,7 @@ use crate::pipelines::{
     BuiltPipeline, PipelineKey, Raster, Stages,
 };
 use crate::reflect::{reflect, BindingKind, ReflectedBinding};
-use crate::shader::{Shader, ShaderLibrary};
+use crate::shader::{define_bits, Shader, ShaderLibrary};
 use crate::shader_limits::{check_dispatch, check_uniform};
 use crate::uniforms::Uniforms;
 use crate::vertex_layout::{match_inputs, vertex_inputs};
@@ -33,13 +33,16 @@ pub struct PreparedPass {
     pub vertex_slots: Vec<usize>,
 }
 
+/// A wgpu module's identity: shader path, defines (by bits) and widened globals.
+pub(crate) type ModuleKey = (PathBuf, Vec<(String, u64)>, Vec<String>);
+
 /// Shader modules and pipelines kept across plans.
 #[derive(Debug)]
 pub struct Cache {
     /// Parsed shaders.
     pub library: ShaderLibrary,
-    /// wgpu modules by shader path and widened globals.
-    pub modules: HashMap<(PathBuf, Vec<String>), wgpu::ShaderModule>,
+    /// wgpu modules by shader path, defines and widened globals.
+    pub modules: HashMap<ModuleKey, wgpu::ShaderModule>,
     /// The built-in fullscreen vertex stage.
     pub fullscreen_vs: wgpu::ShaderModule,
     /// Every pipeline built so far; a plan reuses equal keys.
@@ -131,13 +134,16 @@ fn prepare_pass(
             return Err(vec![unsupported("a Copy pass takes no shader".into())])
         }
     };
-    let shader = cache.library.load(&shader_ref.path).map_err(|source| {
-        vec![LoadError::Shader {
-            origin: pass.origin.clone(),
-            pass: pass.name.clone(),
-            source,
-        }]
-    })?;
+    let shader = cache
+        .library
+        .load_defined(&shader_ref.path, &shader_ref.defines)
+        .map_err(|source| {
+            vec![LoadError::Shader {
+                origin: pass.origin.clone(),
+                pass: pass.name.clone(),
+                source,
+            }]
+        })?;
     let entries: Vec<(naga::ShaderStage, &str)> = match &stages {
         Stages::Compute { entry } => vec![(naga::ShaderStage::Compute, entry)],
         Stages::Fullscreen { fragment } => vec![(naga::ShaderStage::Fragment, fragment)],
@@ -195,6 +201,7 @@ fn prepare_pass(
     }
     let key = PipelineKey {
         shader: shader_ref.path.clone(),
+        defines: define_bits(&shader_ref.defines),
         widened,
         stages,
         groups: layout_entries(&bindings, &sources),
@@ -328,7 +335,11 @@ fn pipeline_for(
             message,
         }]
     };
-    let module_key = (shader.path.clone(), key.widened.clone());
+    let module_key = (
+        shader.path.clone(),
+        key.defines.clone(),
+        key.widened.clone(),
+    );
     if !cache.modules.contains_key(&module_key) {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let source = if key.widened.is_empty() {

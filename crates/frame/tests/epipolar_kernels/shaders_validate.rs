@@ -2,7 +2,7 @@
 //! uniform block's WGSL layout matches its Rust mirror.
 
 use epigraph_passes_scatter::epipolar::uniforms::EpipolarParams;
-use epigraph_resources::shader::{load_shader, Shader};
+use epigraph_resources::shader::{load_shader, load_shader_defined, Shader};
 use std::path::{Path, PathBuf};
 
 fn shader_root() -> PathBuf {
@@ -56,39 +56,6 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
                 "unwarp_directional_main",
             ],
         ),
-        (
-            "ray_march_point.wgsl",
-            &[
-                "ray_march_point_main",
-                "ray_march_point_trees_main",
-                "ray_march_point_trees_masked_main",
-                "fixup_point_main",
-            ],
-        ),
-        (
-            "ray_march_directional.wgsl",
-            &[
-                "ray_march_directional_main",
-                "ray_march_directional_trees_main",
-                "fixup_directional_main",
-            ],
-        ),
-        (
-            "ray_march_point_colored.wgsl",
-            &[
-                "ray_march_point_colored_main",
-                "ray_march_point_trees_colored_main",
-                "fixup_point_colored_main",
-            ],
-        ),
-        (
-            "ray_march_directional_colored.wgsl",
-            &[
-                "ray_march_directional_colored_main",
-                "ray_march_directional_trees_colored_main",
-                "fixup_directional_colored_main",
-            ],
-        ),
         ("unshadowed_point.wgsl", &["unshadowed_point_main"]),
         (
             "unshadowed_directional.wgsl",
@@ -114,6 +81,7 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         .collect();
     on_disk.sort();
     let mut listed: Vec<String> = want.iter().map(|(f, _)| f.to_string()).collect();
+    listed.push("ray_march.wgsl".to_owned());
     listed.extend(fragments.iter().map(|f| f.to_string()));
     listed.sort();
     assert_eq!(on_disk, listed);
@@ -155,4 +123,69 @@ fn epipolar_params_layout_matches_wgsl() {
         ),
     ];
     assert_eq!(offsets, rust);
+}
+
+/// Whether entry point `entry` of `shader` reads or writes the global called `name`.
+fn uses_global(shader: &Shader, entry: &str, name: &str) -> bool {
+    let index = shader
+        .module
+        .entry_points
+        .iter()
+        .position(|e| e.name == entry)
+        .unwrap_or_else(|| panic!("no entry {entry}"));
+    let (handle, _) = shader
+        .module
+        .global_variables
+        .iter()
+        .find(|(_, g)| g.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no global {name}"));
+    !shader.info.get_entry_point(index)[handle].is_empty()
+}
+
+/// The one ray-march file in its four permutations: each validates with every entry point, and
+/// each entry binds the table only for point and spot lights and the light colour only through
+/// glass.
+#[test]
+fn ray_march_permutations_validate_and_bind_only_what_they_read() {
+    let entries = [
+        "ray_march_main",
+        "ray_march_trees_main",
+        "ray_march_trees_masked_main",
+        "fixup_main",
+    ];
+    for point in [0.0, 1.0] {
+        for colored in [0.0, 1.0] {
+            let defines = [
+                ("COLORED".to_owned(), colored),
+                ("POINT_LIGHT".to_owned(), point),
+            ];
+            let path = Path::new("epipolar/ray_march.wgsl");
+            let shader = load_shader_defined(&shader_root(), path, &defines)
+                .unwrap_or_else(|e| panic!("{defines:?}: {e}"));
+            assert_eq!(entry_points(&shader), entries, "{defines:?}");
+            for entry in ["ray_march_main", "ray_march_trees_main", "fixup_main"] {
+                let at = format!("{entry} {defines:?}");
+                assert_eq!(
+                    uses_global(&shader, entry, "point_light_table"),
+                    point == 1.0,
+                    "{at}"
+                );
+                assert_eq!(
+                    uses_global(&shader, entry, "light_color"),
+                    colored == 1.0,
+                    "{at}"
+                );
+            }
+        }
+    }
+    // Without its defines the file names what is missing, where.
+    let error = load_shader(&shader_root(), Path::new("epipolar/ray_march.wgsl"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.starts_with(
+            "epipolar/ray_march.wgsl:7:1: `#if POINT_LIGHT`: the pass defines nothing"
+        ),
+        "{error}"
+    );
 }

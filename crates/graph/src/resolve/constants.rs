@@ -13,6 +13,26 @@ pub(crate) fn eval_constants(
     params: &BTreeMap<String, f64>,
     pass: &str,
 ) -> Result<Vec<Constant>, Vec<GraphError>> {
+    eval_named(constants, params, pass, "constant")
+}
+
+/// Evaluates a pass's preprocessor defines, as (name, value) sorted by name.
+pub(crate) fn eval_defines(
+    defines: &[(At<String>, ExprAt)],
+    params: &BTreeMap<String, f64>,
+    pass: &str,
+) -> Result<Vec<(String, f64)>, Vec<GraphError>> {
+    let named = eval_named(defines, params, pass, "define")?;
+    Ok(named.into_iter().map(|c| (c.name, c.value)).collect())
+}
+
+/// Named values of a pass (`what`: "constant" or "define"): WGSL identifiers, finite values.
+fn eval_named(
+    constants: &[(At<String>, ExprAt)],
+    params: &BTreeMap<String, f64>,
+    pass: &str,
+    what: &str,
+) -> Result<Vec<Constant>, Vec<GraphError>> {
     let mut out = Vec::with_capacity(constants.len());
     let mut errors = Vec::new();
     for (name, e) in constants {
@@ -20,7 +40,7 @@ pub(crate) fn eval_constants(
             errors.push(GraphError::at(
                 &name.location,
                 format!(
-                    "constant `{}` of pass `{pass}`: expected a WGSL identifier",
+                    "{what} `{}` of pass `{pass}`: expected a WGSL identifier",
                     name.value
                 ),
             ));
@@ -35,7 +55,7 @@ pub(crate) fn eval_constants(
             Ok(v) => errors.push(GraphError::at(
                 &e.location,
                 format!(
-                    "constant `{}` of pass `{pass}` gives {v}: expected a finite number",
+                    "{what} `{}` of pass `{pass}` gives {v}: expected a finite number",
                     name.value
                 ),
             )),

@@ -1,6 +1,6 @@
 //! One pass resolved: condition, accesses, uniform blocks, kind, viewport, constants, shader.
 
-use super::constants::eval_constants;
+use super::constants::{eval_constants, eval_defines};
 use super::context::PassContext;
 use crate::flat::{DispatchDef, PassDef, PassKindDef, UseKind};
 use crate::params::eval;
@@ -111,11 +111,28 @@ impl PassContext<'_> {
         } else {
             Vec::new()
         };
+        let defines = if enabled {
+            eval_defines(&p.defines, self.params, &name).unwrap_or_else(|errors| {
+                ok = false;
+                self.errors.extend(errors);
+                Vec::new()
+            })
+        } else {
+            Vec::new()
+        };
+        if let (None, Some((name_at, _))) = (&p.shader, p.defines.first()) {
+            self.err(
+                &name_at.location,
+                format!("pass `{name}` has no shader for its defines to select from"),
+            );
+            ok = false;
+        }
         let shader = match (&p.shader, &p.entry) {
             (Some(path), Some(entry)) => Some(ShaderRef {
                 path: PathBuf::from(&path.value),
                 entry: entry.value.clone(),
                 vertex_entry: p.vertex_entry.as_ref().map(|v| v.value.clone()),
+                defines,
             }),
             _ => None,
         };

@@ -45,11 +45,16 @@ impl ShaderError {
     }
 }
 
+/// A pass's preprocessor defines: name and value, sorted by name (non-zero is true).
+pub type Defines = [(String, f64)];
+
 /// A parsed and validated WGSL module.
 #[derive(Debug)]
 pub struct Shader {
     /// Path relative to the shader root.
     pub path: PathBuf,
+    /// The defines it was composed with.
+    pub defines: Vec<(String, f64)>,
     /// The composed text and its line table.
     pub composed: Composed,
     /// naga's IR, for reflection.
@@ -63,7 +68,18 @@ pub struct Shader {
 pub struct ShaderLibrary {
     root: PathBuf,
     capabilities: naga::valid::Capabilities,
-    loaded: HashMap<PathBuf, Arc<Shader>>,
+    loaded: HashMap<PermutationKey, Arc<Shader>>,
+}
+
+/// A loaded permutation's identity: its path and its defines by bits.
+type PermutationKey = (PathBuf, Vec<(String, u64)>);
+
+/// A cache key for defines: values by their bits.
+pub(crate) fn define_bits(defines: &Defines) -> Vec<(String, u64)> {
+    defines
+        .iter()
+        .map(|(n, v)| (n.clone(), v.to_bits()))
+        .collect()
 }
 
 impl ShaderLibrary {
@@ -92,29 +108,55 @@ impl ShaderLibrary {
         self.capabilities
     }
 
-    /// Loads (or returns the cached) shader at `path`, relative to the root.
+    /// Loads (or returns the cached) shader at `path`, relative to the root, with no defines.
     pub fn load(&mut self, path: &Path) -> Result<Arc<Shader>, ShaderError> {
-        if let Some(shader) = self.loaded.get(path) {
+        self.load_defined(path, &[])
+    }
+
+    /// Loads (or returns the cached) permutation of the shader at `path` that `defines`
+    /// select (sorted by name).
+    pub fn load_defined(
+        &mut self,
+        path: &Path,
+        defines: &Defines,
+    ) -> Result<Arc<Shader>, ShaderError> {
+        let key = (path.to_owned(), define_bits(defines));
+        if let Some(shader) = self.loaded.get(&key) {
             return Ok(shader.clone());
         }
-        let shader = Arc::new(load_shader_with(&self.root, path, self.capabilities)?);
-        self.loaded.insert(path.to_owned(), shader.clone());
+        let shader = Arc::new(load_shader_with(
+            &self.root,
+            path,
+            defines,
+            self.capabilities,
+        )?);
+        self.loaded.insert(key, shader.clone());
         Ok(shader)
     }
 }
 
 /// Composes, parses and validates one shader file against every naga capability.
 pub fn load_shader(root: &Path, path: &Path) -> Result<Shader, ShaderError> {
-    load_shader_with(root, path, naga::valid::Capabilities::all())
+    load_shader_with(root, path, &[], naga::valid::Capabilities::all())
+}
+
+/// [`load_shader`] of the permutation that `defines` (name, value) select.
+pub fn load_shader_defined(
+    root: &Path,
+    path: &Path,
+    defines: &Defines,
+) -> Result<Shader, ShaderError> {
+    load_shader_with(root, path, defines, naga::valid::Capabilities::all())
 }
 
 /// Composes, parses and validates one shader file against the given capabilities.
 pub(crate) fn load_shader_with(
     root: &Path,
     path: &Path,
+    defines: &Defines,
     capabilities: naga::valid::Capabilities,
 ) -> Result<Shader, ShaderError> {
-    let composed = include::compose(root, path)?;
+    let composed = include::compose(root, path, defines)?;
     let module = naga::front::wgsl::parse_str(&composed.text).map_err(|e| {
         let at = e.location(&composed.text);
         located(&composed, path, at, e.message().to_owned())
@@ -127,6 +169,7 @@ pub(crate) fn load_shader_with(
     })?;
     Ok(Shader {
         path: path.to_owned(),
+        defines: defines.to_vec(),
         composed,
         module,
         info,
@@ -225,7 +268,7 @@ mod tests {
         let root = root_with("caps", &[("ballot.wgsl", text)]);
         assert!(load_shader(&root, Path::new("ballot.wgsl")).is_ok());
         let none = naga::valid::Capabilities::empty();
-        let err = load_shader_with(&root, Path::new("ballot.wgsl"), none).unwrap_err();
+        let err = load_shader_with(&root, Path::new("ballot.wgsl"), &[], none).unwrap_err();
         assert!(err.to_string().starts_with("ballot.wgsl:4:"), "{err}");
     }
 
