@@ -6,6 +6,7 @@ use crate::flat::{
     ParamDef, PassDef, PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
 };
 use crate::plan::Location;
+use crate::resolve::constants::is_identifier;
 use crate::schema::{
     BufferDecl, DispatchDecl, GraphFile, PassDecl, PassKindDecl, RectDecl, RepeatDecl,
     SubgraphDecl, TextureDecl, UseDecl, SCHEMA_VERSION,
@@ -696,14 +697,6 @@ fn use_def(u: &UseDecl, path: &[PathSeg], s: &Scope) -> UseDef {
 
 /// Most copies one repeat may make.
 const MAX_REPEAT: i64 = 1024;
-
-fn is_identifier(name: &str) -> bool {
-    let mut chars = name.chars();
-    chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
-}
 
 /// `text` with every whole name `index` replaced by `value` (names may hold dots, as
 /// `screen.w` does, so `l` in `l.x` is not the index).

@@ -70,7 +70,9 @@ fn eval_named(
     }
 }
 
-fn is_identifier(name: &str) -> bool {
+/// Whether `name` is an ASCII WGSL identifier (what constants, defines and repeat indices
+/// are named with).
+pub(crate) fn is_identifier(name: &str) -> bool {
     let mut chars = name.chars();
     chars
         .next()

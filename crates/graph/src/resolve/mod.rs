@@ -10,7 +10,7 @@
 mod attachments;
 mod bindings;
 mod capabilities;
-mod constants;
+pub(crate) mod constants;
 mod context;
 mod declare;
 mod geometry;

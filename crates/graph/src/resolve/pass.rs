@@ -2,6 +2,7 @@
 
 use super::constants::{eval_constants, eval_defines};
 use super::context::PassContext;
+use crate::error::GraphError;
 use crate::flat::{DispatchDef, PassDef, PassKindDef, UseKind};
 use crate::params::eval;
 use crate::plan::{Access, LoadOp, Pass, PassId, ShaderRef, Written};
@@ -102,24 +103,15 @@ impl PassContext<'_> {
             (Some(r), true) => self.viewport(p, r, attachment),
             _ => None,
         };
-        let constants = if enabled {
-            eval_constants(&p.constants, self.params, &name).unwrap_or_else(|errors| {
-                ok = false;
-                self.errors.extend(errors);
-                Vec::new()
-            })
+        // Only a live pass's values are evaluated (a culled one may not be valid).
+        let (constants, defines) = if enabled {
+            let constants = eval_constants(&p.constants, self.params, &name);
+            let defines = eval_defines(&p.defines, self.params, &name);
+            (self.kept(constants, &mut ok), self.kept(defines, &mut ok))
         } else {
-            Vec::new()
+            (Vec::new(), Vec::new())
         };
-        let defines = if enabled {
-            eval_defines(&p.defines, self.params, &name).unwrap_or_else(|errors| {
-                ok = false;
-                self.errors.extend(errors);
-                Vec::new()
-            })
-        } else {
-            Vec::new()
-        };
+
         if let (None, Some((name_at, _))) = (&p.shader, p.defines.first()) {
             self.err(
                 &name_at.location,
@@ -158,6 +150,17 @@ impl PassContext<'_> {
             cached: false,
         };
         ok.then_some(Resolved { pass, disabled_by })
+    }
+}
+
+impl PassContext<'_> {
+    /// The values, or none with the errors recorded and the pass marked failed.
+    fn kept<T>(&mut self, values: Result<Vec<T>, Vec<GraphError>>, ok: &mut bool) -> Vec<T> {
+        values.unwrap_or_else(|errors| {
+            *ok = false;
+            self.errors.extend(errors);
+            Vec::new()
+        })
     }
 }
 
