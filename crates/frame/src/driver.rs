@@ -12,6 +12,9 @@ use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
 use epigraph_resources::{
     texture_descriptor, Executor, FrameId, FrameStats, Gpu, GpuRequest, Readback,
 };
+use epigraph_scene::camera::Camera;
+use epigraph_scene::light::Light;
+use epigraph_scene::uniforms::{camera_uniform, light_uniform};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -124,34 +127,37 @@ impl FrameDriver {
     /// primitives, the `epipolar` block when a pass reads it, and the back buffer.
     pub fn new(gpu: &Gpu, scene: &Scene, spec: &FrameSpec) -> Result<FrameDriver, FrameError> {
         let plan = spec.compile_for(scene, &Limits::from(&gpu.device.limits()))?;
-        let screen = [
-            param(&plan, "screen.w", spec)?,
-            param(&plan, "screen.h", spec)?,
-        ];
-        // The light block's texel size must be the shadow map's the plan allocates (a
-        // profile's `shadow.size`), not the scene file's.
-        let mut scene = scene.clone();
-        scene.shadow_size = param(&plan, "shadow.size", spec)?;
-        let scene = &scene;
+        let (screen, scene) = planned_scene(&plan, scene, spec)?;
         let mut executor = Executor::new(gpu, &plan, &spec.shader_root)?;
-        bind_scene(&mut executor, gpu, scene, screen)?;
-        if executor.uniform_size("epipolar").is_some() {
-            let (_, block) = from_plan_params(&plan.params, scene.max_distance())?;
-            executor.set_uniform("epipolar", &block)?;
-        }
-        if draws_meshes(&executor) {
-            bind_meshes(&mut executor, gpu, &scene.raster_meshes())?;
-        }
-        if let Some(texture) = back_buffer(gpu, &plan) {
-            executor.import_texture(BACK_BUFFER, texture)?;
-        }
+        bind_inputs(&mut executor, gpu, &plan, &scene, screen)?;
         Ok(FrameDriver {
             executor,
-            scene: scene.clone(),
+            scene,
             screen,
             variant: spec.variant,
             graph: spec.graph.clone(),
         })
+    }
+
+    /// Compiles `spec` for `scene` again and switches the executor to the new plan, keeping
+    /// the pipelines and textures that did not change (a resize, a profile or variant
+    /// switch, a graph or scene edit), then binds the scene again. A plan that does not
+    /// compile or build leaves the previous one running.
+    pub fn recompile(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        spec: &FrameSpec,
+    ) -> Result<(), FrameError> {
+        let plan = spec.compile_for(scene, &Limits::from(&gpu.device.limits()))?;
+        let (screen, scene) = planned_scene(&plan, scene, spec)?;
+        self.executor.rebuild(&plan)?;
+        bind_inputs(&mut self.executor, gpu, &plan, &scene, screen)?;
+        self.scene = scene;
+        self.screen = screen;
+        self.variant = spec.variant;
+        self.graph = spec.graph.clone();
+        Ok(())
     }
 
     /// The compiled plan.
@@ -228,6 +234,36 @@ impl FrameDriver {
         frames(count, after, || Ok(self.executor.run_frame_isolated()?))
     }
 
+    /// The back buffer's texture, which every frame's tonemap writes: what an interactive
+    /// host samples to present the frame without reading it back.
+    pub fn final_texture(&self) -> Result<&wgpu::Texture, FrameError> {
+        Ok(self.executor.texture(BACK_BUFFER)?)
+    }
+
+    /// Moves the camera and the light without compiling anything: only their uniform blocks
+    /// are written (the next frame reads them).
+    pub fn set_view(&mut self, camera: &Camera, light: &Light) -> Result<(), FrameError> {
+        self.scene.camera = *camera;
+        self.scene.light = *light;
+        if self.executor.uniform_size("camera").is_some() {
+            let block = camera_uniform(&self.scene, self.screen);
+            self.executor.set_uniform("camera", &block)?;
+        }
+        if self.executor.uniform_size("light").is_some() {
+            self.executor
+                .set_uniform("light", &light_uniform(&self.scene))?;
+        }
+        Ok(())
+    }
+
+    /// Reads every shader file again and rebuilds the pipelines of the same plan (a shader
+    /// edit); on error the previous pipelines keep running.
+    pub fn reload_shaders(&mut self) -> Result<(), FrameError> {
+        let plan = self.executor.plan().clone();
+        self.executor.reload(&plan)?;
+        Ok(())
+    }
+
     /// Reads a resource of the last frame; an error if a later resident of its texture
     /// slot overwrote it.
     pub fn read(&self, name: &str) -> Result<Readback, FrameError> {
@@ -300,6 +336,45 @@ fn frames(
     Ok(stats)
 }
 
+/// The plan's screen and the scene with the shadow map's size the plan allocates: the light
+/// block's texel size must be the plan's (a profile's `shadow.size`), not the scene file's.
+fn planned_scene(
+    plan: &Plan,
+    scene: &Scene,
+    spec: &FrameSpec,
+) -> Result<([u32; 2], Scene), FrameError> {
+    let screen = [
+        param(plan, "screen.w", spec)?,
+        param(plan, "screen.h", spec)?,
+    ];
+    let mut scene = scene.clone();
+    scene.shadow_size = param(plan, "shadow.size", spec)?;
+    Ok((screen, scene))
+}
+
+/// Binds the scene's uniforms, primitives, meshes, the `epipolar` block when a pass reads it
+/// and the back buffer.
+fn bind_inputs(
+    executor: &mut Executor,
+    gpu: &Gpu,
+    plan: &Plan,
+    scene: &Scene,
+    screen: [u32; 2],
+) -> Result<(), FrameError> {
+    bind_scene(executor, gpu, scene, screen)?;
+    if executor.uniform_size("epipolar").is_some() {
+        let (_, block) = from_plan_params(&plan.params, scene.max_distance())?;
+        executor.set_uniform("epipolar", &block)?;
+    }
+    if draws_meshes(executor) {
+        bind_meshes(executor, gpu, &scene.raster_meshes())?;
+    }
+    if let Some(texture) = back_buffer(gpu, plan) {
+        executor.import_texture(BACK_BUFFER, texture)?;
+    }
+    Ok(())
+}
+
 fn param(plan: &Plan, name: &str, spec: &FrameSpec) -> Result<u32, FrameError> {
     plan.params
         .get(name)
@@ -311,8 +386,8 @@ fn param(plan: &Plan, name: &str, spec: &FrameSpec) -> Result<u32, FrameError> {
         })
 }
 
-/// A texture for the imported back buffer, readable after the frame; `None` when the plan
-/// imports none.
+/// A texture for the imported back buffer, readable after the frame and sampleable; `None`
+/// when the plan imports none.
 fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     let resource = plan
         .resource(BACK_BUFFER)
@@ -320,8 +395,8 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     let ResourceDesc::Texture(desc) = &resource.desc else {
         return None;
     };
-    Some(
-        gpu.device
-            .create_texture(&texture_descriptor(desc, BACK_BUFFER)),
-    )
+    let mut descriptor = texture_descriptor(desc, BACK_BUFFER);
+    // Sampled too, so that a window host draws it without a copy.
+    descriptor.usage |= wgpu::TextureUsages::TEXTURE_BINDING;
+    Some(gpu.device.create_texture(&descriptor))
 }

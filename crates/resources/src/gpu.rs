@@ -106,6 +106,13 @@ impl Gpu {
                 choose(all, filter.as_deref())?
             }
         };
+        Gpu::with_adapter(adapter, request)
+    }
+
+    /// Opens a device on `adapter` with the requested features (`request.adapter` is not
+    /// read): for a host that chose the adapter itself, e.g. one compatible with its window's
+    /// surface.
+    pub fn with_adapter(adapter: Adapter, request: &GpuRequest) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
         let missing = request.features - adapter.features();
         if !missing.is_empty() {
@@ -203,7 +210,9 @@ pub(crate) fn feature_names(features: Features) -> String {
         .join(", ")
 }
 
-fn choose(adapters: Vec<Adapter>, filter: Option<&str>) -> Result<Adapter, GpuError> {
+/// The preferred adapter among `adapters` that matches `filter` (see [`GpuRequest::adapter`]):
+/// hardware first, Vulkan before GL.
+pub fn choose(adapters: Vec<Adapter>, filter: Option<&str>) -> Result<Adapter, GpuError> {
     let available = adapters
         .iter()
         .map(|a| describe(&a.get_info()))
