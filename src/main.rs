@@ -29,6 +29,8 @@ enum Command {
     Stability(cli::stability::StabilityArgs),
     /// Render one epipolar frame and write its sample classification, slice end points and fix-up mask.
     DebugViews(cli::debug_views::DebugViewsArgs),
+    /// Show a scene in a window: fly camera, overlay, live graph and shader editing, scripts.
+    View(cli::view::ViewArgs),
     /// Write a scene's meshes (with its primitives tessellated), materials, camera and light as glTF 2.0.
     ExportGltf(cli::export::ExportArgs),
 }
@@ -59,6 +61,7 @@ fn main() -> ExitCode {
         Some(Command::Stability(args)) => cli::stability::run(&args, &mut out),
         Some(Command::DebugViews(args)) => cli::debug_views::run(&args, &mut out),
         Some(Command::ExportGltf(args)) => cli::export::run(&args, &mut out),
+        Some(Command::View(args)) => cli::view::run(&args),
         // No subcommand renders the default scene with every default.
         None => cli::render::run(&default_render(), &mut out),
     };

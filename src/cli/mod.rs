@@ -20,3 +20,4 @@ pub mod plan;
 pub mod plan_json;
 pub mod render;
 pub mod stability;
+pub mod view;

@@ -1,0 +1,145 @@
+//! Keys and mouse held since the last frame, turned into camera and light moves.
+
+use crate::fly::{fly, look, move_light, LOOK_PER_PIXEL};
+use glam::DVec3;
+use std::collections::BTreeSet;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::keyboard::{KeyCode, PhysicalKey};
+
+/// Light moves per second: a fraction of the camera speed (point and spot), radians
+/// (directional).
+const LIGHT_SPEED: f64 = 0.5;
+
+/// Input state between frames.
+#[derive(Debug)]
+pub struct Input {
+    held: BTreeSet<KeyCode>,
+    dragging: bool,
+    shift: bool,
+    cursor: Option<(f64, f64)>,
+    /// Drag since the last frame, pixels.
+    drag: (f64, f64),
+    /// Fly speed, scene units per second.
+    pub speed: f64,
+    /// F1 was pressed since the last frame.
+    pub toggle_overlay: bool,
+}
+
+impl Input {
+    /// No keys held, moving at `speed`.
+    pub fn new(speed: f64) -> Input {
+        Input {
+            held: BTreeSet::new(),
+            dragging: false,
+            shift: false,
+            cursor: None,
+            drag: (0.0, 0.0),
+            speed,
+            toggle_overlay: false,
+        }
+    }
+
+    /// Takes a window event the overlay did not consume.
+    pub fn event(&mut self, event: &WindowEvent) {
+        match event {
+            WindowEvent::KeyboardInput { event, .. } => {
+                let PhysicalKey::Code(code) = event.physical_key else {
+                    return;
+                };
+                match event.state {
+                    ElementState::Pressed => {
+                        if code == KeyCode::F1 && !event.repeat {
+                            self.toggle_overlay = true;
+                        }
+                        self.held.insert(code);
+                    }
+                    ElementState::Released => {
+                        self.held.remove(&code);
+                    }
+                }
+            }
+            WindowEvent::ModifiersChanged(m) => self.shift = m.state().shift_key(),
+            WindowEvent::MouseInput {
+                state,
+                button: MouseButton::Left,
+                ..
+            } => self.dragging = *state == ElementState::Pressed,
+            WindowEvent::CursorMoved { position, .. } => {
+                if let (true, Some((x, y))) = (self.dragging, self.cursor) {
+                    self.drag.0 += position.x - x;
+                    self.drag.1 += position.y - y;
+                }
+                self.cursor = Some((position.x, position.y));
+            }
+            WindowEvent::MouseWheel { delta, .. } => {
+                let lines = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => f64::from(*y),
+                    MouseScrollDelta::PixelDelta(p) => p.y / 40.0,
+                };
+                self.speed = (self.speed * 1.2f64.powf(lines)).clamp(1e-3, 1e6);
+            }
+            WindowEvent::Focused(false) => self.held.clear(),
+            _ => {}
+        }
+    }
+
+    fn axis(&self, plus: KeyCode, minus: KeyCode) -> f64 {
+        let on = |k| f64::from(u8::from(self.held.contains(&k)));
+        on(plus) - on(minus)
+    }
+
+    /// Moves the camera and the light for `dt` seconds of held keys and the drag since the
+    /// last call; whether anything moved.
+    pub fn apply(
+        &mut self,
+        dt: f64,
+        camera: &mut epigraph_scene::camera::Camera,
+        light: &mut epigraph_scene::light::Light,
+    ) -> bool {
+        let mut moved = false;
+        let (dx, dy) = std::mem::take(&mut self.drag);
+        if dx != 0.0 || dy != 0.0 {
+            if self.shift {
+                let by = DVec3::new(dx, 0.0, dy) * self.speed * 0.01;
+                let directional = matches!(
+                    light.kind,
+                    epigraph_scene::light::LightKind::Directional { .. }
+                );
+                let by = if directional {
+                    DVec3::new(dx, -dy, 0.0) * LOOK_PER_PIXEL
+                } else {
+                    by
+                };
+                move_light(light, by);
+            } else {
+                look(camera, dx * LOOK_PER_PIXEL, -dy * LOOK_PER_PIXEL);
+            }
+            moved = true;
+        }
+        let step = self.speed * dt;
+        let forward = self.axis(KeyCode::KeyW, KeyCode::KeyS) * step;
+        let right = self.axis(KeyCode::KeyD, KeyCode::KeyA) * step;
+        let up = self.axis(KeyCode::KeyE, KeyCode::KeyQ) * step;
+        if forward != 0.0 || right != 0.0 || up != 0.0 {
+            fly(camera, forward, right, up);
+            moved = true;
+        }
+        let lx = self.axis(KeyCode::ArrowRight, KeyCode::ArrowLeft);
+        let lz = self.axis(KeyCode::ArrowDown, KeyCode::ArrowUp);
+        let ly = self.axis(KeyCode::PageUp, KeyCode::PageDown);
+        if lx != 0.0 || ly != 0.0 || lz != 0.0 {
+            let directional = matches!(
+                light.kind,
+                epigraph_scene::light::LightKind::Directional { .. }
+            );
+            let by = if directional {
+                DVec3::new(lx, ly - lz, 0.0) * LIGHT_SPEED * dt
+            } else {
+                DVec3::new(lx, ly, lz) * self.speed * LIGHT_SPEED * dt
+            };
+            move_light(light, by);
+            moved = true;
+        }
+        moved
+    }
+}

@@ -1,0 +1,254 @@
+//! The overlay: pickers for variant, profile and scene, a control per graph parameter within
+//! its declared range, the debug views, frame time, the stage chart, the memory table and
+//! timeline, and the last reload or error. It asks for changes; the viewer applies them.
+
+use crate::debug_view::{DebugView, DEBUG_VIEWS};
+use crate::history::History;
+use crate::live_frame::{LiveFrame, Reload};
+use crate::overlay_charts::{stage_chart, timeline};
+use crate::overlay_memory::memory_table;
+use crate::settings::Settings;
+use egui::{Color32, Ui};
+use epigraph_frame::{Variant, VARIANTS};
+use epigraph_graph::GraphDesc;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+/// A change the overlay asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Request {
+    /// Render another variant.
+    Variant(&'static Variant),
+    /// Apply another profile (or none).
+    Profile(Option<String>),
+    /// Load another scene file.
+    Scene(PathBuf),
+    /// Set a graph parameter.
+    Param(String, f64),
+    /// Show a debug view, or the frame.
+    DebugView(Option<DebugView>),
+}
+
+/// What the overlay shows besides the frame.
+pub struct Status<'a> {
+    /// Frame rate and the GPU times.
+    pub history: &'a History,
+    /// The last reload.
+    pub reload: Option<&'a Reload>,
+    /// The error the frame is failing with (the last good frame is shown meanwhile).
+    pub error: Option<&'a str>,
+    /// The debug view shown.
+    pub debug_view: Option<DebugView>,
+    /// Running the blocking loop.
+    pub blocking: bool,
+}
+
+/// Parameters the host sets itself: the window's size and the scene's buffer sizes.
+const HOST_SET: [&str; 4] = [
+    "screen.w",
+    "screen.h",
+    "primitives.bytes",
+    "instances.bytes",
+];
+
+/// Values being dragged, kept until released so a slider does not recompile at every step.
+#[derive(Debug, Default)]
+pub struct Edits {
+    values: BTreeMap<String, f64>,
+}
+
+/// Draws the overlay and collects what it asks for.
+pub fn overlay(
+    ctx: &egui::Context,
+    settings: &Settings,
+    live: &LiveFrame,
+    status: &Status<'_>,
+    edits: &mut Edits,
+) -> Vec<Request> {
+    let mut requests = Vec::new();
+    egui::Window::new("epigraph")
+        .default_pos([8.0, 8.0])
+        .default_width(320.0)
+        .show(ctx, |ui| {
+            summary(ui, settings, live, status);
+            pickers(ui, settings, status, &mut requests);
+            egui::CollapsingHeader::new("parameters").show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .max_height(180.0)
+                    .show(ui, |ui| {
+                        parameters(ui, live, edits, &mut requests);
+                    });
+            });
+            egui::CollapsingHeader::new("GPU time")
+                .default_open(true)
+                .show(ui, |ui| {
+                    stage_chart(ui, status.history, live.gpu.has_timestamps())
+                });
+            egui::CollapsingHeader::new("memory").show(ui, |ui| {
+                memory_table(ui, live.driver.plan(), live.driver.allocated_bytes());
+            });
+            egui::CollapsingHeader::new("timeline").show(ui, |ui| timeline(ui, live.driver.plan()));
+        });
+    requests
+}
+
+fn summary(ui: &mut Ui, settings: &Settings, live: &LiveFrame, status: &Status<'_>) {
+    let [w, h] = live.driver.screen();
+    ui.label(format!(
+        "{:.1} fps, {:.2} ms/frame ({}), {w}x{h}",
+        status.history.fps(),
+        status.history.frame_ms,
+        if status.blocking {
+            "blocking"
+        } else {
+            "pipelined"
+        }
+    ));
+    ui.label(format!("{} on {}", settings.variant.name, live.gpu));
+    if let Some(reload) = status.reload {
+        ui.label(format!("reloaded {} in {:.1} ms", reload.what, reload.ms));
+    }
+    if let Some(error) = status.error {
+        ui.colored_label(Color32::from_rgb(255, 110, 110), error);
+    }
+    ui.label("F1 hides; drag looks, WASD/QE fly, wheel speed, arrows/PgUp/PgDn (or shift-drag) move the light");
+}
+
+fn pickers(ui: &mut Ui, settings: &Settings, status: &Status<'_>, requests: &mut Vec<Request>) {
+    egui::ComboBox::from_label("variant")
+        .selected_text(settings.variant.name)
+        .show_ui(ui, |ui| {
+            for v in VARIANTS {
+                if ui
+                    .selectable_label(v.name == settings.variant.name, v.name)
+                    .clicked()
+                {
+                    requests.push(Request::Variant(v));
+                }
+            }
+        });
+    let profile = settings.profile.clone().unwrap_or_else(|| "(none)".into());
+    egui::ComboBox::from_label("profile")
+        .selected_text(profile)
+        .show_ui(ui, |ui| {
+            if ui
+                .selectable_label(settings.profile.is_none(), "(none)")
+                .clicked()
+            {
+                requests.push(Request::Profile(None));
+            }
+            for name in settings.profile_names() {
+                let on = settings.profile.as_deref() == Some(name.as_str());
+                if ui.selectable_label(on, &name).clicked() {
+                    requests.push(Request::Profile(Some(name)));
+                }
+            }
+        });
+    let scene_name = |p: &PathBuf| {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    egui::ComboBox::from_label("scene")
+        .selected_text(scene_name(&settings.scene))
+        .show_ui(ui, |ui| {
+            for path in sibling_scenes(&settings.scene) {
+                if ui
+                    .selectable_label(path == settings.scene, scene_name(&path))
+                    .clicked()
+                {
+                    requests.push(Request::Scene(path));
+                }
+            }
+        });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("debug view:");
+        if ui
+            .selectable_label(status.debug_view.is_none(), "frame")
+            .clicked()
+        {
+            requests.push(Request::DebugView(None));
+        }
+        for view in DEBUG_VIEWS {
+            if ui
+                .selectable_label(status.debug_view == Some(view), view.name())
+                .clicked()
+            {
+                requests.push(Request::DebugView(Some(view)));
+            }
+        }
+    });
+}
+
+/// The `.ron` files beside the scene, sorted.
+fn sibling_scenes(scene: &std::path::Path) -> Vec<PathBuf> {
+    let dir = scene
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    files
+}
+
+/// A slider per parameter with a declared minimum and maximum, a drag value otherwise
+/// (clamped to the bound it has); whole numbers where the range says so.
+fn parameters(ui: &mut Ui, live: &LiveFrame, edits: &mut Edits, requests: &mut Vec<Request>) {
+    let Some(desc) = &live.desc else {
+        ui.label("the graph file does not load; its parameters return once it does");
+        return;
+    };
+    let plan = live.driver.plan();
+    egui::Grid::new("params").show(ui, |ui| {
+        for name in desc.params.keys() {
+            if HOST_SET.contains(&name.as_str()) {
+                continue;
+            }
+            let Some(&current) = plan.params.get(name) else {
+                continue;
+            };
+            let value = edits.values.entry(name.clone()).or_insert(current);
+            ui.label(name);
+            let response = control(ui, desc, name, value);
+            ui.end_row();
+            let released = response.drag_stopped() || (response.changed() && !response.dragged());
+            if released && *value != current {
+                requests.push(Request::Param(name.clone(), *value));
+            }
+            if !response.dragged() && !response.has_focus() && !released {
+                *value = current;
+            }
+        }
+    });
+}
+
+fn control(ui: &mut Ui, desc: &GraphDesc, name: &str, value: &mut f64) -> egui::Response {
+    let range = desc.ranges.get(name).map(|r| &r.value);
+    let integer = range.is_some_and(|r| r.integer);
+    match range.and_then(|r| Some((r.min?, r.max?))) {
+        Some((min, max)) => {
+            let mut slider = egui::Slider::new(value, min..=max);
+            if integer {
+                slider = slider.integer();
+            }
+            ui.add(slider)
+        }
+        None => {
+            let min = range.and_then(|r| r.min).unwrap_or(f64::NEG_INFINITY);
+            let max = range.and_then(|r| r.max).unwrap_or(f64::INFINITY);
+            let speed = (value.abs() * 0.01).max(if integer { 1.0 } else { 0.001 });
+            let mut drag = egui::DragValue::new(value).range(min..=max).speed(speed);
+            if integer {
+                drag = drag.fixed_decimals(0);
+            }
+            ui.add(drag)
+        }
+    }
+}
