@@ -142,6 +142,7 @@ pub fn psnr(a: &[u8], b: &[u8]) -> f64 {
 
 /// `file:line:column` of the character just after `text` in `path` (1-based), the way the
 /// file reads after an edit; `shown` is how the message names the file.
+#[allow(dead_code)] // not every test binary checks positions
 pub fn position_after(path: &Path, text: &str, shown: &str) -> String {
     let source = std::fs::read_to_string(path).expect("reads");
     let (i, line) = source

@@ -41,6 +41,9 @@ pub struct Viewer {
     last_tick: Instant,
     submissions: VecDeque<wgpu::SubmissionIndex>,
     pub(crate) blocking: bool,
+    /// The window size last asked for or reported: a size the plan failed at is not
+    /// compiled again for every event repeating it.
+    window_size: [u32; 2],
 }
 
 impl Viewer {
@@ -61,6 +64,7 @@ impl Viewer {
             eprintln!("wgpu: {e}");
         }));
         let live = LiveFrame::new(&display.gpu, &settings)?;
+        let settings_screen = settings.screen;
         let watcher = Watcher::new(watched(&settings, &live))?;
         let format = display.config.format;
         let blit = Blit::new(&display.gpu.device, format);
@@ -87,6 +91,7 @@ impl Viewer {
             last_tick: Instant::now(),
             submissions: VecDeque::new(),
             blocking: options.blocking,
+            window_size: settings_screen,
         };
         viewer.report_plan("start");
         Ok(viewer)
@@ -202,9 +207,10 @@ impl Viewer {
 
     /// Resizes the surface and compiles the plan at the new size.
     pub(crate) fn resize(&mut self, size: [u32; 2]) {
-        if size[0] == 0 || size[1] == 0 || size == self.settings.screen {
+        if size[0] == 0 || size[1] == 0 || size == self.window_size {
             return;
         }
+        self.window_size = size;
         self.display.resize(size);
         let mut settings = self.settings.clone();
         settings.screen = size;
