@@ -1,6 +1,6 @@
 //! Script steps that move the camera and the light render what `render` renders for a
-//! scene file with that camera or light, and a scene edit reloads the scene while the viewer
-//! runs.
+//! scene file with that camera or light, a debug view step shows what `debug-views` writes,
+//! and a scene edit reloads the scene while the viewer runs.
 
 mod view_support;
 
@@ -119,4 +119,46 @@ fn a_scene_edit_while_running_reloads_the_scene() {
         "a pixel got darker"
     );
     assert!(sum(&after) > sum(&before) + sum(&before) / 10);
+}
+
+#[test]
+fn a_debug_view_step_shows_what_debug_views_writes() {
+    let dir = copied_root("view_debug_view");
+    script(
+        &dir,
+        "(steps: [
+            (frame: 2, do: DebugView(Some(\"samples\"))),
+            (frame: 4, do: Screenshot(\"out/samples.png\")),
+            (frame: 4, do: DebugView(Some(\"fixup_mask\"))),
+            (frame: 6, do: Screenshot(\"out/fixup.png\")),
+        ])",
+    );
+    let out = view(&dir, &["--scene", SCENE, "--script", "script.ron"]);
+    assert_success(&out);
+    let views = run_in(
+        &dir,
+        &[
+            "debug-views",
+            "--scene",
+            SCENE,
+            "--profile",
+            "lavapipe",
+            "--profiles",
+            "graphs/profiles.ron",
+            "--size",
+            SIZE,
+            "--out",
+            "out/views",
+        ],
+    );
+    assert_success(&views);
+    for (viewed, written) in [
+        ("out/samples.png", "out/views/samples_screen.png"),
+        ("out/fixup.png", "out/views/fixup_mask.png"),
+    ] {
+        let (_, _, v) = rgb(&dir.join(viewed));
+        let (_, _, w) = rgb(&dir.join(written));
+        let db = psnr(&v, &w);
+        assert!(db >= 40.0, "{viewed}: PSNR {db:.2} dB against {written}");
+    }
 }
