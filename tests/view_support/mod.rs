@@ -106,6 +106,7 @@ pub fn stderr(output: &Output) -> String {
 }
 
 /// Panics with the run's output unless it succeeded.
+#[allow(dead_code)] // the error tests expect failures
 pub fn assert_success(output: &Output) {
     assert!(
         output.status.success(),
@@ -117,6 +118,7 @@ pub fn assert_success(output: &Output) {
 }
 
 /// RGB bytes and size of a PNG.
+#[allow(dead_code)] // not every test binary checks images
 pub fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
     let image = image::open(path)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
@@ -125,6 +127,7 @@ pub fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
 }
 
 /// Peak signal-to-noise ratio of two 8-bit images in dB (infinite when equal).
+#[allow(dead_code)] // not every test binary checks images
 pub fn psnr(a: &[u8], b: &[u8]) -> f64 {
     assert_eq!(a.len(), b.len(), "images of different sizes");
     let squared: f64 = a

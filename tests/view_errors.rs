@@ -1,0 +1,69 @@
+//! Bad viewer input fails with a positioned message and exit code 1: a script that does not
+//! parse (before any window opens), a step naming an unknown variant, an edit whose text is
+//! not in the file, and a screenshot that cannot be written.
+
+mod view_support;
+
+use view_support::{copied_root, script, stderr, view};
+
+const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
+
+/// Runs the script `text` and returns stderr after checking the run failed with exit code 1.
+fn failing(test: &str, text: &str, extra: &[&str]) -> String {
+    let dir = copied_root(test);
+    script(&dir, text);
+    let mut args = vec!["--scene", SCENE, "--script", "script.ron"];
+    args.extend_from_slice(extra);
+    let out = view(&dir, &args);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    stderr(&out)
+}
+
+#[test]
+fn a_misspelt_step_is_an_error_at_its_line() {
+    let log = failing(
+        "view_error_parse",
+        "(steps: [\n    (frame: 1, do: Screenshot(\"a.png\")),\n    (frame: 2, do: Resise(8, 4)),\n])",
+        &[],
+    );
+    assert!(log.starts_with("script.ron:3:"), "{log}");
+    assert!(!log.contains("plan ("), "a window opened:\n{log}");
+}
+
+#[test]
+fn an_unknown_variant_is_an_error_at_its_step() {
+    let log = failing(
+        "view_error_variant",
+        "(steps: [\n    (frame: 1, do: Variant(\"epipolr\")),\n])",
+        &[],
+    );
+    assert!(
+        log.contains("script.ron:2:5: unknown variant `epipolr`"),
+        "{log}"
+    );
+}
+
+#[test]
+fn an_edit_whose_text_is_missing_is_an_error_at_its_step() {
+    let log = failing(
+        "view_error_edit",
+        "(steps: [\n    (frame: 1, do: Edit(file: \"shaders/tonemap.wgsl\", find: \"no such text\", replace: \"x\")),\n])",
+        &[],
+    );
+    assert!(
+        log.contains("script.ron:2:5: \"no such text\" is not in"),
+        "{log}"
+    );
+}
+
+#[test]
+fn a_screenshot_that_cannot_be_written_fails_the_run() {
+    // A directory cannot be made under a regular file.
+    let log = failing(
+        "view_error_write",
+        "(steps: [\n    (frame: 1, do: Screenshot(\"script.ron/shot.png\")),\n])",
+        &[],
+    );
+    assert!(log.contains("script.ron:2:5:"), "{log}");
+    assert!(log.contains("cannot create the directory"), "{log}");
+}
