@@ -44,6 +44,9 @@ pub struct Viewer {
     /// The window size last asked for or reported: a size the plan failed at is not
     /// compiled again for every event repeating it.
     window_size: [u32; 2],
+    /// The frame graph failed while running; until a reload or change succeeds only the
+    /// last good image and the overlay are drawn.
+    frame_failed: bool,
 }
 
 impl Viewer {
@@ -92,6 +95,7 @@ impl Viewer {
             submissions: VecDeque::new(),
             blocking: options.blocking,
             window_size: settings_screen,
+            frame_failed: false,
         };
         viewer.report_plan("start");
         Ok(viewer)
@@ -128,6 +132,7 @@ impl Viewer {
             Ok(()) => {
                 self.settings = settings;
                 self.error = None;
+                self.frame_failed = false;
                 self.last_reload = Some(Reload {
                     what: why.to_owned(),
                     ms,
@@ -178,6 +183,7 @@ impl Viewer {
             None => {
                 eprintln!("reloaded {} in {:.1} ms", reload.what, reload.ms);
                 self.error = None;
+                self.frame_failed = false;
                 self.refresh_watch();
                 if changes.iter().any(|c| *c != crate::watch::Change::Shader) {
                     self.report_plan("reload");
@@ -258,7 +264,12 @@ impl Viewer {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("view frame"),
         });
-        self.frame_into(&mut encoder)?;
+        let ran = !self.frame_failed;
+        if ran {
+            if let Err(e) = self.frame_into(&mut encoder) {
+                self.fail_frame(e);
+            }
+        }
         let image = self.shown_image()?;
         self.blit.draw(&device, &mut encoder, &image, &target);
         if self.overlay_visible {
@@ -266,7 +277,11 @@ impl Viewer {
         }
         let index = queue.submit([encoder.finish()]);
         if let Some(e) = pollster::block_on(validation.pop()) {
-            return Err(format!("the frame failed on the GPU: {e}"));
+            // Without the frame graph only the viewer's own passes ran: its own bug.
+            if !ran {
+                return Err(format!("the viewer's passes failed on the GPU: {e}"));
+            }
+            self.fail_frame(format!("the frame failed on the GPU: {e}"));
         }
         self.submissions.push_back(index);
         self.throttle()?;
@@ -279,6 +294,17 @@ impl Viewer {
         self.history.presented();
         self.frame += 1;
         Ok(())
+    }
+
+    /// Stops running the frame graph after a failure, saying why; the window keeps showing
+    /// the last good image.
+    fn fail_frame(&mut self, error: String) {
+        eprintln!(
+            "the frame failed (showing the last good image until a reload or change \
+             succeeds):\n{error}"
+        );
+        self.error = Some(error);
+        self.frame_failed = true;
     }
 
     /// Records the frame graph into `encoder` (pipelined), or runs it to completion first
