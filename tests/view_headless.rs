@@ -230,3 +230,52 @@ fn a_resize_and_a_variant_switch_allocate_what_the_plan_says() {
     assert!(seen[0] != seen[1] && seen[1] != seen[2], "{seen:?}");
     assert_eq!(rgb(&dir.join("out/brute.png")).0, 200);
 }
+
+#[test]
+fn the_window_shows_the_frame_and_the_overlay_over_it() {
+    let dir = copied_root("view_overlay");
+    let size = "480x270";
+    let shot = |overlay: bool, out: &str| {
+        let mut args = vec![
+            "view",
+            "--scene",
+            SCENE,
+            "--graph",
+            "graphs/frame.ron",
+            "--shaders",
+            "shaders",
+            "--profiles",
+            "graphs/profiles.ron",
+            "--profile",
+            "lavapipe",
+            "--size",
+            size,
+            "--frames",
+            "3",
+            "--screenshot",
+            out,
+        ];
+        if overlay {
+            args.push("--overlay");
+        }
+        assert_success(&run_in(&dir, &args));
+        rgb(&dir.join(out))
+    };
+    let (w, h, plain) = shot(false, "out/plain.png");
+    let (ow, oh, composed) = shot(true, "out/overlay.png");
+    assert_eq!((w, h), (ow, oh));
+    // Columns in the overlay window's strip (its default place, 8 points from the left) and
+    // those right of it, where the window shows the blitted frame alone.
+    let columns = |image: &[u8], xs: std::ops::Range<u32>| -> Vec<u8> {
+        (0..h)
+            .flat_map(|y| xs.clone().map(move |x| ((y * w + x) * 3) as usize))
+            .flat_map(|i| image[i..i + 3].to_vec())
+            .collect()
+    };
+    let right = 400..w;
+    let db = psnr(&columns(&plain, right.clone()), &columns(&composed, right));
+    assert!(db >= 40.0, "the blitted frame is {db:.2} dB from the PNG");
+    let left = 10..300;
+    let db = psnr(&columns(&plain, left.clone()), &columns(&composed, left));
+    assert!(db < 30.0, "no overlay drawn over the frame ({db:.2} dB)");
+}
