@@ -16,12 +16,14 @@ pub struct Display {
 }
 
 impl Display {
-    /// Creates the surface of `window` and a device with `features` on the preferred adapter
-    /// that presents to it (`EPIGRAPH_ADAPTER` filters as for every other command);
-    /// `no_vsync` asks for a present mode that does not wait for the display.
+    /// Creates the surface of `window` and a device with `features`, and those of `wanted`
+    /// the adapter has, on the preferred adapter that presents to it (`EPIGRAPH_ADAPTER`
+    /// filters as for every other command); `no_vsync` asks for a present mode that does not
+    /// wait for the display.
     pub fn new(
         window: Arc<Window>,
         features: wgpu::Features,
+        wanted: wgpu::Features,
         no_vsync: bool,
     ) -> Result<Display, String> {
         quiet_device_select();
@@ -49,6 +51,7 @@ impl Display {
         let filter = std::env::var(ADAPTER_ENV).ok();
         let filter = filter.as_deref().filter(|f| !f.trim().is_empty());
         let adapter = choose(adapters, filter).map_err(|e| e.to_string())?;
+        let features = features | (wanted & adapter.features());
         let gpu = Gpu::with_adapter(
             adapter,
             &GpuRequest {

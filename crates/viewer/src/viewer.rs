@@ -56,18 +56,13 @@ impl Viewer {
         options: &ViewOptions,
         settings: Settings,
     ) -> Result<Viewer, String> {
-        let scene = epigraph_scene::load(&settings.scene).map_err(|e| e.to_string())?;
-        let features = settings
-            .spec()?
-            .compile(&scene)
-            .map_err(|e| e.to_string())?
-            .features;
-        let display = Display::new(window.clone(), features, options.fps_report)?;
+        let (features, wanted) = needed_features(&settings)?;
+        let display = Display::new(window.clone(), features, wanted, options.fps_report)?;
         display.gpu.device.on_uncaptured_error(Arc::new(|e| {
             eprintln!("wgpu: {e}");
         }));
         let live = LiveFrame::new(&display.gpu, &settings)?;
-        let settings_screen = settings.screen;
+        let screen = settings.screen;
         let watcher = Watcher::new(watched(&settings, &live))?;
         let format = display.config.format;
         let blit = Blit::new(&display.gpu.device, format);
@@ -94,7 +89,7 @@ impl Viewer {
             last_tick: Instant::now(),
             submissions: VecDeque::new(),
             blocking: options.blocking,
-            window_size: settings_screen,
+            window_size: screen,
             frame_failed: false,
         };
         viewer.report_plan("start");
@@ -426,6 +421,32 @@ impl Viewer {
         let rgba = crate::texture_readback::read_rgba8(&device, &queue, &texture)?;
         Ok((w, h, rgba))
     }
+}
+
+/// The features the plan needs, and those every other variant's plan that compiles would
+/// like (so a variant switch finds them on the device where the adapter has them); the
+/// plan's own errors are positioned.
+fn needed_features(settings: &Settings) -> Result<(wgpu::Features, wgpu::Features), String> {
+    let scene = epigraph_scene::load(&settings.scene).map_err(|e| e.to_string())?;
+    let needed = settings
+        .spec()?
+        .compile(&scene)
+        .map_err(|e| e.to_string())?
+        .features;
+    let mut wanted = wgpu::Features::empty();
+    for variant in epigraph_frame::VARIANTS {
+        let other = Settings {
+            variant,
+            ..settings.clone()
+        };
+        if let Ok(plan) = other
+            .spec()
+            .and_then(|s| s.compile(&scene).map_err(|e| e.to_string()))
+        {
+            wanted |= plan.features;
+        }
+    }
+    Ok((needed, wanted))
 }
 
 /// The files the frame is made of now.
