@@ -212,6 +212,16 @@ impl Viewer {
             return;
         }
         self.window_size = size;
+        let max = self.display.gpu.device.limits().max_texture_dimension_2d;
+        if size[0] > max || size[1] > max {
+            let e = format!(
+                "a {}x{} window is larger than the device's textures ({max} per side)",
+                size[0], size[1]
+            );
+            eprintln!("resize failed (keeping the last good frame):\n{e}");
+            self.error = Some(e);
+            return;
+        }
         self.display.resize(size);
         let mut settings = self.settings.clone();
         settings.screen = size;
