@@ -14,6 +14,7 @@
 
 mod app;
 mod blit;
+mod changes;
 pub mod debug_view;
 mod display;
 mod egui_layer;
@@ -26,6 +27,7 @@ pub mod options;
 mod overlay;
 mod overlay_charts;
 mod overlay_memory;
+mod present;
 pub mod screenshot;
 pub mod script;
 pub mod settings;
