@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// The size every viewer test renders at: seconds on lavapipe.
@@ -62,8 +63,14 @@ fn epigraph_in_window(dir: &Path) -> Command {
     command
 }
 
+/// One viewer at a time in a test binary: `xvfb-run -a` picks a free display number, and
+/// two started at once can pick the same one.
+static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+
 /// Runs `epigraph ARGS` in `dir` (in a window), killed after a deadline.
 pub fn run_in(dir: &Path, args: &[&str]) -> Output {
+    // A test that failed while holding the lock leaves it poisoned, not unusable.
+    let _turn = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let mut child = epigraph_in_window(dir)
         .args(args)
         .stdout(Stdio::piped())
