@@ -1,7 +1,7 @@
 //! `epigraph view` in a window (Xvfb when no display is set): its screenshot is `render`'s
-//! image, live shader and graph edits reload while it runs, broken edits keep the last good
-//! frame and report where they are broken, and resizes and variant switches allocate what
-//! the plan says.
+//! image, live shader and graph edits reload while it runs, broken edits (a pass shader, an
+//! include, the graph) keep the last good frame and report where they are broken, the window
+//! composes frame and overlay, and resizes and variant switches allocate what the plan says.
 
 mod view_support;
 
@@ -148,6 +148,23 @@ fn a_wgsl_syntax_error_keeps_the_last_good_frame_and_says_where() {
         log.contains("reloaded shaders in"),
         "the fix was not reloaded:\n{log}"
     );
+}
+
+#[test]
+fn a_broken_include_keeps_the_last_good_frame_and_says_where() {
+    let (dir, log) = broken_edit(
+        "view_broken_include",
+        "shaders/common/medium.wgsl",
+        "const PI: f32",
+        "const PI:: f32",
+    );
+    let at = position_after(
+        &dir.join("shaders/common/medium.wgsl"),
+        "const PI:",
+        "common/medium.wgsl",
+    );
+    assert!(log.contains("reload of shaders failed"), "{log}");
+    assert!(log.contains(&at), "no {at} in:\n{log}");
 }
 
 #[test]
