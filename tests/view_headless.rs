@@ -296,3 +296,30 @@ fn the_window_shows_the_frame_and_the_overlay_over_it() {
     let db = psnr(&columns(&plain, left.clone()), &columns(&composed, left));
     assert!(db < 30.0, "no overlay drawn over the frame ({db:.2} dB)");
 }
+
+#[test]
+fn a_profile_edit_while_running_compiles_the_plan_the_edited_profile_gives() {
+    let dir = copied_root("view_profile_edit");
+    let (find, replace) = ("\"shadow.size\": 256", "\"shadow.size\": 512");
+    script(
+        &dir,
+        &format!(
+            "(steps: [
+                (frame: 2, do: Edit(file: \"graphs/profiles.ron\", find: {find:?}, replace: {replace:?})),
+                (frame: 3, do: Screenshot(\"out/after.png\")),
+            ])"
+        ),
+    );
+    let before = planned_bytes(&dir, [160, 90], "epipolar");
+    let out = view(&dir, &["--scene", SCENE, "--script", "script.ron"]);
+    assert_success(&out);
+    let log = stderr(&out);
+    assert!(log.contains("reloaded profiles in"), "{log}");
+    let after = planned_bytes(&dir, [160, 90], "epipolar");
+    assert_ne!(before, after, "the edit did not change the plan");
+    assert_eq!(
+        reported_bytes(&log, [160, 90], "epipolar"),
+        vec![before, after],
+        "{log}"
+    );
+}
