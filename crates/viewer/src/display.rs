@@ -87,7 +87,7 @@ impl Display {
 
 /// Turns Mesa's device-select layer off unless the user set it, as the headless commands
 /// do: it orders adapters, which [`choose`] does itself, and prints an error about
-/// `XDG_RUNTIME_DIR` on machines without a session.
+/// `XDG_RUNTIME_DIR` on machines without a desktop login.
 fn quiet_device_select() {
     if std::env::var_os("NODEVICE_SELECT").is_none() {
         std::env::set_var("NODEVICE_SELECT", "1");
