@@ -23,6 +23,8 @@ pub struct Input {
     pub speed: f64,
     /// F1 was pressed since the last frame.
     pub toggle_overlay: bool,
+    /// F12 was pressed since the last frame.
+    pub take_screenshot: bool,
 }
 
 impl Input {
@@ -36,6 +38,7 @@ impl Input {
             drag: (0.0, 0.0),
             speed,
             toggle_overlay: false,
+            take_screenshot: false,
         }
     }
 
@@ -50,6 +53,9 @@ impl Input {
                     ElementState::Pressed => {
                         if code == KeyCode::F1 && !event.repeat {
                             self.toggle_overlay = true;
+                        }
+                        if code == KeyCode::F12 && !event.repeat {
+                            self.take_screenshot = true;
                         }
                         self.held.insert(code);
                     }

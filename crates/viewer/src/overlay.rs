@@ -111,7 +111,7 @@ fn summary(ui: &mut Ui, settings: &Settings, live: &LiveFrame, status: &Status<'
     if let Some(error) = status.error {
         ui.colored_label(Color32::from_rgb(255, 110, 110), error);
     }
-    ui.label("F1 hides; drag looks, WASD/QE fly, wheel speed, arrows/PgUp/PgDn (or shift-drag) move the light");
+    ui.label("F1 hides, F12 screenshot; drag looks, WASD/QE fly, wheel speed, arrows/PgUp/PgDn (or shift-drag) move the light");
 }
 
 fn pickers(ui: &mut Ui, settings: &Settings, status: &Status<'_>, requests: &mut Vec<Request>) {

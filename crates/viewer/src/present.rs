@@ -7,6 +7,9 @@ use crate::viewer::Viewer;
 use epigraph_resources::FRAMES_IN_FLIGHT;
 use std::time::Instant;
 
+/// Frames between updates of the window title's frame rate.
+const TITLE_EVERY: usize = 30;
+
 impl Viewer {
     /// One frame: input, render, blit, overlay, present; errors end the run.
     pub(crate) fn tick(&mut self) -> Result<(), String> {
@@ -15,6 +18,14 @@ impl Viewer {
         self.last_tick = now;
         if std::mem::take(&mut self.input.toggle_overlay) {
             self.overlay_visible = !self.overlay_visible;
+        }
+        if std::mem::take(&mut self.input.take_screenshot) {
+            // What the window shows, overlay included when it is up.
+            let path = self.screenshot_path.clone();
+            if let Err(e) = self.screenshot(&path, self.overlay_visible) {
+                eprintln!("{e}");
+                self.error = Some(e);
+            }
         }
         if self
             .input
@@ -78,6 +89,14 @@ impl Viewer {
         }
         self.history.presented();
         self.frame += 1;
+        if self.frame.is_multiple_of(TITLE_EVERY) {
+            let [w, h] = self.live.driver.screen();
+            self.window.set_title(&format!(
+                "epigraph view: {} {w}x{h}, {:.1} fps",
+                self.settings.variant.name,
+                self.history.fps()
+            ));
+        }
         Ok(())
     }
 

@@ -47,6 +47,8 @@ pub struct Viewer {
     /// The frame graph failed while running; until a reload or change succeeds only the
     /// last good image and the overlay are drawn.
     pub(crate) frame_failed: bool,
+    /// Where F12 writes a screenshot: `--screenshot`, else `out/view.png`.
+    pub(crate) screenshot_path: std::path::PathBuf,
 }
 
 impl Viewer {
@@ -91,6 +93,10 @@ impl Viewer {
             blocking: options.blocking,
             window_size: screen,
             frame_failed: false,
+            screenshot_path: options
+                .screenshot
+                .clone()
+                .unwrap_or_else(|| "out/view.png".into()),
         };
         viewer.report_plan("start");
         Ok(viewer)
