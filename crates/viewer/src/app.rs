@@ -56,6 +56,7 @@ impl App {
         let Some(settings) = self.settings.take() else {
             return Ok(());
         };
+        let features = crate::viewer::needed_features(&settings)?;
         let [w, h] = settings.screen;
         let attributes = Window::default_attributes()
             .with_title("epigraph view")
@@ -63,7 +64,12 @@ impl App {
         let window = event_loop
             .create_window(attributes)
             .map_err(|e| format!("cannot open a window: {e}"))?;
-        self.viewer = Some(Viewer::new(Arc::new(window), &self.options, settings)?);
+        self.viewer = Some(Viewer::new(
+            Arc::new(window),
+            &self.options,
+            settings,
+            features,
+        )?);
         Ok(())
     }
 

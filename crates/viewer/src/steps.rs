@@ -78,6 +78,12 @@ impl Viewer {
                 if *w == 0 || *h == 0 {
                     return Err(step_error(step, "a size needs two positive numbers"));
                 }
+                let max = self.display.gpu.device.limits().max_texture_dimension_2d;
+                if *w > max || *h > max {
+                    let e =
+                        format!("{w}x{h} is larger than the device's textures ({max} per side)");
+                    return Err(step_error(step, e));
+                }
                 let _ = self
                     .window
                     .request_inner_size(winit::dpi::PhysicalSize::new(*w, *h));

@@ -53,12 +53,13 @@ pub struct Viewer {
 
 impl Viewer {
     /// Opens the device on the window, builds the frame and starts watching its files.
+    /// `features` the plan needs and `wanted` others would like ([`needed_features`]).
     pub fn new(
         window: Arc<Window>,
         options: &ViewOptions,
         settings: Settings,
+        (features, wanted): (wgpu::Features, wgpu::Features),
     ) -> Result<Viewer, String> {
-        let (features, wanted) = needed_features(&settings)?;
         let display = Display::new(window.clone(), features, wanted, options.fps_report)?;
         display.gpu.device.on_uncaptured_error(Arc::new(|e| {
             eprintln!("wgpu: {e}");
@@ -121,8 +122,11 @@ impl Viewer {
 
 /// The features the plan needs, and those every other variant's plan that compiles would
 /// like (so a variant switch finds them on the device where the adapter has them); the
-/// plan's own errors are positioned.
-fn needed_features(settings: &Settings) -> Result<(wgpu::Features, wgpu::Features), String> {
+/// plan's own errors are positioned. Compiled before the window opens, so that a screen the
+/// plan cannot have (too large for any texture) is an error before any window is made.
+pub(crate) fn needed_features(
+    settings: &Settings,
+) -> Result<(wgpu::Features, wgpu::Features), String> {
     let scene = epigraph_scene::load(&settings.scene).map_err(|e| e.to_string())?;
     let needed = settings
         .spec()?
