@@ -1,6 +1,7 @@
 //! Bad viewer input fails with a positioned message and exit code 1: a script that does not
 //! parse (before any window opens), a step naming an unknown variant, an edit whose text is
-//! not in the file, and a screenshot that cannot be written.
+//! not in the file, and a screenshot that cannot be written. A parameter the graph rejects is
+//! reported at its step and leaves the last good frame running.
 
 mod view_support;
 
@@ -66,4 +67,22 @@ fn a_screenshot_that_cannot_be_written_fails_the_run() {
     );
     assert!(log.contains("script.ron:2:5:"), "{log}");
     assert!(log.contains("cannot create the directory"), "{log}");
+}
+
+#[test]
+fn a_parameter_out_of_range_is_reported_at_its_step_and_the_run_goes_on() {
+    let dir = copied_root("view_error_set");
+    script(
+        &dir,
+        "(steps: [\n    (frame: 1, do: Screenshot(\"out/before.png\")),\n    (frame: 1, do: Set(name: \"slices\", value: -5)),\n    (frame: 3, do: Screenshot(\"out/after.png\")),\n])",
+    );
+    let out = view(&dir, &["--scene", SCENE, "--script", "script.ron"]);
+    let log = stderr(&out);
+    assert!(out.status.success(), "{log}");
+    assert!(
+        log.contains("script.ron:3:5: parameter `slices` is -5 (set)"),
+        "{log}"
+    );
+    let read = |name: &str| std::fs::read(dir.join(name)).expect("screenshot");
+    assert_eq!(read("out/before.png"), read("out/after.png"));
 }

@@ -91,7 +91,13 @@ impl Viewer {
             Request::Profile(p) => settings.profile = p,
             Request::Scene(s) => settings.scene = s,
             Request::Param(name, value) => {
-                settings.overrides = settings.overrides.with(&name, value)
+                // Named as the overlay in the message when the graph rejects the value.
+                let origin = epigraph_graph::plan::Location {
+                    file: "overlay".into(),
+                    line: 1,
+                    column: 1,
+                };
+                settings.overrides.set(&name, value, origin);
             }
             Request::DebugView(view) => {
                 self.debug_view = view;

@@ -1,6 +1,6 @@
 //! The script file: steps the viewer runs at given frames, read with positioned errors.
 
-use epigraph_source::{parse_ron, read_text, PathSeg, SourceMap};
+use epigraph_source::{parse_ron, read_text, Location, PathSeg, SourceMap};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -75,6 +75,8 @@ pub struct Step {
     pub action: Action,
     /// `file:line:column` of the step.
     pub at: String,
+    /// The same as a location, the origin of what the step sets.
+    pub location: Location,
 }
 
 /// Reads a script; steps come out sorted by frame (file order among equals). Paths in
@@ -95,6 +97,11 @@ pub fn load_script(path: &Path) -> Result<Vec<Step>, String> {
                 frame: s.frame,
                 action: relative_to(dir, s.action),
                 at: format!("{}:{line}:{column}", path.display()),
+                location: Location {
+                    file: path.to_path_buf(),
+                    line,
+                    column,
+                },
             }
         })
         .collect();

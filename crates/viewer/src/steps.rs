@@ -91,7 +91,8 @@ impl Viewer {
                 return Ok(());
             }
             Action::Set { name, value } => {
-                settings.overrides = settings.overrides.with(name, *value)
+                // A rejected value is reported at the step that set it.
+                settings.overrides.set(name, *value, step.location.clone());
             }
             Action::Variant(name) => {
                 settings.variant = Variant::by_name(name).map_err(|e| step_error(step, e))?;
