@@ -124,6 +124,14 @@ impl Executor {
         self.wait()?;
         self.frames.submissions.clear();
         self.frames.collect(self.timestamps.as_mut());
+        // As in run_frame: another thread polling the same device may be running a map
+        // callback of these frames right now.
+        let deadline = Instant::now() + MAP_CALLBACK_WAIT;
+        while self.frames.any_in_flight() && Instant::now() < deadline {
+            std::thread::yield_now();
+            self.wait()?;
+            self.frames.collect(self.timestamps.as_mut());
+        }
         Ok(())
     }
 
