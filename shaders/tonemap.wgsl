@@ -4,6 +4,8 @@
 
 @group(0) @binding(0) var scattered_epipolar: texture_2d<f32>;
 @group(0) @binding(1) var scattered_brute: texture_2d<f32>;
+@group(0) @binding(2) var scattered_froxel: texture_2d<f32>;
+@group(0) @binding(3) var scattered_march: texture_2d<f32>;
 
 struct FullscreenIn {
     @builtin(position) position: vec4<f32>,
@@ -23,4 +25,14 @@ fn tonemap_main(in: FullscreenIn) -> @location(0) vec4<f32> {
 @fragment
 fn tonemap_brute_force_main(in: FullscreenIn) -> @location(0) vec4<f32> {
     return reinhard(textureLoad(scattered_brute, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_froxel_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(scattered_froxel, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_march_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(scattered_march, vec2<i32>(in.position.xy), 0).rgb);
 }

@@ -56,13 +56,14 @@ pub fn run(args: &StabilityArgs, out: &mut Out) -> Result<(), String> {
         set: Vec::new(),
     })?;
     let size = [params.get("screen.w"), params.get("screen.h")].map(|v| v.unwrap_or(1.0) as u32);
+    let variant = Variant::by_name(&args.variant).map_err(|e| e.to_string())?;
     let settings = Settings {
         root: PathBuf::from("."),
-        variant: Variant::by_name(&args.variant).map_err(|e| e.to_string())?,
+        variant,
         params,
         size,
         positions: args.positions,
-        bounds: chosen_bounds(args),
+        bounds: chosen_bounds(args, variant),
     };
     let gpu = open_gpu(features(&settings)?).map_err(|e| e.to_string())?;
     let mut rows: Vec<Row> = Vec::new();
@@ -99,9 +100,9 @@ pub fn run(args: &StabilityArgs, out: &mut Out) -> Result<(), String> {
     }
 }
 
-/// The profile's bounds with the command line's on top.
-fn chosen_bounds(args: &StabilityArgs) -> Bounds {
-    let profile = bounds::for_profile(&args.profile);
+/// The variant's bounds at the profile with the command line's on top.
+fn chosen_bounds(args: &StabilityArgs, variant: &Variant) -> Bounds {
+    let profile = bounds::for_variant(variant, &args.profile);
     Bounds {
         error: args.error_bound.unwrap_or(profile.error),
         temporal: args.temporal_bound.unwrap_or(profile.temporal),

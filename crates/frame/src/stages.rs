@@ -14,6 +14,10 @@ pub const STAGES: &[&str] = &[
     "interpolation",
     "unwarp + fix-up",
     "unshadowed scattering",
+    "froxel injection",
+    "froxel integration",
+    "froxel apply",
+    "upsample",
     "brute force",
     "tonemap",
 ];

@@ -1,20 +1,51 @@
-//! The named graph variants: which scattering subgraph, whether min/max trees are used, and
-//! whether coloured shafts are forced off (otherwise they follow the scene).
+//! The named graph variants: which scattering method (subgraph), whether min/max trees are
+//! used, and whether coloured shafts are forced off (otherwise they follow the scene).
 
 use crate::error::FrameError;
 use epigraph_graph::ParamSet;
+
+/// The scattering method a variant runs: one subgraph of `graphs/frame.ron`
+/// (docs/methods.md).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// `graphs/brute_force.ron`, the per-pixel reference.
+    BruteForce,
+    /// `graphs/epipolar.ron`, epipolar sampling.
+    Epipolar,
+    /// `graphs/froxel.ron`, the camera-frustum grid.
+    Froxel,
+    /// `graphs/march.ron` at full resolution.
+    March,
+    /// `graphs/march.ron` at half resolution with a depth-aware upsample.
+    MarchHalf,
+}
+
+impl Method {
+    /// The host graph's `method` parameter selecting it (the reference has its own switch).
+    fn param(self) -> f64 {
+        match self {
+            Method::BruteForce | Method::Epipolar => 0.0,
+            Method::Froxel => 1.0,
+            Method::March | Method::MarchHalf => 2.0,
+        }
+    }
+}
 
 /// One way of rendering the scattering.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Variant {
     /// The name `--variant` takes.
     pub name: &'static str,
-    /// The per-pixel reference instead of epipolar sampling.
+    /// The per-pixel reference (`method` is [`Method::BruteForce`]).
     pub brute_force: bool,
     /// 1D min/max binary trees in the epipolar ray march.
     pub use_trees: bool,
     /// `colored_shafts: 0` whatever the scene (no light-colour texture).
     pub uncolored: bool,
+    /// The scattering method.
+    pub method: Method,
+    /// Per-pixel jittered march samples (`march.jitter: 1`; march methods only).
+    pub jitter: bool,
 }
 
 /// Every variant, the reference first.
@@ -25,6 +56,10 @@ pub const VARIANTS: &[Variant] = &[
     variant("epipolar_no_trees_uncolored", false, false, true),
     variant("epipolar", false, true, false),
     variant("epipolar_uncolored", false, true, true),
+    peer("froxel", Method::Froxel, false),
+    peer("march", Method::March, false),
+    peer("march_half", Method::MarchHalf, false),
+    peer("march_jittered", Method::March, true),
 ];
 
 const fn variant(
@@ -38,6 +73,24 @@ const fn variant(
         brute_force,
         use_trees,
         uncolored,
+        method: if brute_force {
+            Method::BruteForce
+        } else {
+            Method::Epipolar
+        },
+        jitter: false,
+    }
+}
+
+/// A variant of another method than epipolar sampling, with the scene's colouring.
+const fn peer(name: &'static str, method: Method, jitter: bool) -> Variant {
+    Variant {
+        name,
+        brute_force: false,
+        use_trees: false,
+        uncolored: false,
+        method,
+        jitter,
     }
 }
 
@@ -57,7 +110,16 @@ impl Variant {
     pub fn overrides(&self) -> ParamSet {
         let mut set = ParamSet::default().with("brute_force", flag(self.brute_force));
         if !self.brute_force {
-            set = set.with("use_trees", flag(self.use_trees));
+            set = set.with("method", self.method.param());
+        }
+        match self.method {
+            Method::Epipolar => set = set.with("use_trees", flag(self.use_trees)),
+            Method::March | Method::MarchHalf => {
+                set = set
+                    .with("march_half", flag(self.method == Method::MarchHalf))
+                    .with("march.jitter", flag(self.jitter));
+            }
+            Method::BruteForce | Method::Froxel => {}
         }
         if self.uncolored {
             set = set.with("colored_shafts", 0.0);
@@ -67,10 +129,11 @@ impl Variant {
 
     /// The host graph's resource holding the radiance with inscattering added.
     pub fn scattered(&self) -> &'static str {
-        if self.brute_force {
-            "scattered_brute"
-        } else {
-            "scattered_epipolar"
+        match self.method {
+            Method::BruteForce => "scattered_brute",
+            Method::Epipolar => "scattered_epipolar",
+            Method::Froxel => "scattered_froxel",
+            Method::March | Method::MarchHalf => "scattered_march",
         }
     }
 
@@ -133,5 +196,30 @@ mod tests {
             (None, "scattered_brute")
         );
         assert_eq!(b.reference().name, "brute_force");
+    }
+
+    #[test]
+    fn peer_methods_select_their_subgraph_and_read_its_export() {
+        let f = Variant::by_name("froxel").unwrap();
+        let o = f.overrides();
+        assert_eq!(
+            (o.get("brute_force"), o.get("method"), o.get("use_trees")),
+            (Some(0.0), Some(1.0), None)
+        );
+        assert_eq!(f.scattered(), "scattered_froxel");
+        let h = Variant::by_name("march_half").unwrap().overrides();
+        assert_eq!(
+            (h.get("method"), h.get("march_half"), h.get("march.jitter")),
+            (Some(2.0), Some(1.0), Some(0.0))
+        );
+        let j = Variant::by_name("march_jittered").unwrap();
+        assert_eq!(
+            (
+                j.overrides().get("march.jitter"),
+                j.scattered(),
+                j.reference().name
+            ),
+            (Some(1.0), "scattered_march", "brute_force")
+        );
     }
 }

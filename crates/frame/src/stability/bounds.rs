@@ -1,4 +1,6 @@
-//! What a stability case must stay within, per quality profile.
+//! What a stability case must stay within, per quality profile and per method.
+
+use crate::variant::{Method, Variant};
 
 /// Bounds on a frame's figures.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,6 +26,35 @@ pub fn for_profile(name: &str) -> Bounds {
         _ => Bounds {
             error: 0.08,
             temporal: 3.0,
+        },
+    }
+}
+
+/// The bounds of `variant` at profile `profile`: epipolar sampling and the reference follow
+/// [`for_profile`]; the froxel grid and the march have their own, whatever the profile,
+/// measured on the suite at 96 x 54 (`lavapipe` profile with `froxel_16x64` or `march_64`,
+/// docs/results.md "Other methods") and held with margin over the worst row. The froxel grid
+/// blurs shadow edges over its cells; the march's fixed steps lengthen with the ray, and at
+/// half resolution the upsample takes one neighbour's shaft at silhouettes, which flickers as
+/// the camera crosses the spot light's plane.
+pub fn for_variant(variant: &Variant, profile: &str) -> Bounds {
+    match variant.method {
+        Method::BruteForce | Method::Epipolar => for_profile(profile),
+        // Worst measured: error 0.061 (sun_through_camera_w0_plane), temporal 3.07
+        // (camera_roll_across_the_seam).
+        Method::Froxel => Bounds {
+            error: 0.08,
+            temporal: 4.0,
+        },
+        // Worst measured: error 0.042, temporal 5.86 (both camera_through_light_plane).
+        Method::March => Bounds {
+            error: 0.06,
+            temporal: 8.0,
+        },
+        // Worst measured: error 0.055, temporal 11.04 (both camera_through_light_plane).
+        Method::MarchHalf => Bounds {
+            error: 0.08,
+            temporal: 15.0,
         },
     }
 }

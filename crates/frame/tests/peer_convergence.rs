@@ -1,0 +1,136 @@
+//! The froxel grid and the per-pixel march against the brute force of the same scene and
+//! shadow map, as their resolution grows: froxel 32 px x 32 slices -> 16 x 64 -> 8 x 128,
+//! march 16 -> 64 -> 256 steps. The error must fall at each step and the finest setting
+//! stay within its bound. Figures print with `--nocapture`; docs/results.md records them.
+//!
+//! Error: RMSE of the inscattering (radiance minus attenuated surface radiance) over the
+//! brute force's peak inscattering, so one bound reads the same on a dim and a bright scene.
+//!
+//! Stained glass is held to the finest bound only: its glass pattern aliases with the
+//! sampling, so a middle setting can land worse than a coarser one (measured: the march at
+//! 16, 64, 256 steps gives 0.0068, 0.0182, 0.0012).
+
+use epigraph_frame::metrics::compare;
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_graph::ParamSet;
+use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::Scene;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+const SIZE: [u32; 2] = [128, 72];
+/// One shadow map for every method and its reference.
+const SHADOW_SIZE: f64 = 512.0;
+
+/// Spot light through the colonnade, a shadowed sun, stained glass, and an unshadowed floor;
+/// whether the error must fall at every step.
+const SCENES: [(&str, bool); 4] = [
+    ("spot_colonnade", true),
+    ("sun_occluders", true),
+    ("stained_glass", false),
+    ("unshadowed_point_floor", true),
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn scene(name: &str) -> Scene {
+    epigraph_scene::load(&root().join(format!("graphs/scenes/{name}.ron")))
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn gpu() -> &'static Gpu {
+    static GPU: OnceLock<Gpu> = OnceLock::new();
+    GPU.get_or_init(|| {
+        open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+            .unwrap_or_else(|e| panic!("no GPU adapter for the frame test: {e}"))
+    })
+}
+
+/// The inscattering of `variant` under `profile` (None: no profile).
+fn inscatter(scene: &Scene, variant: &str, profile: Option<&str>) -> Readback {
+    let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
+    let mut params = ParamSet::default();
+    if let Some(p) = profile {
+        params = ParamSet::profile(&root().join("graphs/profiles.ron"), p)
+            .unwrap_or_else(|e| panic!("{e}"));
+    }
+    let mut spec = FrameSpec::new(&root(), variant);
+    spec.params = params
+        .with("screen.w", f64::from(SIZE[0]))
+        .with("screen.h", f64::from(SIZE[1]))
+        .with("shadow.size", SHADOW_SIZE);
+    let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn peak(image: &Readback) -> f64 {
+    let c = image.channels as usize;
+    image
+        .data
+        .chunks(c)
+        .flat_map(|p| p[..3].iter().map(|&v| f64::from(v)))
+        .fold(0.0, f64::max)
+}
+
+/// Relative inscattering error of `variant` at each profile, per scene.
+fn errors(variant: &str, profiles: [&str; 3]) -> Vec<(&'static str, bool, [f64; 3])> {
+    SCENES
+        .iter()
+        .map(|&(name, monotone)| {
+            let s = scene(name);
+            let reference = inscatter(&s, "brute_force", None);
+            let top = peak(&reference);
+            assert!(top > 0.0, "{name}: the brute force has no inscattering");
+            let e = profiles.map(|p| {
+                let image = inscatter(&s, variant, Some(p));
+                compare(&image, &reference).expect("same size").rmse / top
+            });
+            println!("{variant} {name}: {profiles:?} -> {e:.5?}");
+            (name, monotone, e)
+        })
+        .collect()
+}
+
+fn assert_converges(variant: &str, profiles: [&str; 3], finest_bound: f64) {
+    for (name, monotone, e) in errors(variant, profiles) {
+        assert!(
+            !monotone || (e[0] > e[1] && e[1] > e[2]),
+            "{variant} {name}: the error does not fall as the resolution grows: {e:?}"
+        );
+        assert!(
+            e[2] < finest_bound,
+            "{variant} {name}: {} at {} is over {finest_bound}",
+            e[2],
+            profiles[2]
+        );
+    }
+}
+
+// Finest bounds: the worst finest figure measured over the scenes (docs/results.md), with
+// margin. The froxel grid's floor is its cells' blur of shadow edges and of a point light's
+// peak (measured 0.018 on the shadowed sun at 8 px x 128 slices).
+#[test]
+fn the_froxel_grid_converges_to_the_brute_force() {
+    assert_converges(
+        "froxel",
+        ["froxel_32x32", "froxel_16x64", "froxel_8x128"],
+        0.03,
+    );
+}
+
+// The full-resolution march takes the brute force's visibility and density at each step:
+// at 256 steps only the steps' length against a shadow-map texel is left (measured 0.0012).
+#[test]
+fn the_march_converges_to_the_brute_force() {
+    assert_converges("march", ["march_16", "march_64", "march_256"], 0.002);
+}
+
+// Half resolution converges to its upsample's floor: edges a 2 x 2 block straddles
+// (measured 0.0088 on the shadowed sun).
+#[test]
+fn the_half_resolution_march_converges_to_the_brute_force() {
+    assert_converges("march_half", ["march_16", "march_64", "march_256"], 0.012);
+}

@@ -1,0 +1,69 @@
+//! The stability suite (docs/technique.md section 7) for the froxel grid and the per-pixel
+//! march at a tiny size on lavapipe: every case over three sweep positions, each method held
+//! to its own bounds (`stability::bounds::for_variant`). Figures print with `--nocapture`.
+
+use epigraph_frame::stability::report::{csv, summary};
+use epigraph_frame::stability::{bounds, run_case, Settings, CASES};
+use epigraph_frame::{open_gpu, Variant};
+use epigraph_graph::ParamSet;
+use std::path::PathBuf;
+
+fn settings(variant: &str, profile: &str) -> Settings {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let size = [96, 54];
+    let params = ParamSet::profile(&root.join("graphs/profiles.ron"), "lavapipe")
+        .unwrap_or_else(|e| panic!("{e}"))
+        .merged(
+            &ParamSet::profile(&root.join("graphs/profiles.ron"), profile)
+                .unwrap_or_else(|e| panic!("{e}")),
+        )
+        .with("screen.w", f64::from(size[0]))
+        .with("screen.h", f64::from(size[1]));
+    let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
+    Settings {
+        root,
+        variant,
+        params,
+        size,
+        positions: 3,
+        bounds: bounds::for_variant(variant, "lavapipe"),
+    }
+}
+
+fn every_case_holds(variant: &str, profile: &str) {
+    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+        .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
+    let s = settings(variant, profile);
+    let mut rows = Vec::new();
+    for case in CASES {
+        let run = run_case(&gpu, case, &s).unwrap_or_else(|e| panic!("{}: {e}", case.name));
+        rows.extend(run.rows);
+    }
+    println!("{variant} {profile}\n{}", summary(&rows));
+    println!("{}", csv(&rows));
+    assert_eq!(rows.len(), 3 * CASES.len());
+    let failed: Vec<String> = csv(&rows)
+        .lines()
+        .filter(|l| l.ends_with(",false"))
+        .map(str::to_owned)
+        .collect();
+    assert!(failed.is_empty(), "failing rows:\n{}", failed.join("\n"));
+    assert!(rows
+        .iter()
+        .all(|r| r.figures.error.is_finite() && r.temporal > 0.0));
+}
+
+#[test]
+fn the_froxel_grid_holds_every_case() {
+    every_case_holds("froxel", "froxel_16x64");
+}
+
+#[test]
+fn the_march_holds_every_case() {
+    every_case_holds("march", "march_64");
+}
+
+#[test]
+fn the_half_resolution_march_holds_every_case() {
+    every_case_holds("march_half", "march_64");
+}
