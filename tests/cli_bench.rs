@@ -3,8 +3,11 @@
 //! under either clock, and per-pass wall times that add up under `--clock isolated`.
 //!
 //! What each test checks:
-//! - `bench_writes_rows_json_and_charts`: exact CSV header; the reference row's ratio 1, RMSE 0,
-//!   PSNR inf; the epipolar row's PSNR above 30 dB (47.1) and more bytes; JSON stages; chart sizes
+//! - `bench_writes_rows_json_and_charts`: exact CSV header; the reference row's time ratios 1;
+//!   both rows measured against one ground truth (the brute force with a 4096^2 shadow map):
+//!   the brute force at the profile's 256^2 map is off it but closer than epipolar sampling
+//!   on the same map; the epipolar row's PSNR above 30 dB and more bytes; JSON stages; chart
+//!   sizes
 //! - `bench_rejects_unknown_names`: unknown scene (lists the scenes), variant, profile
 
 mod cli_support;
@@ -54,7 +57,7 @@ fn bench_writes_rows_json_and_charts() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force"
+        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow"
     );
     assert_eq!(lines.len(), 3, "{csv}");
     let fields = |line: &str| line.split(',').map(str::to_owned).collect::<Vec<_>>();
@@ -63,11 +66,16 @@ fn bench_writes_rows_json_and_charts() {
         &reference[..6],
         ["spot_colonnade", "brute_force", "lavapipe", "64", "36", "2"]
     );
-    // The reference against itself: ratio 1, no error.
+    // The timing reference against itself: ratio 1; its error is the 256^2 shadow map's
+    // against the 4096^2 ground truth, small but not zero.
     assert_eq!(reference[7], "1");
-    assert_eq!(&reference[9..14], ["1", "0", "inf", "0", "0"]);
+    assert_eq!(reference[9], "1");
+    let (reference_rmse, reference_psnr) = (number(&reference[10]), number(&reference[11]));
+    println!("brute force 256^2 against the 4096^2 truth: rmse {reference_rmse}, psnr {reference_psnr} dB");
+    assert!(reference_rmse > 0.0 && reference_psnr > 30.0, "{csv}");
     assert!(number(&reference[15]) > 0.0, "{csv}");
     assert_eq!(reference[16], "1");
+    assert_eq!(reference[17], "4096");
     let epipolar = fields(lines[2]);
     assert_eq!(&epipolar[..3], ["spot_colonnade", "epipolar", "lavapipe"]);
     let (ms, ratio, rmse, psnr) = (
@@ -95,6 +103,9 @@ fn bench_writes_rows_json_and_charts() {
         number(&epipolar[14]) > number(&reference[14]),
         "epipolar allocates more"
     );
+    // One ground truth: sampling adds error on top of the shared shadow map's.
+    assert!(rmse > reference_rmse, "{csv}");
+    assert_eq!(epipolar[17], "4096");
 
     let json = results(&dir);
     assert_eq!(json["clock"], "timestamps");
@@ -106,7 +117,8 @@ fn bench_writes_rows_json_and_charts() {
         let passes = row["passes"].as_array().expect("passes");
         assert!(passes.iter().all(|p| p["wall_ms"].is_null()), "{row}");
     }
-    assert!(results[0]["psnr_db"].is_null());
+    assert!(results[0]["psnr_db"].as_f64().is_some_and(f64::is_finite));
+    assert_eq!(results[1]["truth_shadow"], 4096);
     let stages: Vec<&str> = results[1]["stages"]
         .as_array()
         .expect("stages")

@@ -31,13 +31,21 @@ fn one_row_per_profile_with_totals_and_aliasing() {
         String::from_utf8_lossy(&out.stderr)
     );
     let stdout = String::from_utf8_lossy(&out.stdout);
+    // Every profile of the file, sorted; the froxel and march ones set no parameter of
+    // epipolar.ron, so their rows are its defaults.
     let profiles = [
         "balanced",
+        "froxel_16x64",
+        "froxel_32x32",
+        "froxel_8x128",
         "gdc2013_high",
         "high_performance",
         "high_quality",
         "lavapipe",
         "low",
+        "march_16",
+        "march_256",
+        "march_64",
     ];
     // A title, a header and one row per profile.
     assert_eq!(stdout.lines().count(), 2 + profiles.len(), "{stdout}");
@@ -97,4 +105,58 @@ fn profile_and_size_select_one_row() {
     assert_eq!(bad.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&bad.stderr);
     assert!(stderr.contains("no profile `ultra`"), "{stderr}");
+}
+
+#[test]
+fn each_method_reports_only_its_own_resources() {
+    let table = |variant: &str, profile: &str| {
+        let out = epigraph(&[
+            "plan",
+            "graphs/frame.ron",
+            "--variant",
+            variant,
+            "--profile",
+            profile,
+            "--size",
+            "1280x720",
+            "--memory-table",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    // 80 x 45 cells x 64 slices x 8 bytes per volume, and the 1280 x 720 rgba16float output
+    // (the accounting knows only the epipolar and brute-force outputs as scene data); no
+    // point-light table: the grid evaluates the falloff in closed form.
+    let froxel = table("froxel", "froxel_16x64");
+    let cells = row(&froxel, "froxel_16x64");
+    let n = cells.len();
+    let volume = 80 * 45 * 64 * 8;
+    assert_eq!(
+        cells[n - 3],
+        (2 * volume + 1280 * 720 * 8).to_string(),
+        "{froxel}"
+    );
+    let header = froxel.lines().nth(1).expect("header");
+    assert!(
+        header.contains("froxel/froxel_density") && !header.contains("point_light_table"),
+        "{header}"
+    );
+    assert!(
+        !header.contains("scatter/") && !header.contains("march"),
+        "{header}"
+    );
+    // Half resolution: 640 x 360 rgba32float texels besides the output.
+    let march = table("march_half", "march_64");
+    let cells = row(&march, "march_64");
+    let n = cells.len();
+    assert_eq!(
+        cells[n - 3],
+        (640 * 360 * 16 + 1280 * 720 * 8).to_string(),
+        "{march}"
+    );
 }

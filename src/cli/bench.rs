@@ -1,6 +1,7 @@
 //! `epigraph bench`: every variant x profile on every scene, timed after a warm-up (GPU
-//! timestamps or per-pass wall clock, and always the frame's wall clock) and measured
-//! against brute force; writes CSV, JSON and two charts.
+//! timestamps or per-pass wall clock, and always the frame's wall clock), timed against the
+//! brute force of the same profile and measured against one ground truth per scene and size
+//! (the brute force with the largest shadow map); writes CSV, JSON and two charts.
 
 use super::bench_charts::{ensure_font, speed_accuracy_chart, stages_chart};
 use super::bench_measure::{measure, Clock, Measured};
@@ -13,12 +14,15 @@ use super::numbers::at_least_one;
 use super::output::{check_dir, write_atomically};
 use clap::Args;
 use epigraph_frame::metrics::compare;
-use epigraph_frame::{open_gpu, FrameSpec, Variant, VARIANTS};
+use epigraph_frame::variant::Method;
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant, VARIANTS};
 use epigraph_graph::source::load_ron;
 use epigraph_graph::ParamSet;
 use epigraph_resources::gpu::describe;
+use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
 use indicatif::{ProgressBar, ProgressStyle};
+use std::collections::hash_map::Entry;
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
@@ -70,9 +74,17 @@ pub struct BenchArgs {
     /// but right where timestamps are not, e.g. lavapipe's around compute dispatches).
     #[arg(long, value_enum, default_value_t = Clock::Timestamps)]
     pub clock: Clock,
+    /// Shadow-map size of the ground truth every row's error is measured against: the
+    /// brute force (texel-by-texel march, f32 output) rendered once per scene at --size.
+    #[arg(long, default_value_t = 4096, value_parser = at_least_one_u32)]
+    pub truth_shadow: u32,
     /// Another device's limits and an allocation budget, for every run.
     #[command(flatten)]
     pub limits: LimitArgs,
+}
+
+fn at_least_one_u32(text: &str) -> Result<u32, String> {
+    at_least_one(text).and_then(|n| u32::try_from(n).map_err(|e| e.to_string()))
 }
 
 /// One scene x profile x variant to run.
@@ -93,7 +105,8 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
     let scenes = select_scenes(args)?;
     let profiles = with_sweep(select_profiles(args)?, args.sweep.as_deref())?;
     let requested = select_variants(args)?;
-    let runs = plan_runs(&scenes, &profiles, &requested);
+    let namespaces = profile_namespaces(&args.profiles_file)?;
+    let runs = plan_runs(&scenes, &profiles, &requested, &namespaces);
     if runs.iter().all(|r| !r.reported) {
         return Err("nothing to run: no selected variant applies to the selected scenes".into());
     }
@@ -106,6 +119,7 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
     let adapter = describe(&gpu.info);
     let bar = progress(runs.len() as u64);
     let mut references: HashMap<(usize, String, &str), Measured> = HashMap::new();
+    let mut truths: HashMap<(usize, &str), Readback> = HashMap::new();
     let mut rows = Vec::new();
     for run in &runs {
         let (name, scene) = &scenes[run.scene];
@@ -122,8 +136,15 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
                 None if run.variant.name == key.2 => &measured,
                 None => return Err(format!("{name}: no {} reference was rendered", key.2)),
             };
-            let error = compare(&measured.radiance, &reference.radiance)
-                .ok_or_else(|| format!("{name}: the reference has another size"))?;
+            let truth = match truths.entry((run.scene, run.variant.reference().name)) {
+                Entry::Occupied(e) => e.into_mut(),
+                Entry::Vacant(e) => e.insert(
+                    ground_truth(args, &gpu, scene, run.variant.reference())
+                        .map_err(|e| format!("{name} ground truth: {e}"))?,
+                ),
+            };
+            let error = compare(&measured.radiance, truth)
+                .ok_or_else(|| format!("{name}: the ground truth has another size"))?;
             if !error.rmse.is_finite() {
                 return Err(format!(
                     "{label}: the error against {} is not finite",
@@ -144,6 +165,7 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
                 scatter_ms: measured.scatter_ms,
                 scatter_vs_brute_force: ratio(measured.scatter_ms, reference.scatter_ms),
                 error,
+                truth_shadow: args.truth_shadow,
                 bytes: measured.bytes,
                 stages: measured.stages.clone(),
                 passes: measured.passes.clone(),
@@ -179,6 +201,27 @@ fn write_outputs(
         args.out.display()
     ));
     Ok(())
+}
+
+/// The brute force `reference` at --size with a `--truth-shadow` shadow map (and --set), one
+/// frame: what every row of the scene is measured against.
+fn ground_truth(
+    args: &BenchArgs,
+    gpu: &Gpu,
+    scene: &Scene,
+    reference: &'static Variant,
+) -> Result<Readback, String> {
+    let params = param_set(&ParamArgs {
+        profile: None,
+        profiles: args.profiles_file.clone(),
+        size: Some(args.size.clone()),
+        set: args.set.clone(),
+    })?
+    .with("shadow.size", f64::from(args.truth_shadow));
+    let spec = run_spec(args, &params, reference)?;
+    let mut driver = FrameDriver::new(gpu, scene, &spec).map_err(|e| e.to_string())?;
+    driver.run_frame().map_err(|e| e.to_string())?;
+    driver.radiance().map_err(|e| e.to_string())
 }
 
 fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
@@ -236,17 +279,26 @@ fn with_sweep(profiles: Vec<String>, sweep: Option<&str>) -> Result<Vec<String>,
         .collect())
 }
 
-/// Every scene x profile x variant, references first where a requested variant needs one.
+/// Every scene x profile x variant, references first where a requested variant needs one;
+/// a profile that sets only one method's parameters (`froxel_16x64`, `march_64`) runs only
+/// that method's variants, since it would leave every other variant at its defaults.
 fn plan_runs(
     scenes: &[(String, Scene)],
     profiles: &[String],
     requested: &[&'static Variant],
+    namespaces: &HashMap<String, Method>,
 ) -> Vec<Run> {
     let mut runs = Vec::new();
     for (s, (_, scene)) in scenes.iter().enumerate() {
         let applies = |v: &Variant| !v.uncolored || scene.glass.is_some();
-        let wanted: Vec<&Variant> = requested.iter().copied().filter(|v| applies(v)).collect();
         for profile in profiles {
+            let base = profile.split_once(' ').map_or(profile.as_str(), |(p, _)| p);
+            let method = namespaces.get(base).copied();
+            let wanted: Vec<&Variant> = requested
+                .iter()
+                .copied()
+                .filter(|v| applies(v) && method.is_none_or(|m| same_graph(m, v.method)))
+                .collect();
             for variant in VARIANTS {
                 let reported = wanted.contains(&variant);
                 let needed = wanted.iter().any(|w| w.reference() == variant);
@@ -321,6 +373,35 @@ struct ProfileFile {
     #[allow(dead_code)]
     version: u32,
     profiles: BTreeMap<String, BTreeMap<String, f64>>,
+}
+
+/// The profiles whose every parameter belongs to one method's graph (`froxel.*` to the
+/// froxel grid, `march.*` to the march), by name.
+fn profile_namespaces(path: &Path) -> Result<HashMap<String, Method>, String> {
+    let (file, _) = load_ron::<ProfileFile>(path).map_err(|e| e.to_string())?;
+    let of = |key: &str| match key.split_once('.') {
+        Some(("froxel", _)) => Some(Method::Froxel),
+        Some(("march", _)) => Some(Method::March),
+        _ => None,
+    };
+    Ok(file
+        .profiles
+        .into_iter()
+        .filter_map(|(name, values)| {
+            let mut methods = values.keys().map(|k| of(k));
+            let first = methods.next()??;
+            methods.all(|m| m == Some(first)).then_some((name, first))
+        })
+        .collect())
+}
+
+/// Whether two methods run the same graph (the march at full and at half resolution do).
+fn same_graph(a: Method, b: Method) -> bool {
+    let graph = |m| match m {
+        Method::MarchHalf => Method::March,
+        other => other,
+    };
+    graph(a) == graph(b)
 }
 
 /// The profile names of a profile file, sorted; syntax errors are positioned.

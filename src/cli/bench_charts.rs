@@ -94,17 +94,20 @@ fn frame_time(rows: &[BenchRow], clock: Clock) -> FrameTime {
     }
 }
 
-/// Frame time against RMSE, one point per row, one colour and Pareto front per scene.
+/// Frame time against RMSE on logarithmic axes, one point per row (its marker says the
+/// method: circle brute force, triangle epipolar, square froxel, cross march), one colour and
+/// Pareto front per scene, the front's points ringed. Rows without error (the ground truth
+/// itself) have no place on a log axis and are left out.
 pub fn speed_accuracy_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Result<(), String> {
     ensure_font()?;
     let time = frame_time(rows, clock);
-    let timed: Vec<&BenchRow> = rows.iter().filter(|r| (time.of)(r).is_some()).collect();
-    let x_max = timed
+    let timed: Vec<&BenchRow> = rows
         .iter()
-        .filter_map(|r| (time.of)(r))
-        .fold(1e-3, f64::max)
-        * 1.35;
-    let y_max = timed.iter().map(|r| r.error.rmse).fold(1e-6, f64::max) * 1.15;
+        .filter(|r| (time.of)(r).is_some_and(|t| t > 0.0) && r.error.rmse > 0.0)
+        .collect();
+    let times = timed.iter().filter_map(|r| (time.of)(r));
+    let (x_min, x_max) = log_range(times);
+    let (y_min, y_max) = log_range(timed.iter().map(|r| r.error.rmse));
     let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(text_err)?;
     let mut chart = ChartBuilder::on(&root)
@@ -112,12 +115,12 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Res
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(80)
-        .build_cartesian_2d(0f64..x_max, 0f64..y_max)
+        .build_cartesian_2d((x_min..x_max).log_scale(), (y_min..y_max).log_scale())
         .map_err(text_err)?;
     chart
         .configure_mesh()
-        .x_desc(time.axis)
-        .y_desc("RMSE against brute force (linear radiance)")
+        .x_desc(format!("{} (log)", time.axis))
+        .y_desc("RMSE against the ground truth (linear radiance, log)")
         .draw()
         .map_err(text_err)?;
     let mut scenes: Vec<&str> = timed.iter().map(|r| r.scene.as_str()).collect();
@@ -134,13 +137,20 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Res
             .map(|i| points[i])
             .collect();
         chart
-            .draw_series(LineSeries::new(front, color.stroke_width(2)))
+            .draw_series(LineSeries::new(front.clone(), color.stroke_width(2)))
             .map_err(text_err)?
-            .label(scene.to_string())
+            .label(format!("{scene} (Pareto front)"))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2)));
         chart
-            .draw_series(points.iter().map(|&p| Circle::new(p, 5, color.filled())))
+            .draw_series(
+                front
+                    .iter()
+                    .map(|&p| Circle::new(p, 9, color.stroke_width(2))),
+            )
             .map_err(text_err)?;
+        for (r, &p) in of_scene.iter().zip(&points) {
+            draw_marker(&mut chart, method_of(&r.variant), p, color)?;
+        }
         chart
             .draw_series(
                 of_scene
@@ -167,6 +177,53 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Res
         .draw()
         .map_err(text_err)?;
     root.present().map_err(text_err)
+}
+
+/// A logarithmic axis range around positive values, a little wider than they span.
+fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values.fold((f64::INFINITY, 0.0f64), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    if !lo.is_finite() || hi <= 0.0 {
+        return (1e-3, 1.0);
+    }
+    (lo / 1.5, hi * 1.5)
+}
+
+/// The method a variant name belongs to, for its marker.
+fn method_of(variant: &str) -> &'static str {
+    ["brute_force", "epipolar", "froxel", "march"]
+        .into_iter()
+        .find(|m| variant.starts_with(m))
+        .unwrap_or("other")
+}
+
+type LogChart<'a> = ChartContext<
+    'a,
+    BitMapBackend<'a>,
+    Cartesian2d<
+        plotters::coord::combinators::LogCoord<f64>,
+        plotters::coord::combinators::LogCoord<f64>,
+    >,
+>;
+
+fn draw_marker(
+    chart: &mut LogChart<'_>,
+    method: &str,
+    p: (f64, f64),
+    color: RGBAColor,
+) -> Result<(), String> {
+    let style = color.filled();
+    match method {
+        "epipolar" => chart.draw_series([TriangleMarker::new(p, 6, style)]),
+        "froxel" => chart.draw_series(std::iter::once(
+            EmptyElement::at(p) + Rectangle::new([(-5, -5), (5, 5)], style),
+        )),
+        "march" => chart.draw_series([Cross::new(p, 6, color.stroke_width(2))]),
+        _ => chart.draw_series([Circle::new(p, 5, style)]),
+    }
+    .map(|_| ())
+    .map_err(text_err)
 }
 
 /// One horizontal bar per row (scene / profile / variant), split into its stages' times

@@ -37,8 +37,11 @@ pub struct BenchRow {
     pub scatter_ms: Option<f64>,
     /// `scatter_ms` over the reference's.
     pub scatter_vs_brute_force: Option<f64>,
-    /// Error of the linear radiance against the reference.
+    /// Error of the linear radiance against the scene's ground truth (the brute force with
+    /// a `truth_shadow`-sized shadow map at the same size), one image for every row.
     pub error: ErrorMetrics,
+    /// Shadow-map size of the ground truth.
+    pub truth_shadow: u32,
     /// Bytes the executor allocated.
     pub bytes: u64,
     /// Median times per stage.
@@ -48,7 +51,7 @@ pub struct BenchRow {
 }
 
 /// The CSV header; one line per row follows.
-pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force";
+pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow";
 
 fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| format!("{x}"))
@@ -61,7 +64,7 @@ pub fn csv(rows: &[BenchRow]) -> String {
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.variant,
             r.profile,
@@ -78,7 +81,8 @@ pub fn csv(rows: &[BenchRow]) -> String {
             r.error.frac_over,
             r.bytes,
             r.wall_ms,
-            r.wall_vs_brute_force
+            r.wall_vs_brute_force,
+            r.truth_shadow
         );
     }
     out
@@ -113,6 +117,7 @@ pub fn json(rows: &[BenchRow], adapter: &str, clock: Clock) -> serde_json::Value
                 "p99": r.error.p99,
                 "frac_over": r.error.frac_over,
                 "bytes": r.bytes,
+                "truth_shadow": r.truth_shadow,
                 "stages": r.stages,
                 "passes": r.passes.iter().map(|p| serde_json::json!({
                     "name": p.name, "gpu_ms": p.gpu_ms, "cpu_record_us": p.cpu_record_us,

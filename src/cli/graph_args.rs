@@ -2,6 +2,7 @@
 
 use super::limit_args::LimitArgs;
 use clap::Args;
+use epigraph_frame::Variant;
 use epigraph_graph::plan::{Location, Plan};
 use epigraph_graph::{compile_with, load, Errors, GraphDesc, GraphError, ParamSet};
 use std::path::PathBuf;
@@ -17,6 +18,10 @@ pub struct GraphArgs {
     /// Another device's limits and an allocation budget.
     #[command(flatten)]
     pub limits: LimitArgs,
+    /// Variant of graphs/frame.ron whose switches to set (brute_force, epipolar, froxel,
+    /// march, march_half, ...); the profile, --size and --set win over them.
+    #[arg(long)]
+    pub variant: Option<String>,
 }
 
 /// The parameter arguments every frame-running or graph-compiling subcommand shares.
@@ -67,11 +72,32 @@ impl GraphArgs {
     /// Loads and compiles the graph, keeping the flattened description for callers that draw
     /// culled passes too.
     pub fn compile(&self) -> Result<(GraphDesc, Plan), Errors> {
-        let params = self.params.params()?;
+        let params = self.variant_params()?.merged(&self.params.params()?);
         let limits = self.limits.limits()?.unwrap_or_default();
         let desc = load(&self.graph)?;
         let plan = compile_with(&desc, &params, &limits)?;
         Ok((desc, plan))
+    }
+}
+
+impl GraphArgs {
+    /// The switches of `--variant`, each attributed to `--variant` in error messages.
+    fn variant_params(&self) -> Result<ParamSet, GraphError> {
+        let mut set = ParamSet::default();
+        let Some(name) = &self.variant else {
+            return Ok(set);
+        };
+        let origin = Location {
+            file: PathBuf::from("--variant"),
+            line: 1,
+            column: 1,
+        };
+        let variant = Variant::by_name(name)
+            .map_err(|e| GraphError::new(&origin.file, (1, 1), e.to_string()))?;
+        for (key, value) in variant.overrides().iter() {
+            set.set(key, value, origin.clone());
+        }
+        Ok(set)
     }
 }
 

@@ -33,6 +33,7 @@ pub fn memory_table(args: &GraphArgs) -> Result<String, Errors> {
                 ..args.params.clone()
             },
             limits: args.limits.clone(),
+            variant: args.variant.clone(),
         };
         let (_, plan) = one.compile()?;
         let memory = rule.technique(&plan);
