@@ -30,7 +30,8 @@ pub struct RenderArgs {
     /// Directory the graph's shader paths are relative to.
     #[arg(long, default_value = "shaders")]
     pub shaders: PathBuf,
-    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored); default epipolar,
+    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored, froxel, march,
+    /// march_half, march_jittered); default epipolar,
     /// brute_force where it does not run.
     #[arg(long)]
     pub variant: Option<String>,

@@ -134,3 +134,15 @@ fn the_march_converges_to_the_brute_force() {
 fn the_half_resolution_march_converges_to_the_brute_force() {
     assert_converges("march_half", ["march_16", "march_64", "march_256"], 0.012);
 }
+
+// Jitter moves each step's sample by a per-pixel offset: the same convergence, with noise
+// in place of banding at few steps; it breaks the glass's aliasing at 64 steps (measured
+// 0.0043 against 0.0182 unjittered), finest 0.0012.
+#[test]
+fn the_jittered_march_converges_to_the_brute_force() {
+    assert_converges(
+        "march_jittered",
+        ["march_16", "march_64", "march_256"],
+        0.002,
+    );
+}

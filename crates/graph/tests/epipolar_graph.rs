@@ -186,8 +186,10 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
 fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     let desc = load(&graph("frame.ron")).expect("loads");
     // Counting the unshadowed scene passes, the two unshadowed scattering passes, the sun's
-    // own interpolation and unwarp, and the three rasterised scene passes.
-    assert_eq!(desc.passes.len(), 62);
+    // own interpolation and unwarp, and the three rasterised scene passes (62), then the
+    // froxel grid's 4 (two injections, integration, apply), the march's 5 (full and half
+    // resolution, each with and without glass, and the upsample) and their 2 tonemaps.
+    assert_eq!(desc.passes.len(), 62 + 4 + 5 + 2);
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
     let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");
@@ -328,7 +330,7 @@ fn unknown_profile_lists_the_known_ones_at_the_profiles_field() {
     );
     assert_eq!(
         e.list()[0].message,
-        "no profile `ultra` (expected one of: balanced, gdc2013_high, high_performance, high_quality, lavapipe, low)"
+        "no profile `ultra` (expected one of: balanced, froxel_16x64, froxel_32x32, froxel_8x128, gdc2013_high, high_performance, high_quality, lavapipe, low, march_16, march_256, march_64)"
     );
     // A profile value for a parameter the graph lacks is skipped; an override is not.
     let set = ParamSet::profile(&path, "balanced").expect("profile");
