@@ -108,6 +108,8 @@ fn graphs_without_the_threshold_range(dir: &Path) -> String {
         "epipolar.ron",
         "brute_force.ron",
         "min_max_levels.ron",
+        "froxel.ron",
+        "march.ron",
     ] {
         let text = std::fs::read_to_string(shipped.join(name)).expect("shipped graph");
         let range = "\"refine_threshold\": (min: 0),";
