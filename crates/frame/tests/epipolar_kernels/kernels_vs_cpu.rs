@@ -154,7 +154,10 @@ fn coordinates_kernel_matches_cpu_samples_and_depths() {
             "z of sample {i} at {p}: {} vs {} (texels holding it: {:?})",
             z[i],
             cpu.z[i],
-            (0..camera_z.len()).filter(|&t| camera_z[t] == z[i]).map(|t| (t % 64, t / 64)).collect::<Vec<_>>()
+            (0..camera_z.len())
+                .filter(|&t| camera_z[t] == z[i])
+                .map(|t| (t % 64, t / 64))
+                .collect::<Vec<_>>()
         );
         assert!(
             close(coords[2 * i], cpu.coords[i].x, 1e-5),
