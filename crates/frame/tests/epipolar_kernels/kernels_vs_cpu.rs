@@ -2,7 +2,7 @@
 
 use crate::fixture::{Frame, Rng};
 use crate::harness::{as_f32, as_u32, f32_texture, output_texture, u32_texture, Bind, Harness};
-use epigraph_passes_scatter::epipolar::coordinates::{camera_z_at, epipolar_samples};
+use epigraph_passes_scatter::epipolar::coordinates::epipolar_samples;
 use epigraph_passes_scatter::epipolar::end_points::{all_slice_ends, light_on_screen, SliceEnds};
 use epigraph_passes_scatter::epipolar::f16_bounds::pack_min_max;
 use epigraph_passes_scatter::epipolar::min_max_tree::{build_levels, slice_tree, TreeLayout};
@@ -135,23 +135,10 @@ fn coordinates_kernel_matches_cpu_samples_and_depths() {
             cpu.z[i] == INVALID_Z,
             "validity of sample {i}"
         );
-        // A sample within rounding of a row or column of pixel centres may take either
-        // side's four: the kernel's z must be the rule's at a position that close.
-        let p = cpu.coords[i];
-        let near = [
-            (0.0, 0.0),
-            (1e-5, 0.0),
-            (-1e-5, 0.0),
-            (0.0, 1e-5),
-            (0.0, -1e-5),
-        ];
         assert!(
-            close(z[i], cpu.z[i], 1e-5)
-                || near.iter().any(|(dx, dy)| {
-                    let q = p + glam::Vec2::new(*dx, *dy);
-                    close(z[i], camera_z_at(&camera_z, 64, 36, q), 1e-5)
-                }),
-            "z of sample {i} at {p}: {} vs {} (texels holding it: {:?})",
+            close(z[i], cpu.z[i], 1e-5),
+            "z of sample {i} at {}: {} vs {} (texels holding it: {:?})",
+            cpu.coords[i],
             z[i],
             cpu.z[i],
             (0..camera_z.len())
