@@ -141,7 +141,7 @@ fn a_frame_with_nan_pixels_is_an_error_and_writes_no_png() {
     // pass is the first whose output still holds it.
     assert_eq!(
         stderr,
-        "scattering result `scattered_epipolar`: 530 of 576 pixels NaN or infinite, 0 unfilled; \
+        "scattering result `scattered_epipolar`: 502 of 576 pixels NaN or infinite, 0 unfilled; \
          the first pass whose written texture (of those not since overwritten) holds one: \
          `scatter/unwarp` (`scattered_epipolar`)\n"
     );
@@ -179,7 +179,7 @@ fn bench_and_debug_views_refuse_a_frame_with_nan_pixels_and_write_nothing() {
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(
         stderr.starts_with(
-            "spot_colonnade lavapipe epipolar: scattering result `scattered_epipolar`: 530 of 576 \
+            "spot_colonnade lavapipe epipolar: scattering result `scattered_epipolar`: 502 of 576 \
              pixels NaN or infinite, 0 unfilled; "
         ),
         "{stderr}"

@@ -1,6 +1,9 @@
 // Directional light pieces of the march core: constant phase angle, no falloff, so the
 // integral to infinity is exp(-beta s) and E P_sigma(cos) / beta is applied once.
 
+// The sun has no epipole peak to floor: the fix-up's own ray needs nothing different.
+fn use_own_ray() {}
+
 fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32> {
     return transmittance(medium, s);
 }

@@ -9,6 +9,7 @@
 //   fn to_infinity(ray: ViewRay, s: f32) -> vec3<f32>   integral from s to infinity (unscaled)
 //   fn light_factor(ray: ViewRay) -> vec3<f32>          factor applied once per sample
 //   fn shaft_color(uv: vec2<f32>) -> vec3<f32>          stained-glass colour (1 without)
+//   fn use_own_ray()                                     the fix-up's value is its pixel's alone
 //   const SKIP_LIT: bool                                 whether lit tree nodes may be skipped
 #include "epipolar/common.wgsl"
 #include "common/medium.wgsl"
@@ -388,6 +389,7 @@ fn fixup(id: u32) {
     if id >= fixup_count {
         return;
     }
+    use_own_ray();
     let width = u32(camera.screen.x);
     let pixel = vec2(fixup_list[id] % width, fixup_list[id] / width);
     let ndc = (vec2<f32>(pixel) + vec2(0.5)) * camera.screen.zw * vec2(2.0, -2.0) + vec2(-1.0, 1.0);

@@ -17,6 +17,8 @@ fn unshadowed_pixel(pixel: vec2<u32>) {
     if pixel.x >= u32(camera.screen.x) || pixel.y >= u32(camera.screen.y) {
         return;
     }
+    // Every pixel's value is its own, as the brute force's is.
+    use_own_ray();
     let d = textureLoad(camera_depth, pixel, 0);
     let near = camera.clip.x;
     let far = camera.clip.y;

@@ -73,10 +73,13 @@ fn border_exit_through(epipole: vec2<f32>, p: vec2<f32>, border: vec2<f32>) -> v
 }
 
 // Pixels whose centre lies within this many pixels of a point or spot light's epipole are
-// marched along their own ray: their inscattering is the 1 / h peak a fraction of a pixel
-// away, which no sample stands for, and a fraction borrowed from neighbouring samples times
-// that peak flickers as the slices move.
-const OWN_MARCH_PIXELS: f32 = 1.5;
+// marched along their own ray (with the ray's own h, as the brute force): their inscattering
+// is the 1 / h peak a fraction of a pixel away, which no sample stands for, and a fraction
+// borrowed from neighbouring samples times that peak flickers as the slices move. Within 3.5
+// pixels, stained glass in front of the light still varies from pixel to pixel faster than
+// the converging slices carry it (stained_glass at 160 x 90: RMSE 1.8e-2 at 2.5, 4.1e-3 at
+// 3.5); about 40 pixels a frame.
+const OWN_MARCH_PIXELS: f32 = 3.5;
 
 // A pixel's view ray, the bilateral sums over its neighbourhood's defined fractions and its
 // distance to the epipole in pixels.
