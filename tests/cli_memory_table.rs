@@ -129,18 +129,14 @@ fn each_method_reports_only_its_own_resources() {
         );
         String::from_utf8_lossy(&out.stdout).into_owned()
     };
-    // 80 x 45 cells x 64 slices x 8 bytes per volume, and the 1280 x 720 rgba16float output
-    // (the accounting knows only the epipolar and brute-force outputs as scene data); no
-    // point-light table: the grid evaluates the falloff in closed form.
+    // 80 x 45 cells x 64 slices x 8 bytes per volume (the 1280 x 720 output is scene data,
+    // as the epipolar one is); no point-light table: the grid evaluates the falloff in closed
+    // form.
     let froxel = table("froxel", "froxel_16x64");
     let cells = row(&froxel, "froxel_16x64");
     let n = cells.len();
     let volume = 80 * 45 * 64 * 8;
-    assert_eq!(
-        cells[n - 3],
-        (2 * volume + 1280 * 720 * 8).to_string(),
-        "{froxel}"
-    );
+    assert_eq!(cells[n - 3], (2 * volume).to_string(), "{froxel}");
     let header = froxel.lines().nth(1).expect("header");
     assert!(
         header.contains("froxel/froxel_density") && !header.contains("point_light_table"),
@@ -150,13 +146,9 @@ fn each_method_reports_only_its_own_resources() {
         !header.contains("scatter/") && !header.contains("march"),
         "{header}"
     );
-    // Half resolution: 640 x 360 rgba32float texels besides the output.
+    // Half resolution: 640 x 360 rgba32float texels (the output is scene data).
     let march = table("march_half", "march_64");
     let cells = row(&march, "march_64");
     let n = cells.len();
-    assert_eq!(
-        cells[n - 3],
-        (640 * 360 * 16 + 1280 * 720 * 8).to_string(),
-        "{march}"
-    );
+    assert_eq!(cells[n - 3], (640 * 360 * 16).to_string(), "{march}");
 }

@@ -29,7 +29,9 @@ impl Accounting {
     /// the shadow map, the light-colour texture and primitive array (scene data like the
     /// shadow map) and camera-space z (counted with the scene's buffers) are left out. The point-light table,
     /// the epipolar textures, the min/max trees and the fix-up list (the screen stencil)
-    /// count, whether the graph allocates or imports them.
+    /// count, whether the graph allocates or imports them. The froxel grid's and the march's
+    /// outputs are left out as the epipolar one is; their volumes and half-resolution
+    /// textures count.
     pub fn slides() -> Self {
         let scene = [
             "back_buffer",
@@ -42,6 +44,9 @@ impl Accounting {
             "scattered",
             "scattered_epipolar",
             "scattered_brute",
+            // The other methods' outputs, the same screen image in place of the back buffer.
+            "scattered_froxel",
+            "scattered_march",
         ];
         Accounting {
             scene: scene.iter().map(|s| (*s).to_owned()).collect(),
