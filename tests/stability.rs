@@ -1,7 +1,7 @@
 //! The stability suite at a tiny size on lavapipe: every case of docs/technique.md section 7 over
 //! three sweep positions, held to the `lavapipe` profile's bounds.
 
-use epigraph_frame::stability::report::{csv, summary};
+use epigraph_frame::stability::report::{failing, summary};
 use epigraph_frame::stability::{bounds, run_case, Settings, CASES};
 use epigraph_frame::{open_gpu, Variant};
 use epigraph_graph::ParamSet;
@@ -38,11 +38,7 @@ fn every_case_stays_finite_filled_close_and_steady() {
     }
     println!("{}", summary(&rows));
     assert_eq!(rows.len(), 3 * CASES.len());
-    let failed: Vec<String> = csv(&rows)
-        .lines()
-        .filter(|l| l.ends_with(",false"))
-        .map(str::to_owned)
-        .collect();
+    let failed = failing(&rows);
     assert!(failed.is_empty(), "failing rows:\n{}", failed.join("\n"));
     // The brute-force reference had light to compare against in every frame.
     assert!(rows

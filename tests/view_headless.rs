@@ -9,7 +9,7 @@ use epigraph_frame::{FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use std::path::Path;
 use view_support::{
-    assert_success, copied_root, position_after, psnr, rgb, run_in, script, stderr, view, SIZE,
+    assert_success, copied_root, on_copy, position_after, psnr, render, rgb, script, stderr, view,
 };
 
 const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
@@ -32,27 +32,7 @@ fn a_screenshot_after_some_frames_is_the_image_render_writes() {
         ],
     );
     assert_success(&out);
-    let render = run_in(
-        &dir,
-        &[
-            "render",
-            "--scene",
-            SCENE,
-            "--graph",
-            "graphs/frame.ron",
-            "--shaders",
-            "shaders",
-            "--profiles",
-            "graphs/profiles.ron",
-            "--profile",
-            "lavapipe",
-            "--size",
-            SIZE,
-            "--out",
-            "out/render.png",
-        ],
-    );
-    assert_success(&render);
+    render(&dir, SCENE, "out/render.png");
     let (vw, vh, viewed) = rgb(&dir.join("out/view.png"));
     let (rw, rh, rendered) = rgb(&dir.join("out/render.png"));
     assert_eq!((vw, vh), (rw, rh));
@@ -253,29 +233,11 @@ fn the_window_shows_the_frame_and_the_overlay_over_it() {
     let dir = copied_root("view_overlay");
     let size = "480x270";
     let shot = |overlay: bool, out: &str| {
-        let mut args = vec![
-            "view",
-            "--scene",
-            SCENE,
-            "--graph",
-            "graphs/frame.ron",
-            "--shaders",
-            "shaders",
-            "--profiles",
-            "graphs/profiles.ron",
-            "--profile",
-            "lavapipe",
-            "--size",
-            size,
-            "--frames",
-            "3",
-            "--screenshot",
-            out,
-        ];
+        let mut args = vec!["--scene", SCENE, "--frames", "3", "--screenshot", out];
         if overlay {
             args.push("--overlay");
         }
-        assert_success(&run_in(&dir, &args));
+        assert_success(&on_copy(&dir, "view", size, &args));
         rgb(&dir.join(out))
     };
     let (w, h, plain) = shot(false, "out/plain.png");

@@ -5,34 +5,11 @@
 mod view_support;
 
 use std::path::Path;
-use view_support::{assert_success, copied_root, psnr, rgb, run_in, script, stderr, view, SIZE};
+use view_support::{
+    assert_success, copied_root, psnr, render, rgb, run_in, script, stderr, view, SIZE,
+};
 
 const SCENE: &str = "graphs/scenes/spot_colonnade.ron";
-
-/// `render` of `scene` in `dir` at the viewer tests' size and profile to `out`.
-fn render(dir: &Path, scene: &str, out: &str) {
-    let output = run_in(
-        dir,
-        &[
-            "render",
-            "--scene",
-            scene,
-            "--graph",
-            "graphs/frame.ron",
-            "--shaders",
-            "shaders",
-            "--profiles",
-            "graphs/profiles.ron",
-            "--profile",
-            "lavapipe",
-            "--size",
-            SIZE,
-            "--out",
-            out,
-        ],
-    );
-    assert_success(&output);
-}
 
 /// A copy of the scene with `find` replaced by `replace`, beside it.
 fn variant_scene(dir: &Path, name: &str, find: &str, replace: &str) -> String {

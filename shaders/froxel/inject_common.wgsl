@@ -1,7 +1,7 @@
 // Light injection (docs/methods.md): each cell samples the scattering density at its centre
 // (the cell column's central ray at the slice's middle coordinate) times the light's
-// visibility there. The entry points in inject.wgsl and inject_colored.wgsl differ only in
-// the stained-glass colour they multiply by.
+// visibility there. inject.wgsl includes it with or without the stained-glass colour it
+// multiplies by (its COLORED define).
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> light: Light;
 @group(0) @binding(2) var<uniform> medium: Medium;

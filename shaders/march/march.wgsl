@@ -1,9 +1,19 @@
-// Fixed-step march with white light, at full and at half resolution.
+// Fixed-step march at full and at half resolution; the pass's define COLORED picks the
+// stained glass (the light-colour texture) or white light, so each binds only what it reads.
 #include "common/scene_types.wgsl"
 
+#if COLORED
+@group(0) @binding(9) var light_color: texture_2d<f32>;
+@group(0) @binding(10) var linear_clamp: sampler;
+
+fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
+    return textureSampleLevel(light_color, linear_clamp, uv, 0.0).xyz;
+}
+#else
 fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
     return vec3(1.0);
 }
+#endif
 
 #include "march/march_common.wgsl"
 

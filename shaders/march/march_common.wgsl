@@ -3,7 +3,7 @@
 // times the light's visibility there, integrated analytically over the step and dimmed by
 // the medium in front of it. Without jitter the point is the step's middle; with JITTER = 1
 // it moves within the step by a per-pixel noise, trading banding for noise.
-// The entry points in march.wgsl and march_colored.wgsl differ only in the stained glass.
+// march.wgsl includes it with or without the stained glass (its COLORED define).
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> light: Light;
 @group(0) @binding(2) var<uniform> medium: Medium;

@@ -4,7 +4,7 @@
 
 use super::graph_args::ParamArgs;
 use epigraph_frame::timing::PassMedian;
-use epigraph_graph::plan::{Placement, Plan};
+use epigraph_graph::plan::Plan;
 use epigraph_graph::ParamSet;
 use epigraph_scene::Scene;
 use std::fmt::Write;
@@ -29,20 +29,6 @@ pub fn load_scene(path: &Path) -> Result<Scene, String> {
     epigraph_scene::load(path).map_err(|e| e.to_string())
 }
 
-/// Bytes of the resources a plan keeps alive during each pass (imports excluded).
-pub fn live_bytes(plan: &Plan) -> Vec<u64> {
-    (0..plan.passes.len())
-        .map(|i| {
-            plan.resources
-                .iter()
-                .filter(|r| !matches!(r.placement, Placement::Imported | Placement::Unused))
-                .filter(|r| r.lifetime.is_some_and(|l| l.first <= i && i <= l.last))
-                .map(|r| r.bytes)
-                .sum()
-        })
-        .collect()
-}
-
 /// Mebibytes with two decimals.
 pub fn mib(bytes: u64) -> String {
     format!("{:.2}", bytes as f64 / (1024.0 * 1024.0))
@@ -56,7 +42,7 @@ pub fn timing_table(plan: &Plan, passes: &[PassMedian], frames: usize) -> String
         .max()
         .unwrap_or(4)
         .max(5);
-    let live = live_bytes(plan);
+    let live = plan.live_bytes_per_pass();
     let mut out = String::new();
     let _ = writeln!(
         out,

@@ -9,6 +9,7 @@ pub mod debug_views;
 pub mod describe;
 pub mod dot;
 pub mod export;
+pub mod frame_files;
 pub mod frame_setup;
 pub mod graph_args;
 pub mod limit_args;

@@ -2,6 +2,7 @@
 //! per-pass timing and memory table.
 
 use super::console::Out;
+use super::frame_files::FrameFiles;
 use super::frame_setup::{load_scene, param_set, timing_table};
 use super::graph_args::ParamArgs;
 use super::limit_args::LimitArgs;
@@ -21,20 +22,9 @@ use std::path::{Path, PathBuf};
 /// spot-light colonnade.
 #[derive(Args, Debug, Clone)]
 pub struct RenderArgs {
-    /// Scene file (RON).
-    #[arg(long, default_value = "graphs/scenes/spot_colonnade.ron")]
-    pub scene: PathBuf,
-    /// Host graph file.
-    #[arg(long, default_value = "graphs/frame.ron")]
-    pub graph: PathBuf,
-    /// Directory the graph's shader paths are relative to.
-    #[arg(long, default_value = "shaders")]
-    pub shaders: PathBuf,
-    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored, froxel, march,
-    /// march_half, march_jittered); default epipolar,
-    /// brute_force where it does not run.
-    #[arg(long)]
-    pub variant: Option<String>,
+    /// Scene, graph, shaders and variant.
+    #[command(flatten)]
+    pub files: FrameFiles,
     /// Profile, size (default: the profile's, else 640x360) and overrides.
     #[command(flatten)]
     pub params: ParamArgs,
@@ -55,22 +45,22 @@ pub struct RenderArgs {
 /// Renders and writes the images; the error text is positioned where the input is at fault.
 pub fn run(args: &RenderArgs, out: &mut Out) -> Result<(), String> {
     check_outputs(args)?;
-    let scene = load_scene(&args.scene)?;
+    let scene = load_scene(&args.files.scene)?;
     let params = param_set(&args.params)?;
-    let variant = match &args.variant {
+    let variant = match &args.files.variant {
         Some(name) => Variant::by_name(name).map_err(|e| e.to_string())?,
         None => Variant::by_name("epipolar").map_err(|e| e.to_string())?,
     };
     let spec = FrameSpec {
-        graph: args.graph.clone(),
-        shader_root: args.shaders.clone(),
+        graph: args.files.graph.clone(),
+        shader_root: args.files.shaders.clone(),
         variant,
         params,
         limits: args.limits.limits().map_err(|e| e.to_string())?,
     };
     let plan = spec.compile(&scene).map_err(|e| e.to_string())?;
     let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
-    let mut driver = match (FrameDriver::new(&gpu, &scene, &spec), &args.variant) {
+    let mut driver = match (FrameDriver::new(&gpu, &scene, &spec), &args.files.variant) {
         (Ok(d), _) => d,
         (Err(FrameError::Exec(e)), None) => fallback(&gpu, &scene, &spec, &e.to_string())?,
         (Err(e), _) => return Err(e.to_string()),
@@ -86,7 +76,7 @@ pub fn run(args: &RenderArgs, out: &mut Out) -> Result<(), String> {
     let [w, h] = driver.screen();
     out.line(format_args!(
         "rendered {} with {} ({}x{}, {frames} frame{}) on {}",
-        args.scene.display(),
+        args.files.scene.display(),
         driver.variant().name,
         w,
         h,

@@ -1,6 +1,7 @@
 //! `epigraph view`: the scene in a window with the overlay and live editing; with
 //! `--frames` or `--script` a bounded run that can write screenshots (tests, CI).
 
+use super::frame_files::FrameFiles;
 use super::graph_args::ParamArgs;
 use super::numbers::at_least_one;
 use clap::Args;
@@ -10,18 +11,9 @@ use std::path::PathBuf;
 /// Arguments of `epigraph view`; the defaults are `render`'s.
 #[derive(Args, Debug, Clone)]
 pub struct ViewArgs {
-    /// Scene file (RON).
-    #[arg(long, default_value = "graphs/scenes/spot_colonnade.ron")]
-    pub scene: PathBuf,
-    /// Host graph file.
-    #[arg(long, default_value = "graphs/frame.ron")]
-    pub graph: PathBuf,
-    /// Directory the graph's shader paths are relative to.
-    #[arg(long, default_value = "shaders")]
-    pub shaders: PathBuf,
-    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored); default epipolar.
-    #[arg(long)]
-    pub variant: Option<String>,
+    /// Scene, graph, shaders and variant.
+    #[command(flatten)]
+    pub files: FrameFiles,
     /// Profile, window size (default: the profile's, else 640x360) and overrides.
     #[command(flatten)]
     pub params: ParamArgs,
@@ -65,12 +57,12 @@ pub fn run(args: &ViewArgs) -> Result<(), String> {
         _ => None,
     };
     epigraph_viewer::run(ViewOptions {
-        scene: args.scene.clone(),
-        graph: args.graph.clone(),
-        shaders: args.shaders.clone(),
+        scene: args.files.scene.clone(),
+        graph: args.files.graph.clone(),
+        shaders: args.files.shaders.clone(),
         profiles: args.params.profiles.clone(),
         profile: args.params.profile.clone(),
-        variant: args.variant.clone(),
+        variant: args.files.variant.clone(),
         size,
         overrides,
         frames: args.frames,

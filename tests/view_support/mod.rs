@@ -88,10 +88,11 @@ pub fn run_in(dir: &Path, args: &[&str]) -> Output {
     child.wait_with_output().expect("output")
 }
 
-/// `view` on the copied root's files at [`SIZE`] with the lavapipe profile, then `extra`.
-pub fn view(dir: &Path, extra: &[&str]) -> Output {
+/// `command` on the copied root's graph, shaders and profiles with the lavapipe profile at
+/// `size`, then `extra`.
+pub fn on_copy(dir: &Path, command: &str, size: &str, extra: &[&str]) -> Output {
     let mut args = vec![
-        "view",
+        command,
         "--graph",
         "graphs/frame.ron",
         "--shaders",
@@ -101,10 +102,27 @@ pub fn view(dir: &Path, extra: &[&str]) -> Output {
         "--profile",
         "lavapipe",
         "--size",
-        SIZE,
+        size,
     ];
     args.extend_from_slice(extra);
     run_in(dir, &args)
+}
+
+/// `view` on the copied root's files at [`SIZE`] with the lavapipe profile, then `extra`.
+pub fn view(dir: &Path, extra: &[&str]) -> Output {
+    on_copy(dir, "view", SIZE, extra)
+}
+
+/// `render` of `scene` on the copied root's files at [`SIZE`] with the lavapipe profile to
+/// `out`, which must succeed.
+#[allow(dead_code)] // the error tests render nothing
+pub fn render(dir: &Path, scene: &str, out: &str) {
+    assert_success(&on_copy(
+        dir,
+        "render",
+        SIZE,
+        &["--scene", scene, "--out", out],
+    ));
 }
 
 /// stderr as text.

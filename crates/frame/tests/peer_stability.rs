@@ -2,7 +2,7 @@
 //! march at a tiny size on lavapipe: every case over three sweep positions, each method held
 //! to its own bounds (`stability::bounds::for_variant`). Figures print with `--nocapture`.
 
-use epigraph_frame::stability::report::{csv, summary};
+use epigraph_frame::stability::report::{csv, failing, summary};
 use epigraph_frame::stability::{bounds, run_case, Settings, CASES};
 use epigraph_frame::{open_gpu, Variant};
 use epigraph_graph::ParamSet;
@@ -42,11 +42,7 @@ fn every_case_holds(variant: &str, profile: &str) {
     println!("{variant} {profile}\n{}", summary(&rows));
     println!("{}", csv(&rows));
     assert_eq!(rows.len(), 3 * CASES.len());
-    let failed: Vec<String> = csv(&rows)
-        .lines()
-        .filter(|l| l.ends_with(",false"))
-        .map(str::to_owned)
-        .collect();
+    let failed = failing(&rows);
     assert!(failed.is_empty(), "failing rows:\n{}", failed.join("\n"));
     assert!(rows
         .iter()

@@ -44,6 +44,21 @@ impl Plan {
     pub fn resource(&self, name: &str) -> Option<&Resource> {
         self.resources.iter().find(|r| r.name == name)
     }
+
+    /// Bytes of the resources alive during each pass, in pass order, each over its own
+    /// lifetime (imports and unused resources left out): the live-memory curve of the frame.
+    pub fn live_bytes_per_pass(&self) -> Vec<u64> {
+        (0..self.passes.len())
+            .map(|i| {
+                self.resources
+                    .iter()
+                    .filter(|r| !matches!(r.placement, Placement::Imported | Placement::Unused))
+                    .filter(|r| r.lifetime.is_some_and(|l| l.first <= i && i <= l.last))
+                    .map(|r| r.bytes)
+                    .sum()
+            })
+            .collect()
+    }
 }
 
 /// Who owns a resource's memory and whether it may be aliased.

@@ -129,6 +129,11 @@ impl Frames {
     }
 
     /// Takes one frame's finished stats.
+    /// Whether the stats of `id` have arrived.
+    pub(crate) fn is_ready(&self, id: FrameId) -> bool {
+        self.ready.iter().any(|(f, _)| *f == id)
+    }
+
     pub(crate) fn take(&mut self, id: FrameId) -> Option<FrameStats> {
         let at = self.ready.iter().position(|(f, _)| *f == id)?;
         self.ready.remove(at).map(|(_, stats)| stats)

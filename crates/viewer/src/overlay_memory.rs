@@ -11,20 +11,6 @@ fn mib(bytes: u64) -> String {
     format!("{:.3}", bytes as f64 / MIB)
 }
 
-/// Bytes each pass keeps alive, the live-memory curve over the frame.
-fn peak_live(plan: &Plan) -> Vec<u64> {
-    (0..plan.passes.len())
-        .map(|i| {
-            plan.resources
-                .iter()
-                .filter(|r| !matches!(r.placement, Placement::Imported | Placement::Unused))
-                .filter(|r| r.lifetime.is_some_and(|l| l.first <= i && i <= l.last))
-                .map(|r| r.bytes)
-                .sum()
-        })
-        .collect()
-}
-
 /// The table and the totals; `executor_bytes` is what the device holds.
 pub fn memory_table(ui: &mut Ui, plan: &Plan, executor_bytes: u64) {
     let m = &plan.memory;
@@ -44,7 +30,7 @@ pub fn memory_table(ui: &mut Ui, plan: &Plan, executor_bytes: u64) {
         mib(technique.requested_bytes),
         mib(technique.allocated_bytes)
     ));
-    let live = peak_live(plan);
+    let live = plan.live_bytes_per_pass();
     egui::ScrollArea::vertical()
         .max_height(160.0)
         .show(ui, |ui| {

@@ -54,26 +54,35 @@ pub const CSV_HEADER: &str =
 pub fn csv(rows: &[Row]) -> String {
     let mut out = format!("{CSV_HEADER}\n");
     for r in rows {
-        let f = &r.figures;
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{:.4},{},{},{:.4e},{:.6},{},{:.4},{},{}",
-            r.case,
-            r.item,
-            r.scene,
-            r.position,
-            r.t,
-            f.non_finite,
-            f.unfilled,
-            f.scale,
-            f.error,
-            r.bounds.error,
-            r.temporal,
-            r.bounds.temporal,
-            r.pass()
-        );
+        out.push_str(&csv_line(r));
+        out.push('\n');
     }
     out
+}
+
+/// The CSV lines (no header) of the rows that fail their bounds.
+pub fn failing(rows: &[Row]) -> Vec<String> {
+    rows.iter().filter(|r| !r.pass()).map(csv_line).collect()
+}
+
+fn csv_line(r: &Row) -> String {
+    let f = &r.figures;
+    format!(
+        "{},{},{},{},{:.4},{},{},{:.4e},{:.6},{},{:.4},{},{}",
+        r.case,
+        r.item,
+        r.scene,
+        r.position,
+        r.t,
+        f.non_finite,
+        f.unfilled,
+        f.scale,
+        f.error,
+        r.bounds.error,
+        r.temporal,
+        r.bounds.temporal,
+        r.pass()
+    )
 }
 
 /// The row of `case` nearest to failing.
@@ -159,6 +168,8 @@ mod tests {
             "c,1,s,0,0.0000,0,0,1.0000e0,0.050000,0.1,1.0000,2,true"
         );
         assert!(lines[2].ends_with(",false"), "{}", lines[2]);
+        // The failing row alone, as its CSV line.
+        assert_eq!(failing(&rows), [lines[2]]);
     }
 
     #[test]

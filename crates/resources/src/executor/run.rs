@@ -3,6 +3,7 @@
 
 use super::Executor;
 use crate::error::ExecError;
+use crate::frames::Frames;
 use crate::record::record_range;
 use crate::timing::{FrameStats, GpuSpan, PassStats};
 use std::time::{Duration, Instant};
@@ -26,18 +27,8 @@ impl Executor {
             let id = ex.encode_frame(&mut encoder)?;
             Ok((id, ex.submit_and_wait(encoder.finish())?))
         })?;
-        self.frames.collect(self.timestamps.as_mut());
-        let mut stats = self.frames.take(id);
-        // Another thread polling the same device may be running this frame's map callback
-        // right now: its times arrive moments later, so wait for them a bounded while.
-        let deadline = Instant::now() + MAP_CALLBACK_WAIT;
-        while stats.is_none() && Instant::now() < deadline {
-            std::thread::yield_now();
-            self.wait()?;
-            self.frames.collect(self.timestamps.as_mut());
-            stats = self.frames.take(id);
-        }
-        let mut stats = stats.ok_or_else(|| ExecError::Wgpu {
+        self.collect_until(|frames| frames.is_ready(id))?;
+        let mut stats = self.frames.take(id).ok_or_else(|| ExecError::Wgpu {
             during: "timestamp readback".into(),
             message: format!("the GPU times of {id} did not arrive"),
         })?;
@@ -123,11 +114,16 @@ impl Executor {
     pub(super) fn finish_frames_keeping_stats(&mut self) -> Result<(), ExecError> {
         self.wait()?;
         self.frames.submissions.clear();
+        self.collect_until(|frames| !frames.any_in_flight())
+    }
+
+    /// Collects the frames whose GPU times have arrived until `done` holds, a bounded while:
+    /// another thread polling the same device may be running their map callbacks right now,
+    /// so the times of a frame the GPU has finished can arrive moments later.
+    fn collect_until(&mut self, done: impl Fn(&Frames) -> bool) -> Result<(), ExecError> {
         self.frames.collect(self.timestamps.as_mut());
-        // As in run_frame: another thread polling the same device may be running a map
-        // callback of these frames right now.
         let deadline = Instant::now() + MAP_CALLBACK_WAIT;
-        while self.frames.any_in_flight() && Instant::now() < deadline {
+        while !done(&self.frames) && Instant::now() < deadline {
             std::thread::yield_now();
             self.wait()?;
             self.frames.collect(self.timestamps.as_mut());
