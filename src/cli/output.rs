@@ -2,7 +2,7 @@
 //! temporary file beside the target and renamed over it, so a failure never leaves a
 //! truncated or half-written file where a good one was.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// What a file holds; its extension must say so, since the writers pick the format by it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,35 +65,7 @@ pub fn check_dir(flag: &str, dir: &Path) -> Result<(), String> {
         .map_err(|e| format!("{flag} {}: cannot create the directory: {e}", dir.display()))
 }
 
-/// `DIR/.NAME.PID.tmp.EXT`: hidden, unique to this process, with the target's extension for
-/// writers that choose the format by it.
-fn temporary(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let ext = path
-        .extension()
-        .map(|e| format!(".{}", e.to_string_lossy()))
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.{}.tmp{ext}", std::process::id()))
-}
-
-/// Runs `write` on a temporary path beside `path`, then renames it over `path`; on any error
-/// the temporary file is removed and `path` is untouched.
-pub fn write_atomically(
-    path: &Path,
-    write: impl FnOnce(&Path) -> Result<(), String>,
-) -> Result<(), String> {
-    let tmp = temporary(path);
-    let result = write(&tmp).and_then(|()| {
-        std::fs::rename(&tmp, path).map_err(|e| format!("{}: cannot write: {e}", path.display()))
-    });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
-}
+pub use epigraph_source::write_atomically;
 
 /// Writes `bytes` to `path` through [`write_atomically`].
 pub fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), String> {
@@ -105,6 +77,7 @@ pub fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::PathBuf;
 
     fn dir(test: &str) -> PathBuf {
         let dir =

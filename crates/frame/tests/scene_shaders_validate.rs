@@ -78,13 +78,9 @@ fn brute_force_permutations() {
                 "{defines:?}"
             );
             let used = |name: &str| {
-                let (handle, _) = shader
-                    .module
-                    .global_variables
-                    .iter()
-                    .find(|(_, g)| g.name.as_deref() == Some(name))
-                    .unwrap_or_else(|| panic!("no global {name}"));
-                !shader.info.get_entry_point(0)[handle].is_empty()
+                shader
+                    .entry_uses("brute_force_main", name)
+                    .unwrap_or_else(|| panic!("no global {name}"))
             };
             assert_eq!(used("point_light_table"), point == 1.0, "{defines:?}");
             assert_eq!(used("light_color"), colored == 1.0, "{defines:?}");

@@ -5,7 +5,8 @@
 //! second time and records the 1-based line and column of every value by its path
 //! (`passes[2].uses[0]`); a check that runs after deserialisation reports an [`Error`] there.
 //! [`read_text`] reads only regular files up to [`MAX_FILE_BYTES`], and falls back to the
-//! files registered with [`set_bundle`] for relative paths that are not on disk.
+//! files registered with [`set_bundle`] for relative paths that are not on disk;
+//! [`write_atomically`] writes through a temporary file so a failure leaves no truncated one.
 
 #![warn(missing_docs)]
 
@@ -17,6 +18,7 @@ mod parse;
 mod path;
 mod read;
 mod walk;
+mod write;
 
 pub use error::{Error, Errors};
 pub use location::Location;
@@ -24,3 +26,4 @@ pub use map::{DuplicateKey, SourceMap};
 pub use parse::{load_ron, parse_ron, ron_options};
 pub use path::{PathDisplay, PathSeg};
 pub use read::{bundled_paths, file_exists, read_text, set_bundle, MAX_FILE_BYTES};
+pub use write::write_atomically;

@@ -2,19 +2,9 @@
 //! with the overlay, written as PNG through a temporary file renamed over the target.
 
 use epigraph_resources::{save_png, Readback, ToneMap};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// `DIR/.NAME.PID.tmp.png`, beside the target so the rename stays on one file system.
-fn temporary(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.{}.tmp.png", std::process::id()))
-}
-
-/// Runs `write` on a temporary path, then renames it over `path`; on error the temporary
-/// file is removed and `path` is left as it was.
+/// [`epigraph_source::write_atomically`] into `path`'s directory, created when missing.
 fn write_atomically(
     path: &Path,
     write: impl FnOnce(&Path) -> Result<(), String>,
@@ -23,14 +13,7 @@ fn write_atomically(
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("{}: cannot create the directory: {e}", dir.display()))?;
     }
-    let tmp = temporary(path);
-    let result = write(&tmp).and_then(|()| {
-        std::fs::rename(&tmp, path).map_err(|e| format!("{}: cannot write: {e}", path.display()))
-    });
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
+    epigraph_source::write_atomically(path, write)
 }
 
 /// Writes the frame's final image as `render` does (clamped, sRGB-encoded, 8 bits).

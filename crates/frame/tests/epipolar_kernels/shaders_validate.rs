@@ -127,19 +127,9 @@ fn epipolar_params_layout_matches_wgsl() {
 
 /// Whether entry point `entry` of `shader` reads or writes the global called `name`.
 fn uses_global(shader: &Shader, entry: &str, name: &str) -> bool {
-    let index = shader
-        .module
-        .entry_points
-        .iter()
-        .position(|e| e.name == entry)
-        .unwrap_or_else(|| panic!("no entry {entry}"));
-    let (handle, _) = shader
-        .module
-        .global_variables
-        .iter()
-        .find(|(_, g)| g.name.as_deref() == Some(name))
-        .unwrap_or_else(|| panic!("no global {name}"));
-    !shader.info.get_entry_point(index)[handle].is_empty()
+    shader
+        .entry_uses(entry, name)
+        .unwrap_or_else(|| panic!("no entry {entry} or global {name}"))
 }
 
 /// The one ray-march file in its four permutations: each validates with every entry point, and

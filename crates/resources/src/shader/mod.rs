@@ -63,6 +63,24 @@ pub struct Shader {
     pub info: naga::valid::ModuleInfo,
 }
 
+impl Shader {
+    /// Whether entry point `entry` reads or writes the global called `global` (what it binds);
+    /// `None` when the module has no such entry point or global.
+    pub fn entry_uses(&self, entry: &str, global: &str) -> Option<bool> {
+        let index = self
+            .module
+            .entry_points
+            .iter()
+            .position(|e| e.name == entry)?;
+        let (handle, _) = self
+            .module
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_deref() == Some(global))?;
+        Some(!self.info.get_entry_point(index)[handle].is_empty())
+    }
+}
+
 /// Loads shaders from a root folder, each file once.
 #[derive(Debug)]
 pub struct ShaderLibrary {
