@@ -181,9 +181,27 @@ pub enum UseKind {
 pub struct UseDef {
     /// The access.
     pub kind: UseKind,
-    /// The resource or uniform block.
+    /// The resource or uniform block; `local` is the WGSL global it binds to (the view's
+    /// `binding` when written).
     pub name: NameRef,
+    /// The mips and layers it sees, when written.
+    pub view: Option<ViewDef>,
     /// Where the access starts.
+    pub location: Location,
+}
+
+/// A texture view as declared: each bound an expression, unset ones defaulted by the access.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ViewDef {
+    /// First mip.
+    pub mip: Option<ExprAt>,
+    /// Mip count.
+    pub mips: Option<ExprAt>,
+    /// First layer.
+    pub layer: Option<ExprAt>,
+    /// Layer count.
+    pub layers: Option<ExprAt>,
+    /// Where the view starts.
     pub location: Location,
 }
 

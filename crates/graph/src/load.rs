@@ -3,7 +3,7 @@
 use crate::error::{Errors, GraphError};
 use crate::flat::{
     At, BufferDef, DispatchDef, DrawDef, ExprAt, GeometryDef, GraphDesc, ImportBinding, NameRef,
-    ParamDef, PassDef, PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind,
+    ParamDef, PassDef, PassKindDef, RectDef, TextureDef, TextureExtent, UseDef, UseKind, ViewDef,
 };
 use crate::plan::Location;
 use crate::resolve::constants::is_identifier;
@@ -667,30 +667,55 @@ fn rect(r: &RectDecl, path: &[PathSeg], s: &Scope) -> RectDef {
 }
 
 fn use_def(u: &UseDecl, path: &[PathSeg], s: &Scope) -> UseDef {
-    let (kind, name) = match u {
-        UseDecl::Sampled(n) => (UseKind::Sampled, n),
-        UseDecl::Filtered(n) => (UseKind::Filtered, n),
-        UseDecl::StorageRead(n) => (UseKind::StorageRead, n),
-        UseDecl::StorageWrite(n) => (UseKind::StorageWrite, n),
-        UseDecl::StorageReadWrite(n) => (UseKind::StorageReadWrite, n),
-        UseDecl::Color(n, load) => (UseKind::Color(load.clone()), n),
-        UseDecl::Depth(n, load, write) => (UseKind::Depth(load.clone(), *write), n),
-        UseDecl::Uniform(n) => (UseKind::Uniform, n),
+    let kind = match u {
+        UseDecl::Sampled(..) => UseKind::Sampled,
+        UseDecl::Filtered(..) => UseKind::Filtered,
+        UseDecl::StorageRead(..) => UseKind::StorageRead,
+        UseDecl::StorageWrite(..) => UseKind::StorageWrite,
+        UseDecl::StorageReadWrite(..) => UseKind::StorageReadWrite,
+        UseDecl::Color(_, load, _) => UseKind::Color(load.clone()),
+        UseDecl::Depth(_, load, write, _) => UseKind::Depth(load.clone(), *write),
+        UseDecl::Uniform(_) => UseKind::Uniform,
     };
+    let (name, view) = u.target();
     let name_path = join(path, &[PathSeg::Index(0)]);
-    let name = if kind == UseKind::Uniform {
+    let mut name = if kind == UseKind::Uniform {
         // Uniform blocks are registered by the host under one global name.
         NameRef {
-            full: name.clone(),
-            local: name.clone(),
+            full: name.to_owned(),
+            local: name.to_owned(),
             location: s.at(&name_path),
         }
     } else {
         s.name_ref(name, &name_path)
     };
+    // The view is the payload's last element: after the name, a colour's load, a depth's
+    // load and write.
+    let view_index = match u {
+        UseDecl::Color(..) => 2,
+        UseDecl::Depth(..) => 3,
+        _ => 1,
+    };
+    let view = view.map(|v| {
+        let at = join(path, &[PathSeg::Index(view_index)]);
+        let bound = |field: &'static str, e: &Option<crate::schema::Expr>| {
+            e.as_ref().map(|e| s.expr(&e.0, &join(&at, &[f(field)])))
+        };
+        if let Some(binding) = &v.binding {
+            name.local = binding.clone();
+        }
+        ViewDef {
+            mip: bound("mip", &v.mip),
+            mips: bound("mips", &v.mips),
+            layer: bound("layer", &v.layer),
+            layers: bound("layers", &v.layers),
+            location: s.at(&at),
+        }
+    });
     UseDef {
         kind,
         name,
+        view,
         location: s.at(path),
     }
 }

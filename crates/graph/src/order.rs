@@ -4,7 +4,9 @@
 //! earlier writer in declaration order; with none, an imported or history resource's
 //! initial contents, otherwise the frame's final version (its last writer), so a consumer
 //! may be declared before its producers. Each writer waits for every reader of the version it replaces
-//! (write-after-read), and consecutive writers must be ordered by some path.
+//! (write-after-read), and consecutive writers must be ordered by some path. A write of some
+//! of a texture's mips or layers keeps the rest: it waits for the previous writer as a read
+//! would.
 
 use crate::error::{Errors, GraphError};
 use crate::plan::{Pass, ResourceId};
@@ -122,31 +124,33 @@ fn add_resource_edges(
     write_pairs: &mut Vec<(ResourceId, usize, usize)>,
     errors: &mut Errors,
 ) {
-    // One event per pass: whether any of its accesses reads or writes the resource.
-    let events: Vec<(usize, bool, bool, &crate::plan::Use)> = passes
+    // One event per pass: whether any of its accesses reads or writes the resource, and
+    // whether a write leaves part of it as it was (mips or layers it does not see).
+    let events: Vec<(usize, bool, bool, bool, &crate::plan::Use)> = passes
         .iter()
         .enumerate()
         .filter_map(|(i, p)| {
-            let mut mine = p.uses.iter().filter(|u| u.resource == id);
-            let first = mine.next()?;
-            let (reads, writes) = mine.fold(
-                (first.access.reads(), first.access.writes()),
-                |(r, w), u| (r || u.access.reads(), w || u.access.writes()),
-            );
-            Some((i, reads, writes, first))
+            let mine: Vec<&crate::plan::Use> = p.uses.iter().filter(|u| u.resource == id).collect();
+            let first = *mine.first()?;
+            let reads = mine.iter().any(|u| u.access.reads());
+            let writes = mine.iter().any(|u| u.access.writes());
+            let keeps = mine.iter().any(|u| u.writes_part(&resource.desc));
+            Some((i, reads, writes, keeps, first))
         })
         .collect();
     let writers: Vec<usize> = events.iter().filter(|e| e.2).map(|e| e.0).collect();
     // readers[k]: passes reading version k (0 = initial contents, k = writers[k-1]'s output).
     let mut readers: Vec<Vec<usize>> = vec![Vec::new(); writers.len() + 1];
     let mut written = 0usize;
-    for &(p, reads, writes, u) in &events {
-        if reads {
+    for &(p, reads, writes, keeps, u) in &events {
+        if reads || keeps {
             if written > 0 {
                 graph.add_edge(nodes[writers[written - 1]], nodes[p], Edge::Data(id));
                 readers[written].push(p);
             } else if resource.has_initial_contents() {
                 readers[0].push(p);
+            } else if !reads {
+                // A partial write before any other: the rest has no contents to keep.
             } else if writes || writers.is_empty() {
                 errors.push(GraphError::at(
                     &u.origin,

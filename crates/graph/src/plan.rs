@@ -270,10 +270,58 @@ pub struct Use {
     pub resource: ResourceId,
     /// How it is used.
     pub access: Access,
-    /// The name as written in the pass's own graph file: the WGSL global that binds to it.
+    /// The WGSL global that binds to it: the name as written in the pass's own graph file, or
+    /// its view's `binding`.
     pub local_name: String,
+    /// The mips and layers it sees when its graph file names them; otherwise the access's
+    /// default (every mip and layer for sampling, mip 0 for storage and attachments).
+    pub view: Option<Subresource>,
     /// Where the access was written.
     pub origin: Location,
+}
+
+impl Use {
+    /// Whether the access writes only part of texture `desc` (some of its mips or layers), so
+    /// that the rest keeps what earlier passes wrote there.
+    pub fn writes_part(&self, desc: &ResourceDesc) -> bool {
+        let ResourceDesc::Texture(t) = desc else {
+            return false;
+        };
+        let layers = match t.dimension {
+            TextureDimension::D3 => 1,
+            _ => t.size[2],
+        };
+        let written = match (self.view, self.access) {
+            (_, a) if !a.writes() => return false,
+            (Some(v), _) => (v.mips, v.layers),
+            (None, Access::Color { .. } | Access::Depth { .. }) => (1, 1),
+            (None, Access::StorageWrite | Access::StorageReadWrite) => (1, layers),
+            (None, _) => return false,
+        };
+        written != (t.mip_level_count, layers)
+    }
+}
+
+/// A range of mips and array layers of one texture.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Subresource {
+    /// First mip level.
+    pub base_mip: u32,
+    /// Mip levels.
+    pub mips: u32,
+    /// First array layer.
+    pub base_layer: u32,
+    /// Array layers.
+    pub layers: u32,
+}
+
+impl Subresource {
+    /// Whether the two ranges share a mip of a layer.
+    pub fn overlaps(&self, other: &Subresource) -> bool {
+        let meet = |a: u32, n: u32, b: u32, m: u32| a < b + m && b < a + n;
+        meet(self.base_mip, self.mips, other.base_mip, other.mips)
+            && meet(self.base_layer, self.layers, other.base_layer, other.layers)
+    }
 }
 
 /// An expression of the graph file as written, and where.

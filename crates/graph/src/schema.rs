@@ -424,23 +424,164 @@ pub enum DepthWrite {
     ReadWrite,
 }
 
-/// A typed access of a pass to a resource or uniform block.
-#[derive(Debug, Clone, Deserialize)]
+/// A typed access of a pass to a resource or uniform block. Texture accesses may end with a
+/// [`ViewDecl`]: `StorageWrite("pyramid", (mip: "l", binding: "coarser"))`.
+#[derive(Debug, Clone)]
 pub enum UseDecl {
     /// Texture read through `textureLoad` / comparison or non-filtering sampling.
-    Sampled(String),
+    Sampled(String, Option<ViewDecl>),
     /// Texture read through a filtering sampler (needs a filterable format).
-    Filtered(String),
+    Filtered(String, Option<ViewDecl>),
     /// Read-only storage texture or buffer.
-    StorageRead(String),
+    StorageRead(String, Option<ViewDecl>),
     /// Write-only storage texture or buffer.
-    StorageWrite(String),
+    StorageWrite(String, Option<ViewDecl>),
     /// Read-write storage texture or buffer.
-    StorageReadWrite(String),
+    StorageReadWrite(String, Option<ViewDecl>),
     /// Colour attachment.
-    Color(String, ColorLoad),
+    Color(String, ColorLoad, Option<ViewDecl>),
     /// Depth-stencil attachment.
-    Depth(String, DepthLoad, DepthWrite),
+    Depth(String, DepthLoad, DepthWrite, Option<ViewDecl>),
     /// Uniform block registered by the host under this name.
     Uniform(String),
+}
+
+impl UseDecl {
+    /// The resource or uniform block's name and the view, if one was written.
+    pub fn target(&self) -> (&str, Option<&ViewDecl>) {
+        match self {
+            UseDecl::Sampled(n, v)
+            | UseDecl::Filtered(n, v)
+            | UseDecl::StorageRead(n, v)
+            | UseDecl::StorageWrite(n, v)
+            | UseDecl::StorageReadWrite(n, v)
+            | UseDecl::Color(n, _, v)
+            | UseDecl::Depth(n, _, _, v) => (n, v.as_ref()),
+            UseDecl::Uniform(n) => (n, None),
+        }
+    }
+}
+
+/// The part of a texture one access sees, and the WGSL global it binds to when that is not
+/// the texture's name (two views of one texture in one pass need two names).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViewDecl {
+    /// First mip level; 0 by default.
+    #[serde(default)]
+    pub mip: Option<Expr>,
+    /// Mip levels seen: 1 when `mip` is written or for storage and attachments, otherwise
+    /// every level from `mip` on.
+    #[serde(default)]
+    pub mips: Option<Expr>,
+    /// First array layer (2D textures); 0 by default.
+    #[serde(default)]
+    pub layer: Option<Expr>,
+    /// Array layers seen: 1 when `layer` is written or for attachments, otherwise every
+    /// layer from `layer` on.
+    #[serde(default)]
+    pub layers: Option<Expr>,
+    /// The WGSL global the view binds to; the texture's name by default.
+    #[serde(default)]
+    pub binding: Option<String>,
+}
+
+/// The access names as RON spells them, for the deserializer.
+#[derive(Deserialize)]
+#[serde(variant_identifier)]
+enum UseTag {
+    Sampled,
+    Filtered,
+    StorageRead,
+    StorageWrite,
+    StorageReadWrite,
+    Color,
+    Depth,
+    Uniform,
+}
+
+const USE_TAGS: &[&str] = &[
+    "Sampled",
+    "Filtered",
+    "StorageRead",
+    "StorageWrite",
+    "StorageReadWrite",
+    "Color",
+    "Depth",
+    "Uniform",
+];
+
+impl<'de> Deserialize<'de> for UseDecl {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_enum("UseDecl", USE_TAGS, UseVisitor)
+    }
+}
+
+struct UseVisitor;
+
+impl<'de> de::Visitor<'de> for UseVisitor {
+    type Value = UseDecl;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("an access such as Sampled(\"name\") or StorageWrite(\"name\", (mip: 1))")
+    }
+    fn visit_enum<A: de::EnumAccess<'de>>(self, data: A) -> Result<UseDecl, A::Error> {
+        use de::VariantAccess;
+        let (tag, variant): (UseTag, _) = data.variant()?;
+        // Payload lengths with the optional view: the name, the fixed arguments, the view.
+        let most = match tag {
+            UseTag::Uniform => 1,
+            UseTag::Color => 3,
+            UseTag::Depth => 4,
+            _ => 2,
+        };
+        variant.tuple_variant(most, PayloadVisitor(tag))
+    }
+}
+
+struct PayloadVisitor(UseTag);
+
+impl<'de> de::Visitor<'de> for PayloadVisitor {
+    type Value = UseDecl;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str(match self.0 {
+            UseTag::Uniform => "a uniform block's name",
+            UseTag::Color => "a texture name, its load and an optional view",
+            UseTag::Depth => "a texture name, its load, its write and an optional view",
+            _ => "a resource name and an optional view",
+        })
+    }
+    fn visit_seq<S: de::SeqAccess<'de>>(self, mut seq: S) -> Result<UseDecl, S::Error> {
+        let name: String = seq
+            .next_element()?
+            .ok_or_else(|| de::Error::invalid_length(0, &self))?;
+        let decl = match self.0 {
+            UseTag::Uniform => UseDecl::Uniform(name),
+            UseTag::Color => {
+                let load = required(seq.next_element()?, 1, &self)?;
+                UseDecl::Color(name, load, seq.next_element()?)
+            }
+            UseTag::Depth => {
+                let load = required(seq.next_element()?, 1, &self)?;
+                let write = required(seq.next_element()?, 2, &self)?;
+                UseDecl::Depth(name, load, write, seq.next_element()?)
+            }
+            UseTag::Sampled => UseDecl::Sampled(name, seq.next_element()?),
+            UseTag::Filtered => UseDecl::Filtered(name, seq.next_element()?),
+            UseTag::StorageRead => UseDecl::StorageRead(name, seq.next_element()?),
+            UseTag::StorageWrite => UseDecl::StorageWrite(name, seq.next_element()?),
+            UseTag::StorageReadWrite => UseDecl::StorageReadWrite(name, seq.next_element()?),
+        };
+        if seq.next_element::<de::IgnoredAny>()?.is_some() {
+            return Err(de::Error::custom(match self.0 {
+                UseTag::Uniform => "a uniform block takes only its name (it has no mips or layers)",
+                _ => "too many arguments: the view, if any, comes last",
+            }));
+        }
+        Ok(decl)
+    }
+}
+
+/// A payload element that must be there, or an error naming how many came.
+fn required<T, E: de::Error>(v: Option<T>, at: usize, expected: &PayloadVisitor) -> Result<T, E> {
+    v.ok_or_else(|| E::invalid_length(at, expected))
 }

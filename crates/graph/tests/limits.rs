@@ -1,6 +1,9 @@
 //! One test per device limit: the figure over it is reported, with its exact message, at the
 //! expression that produced it.
 
+mod common;
+
+use common::pos;
 use epigraph_graph::{compile_with, load_str, Errors, Limits, ParamSet};
 use std::path::Path;
 
@@ -26,17 +29,6 @@ const GRAPH: &str = r#"(
 fn expr(src: &str, needle: &str) -> (u32, u32) {
     let (line, column) = pos(src, needle);
     (line, column + 1)
-}
-
-/// 1-based line and column of the first occurrence of `needle`.
-fn pos(src: &str, needle: &str) -> (u32, u32) {
-    let byte = src
-        .find(needle)
-        .unwrap_or_else(|| panic!("`{needle}` not in source"));
-    let before = &src[..byte];
-    let line = before.matches('\n').count() as u32 + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) as u32 + 1;
-    (line, column)
 }
 
 fn compiles(src: &str, params: &ParamSet, limits: &Limits) -> Result<(), Errors> {

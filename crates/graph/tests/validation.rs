@@ -470,7 +470,7 @@ fn duplicate_use_in_one_pass() {
     assert_one(
         &errors(&src),
         pos(&src, "\"a\"), StorageWrite(\"out\")", 0),
-        "pass `p2` uses `a` twice (first at 15:25); one access per resource and pass",
+        "pass `p2` uses `a` twice (first at 15:25); one access per resource and pass, unless each names a view and the views share no mip of a layer",
     );
 }
 

@@ -8,7 +8,7 @@ use crate::prepare::PreparedPass;
 use crate::reflect::BindingKind;
 use crate::samplers::Samplers;
 use crate::uniforms::Uniforms;
-use epigraph_graph::plan::{Access, Dispatch, LoadOp, PassKind, Plan, Rect};
+use epigraph_graph::plan::{Access, Dispatch, LoadOp, PassKind, Plan, Rect, Subresource};
 use std::num::NonZeroU64;
 
 /// How a compute pass dispatches, resolved.
@@ -173,7 +173,9 @@ pub(crate) fn bind_pass(
             }
             BindingSource::Resource { use_index, .. } => {
                 match physical(pass.uses[*use_index].resource)? {
-                    Physical::Texture(t) => Resource::View(binding_view(t, &b.kind)),
+                    Physical::Texture(t) => {
+                        Resource::View(binding_view(t, &b.kind, pass.uses[*use_index].view))
+                    }
                     Physical::Buffer {
                         buffer,
                         offset,
@@ -237,7 +239,7 @@ pub(crate) fn bind_pass(
                     LoadOp::Clear([r, g, b, a]) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
                 };
                 colors.push((
-                    attachment_view(t),
+                    attachment_view(t, u.view),
                     wgpu::Operations {
                         load,
                         store: store_op(store),
@@ -253,7 +255,7 @@ pub(crate) fn bind_pass(
                     LoadOp::Clear([d, ..]) => wgpu::LoadOp::Clear(d as f32),
                 };
                 depth = Some((
-                    attachment_view(t),
+                    attachment_view(t, u.view),
                     wgpu::Operations {
                         load,
                         store: store_op(store),
@@ -381,27 +383,52 @@ fn aspect_of(t: &wgpu::Texture) -> wgpu::TextureAspect {
     }
 }
 
-/// Sampled bindings see every mip; storage bindings see mip 0.
-fn binding_view(t: &wgpu::Texture, kind: &BindingKind) -> wgpu::TextureView {
-    let (view, mips) = match kind {
+/// The graph's view where it names one; otherwise sampled bindings see every mip and storage
+/// bindings mip 0.
+fn binding_view(
+    t: &wgpu::Texture,
+    kind: &BindingKind,
+    view: Option<Subresource>,
+) -> wgpu::TextureView {
+    let (dimension, mips) = match kind {
         BindingKind::Texture { view, .. } => (*view, None),
         BindingKind::StorageTexture { view, .. } => (*view, Some(1)),
         _ => (wgpu::TextureViewDimension::D2, None),
     };
     t.create_view(&wgpu::TextureViewDescriptor {
-        dimension: Some(view),
-        mip_level_count: mips,
+        dimension: Some(dimension),
         aspect: aspect_of(t),
-        ..Default::default()
+        ..subresource_range(view, mips, None)
     })
 }
 
-/// Attachments render into mip 0 of layer 0.
-fn attachment_view(t: &wgpu::Texture) -> wgpu::TextureView {
+/// Attachments render into the graph's view, or mip 0 of layer 0.
+fn attachment_view(t: &wgpu::Texture, view: Option<Subresource>) -> wgpu::TextureView {
     t.create_view(&wgpu::TextureViewDescriptor {
         dimension: Some(wgpu::TextureViewDimension::D2),
-        mip_level_count: Some(1),
-        array_layer_count: Some(1),
-        ..Default::default()
+        ..subresource_range(view, Some(1), Some(1))
     })
+}
+
+/// A descriptor of `view`'s mips and layers, or from mip 0 and layer 0 with the default counts
+/// (`None`: every remaining one).
+fn subresource_range<'a>(
+    view: Option<Subresource>,
+    mips: Option<u32>,
+    layers: Option<u32>,
+) -> wgpu::TextureViewDescriptor<'a> {
+    match view {
+        Some(v) => wgpu::TextureViewDescriptor {
+            base_mip_level: v.base_mip,
+            mip_level_count: Some(v.mips),
+            base_array_layer: v.base_layer,
+            array_layer_count: Some(v.layers),
+            ..Default::default()
+        },
+        None => wgpu::TextureViewDescriptor {
+            mip_level_count: mips,
+            array_layer_count: layers,
+            ..Default::default()
+        },
+    }
 }

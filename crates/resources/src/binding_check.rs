@@ -4,7 +4,7 @@
 
 use crate::reflect::{view_name, BindingKind, ReflectedBinding, SampleKind};
 use crate::samplers::{sampler_type, SAMPLERS};
-use epigraph_graph::plan::{Access, Location, Pass, Plan, ResourceDesc, TextureDesc};
+use epigraph_graph::plan::{Access, Location, Pass, Plan, ResourceDesc, Subresource, TextureDesc};
 use std::fmt;
 use std::path::PathBuf;
 use wgpu::{
@@ -183,7 +183,10 @@ pub fn check_pass(
         problem,
     };
     for b in bindings {
-        let use_index = pass.uses.iter().position(|u| u.local_name == b.name);
+        let use_index = pass
+            .uses
+            .iter()
+            .position(|u| u.local_name == b.name && is_binding(u.access));
         let checked = if let BindingKind::Sampler { .. } = b.kind {
             match sampler_type(&b.name) {
                 Some(kind) => {
@@ -206,9 +209,11 @@ pub fn check_pass(
         } else if let Some(i) = use_index {
             let u = &pass.uses[i];
             let desc = &plan.resources[u.resource.0 as usize].desc;
-            check_resource(u.access, desc, &b.kind, features).map(|()| BindingSource::Resource {
-                use_index: i,
-                access: u.access,
+            check_resource(u.access, desc, u.view, &b.kind, features).map(|()| {
+                BindingSource::Resource {
+                    use_index: i,
+                    access: u.access,
+                }
             })
         } else {
             Err(Problem::NotDeclaredByPass {
@@ -296,6 +301,7 @@ fn check_sampler(
 fn check_resource(
     access: Access,
     desc: &ResourceDesc,
+    subresource: Option<Subresource>,
     found: &BindingKind,
     features: Features,
 ) -> Result<(), Problem> {
@@ -337,7 +343,7 @@ fn check_resource(
                 }
                 _ => return Err(mismatch("texture")),
             };
-            check_view(t, view)?;
+            check_view(t, subresource, view)?;
             match (access, found) {
                 (
                     Access::Sampled | Access::Filtered,
@@ -412,8 +418,13 @@ fn check_sample(
     Ok(())
 }
 
-fn check_view(t: &TextureDesc, view: TextureViewDimension) -> Result<(), Problem> {
-    let layers = t.size[2];
+/// Whether the WGSL view dimension fits the texture, or the layers of the graph's view of it.
+fn check_view(
+    t: &TextureDesc,
+    subresource: Option<Subresource>,
+    view: TextureViewDimension,
+) -> Result<(), Problem> {
+    let layers = subresource.map_or(t.size[2], |v| v.layers);
     let ok = match (t.dimension, view) {
         (TextureDimension::D2, TextureViewDimension::D2) => layers == 1,
         (TextureDimension::D2, TextureViewDimension::D2Array) => true,

@@ -1,4 +1,4 @@
-//! A pass's attachments share one size, and a draw's viewport lies inside it.
+//! A pass's attachments share one size (their mips'), and a draw's viewport lies inside it.
 
 use super::context::PassContext;
 use crate::flat::{PassDef, PassKindDef, RectDef};
@@ -21,7 +21,9 @@ impl PassContext<'_> {
             let ResourceDesc::Texture(t) = &r.desc else {
                 continue;
             };
-            let size = [t.size[0], t.size[1]];
+            // An attachment's size is its mip's.
+            let mip = u.view.map_or(0, |v| v.base_mip);
+            let size = [(t.size[0] >> mip).max(1), (t.size[1] >> mip).max(1)];
             match first {
                 None => first = Some((&r.name, size)),
                 Some((other, s)) if s != size => {

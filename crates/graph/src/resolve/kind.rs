@@ -3,6 +3,7 @@
 
 use super::context::PassContext;
 use super::geometry::draw_pass;
+use super::uses::DeclaredView;
 use crate::counts::count32;
 use crate::flat::{DispatchDef, ExprAt, NameRef, PassDef, PassKindDef};
 use crate::formats::format_name;
@@ -52,7 +53,13 @@ impl PassContext<'_> {
                     }
                     DispatchDef::Indirect(buffer, offset) => {
                         let off = num(self, offset, "indirect offset", 0.0);
-                        *ok &= self.push_use(uses, buffer, Access::Indirect, &p.name.value);
+                        *ok &= self.push_use(
+                            uses,
+                            buffer,
+                            Access::Indirect,
+                            DeclaredView::None,
+                            &p.name.value,
+                        );
                         let id = self.index.get(&buffer.full).copied()?;
                         let off = u64::from(off?);
                         self.check_indirect(id, off, offset, enabled);
@@ -110,12 +117,18 @@ impl PassContext<'_> {
                 ))))
             }
             PassKindDef::Copy { from, to, region } => {
-                *ok &= self.push_use(uses, from, Access::CopySrc, &p.name.value);
+                *ok &= self.push_use(
+                    uses,
+                    from,
+                    Access::CopySrc,
+                    DeclaredView::None,
+                    &p.name.value,
+                );
                 let dst = match region {
                     Some(_) => Access::CopyDstRegion,
                     None => Access::CopyDst,
                 };
-                *ok &= self.push_use(uses, to, dst, &p.name.value);
+                *ok &= self.push_use(uses, to, dst, DeclaredView::None, &p.name.value);
                 let (from_id, to_id) = (
                     self.index.get(&from.full).copied()?,
                     self.index.get(&to.full).copied()?,

@@ -3,8 +3,8 @@
 //!
 //! Files by job: [`roles`] (imports, exports, history), [`declare`] (resource descriptors),
 //! [`bindings`] (subgraph imports against their parents), [`context`] (what a pass is
-//! resolved against), [`pass`] (one pass), [`uses`] and [`capabilities`] (accesses and what a
-//! format allows), [`kind`] (dispatches, draws and copies), [`requirements`] (what each kind
+//! resolved against), [`pass`] (one pass), [`uses`], [`views`] and [`capabilities`] (accesses, their
+//! mips and layers, and what a format allows), [`kind`] (dispatches, draws and copies), [`requirements`] (what each kind
 //! of pass must have), [`attachments`] (attachment sizes and viewports), [`constants`].
 
 mod attachments;
@@ -21,6 +21,7 @@ mod pass;
 mod requirements;
 mod roles;
 mod uses;
+mod views;
 
 use crate::error::{Errors, GraphError};
 use crate::flat::{At, GraphDesc};

@@ -2,6 +2,7 @@
 
 use super::constants::{eval_constants, eval_defines};
 use super::context::PassContext;
+use super::uses::DeclaredView;
 use crate::error::GraphError;
 use crate::flat::{DispatchDef, PassDef, PassKindDef, UseKind};
 use crate::params::eval;
@@ -94,7 +95,11 @@ impl PassContext<'_> {
                     ok = false;
                 }
             }
-            ok &= self.push_use(&mut uses, &u.name, access, &name);
+            let view = match &u.view {
+                Some(v) => DeclaredView::Written(v, enabled),
+                None => DeclaredView::None,
+            };
+            ok &= self.push_use(&mut uses, &u.name, access, view, &name);
         }
         let kind = self.kind(p, &mut uses, enabled, &mut ok);
         self.check_kind(p);
