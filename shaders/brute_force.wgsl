@@ -23,8 +23,12 @@
 @group(0) @binding(9) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(10) var scattered: texture_storage_2d<rgba32float, write>;
 
-// Longest march in steps (a ray crossing the whole map diagonally takes about 1.5 x size).
+// Longest march in steps (a ray crossing the whole map diagonally takes about 1.5 x size steps
+// per substep).
 const MAX_STEPS: u32 = 16384u;
+
+// Steps per shadow-map texel crossed: more than one samples the PCF's slope within a texel.
+override SUBSTEPS: f32 = 1.0;
 
 struct ViewRay {
     origin: vec3<f32>,
@@ -159,12 +163,12 @@ fn pcf(s: vec4<f32>) -> f32 {
     return textureSampleCompareLevel(shadow_map, shadow_compare, s.xy, s.z);
 }
 
-// Step count of the march over [lo, hi]: one per shadow-map texel crossed.
+// Step count of the march over [lo, hi]: SUBSTEPS per shadow-map texel crossed.
 fn step_count(ray: ViewRay, lo: f32, hi: f32) -> u32 {
     let a = shadow_at(ray, lo);
     let b = shadow_at(ray, hi);
     let texels = length((b.xy - a.xy) * light.radiance.w);
-    return clamp(u32(ceil(texels)), 1u, MAX_STEPS);
+    return clamp(u32(ceil(texels * SUBSTEPS)), 1u, MAX_STEPS);
 }
 
 // Distance at fraction t of the shadow-map segment from lo to hi: s / w and 1 / w are linear
@@ -175,7 +179,7 @@ fn distance_at(w_lo: f32, w_hi: f32, lo: f32, hi: f32, t: f32) -> f32 {
     return s_over_w / inv_w;
 }
 
-// Marches [lo, hi] texel by texel.
+// Marches [lo, hi] texel by texel (SUBSTEPS steps a texel).
 fn march(ray: ViewRay, g: Geometry, lo: f32, hi: f32) -> vec3<f32> {
     let n = step_count(ray, lo, hi);
     let w_lo = shadow_at(ray, lo).w;

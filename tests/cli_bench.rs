@@ -57,7 +57,7 @@ fn bench_writes_rows_json_and_charts() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow"
+        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow,truth_substeps"
     );
     assert_eq!(lines.len(), 3, "{csv}");
     let fields = |line: &str| line.split(',').map(str::to_owned).collect::<Vec<_>>();
@@ -106,6 +106,7 @@ fn bench_writes_rows_json_and_charts() {
     // One ground truth: sampling adds error on top of the shared shadow map's.
     assert!(rmse > reference_rmse, "{csv}");
     assert_eq!(epipolar[17], "4096");
+    assert_eq!(epipolar[18], "2");
 
     let json = results(&dir);
     assert_eq!(json["clock"], "timestamps");

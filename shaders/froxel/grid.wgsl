@@ -39,3 +39,10 @@ fn cell_ray_dir(cell: vec2<u32>, screen: vec2<f32>) -> vec3<f32> {
 fn depth_to_distance(z: f32, dir: vec3<f32>) -> f32 {
     return z / max(dot(dir, camera.forward.xyz), 1e-4);
 }
+
+// World position at grid coordinate c (cell centres at half-integers) of a grid `slices`
+// deep.
+fn grid_point(c: vec3<f32>, slices: f32) -> vec3<f32> {
+    let dir = pixel_ray_dir(c.xy * TILE, camera.screen.xy);
+    return camera.position.xyz + dir * depth_to_distance(slice_depth(c.z, slices), dir);
+}

@@ -1,17 +1,41 @@
 // Light injection; the pass's define COLORED picks the stained glass (the light-colour
-// texture tints each cell's light) or white light, so each binds only what it reads.
+// texture tints each cell's light) or white light, and TEMPORAL a jittered point in each cell
+// (the host's sequence, for the reprojection) or its centre, so each binds only what it reads.
 #include "common/scene_types.wgsl"
 
 #if COLORED
 @group(0) @binding(6) var light_color: texture_2d<f32>;
 @group(0) @binding(7) var linear_clamp: sampler;
 
+// The light colour's mip the current cell reads: a cell spans many shadow-map texels, and
+// one sample of level 0 would alias the glass's pattern.
+var<private> color_lod: f32 = 0.0;
+
 fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return textureSampleLevel(light_color, linear_clamp, uv, 0.0).xyz;
+    return textureSampleLevel(light_color, linear_clamp, uv, color_lod).xyz;
+}
+
+fn prepare_cell(cell: vec3<u32>, slices: f32) {
+    color_lod = log2(max(cell_texels(cell, slices), 1.0));
 }
 #else
 fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
     return vec3(1.0);
+}
+
+fn prepare_cell(cell: vec3<u32>, slices: f32) {}
+#endif
+
+#if TEMPORAL
+#include "froxel/history.wgsl"
+@group(0) @binding(8) var<uniform> history: FroxelHistory;
+
+fn sample_offset() -> vec3<f32> {
+    return history.jitter.xyz;
+}
+#else
+fn sample_offset() -> vec3<f32> {
+    return vec3(0.0);
 }
 #endif
 

@@ -78,6 +78,10 @@ pub struct BenchArgs {
     /// brute force (texel-by-texel march, f32 output) rendered once per scene at --size.
     #[arg(long, default_value_t = 4096, value_parser = at_least_one_u32)]
     pub truth_shadow: u32,
+    /// March steps per shadow-map texel of the ground truth (1 or 2): two sample the PCF's
+    /// slope within each texel.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=2))]
+    pub truth_substeps: u32,
     /// Another device's limits and an allocation budget, for every run.
     #[command(flatten)]
     pub limits: LimitArgs,
@@ -166,6 +170,7 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
                 scatter_vs_brute_force: ratio(measured.scatter_ms, reference.scatter_ms),
                 error,
                 truth_shadow: args.truth_shadow,
+                truth_substeps: args.truth_substeps,
                 bytes: measured.bytes,
                 stages: measured.stages.clone(),
                 passes: measured.passes.clone(),
@@ -203,7 +208,8 @@ fn write_outputs(
     Ok(())
 }
 
-/// The brute force `reference` at --size with a `--truth-shadow` shadow map (and --set), one
+/// The brute force `reference` at --size with a `--truth-shadow` shadow map and
+/// `--truth-substeps` steps a texel (and --set), one
 /// frame: what every row of the scene is measured against.
 fn ground_truth(
     args: &BenchArgs,
@@ -217,7 +223,8 @@ fn ground_truth(
         size: Some(args.size.clone()),
         set: args.set.clone(),
     })?
-    .with("shadow.size", f64::from(args.truth_shadow));
+    .with("shadow.size", f64::from(args.truth_shadow))
+    .with("brute.substeps", f64::from(args.truth_substeps));
     let spec = run_spec(args, &params, reference)?;
     let mut driver = FrameDriver::new(gpu, scene, &spec).map_err(|e| e.to_string())?;
     driver.run_frame().map_err(|e| e.to_string())?;

@@ -38,10 +38,13 @@ pub struct BenchRow {
     /// `scatter_ms` over the reference's.
     pub scatter_vs_brute_force: Option<f64>,
     /// Error of the linear radiance against the scene's ground truth (the brute force with
-    /// a `truth_shadow`-sized shadow map at the same size), one image for every row.
+    /// a `truth_shadow`-sized shadow map and `truth_substeps` steps a texel at the same size),
+    /// one image for every row.
     pub error: ErrorMetrics,
     /// Shadow-map size of the ground truth.
     pub truth_shadow: u32,
+    /// March steps per shadow-map texel of the ground truth.
+    pub truth_substeps: u32,
     /// Bytes the executor allocated.
     pub bytes: u64,
     /// Median times per stage.
@@ -51,7 +54,7 @@ pub struct BenchRow {
 }
 
 /// The CSV header; one line per row follows.
-pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow";
+pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow,truth_substeps";
 
 fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| format!("{x}"))
@@ -64,7 +67,7 @@ pub fn csv(rows: &[BenchRow]) -> String {
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.variant,
             r.profile,
@@ -82,7 +85,8 @@ pub fn csv(rows: &[BenchRow]) -> String {
             r.bytes,
             r.wall_ms,
             r.wall_vs_brute_force,
-            r.truth_shadow
+            r.truth_shadow,
+            r.truth_substeps
         );
     }
     out
@@ -118,6 +122,7 @@ pub fn json(rows: &[BenchRow], adapter: &str, clock: Clock) -> serde_json::Value
                 "frac_over": r.error.frac_over,
                 "bytes": r.bytes,
                 "truth_shadow": r.truth_shadow,
+                "truth_substeps": r.truth_substeps,
                 "stages": r.stages,
                 "passes": r.passes.iter().map(|p| serde_json::json!({
                     "name": p.name, "gpu_ms": p.gpu_ms, "cpu_record_us": p.cpu_record_us,

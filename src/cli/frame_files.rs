@@ -15,8 +15,9 @@ pub struct FrameFiles {
     /// Directory the graph's shader paths are relative to.
     #[arg(long, default_value = "shaders")]
     pub shaders: PathBuf,
-    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored, froxel, march,
-    /// march_half, march_jittered); default epipolar, brute_force where it does not run.
+    /// Variant (brute_force, epipolar_no_trees, epipolar, ..._uncolored, froxel,
+    /// froxel_temporal, march, march_half, march_jittered); default epipolar, brute_force where
+    /// it does not run.
     #[arg(long)]
     pub variant: Option<String>,
 }

@@ -2,6 +2,7 @@
 //! frames and reads the results back.
 
 use crate::error::FrameError;
+use crate::history::FrameHistory;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params};
@@ -14,7 +15,8 @@ use epigraph_resources::{
 };
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
-use epigraph_scene::uniforms::{camera_uniform, light_uniform};
+use epigraph_scene::params::graph_params;
+use epigraph_scene::uniforms::{camera_uniform, light_uniform, primitives_gpu};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -120,6 +122,8 @@ pub struct FrameDriver {
     screen: [u32; 2],
     variant: &'static Variant,
     graph: PathBuf,
+    /// The previous frame's camera and the jitter index, for a plan that binds `history`.
+    history: FrameHistory,
 }
 
 impl FrameDriver {
@@ -136,6 +140,7 @@ impl FrameDriver {
             screen,
             variant: spec.variant,
             graph: spec.graph.clone(),
+            history: FrameHistory::default(),
         })
     }
 
@@ -157,6 +162,8 @@ impl FrameDriver {
         self.screen = screen;
         self.variant = spec.variant;
         self.graph = spec.graph.clone();
+        // A rebuilt plan may hold new history textures: nothing to blend with yet.
+        self.history = FrameHistory::default();
         Ok(())
     }
 
@@ -182,12 +189,23 @@ impl FrameDriver {
 
     /// Runs one frame.
     pub fn run_frame(&mut self) -> Result<FrameStats, FrameError> {
+        self.advance_history()?;
         Ok(self.executor.run_frame()?)
     }
 
     /// Prepares the next frame for a host that encodes it itself ([`Executor::prepare_frame`]).
     pub fn prepare_frame(&mut self) -> Result<FrameId, FrameError> {
+        self.advance_history()?;
         Ok(self.executor.prepare_frame()?)
+    }
+
+    /// Writes the `history` block of the frame about to run, where a pass binds it.
+    fn advance_history(&mut self) -> Result<(), FrameError> {
+        if self.executor.uniform_size("history").is_some() {
+            let block = self.history.next(&camera_uniform(&self.scene, self.screen));
+            self.executor.set_uniform("history", &block)?;
+        }
+        Ok(())
     }
 
     /// Records the prepared frame into the host's encoder ([`Executor::encode_frame`]).
@@ -231,7 +249,10 @@ impl FrameDriver {
         count: usize,
         after: impl FnMut(usize),
     ) -> Result<Vec<FrameStats>, FrameError> {
-        frames(count, after, || Ok(self.executor.run_frame_isolated()?))
+        frames(count, after, || {
+            self.advance_history()?;
+            Ok(self.executor.run_frame_isolated()?)
+        })
     }
 
     /// The back buffer's texture, which every frame's tonemap writes: what an interactive
@@ -253,6 +274,33 @@ impl FrameDriver {
             self.executor
                 .set_uniform("light", &light_uniform(&self.scene))?;
         }
+        Ok(())
+    }
+
+    /// Moves to another state of the same scene (camera, light, medium, surfaces, primitives)
+    /// without compiling anything, so history textures keep what earlier frames left. The
+    /// scene must imply the plan's parameters (light kind, glass, tracing distance, primitive
+    /// count); otherwise the error names the first that differs, and [`Self::recompile`] is
+    /// the way.
+    pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), FrameError> {
+        let mut next = scene.clone();
+        next.shadow_size = self.scene.shadow_size;
+        let implied = |s: &Scene| {
+            let mut p = graph_params(s);
+            p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
+            p
+        };
+        let (now, then) = (implied(&self.scene), implied(&next));
+        if let Some((name, &to)) = then.iter().find(|(k, v)| now.get(*k) != Some(*v)) {
+            return Err(FrameError::SceneNeedsPlan {
+                name: name.clone(),
+                from: now.get(name).copied().unwrap_or(f64::NAN),
+                to,
+            });
+        }
+        let plan = self.executor.plan().clone();
+        bind_scene_state(&mut self.executor, gpu, &plan, &next, self.screen)?;
+        self.scene = next;
         Ok(())
     }
 
@@ -352,9 +400,25 @@ fn planned_scene(
     Ok((screen, scene))
 }
 
-/// Binds the scene's uniforms, primitives, meshes, the `epipolar` block when a pass reads it
+/// Binds the scene (uniforms, primitives, meshes, the `epipolar` block when a pass reads it)
 /// and the back buffer.
 fn bind_inputs(
+    executor: &mut Executor,
+    gpu: &Gpu,
+    plan: &Plan,
+    scene: &Scene,
+    screen: [u32; 2],
+) -> Result<(), FrameError> {
+    bind_scene_state(executor, gpu, plan, scene, screen)?;
+    if let Some(texture) = back_buffer(gpu, plan) {
+        executor.import_texture(BACK_BUFFER, texture)?;
+    }
+    Ok(())
+}
+
+/// Binds the scene's uniforms, primitives, meshes and the `epipolar` block when a pass reads
+/// it.
+fn bind_scene_state(
     executor: &mut Executor,
     gpu: &Gpu,
     plan: &Plan,
@@ -368,9 +432,6 @@ fn bind_inputs(
     }
     if draws_meshes(executor) {
         bind_meshes(executor, gpu, &scene.raster_meshes())?;
-    }
-    if let Some(texture) = back_buffer(gpu, plan) {
-        executor.import_texture(BACK_BUFFER, texture)?;
     }
     Ok(())
 }

@@ -37,6 +37,17 @@ pub enum FrameError {
         /// Its name.
         name: String,
     },
+    /// A new state of the scene implies other graph parameters than the plan was compiled
+    /// for.
+    #[error("the scene's `{name}` changes from {from} to {to}: that needs another plan (recompile instead of moving the scene)")]
+    SceneNeedsPlan {
+        /// The parameter (or `primitives`, their count).
+        name: String,
+        /// The plan's value.
+        from: f64,
+        /// The new scene's.
+        to: f64,
+    },
     /// A transient shares its texture with a later resident, so its contents are gone.
     #[error("`{name}` cannot be read after the frame: its texture slot was reused by `{by}`")]
     Overwritten {

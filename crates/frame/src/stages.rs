@@ -15,6 +15,7 @@ pub const STAGES: &[&str] = &[
     "unwarp + fix-up",
     "unshadowed scattering",
     "froxel injection",
+    "froxel reprojection",
     "froxel integration",
     "froxel apply",
     "upsample",

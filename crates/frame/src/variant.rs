@@ -44,7 +44,8 @@ pub struct Variant {
     pub uncolored: bool,
     /// The scattering method.
     pub method: Method,
-    /// Per-pixel jittered march samples (`march.jitter: 1`; march methods only).
+    /// Jittered samples: per pixel for the march (`march.jitter: 1`), per frame with temporal
+    /// reprojection for the froxel grid (`temporal: 1`).
     pub jitter: bool,
 }
 
@@ -57,6 +58,7 @@ pub const VARIANTS: &[Variant] = &[
     variant("epipolar", false, true, false),
     variant("epipolar_uncolored", false, true, true),
     peer("froxel", Method::Froxel, false),
+    peer("froxel_temporal", Method::Froxel, true),
     peer("march", Method::March, false),
     peer("march_half", Method::MarchHalf, false),
     peer("march_jittered", Method::March, true),
@@ -119,12 +121,18 @@ impl Variant {
                     .with("march_half", flag(self.method == Method::MarchHalf))
                     .with("march.jitter", flag(self.jitter));
             }
-            Method::BruteForce | Method::Froxel => {}
+            Method::Froxel => set = set.with("temporal", flag(self.jitter)),
+            Method::BruteForce => {}
         }
         if self.uncolored {
             set = set.with("colored_shafts", 0.0);
         }
         set
+    }
+
+    /// Whether frames blend with earlier ones (the froxel grid's temporal reprojection).
+    pub fn temporal(&self) -> bool {
+        self.method == Method::Froxel && self.jitter
     }
 
     /// The host graph's resource holding the radiance with inscattering added.
@@ -207,6 +215,12 @@ mod tests {
             (Some(0.0), Some(1.0), None)
         );
         assert_eq!(f.scattered(), "scattered_froxel");
+        assert_eq!(o.get("temporal"), Some(0.0));
+        let t = Variant::by_name("froxel_temporal").unwrap();
+        assert_eq!(
+            (t.overrides().get("method"), t.overrides().get("temporal")),
+            (Some(1.0), Some(1.0))
+        );
         let h = Variant::by_name("march_half").unwrap().overrides();
         assert_eq!(
             (h.get("method"), h.get("march_half"), h.get("march.jitter")),

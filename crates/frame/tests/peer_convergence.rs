@@ -50,6 +50,11 @@ fn gpu() -> &'static Gpu {
 
 /// The inscattering of `variant` under `profile` (None: no profile).
 fn inscatter(scene: &Scene, variant: &str, profile: Option<&str>) -> Readback {
+    inscatter_after(scene, variant, profile, 1)
+}
+
+/// The inscattering of `variant` under `profile` after `frames` frames of the same view.
+fn inscatter_after(scene: &Scene, variant: &str, profile: Option<&str>, frames: usize) -> Readback {
     let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
     let mut params = ParamSet::default();
     if let Some(p) = profile {
@@ -62,7 +67,9 @@ fn inscatter(scene: &Scene, variant: &str, profile: Option<&str>) -> Readback {
         .with("screen.h", f64::from(SIZE[1]))
         .with("shadow.size", SHADOW_SIZE);
     let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
-    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    driver
+        .run_frames(frames, |_| {})
+        .unwrap_or_else(|e| panic!("{e}"));
     driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -144,5 +151,69 @@ fn the_jittered_march_converges_to_the_brute_force() {
         "march_jittered",
         ["march_16", "march_64", "march_256"],
         0.002,
+    );
+}
+
+// The first frame of the reprojected grid has no history and samples the cells' centres: it
+// is the plain grid's frame, bit for bit. Over one jitter period of a still view the blend
+// averages 16 points of every cell: shadow edges inside a cell come out as its lit fraction
+// instead of its centre's visibility (measured at 16 px x 64 slices: the colonnade 0.0298 ->
+// 0.0250, the sun 0.0393 -> 0.0358); where there is no shadow edge to resolve, the jitter
+// changes little (the floor 0.0145 -> 0.0141, the glass 0.0066 -> 0.0069).
+#[test]
+fn temporal_reprojection_starts_as_the_plain_grid_and_averages_jittered_frames() {
+    for (name, _) in SCENES {
+        let s = scene(name);
+        let plain = inscatter(&s, "froxel", Some("froxel_16x64"));
+        let first = inscatter(&s, "froxel_temporal", Some("froxel_16x64"));
+        assert_eq!(first.data, plain.data, "{name}: the first frame differs");
+        let reference = inscatter(&s, "brute_force", None);
+        let top = peak(&reference);
+        let settled = inscatter_after(&s, "froxel_temporal", Some("froxel_16x64"), 16);
+        let e = [&plain, &settled].map(|i| compare(i, &reference).expect("same size").rmse / top);
+        println!(
+            "froxel_temporal {name}: 1 frame {:.5}, 16 frames {:.5}",
+            e[0], e[1]
+        );
+        let most = if matches!(name, "spot_colonnade" | "sun_occluders") {
+            0.95
+        } else {
+            1.1
+        };
+        assert!(
+            e[1] < most * e[0],
+            "{name}: 16 reprojected frames give {}, one frame {}",
+            e[1],
+            e[0]
+        );
+    }
+}
+
+// A moved camera keeps the plan (and the grid's history); a scene that needs other passes
+// (the sun instead of a spot light) is refused with the parameter that differs.
+#[test]
+fn moving_the_scene_keeps_the_plan_and_another_light_kind_needs_one() {
+    let spot = scene("spot_colonnade");
+    let variant = Variant::by_name("froxel_temporal").unwrap_or_else(|e| panic!("{e}"));
+    let mut spec = FrameSpec::new(&root(), variant);
+    spec.params = ParamSet::default()
+        .with("screen.w", f64::from(SIZE[0]))
+        .with("screen.h", f64::from(SIZE[1]));
+    let mut driver = FrameDriver::new(gpu(), &spot, &spec).unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    let mut moved = spot.clone();
+    moved.camera.position.x += 0.5;
+    driver
+        .set_scene(gpu(), &moved)
+        .unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    let err = driver
+        .set_scene(gpu(), &scene("sun_occluders"))
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        err,
+        "the scene's `directional_light` changes from 0 to 1: that needs another plan \
+         (recompile instead of moving the scene)"
     );
 }

@@ -1,5 +1,5 @@
-//! The stability suite (docs/technique.md section 7) for the froxel grid and the per-pixel
-//! march at a tiny size on lavapipe: every case over three sweep positions, each method held
+//! The stability suite (docs/technique.md section 7) for the froxel grid (plain and
+//! temporally reprojected) and the per-pixel march at a tiny size on lavapipe: every case over three sweep positions, each method held
 //! to its own bounds (`stability::bounds::for_variant`). Figures print with `--nocapture`.
 
 use epigraph_frame::stability::report::{csv, failing, summary};
@@ -52,6 +52,11 @@ fn every_case_holds(variant: &str, profile: &str) {
 #[test]
 fn the_froxel_grid_holds_every_case() {
     every_case_holds("froxel", "froxel_16x64");
+}
+
+#[test]
+fn the_reprojected_froxel_grid_holds_every_case() {
+    every_case_holds("froxel_temporal", "froxel_16x64");
 }
 
 #[test]

@@ -1,10 +1,13 @@
 //! Runs a case's sweep on a GPU through the frame driver: at each position the variant and
-//! the brute force render the scene there and moved by [`MOTION`].
+//! the brute force render the scene there and moved by [`MOTION`]. A temporally reprojected
+//! variant settles over one jitter period at the position, then renders the moved scene as
+//! the next frame of the same driver: its history must follow the motion.
 
 use super::bounds::Bounds;
 use super::cases::{positions, Case, MOTION};
 use super::figures::{frame_figures, temporal_ratio};
 use super::report::Row;
+use crate::history::JITTER_PERIOD;
 use crate::{FrameDriver, FrameError, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::{Gpu, Readback};
@@ -59,14 +62,51 @@ fn render(
     variant: &'static Variant,
     s: &Settings,
 ) -> Result<Frame, FrameError> {
+    let mut driver = FrameDriver::new(gpu, scene, &spec(variant, s))?;
+    driver.run_frame()?;
+    last_frame(&driver)
+}
+
+fn spec(variant: &'static Variant, s: &Settings) -> FrameSpec {
     let mut spec = FrameSpec::new(&s.root, variant);
     spec.params = s.params.clone();
-    let mut driver = FrameDriver::new(gpu, scene, &spec)?;
-    driver.run_frame()?;
+    spec
+}
+
+fn last_frame(driver: &FrameDriver) -> Result<Frame, FrameError> {
     Ok(Frame {
         radiance: driver.radiance()?,
         inscatter: driver.inscatter()?,
     })
+}
+
+/// The variant's frames at `here` and at `moved`: each its own first frame, or for a
+/// temporally reprojected variant the frame after one jitter period at `here` and the one
+/// after it at `moved`.
+fn render_pair(
+    gpu: &Gpu,
+    here: &Scene,
+    moved: &Scene,
+    variant: &'static Variant,
+    s: &Settings,
+) -> Result<(Frame, Frame), FrameError> {
+    if !variant.temporal() {
+        return Ok((
+            render(gpu, here, variant, s)?,
+            render(gpu, moved, variant, s)?,
+        ));
+    }
+    let spec = spec(variant, s);
+    let mut driver = FrameDriver::new(gpu, here, &spec)?;
+    driver.run_frames(JITTER_PERIOD as usize, |_| {})?;
+    let settled = last_frame(&driver)?;
+    match driver.set_scene(gpu, moved) {
+        // A sweep that changes the light's kind or the glass needs another plan.
+        Err(FrameError::SceneNeedsPlan { .. }) => driver.recompile(gpu, moved, &spec)?,
+        other => other?,
+    }
+    driver.run_frame()?;
+    Ok((settled, last_frame(&driver)?))
 }
 
 /// The scene file of `case`.
@@ -88,8 +128,7 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
     for (i, t) in positions(settings.positions).into_iter().enumerate() {
         let here = case.scene_at(&base, t, aspect);
         let moved = case.scene_at(&base, t + MOTION, aspect);
-        let v0 = render(gpu, &here, settings.variant, settings)?;
-        let v1 = render(gpu, &moved, settings.variant, settings)?;
+        let (v0, v1) = render_pair(gpu, &here, &moved, settings.variant, settings)?;
         let b0 = render(gpu, &here, reference, settings)?;
         let b1 = render(gpu, &moved, reference, settings)?;
         let row = Row {
