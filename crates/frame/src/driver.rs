@@ -9,9 +9,7 @@ use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
-use epigraph_resources::{
-    texture_descriptor, Executor, FrameId, FrameStats, Gpu, GpuRequest, Readback,
-};
+use epigraph_resources::{texture_descriptor, Executor, FrameId, FrameStats, Gpu, Readback};
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
 use epigraph_scene::uniforms::{camera_uniform, light_uniform};
@@ -105,9 +103,11 @@ impl FrameSpec {
     }
 }
 
-/// Opens the preferred adapter with `features` (a plan's `features`).
+/// Opens the preferred adapter with `features` (a plan's `features`). Native only: a page
+/// awaits the browser's adapter ([`Gpu::open_adapter`]).
+#[cfg(not(target_arch = "wasm32"))]
 pub fn open_gpu(features: wgpu::Features) -> Result<Gpu, FrameError> {
-    Ok(Gpu::new(&GpuRequest {
+    Ok(Gpu::new(&epigraph_resources::GpuRequest {
         features,
         ..Default::default()
     })?)

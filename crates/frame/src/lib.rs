@@ -25,12 +25,15 @@ pub mod metrics;
 pub mod plan_params;
 pub mod scene_inputs;
 pub mod scene_meshes;
+pub mod settings;
 pub mod stability;
 pub mod stages;
 pub mod timing;
 pub mod variant;
 
-pub use driver::{open_gpu, FrameDriver, FrameSpec, DEFAULT_GRAPH};
+#[cfg(not(target_arch = "wasm32"))]
+pub use driver::open_gpu;
+pub use driver::{FrameDriver, FrameSpec, DEFAULT_GRAPH};
 pub use error::{FrameError, PlanParamsError};
 pub use metrics::ErrorMetrics;
 pub use variant::{Variant, VARIANTS};

@@ -70,7 +70,7 @@ impl BindCache {
         }
         let scope = cx.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let done = self.rebind_stale(cx, prepared);
-        if let Some(e) = pollster::block_on(scope.pop()) {
+        if let Some(e) = crate::error_scope::pop(scope) {
             // Nothing built under an error is kept.
             self.reset(cx.plan);
             return Err(BindError::Wgpu {

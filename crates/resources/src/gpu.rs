@@ -2,7 +2,9 @@
 //! environment variable to pick one by name or backend.
 
 use std::fmt;
-use wgpu::{Adapter, AdapterInfo, Backends, DeviceType, Features, Limits};
+#[cfg(not(target_arch = "wasm32"))]
+use wgpu::Backends;
+use wgpu::{Adapter, AdapterInfo, DeviceType, Features, Limits};
 
 /// Environment variable that picks an adapter by name substring, backend or device type.
 pub const ADAPTER_ENV: &str = "EPIGRAPH_ADAPTER";
@@ -87,6 +89,7 @@ pub struct Gpu {
 
 impl Gpu {
     /// Opens a device on the preferred adapter with the requested features.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn new(request: &GpuRequest) -> Result<Gpu, GpuError> {
         let filter = request
             .adapter
@@ -112,7 +115,14 @@ impl Gpu {
     /// Opens a device on `adapter` with the requested features (`request.adapter` is not
     /// read): for a host that chose the adapter itself, e.g. one compatible with its window's
     /// surface.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn with_adapter(adapter: Adapter, request: &GpuRequest) -> Result<Gpu, GpuError> {
+        pollster::block_on(Gpu::open_adapter(adapter, request))
+    }
+
+    /// [`Self::with_adapter`] without waiting: the device request is awaited, which is how
+    /// a web page gets its device (on the adapter the browser gave for its canvas).
+    pub async fn open_adapter(adapter: Adapter, request: &GpuRequest) -> Result<Gpu, GpuError> {
         let info = adapter.get_info();
         let missing = request.features - adapter.features();
         if !missing.is_empty() {
@@ -130,16 +140,18 @@ impl Gpu {
             features |= adapter.features() & Features::TIMESTAMP_QUERY;
         }
         let limits = adapter.limits();
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("epigraph"),
-            required_features: features,
-            required_limits: limits.clone(),
-            ..Default::default()
-        }))
-        .map_err(|source| GpuError::Device {
-            adapter: info.name.clone(),
-            source,
-        })?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("epigraph"),
+                required_features: features,
+                required_limits: limits.clone(),
+                ..Default::default()
+            })
+            .await
+            .map_err(|source| GpuError::Device {
+                adapter: info.name.clone(),
+                source,
+            })?;
         Ok(Gpu {
             adapter,
             device,
@@ -163,11 +175,13 @@ impl fmt::Display for Gpu {
 }
 
 /// Environment variable that turns Mesa's device-select Vulkan layer off.
+#[cfg(not(target_arch = "wasm32"))]
 const NO_DEVICE_SELECT: &str = "NODEVICE_SELECT";
 
 /// Turns Mesa's device-select layer off unless the user set it: it orders adapters, which
 /// [`choose`] does itself, and on a headless machine its Wayland probe prints
 /// `XDG_RUNTIME_DIR is invalid` on every run.
+#[cfg(not(target_arch = "wasm32"))]
 fn quiet_device_select() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
@@ -177,6 +191,7 @@ fn quiet_device_select() {
     });
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn enumerate(backends: Backends) -> Vec<Adapter> {
     quiet_device_select();
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {

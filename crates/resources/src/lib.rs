@@ -48,8 +48,10 @@
 mod bind;
 mod bind_cache;
 mod binding_check;
+mod clock;
 mod constants;
 mod error;
+mod error_scope;
 mod executor;
 mod frames;
 mod geometry;
@@ -72,6 +74,7 @@ mod vertex_layout;
 
 pub use binding_check::{BindingError, Problem};
 pub use error::{ExecError, LoadError, LoadErrors};
+pub use error_scope::late_errors;
 pub use executor::{Executor, FRAMES_IN_FLIGHT};
 pub use frames::{FrameId, STATS_KEPT};
 pub use geometry::{DrawRange, Geometry, GeometryError};

@@ -322,7 +322,7 @@ pub fn build_pipeline(
             label,
         )),
     };
-    match pollster::block_on(scope.pop()) {
+    match crate::error_scope::pop(scope) {
         Some(e) => Err(e.to_string()),
         None => Ok(BuiltPipeline {
             key,

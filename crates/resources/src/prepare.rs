@@ -354,7 +354,7 @@ fn pipeline_for(
             label: Some(&shader.path.to_string_lossy()),
             source,
         });
-        if let Some(e) = pollster::block_on(scope.pop()) {
+        if let Some(e) = crate::error_scope::pop(scope) {
             return Err(wgpu_error("shader module", e.to_string()));
         }
         cache.modules.insert(module_key.clone(), module);

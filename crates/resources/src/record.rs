@@ -3,13 +3,13 @@
 
 use crate::bind::{BoundCopy, BoundDispatch, BoundPass, BoundWork, INDIRECT_ARGS_BYTES};
 use crate::bind_cache::BindCache;
+use crate::clock::Instant;
 use crate::geometry::Stored;
 use crate::pipelines::{BuiltPipeline, Pipeline};
 use crate::prepare::PreparedPass;
 use crate::timestamps::TimingRing;
 use epigraph_graph::plan::{Plan, Rect};
 use std::collections::BTreeMap;
-use std::time::Instant;
 
 /// Inputs of recording.
 pub(crate) struct RecordContext<'a> {

@@ -8,7 +8,7 @@ pub fn scoped<T>(device: &wgpu::Device, work: impl FnOnce() -> T) -> (T, Option<
     let memory = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
     let value = work();
     // Scopes pop innermost first.
-    let out_of_memory = pollster::block_on(memory.pop());
-    let invalid = pollster::block_on(validation.pop());
+    let out_of_memory = crate::error_scope::pop(memory);
+    let invalid = crate::error_scope::pop(validation);
     (value, out_of_memory.or(invalid))
 }

@@ -53,10 +53,18 @@ pub fn bundled_paths() -> Vec<&'static str> {
 fn read_text_from(path: &Path, bundle: &[(&str, &'static str)]) -> Result<String, Error> {
     match std::fs::metadata(path) {
         Ok(meta) => read_regular(path, &meta),
-        Err(e) if e.kind() == io::ErrorKind::NotFound => match bundled(bundle, path) {
-            Some(text) => Ok(text.to_owned()),
-            None => Err(cannot_read(path, &e)),
-        },
+        // A program without a file system (the web) reads the bundle alone.
+        Err(e)
+            if matches!(
+                e.kind(),
+                io::ErrorKind::NotFound | io::ErrorKind::Unsupported
+            ) =>
+        {
+            match bundled(bundle, path) {
+                Some(text) => Ok(text.to_owned()),
+                None => Err(cannot_read(path, &e)),
+            }
+        }
         Err(e) => Err(cannot_read(path, &e)),
     }
 }

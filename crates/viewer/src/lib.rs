@@ -53,7 +53,7 @@ pub fn run(options: ViewOptions) -> Result<(), String> {
         Some(path) => script::load_script(path)?,
         None => Vec::new(),
     };
-    let settings = settings::Settings::new(&options)?;
+    let settings = settings::from_options(&options)?;
     let event_loop = EventLoop::new().map_err(|e| {
         format!(
             "cannot open a window: {e}; without a display run it under a virtual one: \

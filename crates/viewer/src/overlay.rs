@@ -9,6 +9,7 @@ use crate::overlay_charts::{stage_chart, timeline};
 use crate::overlay_memory::memory_table;
 use crate::settings::Settings;
 use egui::{Color32, Ui};
+use epigraph_frame::settings::HOST_SET;
 use epigraph_frame::{Variant, VARIANTS};
 use epigraph_graph::GraphDesc;
 use std::collections::BTreeMap;
@@ -42,14 +43,6 @@ pub struct Status<'a> {
     /// Running the blocking loop.
     pub blocking: bool,
 }
-
-/// Parameters the host sets itself: the window's size and the scene's buffer sizes.
-const HOST_SET: [&str; 4] = [
-    "screen.w",
-    "screen.h",
-    "primitives.bytes",
-    "instances.bytes",
-];
 
 /// Values being dragged, kept until released so a slider does not recompile at every step.
 #[derive(Debug, Default)]

@@ -4,11 +4,11 @@
 //! [`Executor::submit_frame`].
 
 use super::Executor;
+use crate::clock::Instant;
 use crate::error::ExecError;
 use crate::frames::{FrameId, Prepared};
 use crate::record::record_range;
 use crate::timing::FrameStats;
-use std::time::Instant;
 
 /// Frames [`Executor::submit_frame`] lets run on the GPU while the CPU prepares the next.
 pub const FRAMES_IN_FLIGHT: usize = 2;

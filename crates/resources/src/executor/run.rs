@@ -2,11 +2,12 @@
 //! clock), or each pass submitted and waited for alone (per-pass wall clock).
 
 use super::Executor;
+use crate::clock::Instant;
 use crate::error::ExecError;
 use crate::frames::Frames;
 use crate::record::record_range;
 use crate::timing::{FrameStats, GpuSpan, PassStats};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// How long a finished frame's timestamps may take to arrive when another thread polls the
 /// device and runs their map callback.
@@ -90,7 +91,7 @@ impl Executor {
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
         let done = work(self);
-        let reported = pollster::block_on(scope.pop());
+        let reported = crate::error_scope::pop(scope);
         let value = done?;
         match reported {
             Some(e) => Err(ExecError::Wgpu {

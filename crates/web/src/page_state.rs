@@ -1,0 +1,129 @@
+//! What the page's controls show, as JSON: the pickers' choices, the parameters with their
+//! declared ranges, and the pass timings of the last frames.
+
+use epigraph_frame::settings::{Settings, HOST_SET};
+use epigraph_frame::timing::{frame_median_ms, median, pass_medians};
+use epigraph_graph::plan::Plan;
+use epigraph_graph::GraphDesc;
+use epigraph_resources::FrameStats;
+use serde::Serialize;
+use std::collections::VecDeque;
+
+/// Frames the timings are medians over.
+pub const TIMED_FRAMES: usize = 60;
+
+/// One parameter control.
+#[derive(Serialize)]
+pub struct Param {
+    name: String,
+    value: f64,
+    min: Option<f64>,
+    max: Option<f64>,
+    integer: bool,
+}
+
+/// The pickers and the parameter controls.
+#[derive(Serialize)]
+pub struct Controls {
+    adapter: String,
+    timestamps: bool,
+    screen: [u32; 2],
+    scene: String,
+    scenes: Vec<String>,
+    variant: &'static str,
+    variants: Vec<&'static str>,
+    profile: Option<String>,
+    profiles: Vec<String>,
+    params: Vec<Param>,
+}
+
+impl Controls {
+    /// The controls for `settings` with `plan` running and `desc` its graph.
+    pub fn new(
+        adapter: String,
+        timestamps: bool,
+        settings: &Settings,
+        plan: &Plan,
+        desc: Option<&GraphDesc>,
+    ) -> Controls {
+        let params = desc.map_or_else(Vec::new, |desc| parameters(plan, desc));
+        Controls {
+            adapter,
+            timestamps,
+            screen: settings.screen,
+            scene: settings.scene.display().to_string(),
+            scenes: scenes(),
+            variant: settings.variant.name,
+            variants: epigraph_frame::variant::names(),
+            profile: settings.profile.clone(),
+            profiles: settings.profile_names(),
+            params,
+        }
+    }
+}
+
+/// Each parameter the graph declares that the host does not set, as the plan runs it.
+fn parameters(plan: &Plan, desc: &GraphDesc) -> Vec<Param> {
+    desc.params
+        .keys()
+        .filter(|name| !HOST_SET.contains(&name.as_str()))
+        .filter_map(|name| {
+            let value = *plan.params.get(name)?;
+            let range = desc.ranges.get(name).map(|r| &r.value);
+            Some(Param {
+                name: name.clone(),
+                value,
+                min: range.and_then(|r| r.min),
+                max: range.and_then(|r| r.max),
+                integer: range.is_some_and(|r| r.integer),
+            })
+        })
+        .collect()
+}
+
+/// The bundled scene files.
+fn scenes() -> Vec<String> {
+    epigraph_source::bundled_paths()
+        .into_iter()
+        .filter(|p| p.starts_with(crate::page_options::SCENE_DIR) && p.ends_with(".ron"))
+        .map(str::to_owned)
+        .collect()
+}
+
+/// The per-pass medians of the last frames.
+#[derive(Serialize)]
+pub struct Timings {
+    frames: usize,
+    frame_gpu_ms: Option<f64>,
+    cpu_record_us: f64,
+    passes: Vec<PassTime>,
+}
+
+/// One pass's medians.
+#[derive(Serialize)]
+pub struct PassTime {
+    name: String,
+    gpu_ms: Option<f64>,
+    cpu_record_us: f64,
+}
+
+impl Timings {
+    /// Medians over `frames`.
+    pub fn new(frames: &VecDeque<FrameStats>) -> Timings {
+        let list: Vec<FrameStats> = frames.iter().cloned().collect();
+        let cpu: Vec<f64> = list.iter().map(|f| f.cpu_record_us).collect();
+        Timings {
+            frames: list.len(),
+            frame_gpu_ms: frame_median_ms(&list),
+            cpu_record_us: median(&cpu).unwrap_or(0.0),
+            passes: pass_medians(&list)
+                .into_iter()
+                .map(|p| PassTime {
+                    name: p.name,
+                    gpu_ms: p.gpu_ms,
+                    cpu_record_us: p.cpu_record_us,
+                })
+                .collect(),
+        }
+    }
+}

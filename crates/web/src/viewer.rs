@@ -1,0 +1,213 @@
+//! The page's viewer: the adapter and device from the browser, the frame driver on the
+//! canvas, and the exports the page's controls, timings and tests call.
+
+use crate::canvas::{copy_into, Canvas};
+use crate::frame_pixels::read_rgba8;
+use crate::missing_features::missing_features;
+use crate::page_state::{Controls, Timings, TIMED_FRAMES};
+use epigraph_frame::settings::Settings;
+use epigraph_frame::{FrameDriver, Variant};
+use epigraph_graph::GraphDesc;
+use epigraph_resources::{FrameStats, Gpu, GpuRequest};
+use epigraph_scene::Scene;
+use std::collections::VecDeque;
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+/// The frame on a canvas, with what the page's controls change.
+#[wasm_bindgen]
+pub struct WebViewer {
+    gpu: Gpu,
+    canvas: Canvas,
+    settings: Settings,
+    scene: Scene,
+    driver: FrameDriver,
+    desc: Option<GraphDesc>,
+    stats: VecDeque<FrameStats>,
+    presented: u32,
+}
+
+#[wasm_bindgen]
+impl WebViewer {
+    /// Opens the browser's adapter for `canvas` and builds the frame that `query` (a JSON
+    /// array of the page query's `[key, value]` pairs) asks for. Rejects with the error's
+    /// text: a bad option, a file that does not parse (at its `file:line:column`), no
+    /// WebGPU, or a graph needing features the adapter lacks (naming graph and pass).
+    pub async fn start(canvas: HtmlCanvasElement, query: String) -> Result<WebViewer, JsError> {
+        epigraph_source::set_bundle(crate::bundle::BUNDLE);
+        let pairs: Vec<(String, String)> = serde_json::from_str(&query)
+            .map_err(|e| JsError::new(&format!("the page query is not [key, value] pairs: {e}")))?;
+        let settings = crate::page_options::settings(&pairs).map_err(|e| JsError::new(&e))?;
+        let scene = epigraph_scene::load(&settings.scene).map_err(to_js)?;
+        let spec = settings.spec().map_err(|e| JsError::new(&e))?;
+        let plan = spec.compile(&scene).map_err(to_js)?;
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends: wgpu::Backends::BROWSER_WEBGPU,
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        });
+        let canvas = Canvas::new(&instance, canvas).map_err(|e| JsError::new(&e))?;
+        let adapter = instance
+            .request_adapter(&wgpu::RequestAdapterOptions {
+                compatible_surface: Some(&canvas.surface),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| {
+                JsError::new(&format!(
+                    "the browser offers no WebGPU adapter ({e}); Chromium needs \
+                     --enable-unsafe-webgpu, and without a GPU --use-webgpu-adapter=swiftshader"
+                ))
+            })?;
+        let name = adapter.get_info().name;
+        if let Some(error) = missing_features(&settings.graph, &plan, &name, adapter.features()) {
+            return Err(JsError::new(&error));
+        }
+        let request = GpuRequest {
+            features: plan.features,
+            ..Default::default()
+        };
+        let gpu = Gpu::open_adapter(adapter, &request).await.map_err(to_js)?;
+        // Errors the browser reports outside any scope reach the page instead of a panic.
+        gpu.device
+            .on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
+                web_sys::console::error_1(&format!("WebGPU: {e}").into());
+            }));
+        let driver = FrameDriver::new(&gpu, &scene, &spec).map_err(to_js)?;
+        let desc = epigraph_graph::load(&settings.graph).ok();
+        Ok(WebViewer {
+            gpu,
+            canvas,
+            settings,
+            scene,
+            driver,
+            desc,
+            stats: VecDeque::new(),
+            presented: 0,
+        })
+    }
+
+    /// Renders one frame into the canvas without waiting for the GPU, then takes the stats of
+    /// frames whose timestamps have arrived. An error wgpu reported late (see
+    /// `epigraph_resources::late_errors`) fails the frame with its text.
+    pub fn frame(&mut self) -> Result<(), JsError> {
+        self.canvas.fit(&self.gpu.device, self.driver.screen());
+        let Some(target) = self.canvas.current().map_err(|e| JsError::new(&e))? else {
+            return Ok(());
+        };
+        let mut encoder = self
+            .gpu
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("page frame"),
+            });
+        self.driver.prepare_frame().map_err(to_js)?;
+        self.driver.encode_frame(&mut encoder).map_err(to_js)?;
+        copy_into(
+            &mut encoder,
+            self.driver.final_texture().map_err(to_js)?,
+            &target.texture,
+        );
+        self.gpu.queue.submit([encoder.finish()]);
+        self.gpu.queue.present(target);
+        self.presented += 1;
+        for (_, stats) in self.driver.poll_stats().map_err(to_js)? {
+            self.stats.push_back(stats);
+            while self.stats.len() > TIMED_FRAMES {
+                self.stats.pop_front();
+            }
+        }
+        let late = epigraph_resources::late_errors();
+        if !late.is_empty() {
+            return Err(JsError::new(&late.join("; ")));
+        }
+        Ok(())
+    }
+
+    /// Frames presented so far.
+    pub fn presented(&self) -> u32 {
+        self.presented
+    }
+
+    /// Sets a graph parameter over the profile and compiles the plan again; on error the
+    /// last good plan keeps running and the parameter is not set.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), JsError> {
+        let mut next = self.settings.clone();
+        next.overrides = next.overrides.with(name, value);
+        self.apply(next)
+    }
+
+    /// Switches the variant (`epipolar`, `brute_force`, ...).
+    pub fn set_variant(&mut self, name: &str) -> Result<(), JsError> {
+        let mut next = self.settings.clone();
+        next.variant = Variant::by_name(name).map_err(to_js)?;
+        self.apply(next)
+    }
+
+    /// Switches the profile; an empty name applies none.
+    pub fn set_profile(&mut self, name: &str) -> Result<(), JsError> {
+        let mut next = self.settings.clone();
+        next.profile = Some(name.to_owned()).filter(|n| !n.is_empty());
+        self.apply(next)
+    }
+
+    /// Switches the scene: a name in `graphs/scenes` or a bundled path.
+    pub fn set_scene(&mut self, name: &str) -> Result<(), JsError> {
+        let mut next = self.settings.clone();
+        next.scene = crate::page_options::scene_path(name);
+        let scene = epigraph_scene::load(&next.scene).map_err(to_js)?;
+        let spec = next.spec().map_err(|e| JsError::new(&e))?;
+        self.driver
+            .recompile(&self.gpu, &scene, &spec)
+            .map_err(to_js)?;
+        self.scene = scene;
+        self.settings = next;
+        self.stats.clear();
+        Ok(())
+    }
+
+    /// The pickers and parameter controls, as JSON.
+    pub fn controls(&self) -> String {
+        let controls = Controls::new(
+            self.gpu.info.name.clone(),
+            self.gpu.has_timestamps(),
+            &self.settings,
+            self.driver.plan(),
+            self.desc.as_ref(),
+        );
+        serde_json::to_string(&controls).unwrap_or_default()
+    }
+
+    /// Median per-pass GPU and CPU times over the last frames whose stats arrived, as JSON.
+    pub fn timings(&self) -> String {
+        serde_json::to_string(&Timings::new(&self.stats)).unwrap_or_default()
+    }
+
+    /// A promise of the last frame's back buffer: RGBA8, sRGB-encoded as `render` writes
+    /// its PNG, rows top to bottom. The overlay is not in it.
+    pub fn read_frame(&self) -> Result<js_sys::Promise, JsError> {
+        let texture = self.driver.final_texture().map_err(to_js)?;
+        Ok(read_rgba8(&self.gpu.device, &self.gpu.queue, texture))
+    }
+
+    /// Width and height of the frame.
+    pub fn screen(&self) -> Vec<u32> {
+        self.driver.screen().to_vec()
+    }
+}
+
+impl WebViewer {
+    /// Compiles the plan for `next` and keeps it on success; the stats restart.
+    fn apply(&mut self, next: Settings) -> Result<(), JsError> {
+        let spec = next.spec().map_err(|e| JsError::new(&e))?;
+        self.driver
+            .recompile(&self.gpu, &self.scene, &spec)
+            .map_err(to_js)?;
+        self.settings = next;
+        self.stats.clear();
+        Ok(())
+    }
+}
+
+fn to_js(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
