@@ -13,7 +13,8 @@ fn project_files(dir: &Path, out: &mut Vec<PathBuf>) {
             .file_name()
             .and_then(|n| n.to_str())
             .unwrap_or_default();
-        if name.starts_with('.') || name == "target" || name == "out" {
+        // node_modules: the browser tests' installed packages; dist: the built page.
+        if name.starts_with('.') || ["target", "out", "node_modules", "dist"].contains(&name) {
             continue;
         }
         if path.is_dir() {

@@ -33,14 +33,18 @@ impl WebViewer {
     /// array of the page query's `[key, value]` pairs) asks for. Rejects with the error's
     /// text: a bad option, a file that does not parse (at its `file:line:column`), no
     /// WebGPU, or a graph needing features the adapter lacks (naming graph and pass).
-    pub async fn start(canvas: HtmlCanvasElement, query: String) -> Result<WebViewer, JsError> {
+    /// `adapter_label` names the adapter where wgpu's information has no name (WebGPU gives
+    /// vendor and architecture only to the page).
+    pub async fn start(
+        canvas: HtmlCanvasElement,
+        query: String,
+        adapter_label: String,
+    ) -> Result<WebViewer, JsError> {
         epigraph_source::set_bundle(crate::bundle::BUNDLE);
         let pairs: Vec<(String, String)> = serde_json::from_str(&query)
             .map_err(|e| JsError::new(&format!("the page query is not [key, value] pairs: {e}")))?;
         let settings = crate::page_options::settings(&pairs).map_err(|e| JsError::new(&e))?;
-        let scene = epigraph_scene::load(&settings.scene).map_err(to_js)?;
-        let spec = settings.spec().map_err(|e| JsError::new(&e))?;
-        let plan = spec.compile(&scene).map_err(to_js)?;
+        let desc = epigraph_graph::load(&settings.graph).map_err(to_js)?;
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
             backends: wgpu::Backends::BROWSER_WEBGPU,
             ..wgpu::InstanceDescriptor::new_without_display_handle()
@@ -58,29 +62,34 @@ impl WebViewer {
                      --enable-unsafe-webgpu, and without a GPU --use-webgpu-adapter=swiftshader"
                 ))
             })?;
-        let name = adapter.get_info().name;
-        if let Some(error) = missing_features(&settings.graph, &plan, &name, adapter.features()) {
+        let name = Some(adapter.get_info().name)
+            .filter(|n| !n.is_empty())
+            .unwrap_or(adapter_label);
+        if let Some(error) = missing_features(&desc, &name, adapter.features()) {
             return Err(JsError::new(&error));
         }
+        let scene = epigraph_scene::load(&settings.scene).map_err(to_js)?;
+        let spec = settings.spec().map_err(|e| JsError::new(&e))?;
+        let plan = spec.compile(&scene).map_err(to_js)?;
         let request = GpuRequest {
             features: plan.features,
             ..Default::default()
         };
-        let gpu = Gpu::open_adapter(adapter, &request).await.map_err(to_js)?;
+        let mut gpu = Gpu::open_adapter(adapter, &request).await.map_err(to_js)?;
+        gpu.info.name = name;
         // Errors the browser reports outside any scope reach the page instead of a panic.
         gpu.device
             .on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
                 web_sys::console::error_1(&format!("WebGPU: {e}").into());
             }));
         let driver = FrameDriver::new(&gpu, &scene, &spec).map_err(to_js)?;
-        let desc = epigraph_graph::load(&settings.graph).ok();
         Ok(WebViewer {
             gpu,
             canvas,
             settings,
             scene,
             driver,
-            desc,
+            desc: Some(desc),
             stats: VecDeque::new(),
             presented: 0,
         })

@@ -1,0 +1,197 @@
+//! The page in a real browser: `web/build.sh` builds it, `tests/browser/check_page.mjs`
+//! drives it in headless Chromium on SwiftShader's WebGPU, and the frames it reads back are
+//! compared with `epigraph render` of the same scene, camera, size and profile (on lavapipe).
+//! Node, Chromium and wasm-bindgen missing is a failure that says what to install.
+
+#[allow(dead_code)] // the window helpers are the viewer tests'
+mod view_support;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use view_support::{psnr, rgb, SIZE};
+
+const REPO: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The page's options for the frame every check compares.
+const QUERY: &str = "scene=spot_colonnade&profile=lavapipe&size=160x90";
+
+/// The least PSNR between the page's frame and `render`'s PNG.
+const SAME_IMAGE_DB: f64 = 35.0;
+
+/// Fails with how to install `tool` unless `tool --version` runs.
+fn require(tool: &str, install: &str) {
+    let runs = Command::new(tool)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(runs, "the browser tests need {tool}: {install}");
+}
+
+fn chromium() -> String {
+    std::env::var("EPIGRAPH_CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".to_owned())
+}
+
+/// Builds the page once per test binary (web/build.sh) and installs the driver's packages.
+fn built_page() -> &'static Path {
+    static BUILT: OnceLock<PathBuf> = OnceLock::new();
+    BUILT.get_or_init(|| {
+        require("node", "apt-get install nodejs npm");
+        require(
+            &chromium(),
+            "apt-get install chromium (or set EPIGRAPH_CHROMIUM)",
+        );
+        require(
+            "wasm-bindgen",
+            "cargo install wasm-bindgen-cli --version <the wasm-bindgen version in Cargo.lock>",
+        );
+        let repo = Path::new(REPO);
+        let build = Command::new("bash")
+            .arg(repo.join("web/build.sh"))
+            .output()
+            .expect("runs bash");
+        assert!(
+            build.status.success(),
+            "web/build.sh failed:\n{}",
+            String::from_utf8_lossy(&build.stderr)
+        );
+        let browser = repo.join("tests/browser");
+        if !browser.join("node_modules/playwright-core").exists() {
+            let npm = Command::new("npm")
+                .args(["ci", "--no-audit", "--no-fund"])
+                .current_dir(&browser)
+                .output()
+                .expect("runs npm");
+            assert!(
+                npm.status.success(),
+                "npm ci in tests/browser failed: {npm:?}"
+            );
+        }
+        repo.join("web/dist")
+    })
+}
+
+/// Runs the page driver with `args` into a fresh directory; its summary.
+fn drive(test: &str, args: &[&str]) -> (PathBuf, serde_json::Value) {
+    let dist = built_page();
+    let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join(test);
+    let _ = std::fs::remove_dir_all(&out);
+    let script = Path::new(REPO).join("tests/browser/check_page.mjs");
+    let run = Command::new("node")
+        .arg(script)
+        .args(["--dist", &dist.display().to_string()])
+        .args(["--out", &out.display().to_string()])
+        .args(args)
+        .env("EPIGRAPH_CHROMIUM", chromium())
+        .output()
+        .expect("runs node");
+    assert!(
+        run.status.success(),
+        "the page driver failed:\n{}\n{}",
+        String::from_utf8_lossy(&run.stdout),
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let summary = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
+    (
+        out,
+        serde_json::from_str(&summary).expect("summary is JSON"),
+    )
+}
+
+/// The page ran without a console error or an uncaught exception.
+fn assert_clean(summary: &serde_json::Value) {
+    assert_eq!(summary["state"], "running", "{summary:#}");
+    assert_eq!(summary["final_state"], "running", "{summary:#}");
+    let errors = summary["errors"].as_array().expect("errors");
+    assert!(errors.is_empty(), "the page reported errors: {errors:#?}");
+    assert_eq!(summary["size"], serde_json::json!([160, 90]), "{summary:#}");
+}
+
+/// RGB bytes of the page's RGBA readback.
+fn page_rgb(path: &Path) -> Vec<u8> {
+    let rgba = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    rgba.chunks(4).flat_map(|p| [p[0], p[1], p[2]]).collect()
+}
+
+/// `render`'s PNG of the page's scene, profile and size, with `extra` arguments.
+fn native(test: &str, extra: &[&str]) -> Vec<u8> {
+    let png = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{test}.png"));
+    let run = Command::new(env!("CARGO_BIN_EXE_epigraph"))
+        .current_dir(REPO)
+        .args(["render", "--scene", "graphs/scenes/spot_colonnade.ron"])
+        .args(["--profile", "lavapipe", "--size", SIZE])
+        .args(["--out", &png.display().to_string()])
+        .args(extra)
+        .output()
+        .expect("runs epigraph");
+    assert!(run.status.success(), "render failed: {run:?}");
+    let (w, h, pixels) = rgb(&png);
+    assert_eq!([w, h], [160, 90]);
+    pixels
+}
+
+#[test]
+fn the_page_renders_what_render_renders() {
+    let (out, summary) = drive("web_render", &["--query", QUERY, "--frames", "4"]);
+    assert_clean(&summary);
+    let status = summary["status"].as_str().unwrap_or_default();
+    assert!(status.contains("swiftshader"), "status: {status}");
+    let page = page_rgb(&out.join("frame.rgba"));
+    let db = psnr(&page, &native("web_render_native", &[]));
+    eprintln!("page vs render: {db:.2} dB");
+    assert!(db >= SAME_IMAGE_DB, "page vs render: {db:.2} dB");
+}
+
+#[test]
+fn a_parameter_typed_into_the_overlay_changes_the_frame_as_render_does() {
+    let args = ["--query", QUERY, "--frames", "4", "--edit", "slices=16"];
+    let (out, summary) = drive("web_edit", &args);
+    assert_clean(&summary);
+    assert_eq!(summary["edited_box"], "16", "{summary:#}");
+    let before = page_rgb(&out.join("frame.rgba"));
+    let after = page_rgb(&out.join("edited.rgba"));
+    // 16 slices instead of 128 moves the shafts' edges: a change far above rounding.
+    let change = psnr(&before, &after);
+    eprintln!("before vs after the edit: {change:.2} dB");
+    assert!(
+        change < 34.0,
+        "the edit left the frame as it was: {change:.2} dB"
+    );
+    let db = psnr(&after, &native("web_edit_native", &["--set", "slices=16"]));
+    eprintln!("edited page vs render --set slices=16: {db:.2} dB");
+    assert!(
+        db >= SAME_IMAGE_DB,
+        "edited page vs render --set slices=16: {db:.2} dB"
+    );
+}
+
+#[test]
+fn a_graph_needing_a_feature_the_browser_lacks_says_so_on_the_page_and_console() {
+    let args = ["--query", QUERY, "--frames", "1"];
+    let args = [&args[..], &["--missing", "graphs/checks/line_mode.ron"]].concat();
+    let (_, summary) = drive("web_missing_feature", &args);
+    let missing = &summary["missing"];
+    assert_eq!(missing["state"], "failed", "{summary:#}");
+    assert_eq!(
+        missing["shown"], true,
+        "the error is not shown: {summary:#}"
+    );
+    let text = missing["text"].as_str().unwrap_or_default();
+    for part in [
+        "graphs/checks/line_mode.ron:6:16:",
+        "needs the feature `polygon_mode_line`",
+        "swiftshader",
+        "first pass is `fill`",
+    ] {
+        assert!(
+            text.contains(part),
+            "{part:?} not in the page's error: {text}"
+        );
+    }
+    let console = missing["errors"].as_array().expect("errors");
+    assert_eq!(console.len(), 1, "{console:#?}");
+    assert!(
+        console[0].as_str().unwrap_or_default().contains(text),
+        "the console does not carry the page's error: {console:#?}"
+    );
+}

@@ -1,0 +1,117 @@
+// The overlay: scene, variant and profile pickers, a control per graph parameter within its
+// declared range, and the per-pass GPU times. Every change goes through the viewer, which
+// compiles the plan again; a change the graph rejects is shown and the last frame keeps running.
+
+export class Controls {
+  /** `viewer` is the WebViewer; `onError` shows a message that does not stop the frame. */
+  constructor(viewer, onError) {
+    this.viewer = viewer;
+    this.onError = onError;
+    this.status = document.getElementById("status");
+    this.params = document.getElementById("params");
+    this.timings = document.querySelector("#timings tbody");
+    this.picker("scene", (v) => viewer.set_scene(v));
+    this.picker("variant", (v) => viewer.set_variant(v));
+    this.picker("profile", (v) => viewer.set_profile(v));
+  }
+
+  /** Runs a change; refreshes the controls after, or shows why it was refused. */
+  apply(change) {
+    try {
+      change();
+      document.getElementById("error").hidden = true;
+    } catch (e) {
+      this.onError(e instanceof Error ? e.message : String(e));
+    }
+    this.refresh();
+  }
+
+  picker(id, set) {
+    document.getElementById(id).addEventListener("change", (event) => {
+      this.apply(() => set(event.target.value));
+    });
+  }
+
+  /** Fills the pickers and parameters from the viewer's current state. */
+  refresh() {
+    const state = JSON.parse(this.viewer.controls());
+    this.state = state;
+    fill("scene", state.scenes, state.scene);
+    fill("variant", state.variants, state.variant);
+    fill("profile", ["", ...state.profiles], state.profile ?? "");
+    this.params.replaceChildren(...state.params.map((p) => this.param(p)));
+    this.status.textContent =
+      `${state.adapter} · ${state.screen[0]}x${state.screen[1]} · ` +
+      (state.timestamps ? "GPU timestamps" : "no GPU timestamps");
+  }
+
+  /** A row: name, a slider where the range has both bounds, and a number box. */
+  param(p) {
+    const row = document.createElement("div");
+    row.className = "param";
+    const name = document.createElement("span");
+    name.textContent = p.name;
+    const number = document.createElement("input");
+    number.type = "number";
+    number.value = p.value;
+    number.dataset.param = p.name;
+    if (p.min !== null) number.min = p.min;
+    if (p.max !== null) number.max = p.max;
+    number.step = p.integer ? 1 : "any";
+    const set = (value) => this.apply(() => this.viewer.set_param(p.name, Number(value)));
+    number.addEventListener("change", () => set(number.value));
+    row.append(name);
+    if (p.min !== null && p.max !== null) {
+      const slider = document.createElement("input");
+      slider.type = "range";
+      slider.min = p.min;
+      slider.max = p.max;
+      slider.step = p.integer ? 1 : (p.max - p.min) / 100;
+      slider.value = p.value;
+      // Applied on release, as the native overlay does: no recompile per step of a drag.
+      slider.addEventListener("change", () => set(slider.value));
+      slider.addEventListener("input", () => (number.value = slider.value));
+      row.append(slider);
+    } else {
+      row.append(document.createElement("span"));
+    }
+    row.append(number);
+    return row;
+  }
+
+  /** The medians of the last frames' per-pass times, and the frame rate. */
+  showTimings(fps) {
+    const t = JSON.parse(this.viewer.timings());
+    const ms = (v) => (v === null ? "-" : v.toFixed(3));
+    const rows = t.passes.map((p) => cells(p.name, ms(p.gpu_ms), p.cpu_record_us.toFixed(1)));
+    rows.push(cells("frame", ms(t.frame_gpu_ms), t.cpu_record_us.toFixed(1)));
+    this.timings.replaceChildren(...rows);
+    const s = this.state;
+    this.status.textContent =
+      `${s.adapter} · ${s.screen[0]}x${s.screen[1]} · ${fps.toFixed(1)} fps · ` +
+      `medians over ${t.frames} frames`;
+  }
+}
+
+function fill(id, values, current) {
+  const select = document.getElementById(id);
+  select.replaceChildren(
+    ...values.map((v) => {
+      const option = document.createElement("option");
+      option.value = v;
+      option.textContent = v === "" ? "(none)" : v.replace(/^graphs\/scenes\//, "");
+      option.selected = v === current;
+      return option;
+    }),
+  );
+}
+
+function cells(...values) {
+  const row = document.createElement("tr");
+  for (const v of values) {
+    const cell = document.createElement("td");
+    cell.textContent = v;
+    row.append(cell);
+  }
+  return row;
+}
