@@ -117,7 +117,7 @@ async function main() {
     }
     if (args.screenshot) {
       await page.waitForTimeout(1200);
-      await page.screenshot({ path: args.screenshot });
+      await page.screenshot({ path: args.screenshot, fullPage: true });
     }
     summary.errors = errors;
     summary.final_state = await page.evaluate(() => window.epigraph.state);
