@@ -120,9 +120,14 @@ impl Executor {
 
     /// Collects the frames whose GPU times have arrived until `done` holds, a bounded while:
     /// another thread polling the same device may be running their map callbacks right now,
-    /// so the times of a frame the GPU has finished can arrive moments later.
+    /// so the times of a frame the GPU has finished can arrive moments later. On the web it
+    /// collects once: the browser runs map callbacks only between tasks, so waiting would spin
+    /// until the deadline with nothing arriving (a rebuild then counts the frames untimed).
     fn collect_until(&mut self, done: impl Fn(&Frames) -> bool) -> Result<(), ExecError> {
         self.frames.collect(self.timestamps.as_mut());
+        if cfg!(target_arch = "wasm32") {
+            return Ok(());
+        }
         let deadline = Instant::now() + MAP_CALLBACK_WAIT;
         while !done(&self.frames) && Instant::now() < deadline {
             std::thread::yield_now();
