@@ -181,49 +181,106 @@ pub fn read_buffer(
     map_read(device, &staging)
 }
 
-/// Copies mip 0 of every layer or slice of a texture and returns tightly packed rows.
+/// Copies mip 0 of every layer or slice of a texture and returns tightly packed rows; waits
+/// for the GPU.
 pub fn read_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     texture: &wgpu::Texture,
     texel_bytes: u32,
 ) -> Result<Vec<u8>, String> {
-    let size = texture.size();
-    let row = size.width * texel_bytes;
-    let padded =
-        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let total = u64::from(padded) * u64::from(size.height) * u64::from(size.depth_or_array_layers);
-    let buffer = staging(device, total);
-    let aspect = if texture.format().is_depth_stencil_format() {
-        wgpu::TextureAspect::DepthOnly
-    } else {
-        wgpu::TextureAspect::All
-    };
-    let mut encoder = device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo {
-            texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
-            aspect,
-        },
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded),
-                rows_per_image: Some(size.height),
+    let copy = TextureCopy::submit(device, queue, texture, texel_bytes);
+    let bytes = map_read(device, &copy.buffer)?;
+    Ok(copy.packed(&bytes))
+}
+
+/// [`read_texture`] without waiting: `done` gets the packed rows once the buffer is mapped,
+/// from whatever polls the device (natively) or from the browser's event loop (the web).
+pub fn read_texture_later(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    texel_bytes: u32,
+    done: impl FnOnce(Result<Vec<u8>, String>) + wgpu::WasmNotSend + 'static,
+) {
+    let copy = TextureCopy::submit(device, queue, texture, texel_bytes);
+    let buffer = copy.buffer.clone();
+    buffer.map_async(wgpu::MapMode::Read, .., move |mapped| {
+        let packed = mapped.map_err(|e| e.to_string()).and_then(|()| {
+            let view = copy
+                .buffer
+                .get_mapped_range(..)
+                .map_err(|e| e.to_string())?;
+            let packed = copy.packed(&view);
+            drop(view);
+            copy.buffer.unmap();
+            Ok(packed)
+        });
+        done(packed);
+    });
+}
+
+/// A texture's mip 0 copied into a staging buffer with rows padded to wgpu's alignment.
+struct TextureCopy {
+    buffer: wgpu::Buffer,
+    row: u32,
+    padded: u32,
+}
+
+impl TextureCopy {
+    /// Records and submits the copy.
+    fn submit(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        texture: &wgpu::Texture,
+        texel_bytes: u32,
+    ) -> TextureCopy {
+        let size = texture.size();
+        let row = size.width * texel_bytes;
+        let padded =
+            row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let total =
+            u64::from(padded) * u64::from(size.height) * u64::from(size.depth_or_array_layers);
+        let buffer = staging(device, total);
+        let aspect = if texture.format().is_depth_stencil_format() {
+            wgpu::TextureAspect::DepthOnly
+        } else {
+            wgpu::TextureAspect::All
+        };
+        let mut encoder = device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect,
             },
-        },
-        size,
-    );
-    queue.submit([encoder.finish()]);
-    let bytes = map_read(device, &buffer)?;
-    Ok(bytes
-        .chunks_exact(padded as usize)
-        .flat_map(|r| &r[..row as usize])
-        .copied()
-        .collect())
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(size.height),
+                },
+            },
+            size,
+        );
+        queue.submit([encoder.finish()]);
+        TextureCopy {
+            buffer,
+            row,
+            padded,
+        }
+    }
+
+    /// The mapped bytes without the row padding.
+    fn packed(&self, bytes: &[u8]) -> Vec<u8> {
+        bytes
+            .chunks_exact(self.padded as usize)
+            .flat_map(|r| &r[..self.row as usize])
+            .copied()
+            .collect()
+    }
 }
 
 fn staging(device: &wgpu::Device, size: u64) -> wgpu::Buffer {

@@ -6,6 +6,8 @@
 //!   depth 0.25 / 1.0, depth test
 //! - `png_and_exr_are_written_from_readbacks`: PNG bytes (124, 124, 255) for linear 0.2; EXR values
 //!   exact
+//! - `a_readback_that_does_not_wait_gets_the_same_bytes_once_the_device_is_polled`: the web's
+//!   readback (`read_texture_later`) against the waiting one, and one texel's bytes
 
 mod common;
 
@@ -111,4 +113,35 @@ fn png_and_exr_are_written_from_readbacks() {
     save_exr(&ex.read_f32("f_rgba32").unwrap(), &exr).unwrap();
     let back = image::open(&exr).unwrap().into_rgba32f();
     assert_eq!(back.get_pixel(13, 5).0, [13.0, 5.0, 1.5, -2.0]);
+}
+
+#[test]
+fn a_readback_that_does_not_wait_gets_the_same_bytes_once_the_device_is_polled() {
+    let plan = plan("formats.ron", &[]);
+    let mut ex = executor(&plan);
+    ex.run_frame().unwrap();
+    let gpu = common::gpu();
+    let texture = ex.texture("f_rgba8").unwrap();
+    let waited =
+        epigraph_resources::readback::read_texture(&gpu.device, &gpu.queue, texture, 4).unwrap();
+    let (send, receive) = std::sync::mpsc::channel();
+    epigraph_resources::readback::read_texture_later(
+        &gpu.device,
+        &gpu.queue,
+        texture,
+        4,
+        move |r| {
+            send.send(r).unwrap();
+        },
+    );
+    // Nothing arrives before the device is polled: the call itself never waits.
+    assert!(receive.try_recv().is_err());
+    gpu.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .unwrap();
+    let later = receive.recv().unwrap().unwrap();
+    assert_eq!(later.len(), 16 * 8 * 4);
+    assert_eq!(later, waited);
+    // Texel (3, 2) of the ramp: x * 17, y * 17, 255, 0.
+    assert_eq!(&later[(2 * 16 + 3) * 4..][..4], &[51, 34, 255, 0]);
 }
