@@ -165,33 +165,48 @@ fn a_parameter_typed_into_the_overlay_changes_the_frame_as_render_does() {
     );
 }
 
-#[test]
-fn a_graph_needing_a_feature_the_browser_lacks_says_so_on_the_page_and_console() {
-    let args = ["--query", QUERY, "--frames", "1"];
-    let args = [&args[..], &["--missing", "graphs/checks/line_mode.ron"]].concat();
-    let (_, summary) = drive("web_missing_feature", &args);
-    let missing = &summary["missing"];
-    assert_eq!(missing["state"], "failed", "{summary:#}");
-    assert_eq!(
-        missing["shown"], true,
-        "the error is not shown: {summary:#}"
-    );
-    let text = missing["text"].as_str().unwrap_or_default();
-    for part in [
-        "graphs/checks/line_mode.ron:6:16:",
-        "needs the feature `polygon_mode_line`",
-        "swiftshader",
-        "first pass is `fill`",
-    ] {
+/// The page opened with `query` stopped, showing an error with every one of `parts`, and
+/// wrote the same text with one `console.error`.
+fn assert_stops_with(test: &str, query: &str, parts: &[&str]) {
+    let args = ["--query", QUERY, "--frames", "1", "--broken", query];
+    let (_, summary) = drive(test, &args);
+    let broken = &summary["broken"];
+    assert_eq!(broken["state"], "failed", "{summary:#}");
+    assert_eq!(broken["shown"], true, "the error is not shown: {summary:#}");
+    let text = broken["text"].as_str().unwrap_or_default();
+    for part in parts {
         assert!(
             text.contains(part),
             "{part:?} not in the page's error: {text}"
         );
     }
-    let console = missing["errors"].as_array().expect("errors");
+    let console = broken["errors"].as_array().expect("errors");
     assert_eq!(console.len(), 1, "{console:#?}");
     assert!(
         console[0].as_str().unwrap_or_default().contains(text),
         "the console does not carry the page's error: {console:#?}"
+    );
+}
+
+#[test]
+fn a_graph_needing_a_feature_the_browser_lacks_says_so_on_the_page_and_console() {
+    assert_stops_with(
+        "web_missing_feature",
+        "graph=graphs/checks/line_mode.ron",
+        &[
+            "graphs/checks/line_mode.ron:6:16:",
+            "needs the feature `polygon_mode_line`",
+            "swiftshader",
+            "first pass is `fill`",
+        ],
+    );
+}
+
+#[test]
+fn a_malformed_page_option_is_named_on_the_page_and_console() {
+    assert_stops_with(
+        "web_bad_option",
+        "size=160by90",
+        &["size: expected WIDTHxHEIGHT", "got `160by90`"],
     );
 }

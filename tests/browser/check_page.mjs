@@ -1,7 +1,8 @@
 // Drives the built page (web/dist) in headless Chromium on SwiftShader's WebGPU: renders a
 // scene and takes the frame out through the page's readback, edits a parameter in the
 // overlay as a user would and takes the frame again, optionally measures the frame rate and
-// the pass timings, and opens a graph that needs a feature the adapter lacks. Writes what it
+// the pass timings, and opens a page that must stop with an error (--broken QUERY: a graph
+// needing a feature the adapter lacks, a malformed option). Writes what it
 // saw into --out (raw RGBA frames, summary.json); tests/web_browser.rs asserts on them.
 import { chromium } from "playwright-core";
 import { createServer } from "node:http";
@@ -123,9 +124,10 @@ async function main() {
     summary.final_state = await page.evaluate(() => window.epigraph.state);
     await page.close();
 
-    if (args.missing) {
-      const broken = await open(browser, base, `graph=${args.missing}`);
-      summary.missing = {
+    if (args.broken) {
+      // A page that must stop with an error: shown on the page and in the console.
+      const broken = await open(browser, base, args.broken);
+      summary.broken = {
         state: await broken.page.evaluate(() => window.epigraph.state),
         shown: await broken.page.locator("#error").isVisible(),
         text: await broken.page.textContent("#error"),
