@@ -165,6 +165,30 @@ fn a_parameter_typed_into_the_overlay_changes_the_frame_as_render_does() {
     );
 }
 
+#[test]
+fn a_variant_picked_in_the_overlay_renders_what_render_does_for_it() {
+    let args = [
+        "--query",
+        QUERY,
+        "--frames",
+        "4",
+        "--pick",
+        "variant=brute_force",
+    ];
+    let (out, summary) = drive("web_pick", &args);
+    assert_clean(&summary);
+    assert_eq!(summary["picked"], "brute_force", "{summary:#}");
+    let picked = page_rgb(&out.join("picked.rgba"));
+    let db = psnr(
+        &picked,
+        &native("web_pick_native", &["--variant", "brute_force"]),
+    );
+    eprintln!("picked brute_force vs render --variant brute_force: {db:.2} dB");
+    assert!(db >= SAME_IMAGE_DB, "picked page vs render: {db:.2} dB");
+    let epipolar = page_rgb(&out.join("frame.rgba"));
+    assert_ne!(picked, epipolar, "the pick left the frame as it was");
+}
+
 /// The page opened with `query` stopped, showing an error with every one of `parts`, and
 /// wrote the same text with one `console.error`.
 fn assert_stops_with(test: &str, query: &str, parts: &[&str]) {

@@ -107,6 +107,14 @@ async function main() {
       if (edited) await writeFile(join(out, "edited.rgba"), Buffer.from(edited.rgba, "base64"));
       summary.edited_box = await page.locator(`input[type=number][data-param="${name}"]`).inputValue();
     }
+    if (first && args.pick) {
+      // As a user would: choose in a picker (scene, variant or profile).
+      const [id, value] = args.pick.split("=");
+      await page.selectOption(`select#${id}`, value);
+      const picked = await frameAfter(page, frames);
+      if (picked) await writeFile(join(out, "picked.rgba"), Buffer.from(picked.rgba, "base64"));
+      summary.picked = await page.locator(`select#${id}`).inputValue();
+    }
     if (args.seconds) {
       // Frame rate and medians of the pass timestamps after a warm-up, on SwiftShader.
       await page.waitForTimeout(1500);
