@@ -43,6 +43,11 @@ export class Controls {
     this.status.textContent =
       `${state.adapter} · ${state.screen[0]}x${state.screen[1]} · ` +
       (state.timestamps ? "GPU timestamps" : "no GPU timestamps");
+    const m = state.memory;
+    const mib = (bytes) => (bytes / (1024 * 1024)).toFixed(2);
+    document.getElementById("memory").textContent =
+      `${m.passes} passes · allocated ${mib(m.allocated)} MiB (requested ${mib(m.requested)}, ` +
+      `peak live ${mib(m.peak_live)}, imported ${mib(m.imported)})`;
   }
 
   /** A row: name, a slider where the range has both bounds, and a number box. */

@@ -35,6 +35,30 @@ pub struct Controls {
     profile: Option<String>,
     profiles: Vec<String>,
     params: Vec<Param>,
+    memory: Memory,
+}
+
+/// The plan's memory, in bytes (as `plan` reports it).
+#[derive(Serialize)]
+pub struct Memory {
+    requested: u64,
+    allocated: u64,
+    peak_live: u64,
+    imported: u64,
+    passes: usize,
+}
+
+impl Memory {
+    fn of(plan: &Plan) -> Memory {
+        let m = &plan.memory;
+        Memory {
+            requested: m.requested_bytes,
+            allocated: m.allocated_bytes,
+            peak_live: m.peak_live_bytes,
+            imported: m.imported_bytes,
+            passes: plan.passes.len(),
+        }
+    }
 }
 
 impl Controls {
@@ -58,6 +82,7 @@ impl Controls {
             profile: settings.profile.clone(),
             profiles: settings.profile_names(),
             params,
+            memory: Memory::of(plan),
         }
     }
 }
