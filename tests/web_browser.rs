@@ -189,6 +189,22 @@ fn a_variant_picked_in_the_overlay_renders_what_render_does_for_it() {
     assert_ne!(picked, epipolar, "the pick left the frame as it was");
 }
 
+#[test]
+fn a_drag_on_the_canvas_turns_the_camera() {
+    let args = ["--query", QUERY, "--frames", "3", "--drag", "60"];
+    let (out, summary) = drive("web_drag", &args);
+    assert_clean(&summary);
+    let before = page_rgb(&out.join("frame.rgba"));
+    let after = page_rgb(&out.join("dragged.rgba"));
+    // 60 pixels of drag turn the view by 0.24 radians: most of the frame moves.
+    let change = psnr(&before, &after);
+    eprintln!("before vs after the drag: {change:.2} dB");
+    assert!(
+        change < 25.0,
+        "the drag left the frame as it was: {change:.2} dB"
+    );
+}
+
 /// The page opened with `query` stopped, showing an error with every one of `parts`, and
 /// wrote the same text with one `console.error`.
 fn assert_stops_with(test: &str, query: &str, parts: &[&str]) {

@@ -29,5 +29,5 @@ mkdir -p "$out"
 target=${CARGO_TARGET_DIR:-target}
 wasm-bindgen --target web --no-typescript --out-dir "$out" \
   "$target/wasm32-unknown-unknown/release/epigraph_web.wasm"
-cp web/index.html web/page.js web/controls.js web/style.css "$out/"
+cp web/index.html web/page.js web/controls.js web/input.js web/style.css "$out/"
 echo "built $out: serve it with any static file server, e.g. python3 -m http.server -d $out 8080"

@@ -2,6 +2,7 @@
 // animation frame, and exposes `window.epigraph` for tests (frame count, readback, errors).
 import init, { WebViewer } from "./epigraph_web.js";
 import { Controls } from "./controls.js";
+import { FlyInput } from "./input.js";
 
 const canvas = document.getElementById("frame");
 const errorBox = document.getElementById("error");
@@ -56,6 +57,7 @@ async function main() {
   }
   const controls = new Controls(viewer, (message) => report(message, false));
   controls.refresh();
+  const fly = new FlyInput(viewer, canvas, (message) => report(message, false));
   hooks.frames = () => viewer.presented();
   hooks.readFrame = async () => {
     const [width, height] = viewer.screen();
@@ -69,7 +71,10 @@ async function main() {
   // Frame rate over the last second of animation frames.
   let windowStart = performance.now();
   let windowFrames = 0;
+  let last = windowStart;
   const loop = (now) => {
+    fly.step(Math.min((now - last) / 1000, 0.25));
+    last = now;
     try {
       viewer.frame();
     } catch (e) {

@@ -115,6 +115,17 @@ async function main() {
       if (picked) await writeFile(join(out, "picked.rgba"), Buffer.from(picked.rgba, "base64"));
       summary.picked = await page.locator(`select#${id}`).inputValue();
     }
+    if (first && args.drag) {
+      // As a user would: drag across the canvas with the left button to look aside.
+      const box = await page.locator("canvas#frame").boundingBox();
+      const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(x + Number(args.drag), y, { steps: 4 });
+      await page.mouse.up();
+      const dragged = await frameAfter(page, frames);
+      if (dragged) await writeFile(join(out, "dragged.rgba"), Buffer.from(dragged.rgba, "base64"));
+    }
     if (args.seconds) {
       // Frame rate and medians of the pass timestamps after a warm-up, on SwiftShader.
       await page.waitForTimeout(1500);

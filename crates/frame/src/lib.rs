@@ -20,6 +20,7 @@
 pub mod debug_views;
 pub mod driver;
 pub mod error;
+pub mod fly;
 mod inscatter;
 pub mod metrics;
 pub mod plan_params;

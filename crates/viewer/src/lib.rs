@@ -18,7 +18,7 @@ mod changes;
 pub mod debug_view;
 mod display;
 mod egui_layer;
-pub mod fly;
+pub use epigraph_frame::fly;
 mod fonts;
 pub mod history;
 mod input;

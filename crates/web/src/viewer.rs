@@ -5,10 +5,12 @@ use crate::canvas::{copy_into, Canvas};
 use crate::frame_pixels::read_rgba8;
 use crate::missing_features::missing_features;
 use crate::page_state::{Controls, Timings, TIMED_FRAMES};
+use epigraph_frame::fly::{fly, initial_speed, look, LOOK_PER_PIXEL};
 use epigraph_frame::settings::Settings;
 use epigraph_frame::{FrameDriver, Variant};
 use epigraph_graph::GraphDesc;
 use epigraph_resources::{FrameStats, Gpu, GpuRequest};
+use epigraph_scene::camera::Camera;
 use epigraph_scene::Scene;
 use std::collections::VecDeque;
 use wasm_bindgen::prelude::*;
@@ -25,6 +27,10 @@ pub struct WebViewer {
     desc: Option<GraphDesc>,
     stats: VecDeque<FrameStats>,
     presented: u32,
+    /// The eye as flown (the scene file's until the page moves it).
+    camera: Camera,
+    /// Fly speed, scene units per second.
+    speed: f64,
 }
 
 #[wasm_bindgen]
@@ -84,6 +90,8 @@ impl WebViewer {
             }));
         let driver = FrameDriver::new(&gpu, &scene, &spec).map_err(to_js)?;
         Ok(WebViewer {
+            camera: scene.camera,
+            speed: initial_speed(&scene.camera),
             gpu,
             canvas,
             settings,
@@ -168,10 +176,27 @@ impl WebViewer {
         self.driver
             .recompile(&self.gpu, &scene, &spec)
             .map_err(to_js)?;
+        self.camera = scene.camera;
+        self.speed = initial_speed(&scene.camera);
         self.scene = scene;
         self.settings = next;
         self.stats.clear();
         Ok(())
+    }
+
+    /// Turns the camera by a drag of `dx`, `dy` pixels, as the window viewer's drag does;
+    /// only the camera's uniform block is written.
+    pub fn look(&mut self, dx: f64, dy: f64) -> Result<(), JsError> {
+        look(&mut self.camera, dx * LOOK_PER_PIXEL, -dy * LOOK_PER_PIXEL);
+        self.apply_view()
+    }
+
+    /// Flies the camera for `seconds` along held keys: `forward` (W minus S), `right` (D minus
+    /// A) and `up` (E minus Q), each -1, 0 or 1.
+    pub fn fly(&mut self, forward: f64, right: f64, up: f64, seconds: f64) -> Result<(), JsError> {
+        let step = self.speed * seconds;
+        fly(&mut self.camera, forward * step, right * step, up * step);
+        self.apply_view()
     }
 
     /// The pickers and parameter controls, as JSON.
@@ -205,7 +230,8 @@ impl WebViewer {
 }
 
 impl WebViewer {
-    /// Compiles the plan for `next` and keeps it on success; the stats restart.
+    /// Compiles the plan for `next` and keeps it on success, with the camera as flown; the
+    /// stats restart.
     fn apply(&mut self, next: Settings) -> Result<(), JsError> {
         let spec = next.spec().map_err(|e| JsError::new(&e))?;
         self.driver
@@ -213,7 +239,14 @@ impl WebViewer {
             .map_err(to_js)?;
         self.settings = next;
         self.stats.clear();
-        Ok(())
+        self.apply_view()
+    }
+
+    /// Writes the camera as flown (and the scene's light) into the frame's uniforms.
+    fn apply_view(&mut self) -> Result<(), JsError> {
+        self.driver
+            .set_view(&self.camera, &self.scene.light)
+            .map_err(to_js)
     }
 }
 

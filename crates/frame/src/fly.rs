@@ -1,4 +1,5 @@
-//! The fly camera (yaw and pitch from mouse drags, WASD/QE moves) and the light's moves.
+//! The fly camera (yaw and pitch from mouse drags, WASD/QE moves) and the light's moves,
+//! shared by the window viewer and the web page.
 
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::{Light, LightKind};
