@@ -2,11 +2,12 @@
 //! clock), or each pass submitted and waited for alone (per-pass wall clock).
 
 use super::Executor;
+use crate::clock::Instant;
 use crate::error::ExecError;
 use crate::frames::Frames;
 use crate::record::record_range;
 use crate::timing::{FrameStats, GpuSpan, PassStats};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// How long a finished frame's timestamps may take to arrive when another thread polls the
 /// device and runs their map callback.
@@ -90,7 +91,7 @@ impl Executor {
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
         let done = work(self);
-        let reported = pollster::block_on(scope.pop());
+        let reported = crate::error_scope::pop(scope);
         let value = done?;
         match reported {
             Some(e) => Err(ExecError::Wgpu {
@@ -119,9 +120,14 @@ impl Executor {
 
     /// Collects the frames whose GPU times have arrived until `done` holds, a bounded while:
     /// another thread polling the same device may be running their map callbacks right now,
-    /// so the times of a frame the GPU has finished can arrive moments later.
+    /// so the times of a frame the GPU has finished can arrive moments later. On the web it
+    /// collects once: the browser runs map callbacks only between tasks, so waiting would spin
+    /// until the deadline with nothing arriving (a rebuild then counts the frames untimed).
     fn collect_until(&mut self, done: impl Fn(&Frames) -> bool) -> Result<(), ExecError> {
         self.frames.collect(self.timestamps.as_mut());
+        if cfg!(target_arch = "wasm32") {
+            return Ok(());
+        }
         let deadline = Instant::now() + MAP_CALLBACK_WAIT;
         while !done(&self.frames) && Instant::now() < deadline {
             std::thread::yield_now();
