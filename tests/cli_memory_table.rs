@@ -146,6 +146,14 @@ fn each_method_reports_only_its_own_resources() {
         !header.contains("scatter/") && !header.contains("march"),
         "{header}"
     );
+    // Reprojected: the blend and the history volume besides; the history lives the whole
+    // frame, the blend only from the reprojection to the history copy, so aliasing saves one
+    // volume (the integrated grid takes the density's slot after the blend has read it).
+    let temporal = table("froxel_temporal", "froxel_16x64");
+    let cells = row(&temporal, "froxel_16x64");
+    let n = cells.len();
+    assert_eq!(cells[n - 3], (4 * volume).to_string(), "{temporal}");
+    assert_eq!(cells[n - 1], (3 * volume).to_string(), "{temporal}");
     // Half resolution: 640 x 360 rgba32float texels (the output is scene data).
     let march = table("march_half", "march_64");
     let cells = row(&march, "march_64");

@@ -30,8 +30,11 @@ fn prepare_cell(cell: vec3<u32>, slices: f32) {}
 #include "froxel/history.wgsl"
 @group(0) @binding(8) var<uniform> history: FroxelHistory;
 
+// 1 to jitter across and down the cell too, 0 along its slice only (froxel.jitter_xy).
+override JITTER_XY: f32 = 0.0;
+
 fn sample_offset() -> vec3<f32> {
-    return history.jitter.xyz;
+    return history.jitter.xyz * vec3(JITTER_XY, JITTER_XY, 1.0);
 }
 #else
 fn sample_offset() -> vec3<f32> {

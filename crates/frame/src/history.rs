@@ -55,12 +55,14 @@ impl FrameHistory {
 }
 
 /// Offset `index` of the sequence: 0 for the first frame (which then equals an unjittered
-/// one), then Halton points in bases 2, 3 and 5, centred on the cell.
+/// one), then Halton points centred on the cell: base 2 along the depth slices (16 frames
+/// stratify a slice evenly), bases 3 and 5 across and down, which the injection uses only
+/// with `froxel.jitter_xy`.
 pub fn jitter(index: u32) -> glam::Vec3 {
     if index == 0 {
         return glam::Vec3::ZERO;
     }
-    glam::Vec3::new(halton(index, 2), halton(index, 3), halton(index, 5)) - 0.5
+    glam::Vec3::new(halton(index, 3), halton(index, 5), halton(index, 2)) - 0.5
 }
 
 /// The radical inverse of `index` in `base`: the Halton sequence's point in [0, 1).
@@ -95,8 +97,9 @@ mod tests {
         assert_eq!((first.prev_position.w, first.jitter), (0.0, Vec4::ZERO));
         let second = h.next(&camera);
         assert_eq!(second.prev_position.w, 1.0);
-        let expected = Vec4::new(0.0, 1.0 / 3.0 - 0.5, -0.3, 1.0);
+        let expected = Vec4::new(1.0 / 3.0 - 0.5, -0.3, 0.0, 1.0);
         assert!((second.jitter - expected).abs().max_element() < 1e-6);
+        assert_eq!(jitter(2).z, -0.25);
         let offsets: Vec<glam::Vec3> = (0..JITTER_PERIOD).map(jitter).collect();
         assert!(offsets
             .iter()

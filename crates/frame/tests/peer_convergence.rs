@@ -50,11 +50,18 @@ fn gpu() -> &'static Gpu {
 
 /// The inscattering of `variant` under `profile` (None: no profile).
 fn inscatter(scene: &Scene, variant: &str, profile: Option<&str>) -> Readback {
-    inscatter_after(scene, variant, profile, 1)
+    inscatter_after(scene, variant, profile, 1, &[])
 }
 
-/// The inscattering of `variant` under `profile` after `frames` frames of the same view.
-fn inscatter_after(scene: &Scene, variant: &str, profile: Option<&str>, frames: usize) -> Readback {
+/// The inscattering of `variant` under `profile` and `extra` overrides after `frames` frames
+/// of the same view.
+fn inscatter_after(
+    scene: &Scene,
+    variant: &str,
+    profile: Option<&str>,
+    frames: usize,
+    extra: &[(&str, f64)],
+) -> Readback {
     let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
     let mut params = ParamSet::default();
     if let Some(p) = profile {
@@ -62,10 +69,13 @@ fn inscatter_after(scene: &Scene, variant: &str, profile: Option<&str>, frames: 
             .unwrap_or_else(|e| panic!("{e}"));
     }
     let mut spec = FrameSpec::new(&root(), variant);
-    spec.params = params
-        .with("screen.w", f64::from(SIZE[0]))
-        .with("screen.h", f64::from(SIZE[1]))
-        .with("shadow.size", SHADOW_SIZE);
+    spec.params = extra.iter().fold(
+        params
+            .with("screen.w", f64::from(SIZE[0]))
+            .with("screen.h", f64::from(SIZE[1]))
+            .with("shadow.size", SHADOW_SIZE),
+        |set, (name, value)| set.with(name, *value),
+    );
     let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
     driver
         .run_frames(frames, |_| {})
@@ -156,35 +166,44 @@ fn the_jittered_march_converges_to_the_brute_force() {
 
 // The first frame of the reprojected grid has no history and samples the cells' centres: it
 // is the plain grid's frame, bit for bit. Over one jitter period of a still view the blend
-// averages 16 points of every cell: shadow edges inside a cell come out as its lit fraction
-// instead of its centre's visibility (measured at 16 px x 64 slices: the colonnade 0.0298 ->
-// 0.0250, the sun 0.0393 -> 0.0358); where there is no shadow edge to resolve, the jitter
-// changes little (the floor 0.0145 -> 0.0141, the glass 0.0066 -> 0.0069).
+// averages 16 points of every cell. Along the slices only (the default) that changes little
+// (measured at 16 px x 64 slices: the colonnade 0.0298 -> 0.0304, the sun 0.0393 -> 0.0384);
+// across the cell too (`froxel.jitter_xy`) a shadow edge inside a cell comes out as its lit
+// fraction (the colonnade 0.0298 -> 0.0252, the sun 0.0393 -> 0.0359), while where nothing
+// inside a cell changes fast (the floor, the glass) the jitter only moves the point.
 #[test]
 fn temporal_reprojection_starts_as_the_plain_grid_and_averages_jittered_frames() {
+    let profile = Some("froxel_16x64");
     for (name, _) in SCENES {
         let s = scene(name);
-        let plain = inscatter(&s, "froxel", Some("froxel_16x64"));
-        let first = inscatter(&s, "froxel_temporal", Some("froxel_16x64"));
+        let plain = inscatter(&s, "froxel", profile);
+        let first = inscatter(&s, "froxel_temporal", profile);
         assert_eq!(first.data, plain.data, "{name}: the first frame differs");
         let reference = inscatter(&s, "brute_force", None);
         let top = peak(&reference);
-        let settled = inscatter_after(&s, "froxel_temporal", Some("froxel_16x64"), 16);
-        let e = [&plain, &settled].map(|i| compare(i, &reference).expect("same size").rmse / top);
-        println!(
-            "froxel_temporal {name}: 1 frame {:.5}, 16 frames {:.5}",
-            e[0], e[1]
+        let error = |i: &Readback| compare(i, &reference).expect("same size").rmse / top;
+        let slices = inscatter_after(&s, "froxel_temporal", profile, 16, &[]);
+        let cells = inscatter_after(
+            &s,
+            "froxel_temporal",
+            profile,
+            16,
+            &[("froxel.jitter_xy", 1.0)],
         );
-        let most = if matches!(name, "spot_colonnade" | "sun_occluders") {
-            0.95
-        } else {
-            1.1
-        };
+        let e = [error(&plain), error(&slices), error(&cells)];
+        println!(
+            "froxel_temporal {name}: 1 frame {:.5}, 16 frames {:.5}, across the cell too {:.5}",
+            e[0], e[1], e[2]
+        );
+        let shadowed = matches!(name, "spot_colonnade" | "sun_occluders");
         assert!(
-            e[1] < most * e[0],
-            "{name}: 16 reprojected frames give {}, one frame {}",
-            e[1],
-            e[0]
+            e[1] < 1.1 * e[0],
+            "{name}: 16 frames along the slices give {e:?}"
+        );
+        let most = if shadowed { 0.95 } else { 1.1 };
+        assert!(
+            e[2] < most * e[0],
+            "{name}: 16 frames across the cells give {e:?}"
         );
     }
 }
