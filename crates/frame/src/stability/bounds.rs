@@ -41,8 +41,8 @@ pub fn for_variant(variant: &Variant, profile: &str) -> Bounds {
     match variant.method {
         Method::BruteForce | Method::Epipolar => for_profile(profile),
         // Worst measured: error 0.061 (sun_through_camera_w0_plane), temporal 3.07
-        // (camera_roll_across_the_seam); reprojected, after one jitter period, 0.054 (the
-        // same case) and 3.19 (looking_at_the_light).
+        // (camera_roll_across_the_seam); reprojected, after one jitter period, 0.059 (the
+        // same case) and 3.06 (looking_at_the_light).
         Method::Froxel => Bounds {
             error: 0.08,
             temporal: 4.0,
