@@ -250,3 +250,27 @@ fn a_malformed_page_option_is_named_on_the_page_and_console() {
         &["size: expected WIDTHxHEIGHT", "got `160by90`"],
     );
 }
+
+// The reprojected froxel grid blends each frame with the previous ones through the host's
+// history block: the page's frame after 20 frames is render's 20th, not the plain grid's
+// first (measured: 57.4 dB against the first, 48.1 against the second).
+#[test]
+fn the_reprojected_grid_accumulates_in_the_page_as_natively() {
+    let query = format!("{QUERY}&variant=froxel_temporal");
+    let (out, summary) = drive("web_temporal", &["--query", &query, "--frames", "20"]);
+    assert_clean(&summary);
+    let page = page_rgb(&out.join("frame.rgba"));
+    let reprojected = ["--variant", "froxel_temporal", "--frames", "20"];
+    let settled = psnr(&page, &native("web_temporal_native", &reprojected));
+    let plain = psnr(
+        &page,
+        &native("web_temporal_plain", &["--variant", "froxel"]),
+    );
+    eprintln!(
+        "page vs render, 20 reprojected frames: {settled:.2} dB; vs the plain grid: {plain:.2} dB"
+    );
+    assert!(
+        settled >= SAME_IMAGE_DB && settled > plain + 3.0,
+        "page vs 20 reprojected frames {settled:.2} dB, vs the plain grid {plain:.2} dB"
+    );
+}
