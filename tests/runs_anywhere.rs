@@ -5,8 +5,10 @@
 mod cli_support;
 
 use cli_support::{epigraph, text};
+use std::io::ErrorKind;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
+use std::time::Duration;
 
 /// A fresh empty directory outside the repository.
 fn empty_dir(name: &str) -> PathBuf {
@@ -14,6 +16,21 @@ fn empty_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("temporary directory");
     dir
+}
+
+/// Runs a freshly copied binary. A test thread that forks while another copies a file hands
+/// the child the copy's write handle for a moment, and exec refuses a file open for writing
+/// ("Text file busy"): retry until that handle is closed.
+fn run(command: &mut Command) -> Output {
+    for _ in 0..50 {
+        match command.output() {
+            Err(e) if e.kind() == ErrorKind::ExecutableFileBusy => {
+                std::thread::sleep(Duration::from_millis(100));
+            }
+            other => return other.expect("runs"),
+        }
+    }
+    panic!("the copied binary stayed busy for 5 s");
 }
 
 fn png_pixels(path: &Path) -> (u32, u32, Vec<u8>) {
@@ -33,11 +50,7 @@ fn an_installed_copy_renders_the_default_scene_from_an_empty_directory() {
     std::fs::create_dir_all(&work).expect("work dir");
 
     let args = ["render", "--size", "32x18", "--profile", "lavapipe"];
-    let out = Command::new(&installed)
-        .args(args)
-        .current_dir(&work)
-        .output()
-        .expect("runs");
+    let out = run(Command::new(&installed).args(args).current_dir(&work));
     assert!(out.status.success(), "{}", text(&out.stderr));
     let anywhere = work.join("out/render.png");
     assert!(anywhere.is_file(), "no {}", anywhere.display());
@@ -56,7 +69,7 @@ fn an_installed_copy_renders_the_default_scene_from_an_empty_directory() {
 
     // bench finds the shipped scenes by name, and lists them, without a folder on disk.
     let bench = |scenes: &str| {
-        Command::new(&installed)
+        run(Command::new(&installed)
             .args([
                 "bench",
                 "--scenes",
@@ -66,9 +79,7 @@ fn an_installed_copy_renders_the_default_scene_from_an_empty_directory() {
             ])
             .args(["--profiles", "lavapipe", "--size", "16x9", "--frames", "1"])
             .args(["--out", "bench"])
-            .current_dir(&work)
-            .output()
-            .expect("runs")
+            .current_dir(&work))
     };
     let out = bench("spot_colonnade");
     assert!(out.status.success(), "{}", text(&out.stderr));
@@ -96,11 +107,9 @@ fn a_file_named_on_the_command_line_is_read_from_the_current_directory() {
         "(camera: oops)",
     )
     .expect("scene");
-    let out = Command::new(&installed)
+    let out = run(Command::new(&installed)
         .args(["render", "--size", "32x18", "--profile", "lavapipe"])
-        .current_dir(&work)
-        .output()
-        .expect("runs");
+        .current_dir(&work));
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
     let stderr = text(&out.stderr);
     assert!(
