@@ -2,7 +2,7 @@
 //! three sweep positions, held to the `lavapipe` profile's bounds.
 
 use epigraph_frame::stability::report::{failing, summary};
-use epigraph_frame::stability::{bounds, run_case, Settings, CASES};
+use epigraph_frame::stability::{bounds, run_all, Settings, CASES};
 use epigraph_frame::{open_gpu, Variant};
 use epigraph_graph::ParamSet;
 use std::path::PathBuf;
@@ -29,13 +29,12 @@ fn every_case_stays_finite_filled_close_and_steady() {
     let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
         .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
     let s = settings();
-    let mut rows = Vec::new();
-    for case in CASES {
-        let run = run_case(&gpu, case, &s).unwrap_or_else(|e| panic!("{}: {e}", case.name));
-        let worst = run.worst.expect("a worst frame");
+    let rows = run_all(&gpu, &s, |_, run| {
+        let worst = run.worst.as_ref().expect("a worst frame");
         assert_eq!((worst.variant.width, worst.variant.height), (96, 54));
-        rows.extend(run.rows);
-    }
+        Ok(())
+    })
+    .unwrap_or_else(|e| panic!("{e}"));
     println!("{}", summary(&rows));
     assert_eq!(rows.len(), 3 * CASES.len());
     let failed = failing(&rows);

@@ -24,15 +24,7 @@ fn light_factor(ray: ViewRay) -> vec3<f32> {
 }
 #endif
 
-#if COLORED
-fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return textureSampleLevel(light_color, linear_clamp, uv, 0.0).xyz;
-}
-#else
-fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return vec3(1.0);
-}
-#endif
+#include "common/shaft_color.wgsl"
 
 @compute @workgroup_size(8, 8, 1)
 fn brute_force_main(@builtin(global_invocation_id) id: vec3<u32>) {

@@ -10,18 +10,12 @@
 #include "epipolar/light_directional.wgsl"
 #endif
 
-#if COLORED
-fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return textureSampleLevel(light_color, linear_clamp, uv, 0.0).xyz;
-}
+#include "common/shaft_color.wgsl"
 
+#if COLORED
 // Lit sections must be walked at the fine step to pick up the glass colour.
 const SKIP_LIT: bool = false;
 #else
-fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return vec3(1.0);
-}
-
 const SKIP_LIT: bool = true;
 #endif
 

@@ -5,15 +5,8 @@
 #if COLORED
 @group(0) @binding(9) var light_color: texture_2d<f32>;
 @group(0) @binding(10) var linear_clamp: sampler;
-
-fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return textureSampleLevel(light_color, linear_clamp, uv, 0.0).xyz;
-}
-#else
-fn shaft_color(uv: vec2<f32>) -> vec3<f32> {
-    return vec3(1.0);
-}
 #endif
+#include "common/shaft_color.wgsl"
 
 #include "march/march_common.wgsl"
 

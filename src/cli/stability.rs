@@ -10,7 +10,7 @@ use super::output::{check_dir, write_atomically, write_file};
 use clap::Args;
 use epigraph_frame::stability::report::{csv, summary, Row};
 use epigraph_frame::stability::run::{base_scene, WorstFrame};
-use epigraph_frame::stability::{bounds, run_case, Bounds, Settings, CASES};
+use epigraph_frame::stability::{bounds, run_all, Bounds, Settings, CASES};
 use epigraph_frame::{open_gpu, FrameSpec, Variant};
 use epigraph_graph::plan::Features;
 use epigraph_resources::gpu::describe;
@@ -66,14 +66,10 @@ pub fn run(args: &StabilityArgs, out: &mut Out) -> Result<(), String> {
         bounds: chosen_bounds(args, variant),
     };
     let gpu = open_gpu(features(&settings)?).map_err(|e| e.to_string())?;
-    let mut rows: Vec<Row> = Vec::new();
-    for case in CASES {
-        let run = run_case(&gpu, case, &settings).map_err(|e| format!("{}: {e}", case.name))?;
-        if let Some(worst) = &run.worst {
-            write_worst(&args.out, case.name, settings.variant.name, worst)?;
-        }
-        rows.extend(run.rows);
-    }
+    let rows: Vec<Row> = run_all(&gpu, &settings, |case, run| match &run.worst {
+        Some(worst) => write_worst(&args.out, case.name, settings.variant.name, worst),
+        None => Ok(()),
+    })?;
     let path = args.out.join("stability.csv");
     write_file(&path, csv(&rows))?;
     out.line(format_args!(

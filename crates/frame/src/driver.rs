@@ -298,8 +298,7 @@ impl FrameDriver {
                 to,
             });
         }
-        let plan = self.executor.plan().clone();
-        bind_scene_state(&mut self.executor, gpu, &plan, &next, self.screen)?;
+        bind_scene_state(&mut self.executor, gpu, &next, self.screen)?;
         self.scene = next;
         Ok(())
     }
@@ -409,25 +408,24 @@ fn bind_inputs(
     scene: &Scene,
     screen: [u32; 2],
 ) -> Result<(), FrameError> {
-    bind_scene_state(executor, gpu, plan, scene, screen)?;
+    bind_scene_state(executor, gpu, scene, screen)?;
     if let Some(texture) = back_buffer(gpu, plan) {
         executor.import_texture(BACK_BUFFER, texture)?;
     }
     Ok(())
 }
 
-/// Binds the scene's uniforms, primitives, meshes and the `epipolar` block when a pass reads
-/// it.
+/// Binds the scene's uniforms, primitives, meshes and the `epipolar` block (from the
+/// executor's plan) when a pass reads it.
 fn bind_scene_state(
     executor: &mut Executor,
     gpu: &Gpu,
-    plan: &Plan,
     scene: &Scene,
     screen: [u32; 2],
 ) -> Result<(), FrameError> {
     bind_scene(executor, gpu, scene, screen)?;
     if executor.uniform_size("epipolar").is_some() {
-        let (_, block) = from_plan_params(&plan.params, scene.max_distance())?;
+        let (_, block) = from_plan_params(&executor.plan().params, scene.max_distance())?;
         executor.set_uniform("epipolar", &block)?;
     }
     if draws_meshes(executor) {

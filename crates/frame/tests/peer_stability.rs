@@ -3,7 +3,7 @@
 //! to its own bounds (`stability::bounds::for_variant`). Figures print with `--nocapture`.
 
 use epigraph_frame::stability::report::{csv, failing, summary};
-use epigraph_frame::stability::{bounds, run_case, Settings, CASES};
+use epigraph_frame::stability::{bounds, run_all, Settings, CASES};
 use epigraph_frame::{open_gpu, Variant};
 use epigraph_graph::ParamSet;
 use std::path::PathBuf;
@@ -34,11 +34,7 @@ fn every_case_holds(variant: &str, profile: &str) {
     let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
         .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
     let s = settings(variant, profile);
-    let mut rows = Vec::new();
-    for case in CASES {
-        let run = run_case(&gpu, case, &s).unwrap_or_else(|e| panic!("{}: {e}", case.name));
-        rows.extend(run.rows);
-    }
+    let rows = run_all(&gpu, &s, |_, _| Ok(())).unwrap_or_else(|e| panic!("{e}"));
     println!("{variant} {profile}\n{}", summary(&rows));
     println!("{}", csv(&rows));
     assert_eq!(rows.len(), 3 * CASES.len());

@@ -13,4 +13,4 @@ pub mod run;
 pub use bounds::Bounds;
 pub use cases::{Case, Sweep, CASES};
 pub use report::Row;
-pub use run::{run_case, CaseRun, Settings};
+pub use run::{run_all, run_case, CaseRun, Settings};

@@ -161,3 +161,19 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
         worst: worst.map(|(_, w)| w),
     })
 }
+
+/// Every case of [`CASES`](super::CASES) in order, `each` called with a case and its run (to
+/// keep its worst frames); the rows of all of them, or the first error, named by its case.
+pub fn run_all(
+    gpu: &Gpu,
+    settings: &Settings,
+    mut each: impl FnMut(&Case, &CaseRun) -> Result<(), String>,
+) -> Result<Vec<Row>, String> {
+    let mut rows = Vec::new();
+    for case in super::CASES {
+        let run = run_case(gpu, case, settings).map_err(|e| format!("{}: {e}", case.name))?;
+        each(case, &run)?;
+        rows.extend(run.rows);
+    }
+    Ok(rows)
+}
