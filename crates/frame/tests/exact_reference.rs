@@ -279,8 +279,9 @@ fn brute_force_directional_light_matches_quadrature() {
     brute_force_is_exact("unshadowed_directional");
 }
 
-/// The epipolar pipeline at `high_quality` on the same scenes and metric: its sampling and
-/// interpolation error, measured against the same quadrature.
+/// The epipolar variant at `high_quality` on the same scenes and metric. With nothing to shadow
+/// its plan is the per-pixel unshadowed pass, so this measures that pass and its f16 result;
+/// `epipolar_lit_ratio` measures the full pipeline above a floor.
 #[test]
 fn epipolar_high_quality_against_quadrature() {
     for name in [
@@ -289,7 +290,7 @@ fn epipolar_high_quality_against_quadrature() {
         "unshadowed_directional",
     ] {
         let (median, p99, _) = measure(name, "epipolar", "high_quality");
-        assert!(median <= 2e-3, "{name}: median relative error {median:e}");
-        assert!(p99 <= 2e-2, "{name}: p99 relative error {p99:e}");
+        assert!(median <= 1e-3, "{name}: median relative error {median:e}");
+        assert!(p99 <= 1e-2, "{name}: p99 relative error {p99:e}");
     }
 }
