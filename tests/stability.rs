@@ -42,7 +42,7 @@ fn every_case_stays_finite_filled_close_and_steady() {
     // The brute-force reference had light to compare against in every frame.
     assert!(rows
         .iter()
-        .all(|r| r.figures.error.is_finite() && r.temporal > 0.0));
+        .all(|r| r.figures.error.is_finite() && r.moved.error.is_finite() && r.temporal > 0.0));
 }
 
 /// Runs `epigraph stability` at 96x54, one position per case, into a fresh directory.

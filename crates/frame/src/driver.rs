@@ -262,8 +262,12 @@ impl FrameDriver {
     }
 
     /// Moves the camera and the light without compiling anything: only their uniform blocks
-    /// are written (the next frame reads them).
+    /// are written (the next frame reads them). A moved light drops the temporal history, as
+    /// [`Self::set_scene`] says.
     pub fn set_view(&mut self, camera: &Camera, light: &Light) -> Result<(), FrameError> {
+        if self.scene.light != *light {
+            self.history = FrameHistory::default();
+        }
         self.scene.camera = *camera;
         self.scene.light = *light;
         if self.executor.uniform_size("camera").is_some() {
@@ -281,7 +285,9 @@ impl FrameDriver {
     /// without compiling anything, so history textures keep what earlier frames left. The
     /// scene must imply the plan's parameters (light kind, glass, tracing distance, primitive
     /// count); otherwise the error names the first that differs, and [`Self::recompile`] is
-    /// the way.
+    /// the way. Reprojection follows the camera alone: a change to anything else (light,
+    /// medium, surfaces, primitives) drops the temporal history, so the next frame is a
+    /// first frame of the new scene instead of a blend with light that is no longer there.
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), FrameError> {
         let mut next = scene.clone();
         next.shadow_size = self.scene.shadow_size;
@@ -299,6 +305,9 @@ impl FrameDriver {
             });
         }
         bind_scene_state(&mut self.executor, gpu, &next, self.screen)?;
+        if !same_but_the_camera(&self.scene, &next) {
+            self.history = FrameHistory::default();
+        }
         self.scene = next;
         Ok(())
     }
@@ -458,4 +467,15 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     // Sampled too, so that a window host draws it without a copy.
     descriptor.usage |= wgpu::TextureUsages::TEXTURE_BINDING;
     Some(gpu.device.create_texture(&descriptor))
+}
+
+/// Whether `a` and `b` differ in their camera alone, the one change the temporal history can
+/// follow by reprojection.
+fn same_but_the_camera(a: &Scene, b: &Scene) -> bool {
+    a.light == b.light
+        && a.medium == b.medium
+        && a.ambient == b.ambient
+        && a.primitives == b.primitives
+        && a.glass == b.glass
+        && a.meshes == b.meshes
 }

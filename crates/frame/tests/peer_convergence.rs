@@ -14,6 +14,7 @@ use epigraph_frame::metrics::compare;
 use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::{Gpu, Readback};
+use epigraph_scene::light::LightKind;
 use epigraph_scene::Scene;
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -62,6 +63,16 @@ fn inscatter_after(
     frames: usize,
     extra: &[(&str, f64)],
 ) -> Readback {
+    let mut driver = FrameDriver::new(gpu(), scene, &spec(variant, profile, extra))
+        .unwrap_or_else(|e| panic!("{e}"));
+    driver
+        .run_frames(frames, |_| {})
+        .unwrap_or_else(|e| panic!("{e}"));
+    driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The frame spec of `variant` under `profile` and `extra` overrides at the test's sizes.
+fn spec(variant: &str, profile: Option<&str>, extra: &[(&str, f64)]) -> FrameSpec {
     let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
     let mut params = ParamSet::default();
     if let Some(p) = profile {
@@ -76,11 +87,7 @@ fn inscatter_after(
             .with("shadow.size", SHADOW_SIZE),
         |set, (name, value)| set.with(name, *value),
     );
-    let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
-    driver
-        .run_frames(frames, |_| {})
-        .unwrap_or_else(|e| panic!("{e}"));
-    driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+    spec
 }
 
 fn peak(image: &Readback) -> f64 {
@@ -234,5 +241,63 @@ fn moving_the_scene_keeps_the_plan_and_another_light_kind_needs_one() {
         err,
         "the scene's `directional_light` changes from 0 to 1: that needs another plan \
          (recompile instead of moving the scene)"
+    );
+}
+
+// Reprojection follows the camera alone: after a moved light (through `set_scene` or
+// `set_view`) the reprojected grid's frame is a first frame of the moved scene, bit for bit,
+// where blending with the settled history would show the old light's shafts; after a moved
+// camera the history is kept.
+#[test]
+fn a_moved_light_starts_the_history_over_and_a_moved_camera_keeps_it() {
+    let profile = Some("froxel_16x64");
+    let spot = scene("spot_colonnade");
+    let mut lit = spot.clone();
+    let LightKind::Spot { position, .. } = &mut lit.light.kind else {
+        panic!("the colonnade's light is a spot light");
+    };
+    position.x += 0.3;
+    let mut looked = spot.clone();
+    looked.camera.position.x += 0.05;
+    let settled = || {
+        let mut driver = FrameDriver::new(gpu(), &spot, &spec("froxel_temporal", profile, &[]))
+            .unwrap_or_else(|e| panic!("{e}"));
+        driver
+            .run_frames(16, |_| {})
+            .unwrap_or_else(|e| panic!("{e}"));
+        driver
+    };
+    let next = |driver: &mut FrameDriver| {
+        driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+        driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+    };
+    let first_lit = inscatter(&lit, "froxel_temporal", profile);
+    let mut driver = settled();
+    driver
+        .set_scene(gpu(), &lit)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        next(&mut driver).data,
+        first_lit.data,
+        "set_scene kept the history"
+    );
+    let mut driver = settled();
+    driver
+        .set_view(&lit.camera, &lit.light)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        next(&mut driver).data,
+        first_lit.data,
+        "set_view kept the history"
+    );
+    let first_looked = inscatter(&looked, "froxel_temporal", profile);
+    let mut driver = settled();
+    driver
+        .set_scene(gpu(), &looked)
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_ne!(
+        next(&mut driver).data,
+        first_looked.data,
+        "a moved camera dropped the history"
     );
 }

@@ -42,7 +42,7 @@ fn every_case_holds(variant: &str, profile: &str) {
     assert!(failed.is_empty(), "failing rows:\n{}", failed.join("\n"));
     assert!(rows
         .iter()
-        .all(|r| r.figures.error.is_finite() && r.temporal > 0.0));
+        .all(|r| r.figures.error.is_finite() && r.moved.error.is_finite() && r.temporal > 0.0));
 }
 
 #[test]

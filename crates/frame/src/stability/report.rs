@@ -19,6 +19,10 @@ pub struct Row {
     pub t: f64,
     /// Figures of the frame at `t`.
     pub figures: FrameFigures,
+    /// Figures of the frame at `t + MOTION` against the brute force there: for a temporally
+    /// reprojected variant the first frame after the move, so its error bounds the lag of the
+    /// history.
+    pub moved: FrameFigures,
     /// Variant change over brute-force change from `t` to `t + MOTION`.
     pub temporal: f64,
     /// The bounds it is held to.
@@ -26,29 +30,45 @@ pub struct Row {
 }
 
 impl Row {
-    /// No NaN/Inf, no unfilled pixel, error and temporal ratio within their bounds.
+    /// No NaN/Inf, no unfilled pixel in either frame, both frames' errors and the temporal
+    /// ratio within their bounds.
     pub fn pass(&self) -> bool {
-        let f = &self.figures;
-        f.non_finite == 0
-            && f.unfilled == 0
-            && f.error <= self.bounds.error
+        self.non_finite() == 0
+            && self.unfilled() == 0
+            && self.figures.error <= self.bounds.error
+            && self.moved.error <= self.bounds.error
             && self.temporal <= self.bounds.temporal
+    }
+
+    /// NaN/Inf pixels of both frames.
+    pub fn non_finite(&self) -> usize {
+        self.figures.non_finite + self.moved.non_finite
+    }
+
+    /// Unfilled pixels of both frames.
+    pub fn unfilled(&self) -> usize {
+        self.figures.unfilled + self.moved.unfilled
     }
 
     /// How close to failing: the larger of the two figures over its bound (infinite for a
     /// NaN, Inf or unfilled pixel).
     pub fn severity(&self) -> f64 {
-        let f = &self.figures;
-        if f.non_finite > 0 || f.unfilled > 0 || f.error.is_nan() || self.temporal.is_nan() {
+        let error = self.figures.error.max(self.moved.error);
+        let broken = self.non_finite() > 0 || self.unfilled() > 0;
+        if broken
+            || self.figures.error.is_nan()
+            || self.moved.error.is_nan()
+            || self.temporal.is_nan()
+        {
             return f64::INFINITY;
         }
-        (f.error / self.bounds.error).max(self.temporal / self.bounds.temporal)
+        (error / self.bounds.error).max(self.temporal / self.bounds.temporal)
     }
 }
 
 /// The CSV header.
 pub const CSV_HEADER: &str =
-    "case,item,scene,position,t,non_finite,unfilled,scale,error,error_bound,temporal,temporal_bound,pass";
+    "case,item,scene,position,t,non_finite,unfilled,scale,error,moved_error,error_bound,temporal,temporal_bound,pass";
 
 /// The rows as CSV with [`CSV_HEADER`].
 pub fn csv(rows: &[Row]) -> String {
@@ -68,16 +88,17 @@ pub fn failing(rows: &[Row]) -> Vec<String> {
 fn csv_line(r: &Row) -> String {
     let f = &r.figures;
     format!(
-        "{},{},{},{},{:.4},{},{},{:.4e},{:.6},{},{:.4},{},{}",
+        "{},{},{},{},{:.4},{},{},{:.4e},{:.6},{:.6},{},{:.4},{},{}",
         r.case,
         r.item,
         r.scene,
         r.position,
         r.t,
-        f.non_finite,
-        f.unfilled,
+        r.non_finite(),
+        r.unfilled(),
         f.scale,
         f.error,
+        r.moved.error,
         r.bounds.error,
         r.temporal,
         r.bounds.temporal,
@@ -92,7 +113,8 @@ pub fn worst<'a>(rows: &'a [Row], case: &str) -> Option<&'a Row> {
         .max_by(|a, b| a.severity().total_cmp(&b.severity()))
 }
 
-/// One line per case: positions, worst error and temporal ratio, pass.
+/// One line per case: positions, worst error at t and after the move, worst temporal ratio,
+/// pass.
 pub fn summary(rows: &[Row]) -> String {
     let mut cases: Vec<&str> = Vec::new();
     for r in rows {
@@ -101,20 +123,22 @@ pub fn summary(rows: &[Row]) -> String {
         }
     }
     let mut out = format!(
-        "{:<30} {:>4} {:>9} {:>10} {:>9} {:>8} {:>9}  pass\n",
-        "case", "item", "positions", "max error", "bound", "max temp", "bound"
+        "{:<30} {:>4} {:>9} {:>10} {:>10} {:>9} {:>8} {:>9}  pass\n",
+        "case", "item", "positions", "max error", "max moved", "bound", "max temp", "bound"
     );
     for case in cases {
         let of: Vec<&Row> = rows.iter().filter(|r| r.case == case).collect();
         let error = of.iter().map(|r| r.figures.error).fold(0.0, f64::max);
+        let moved = of.iter().map(|r| r.moved.error).fold(0.0, f64::max);
         let temporal = of.iter().map(|r| r.temporal).fold(0.0, f64::max);
         let _ = writeln!(
             out,
-            "{:<30} {:>4} {:>9} {:>10.4} {:>9} {:>8.3} {:>9}  {}",
+            "{:<30} {:>4} {:>9} {:>10.4} {:>10.4} {:>9} {:>8.3} {:>9}  {}",
             case,
             of[0].item,
             of.len(),
             error,
+            moved,
             of[0].bounds.error,
             temporal,
             of[0].bounds.temporal,
@@ -141,6 +165,12 @@ mod tests {
                 error,
                 scale: 1.0,
             },
+            moved: FrameFigures {
+                non_finite: 0,
+                unfilled: 0,
+                error: error / 2.0,
+                scale: 1.0,
+            },
             temporal,
             bounds: Bounds {
                 error: 0.1,
@@ -155,6 +185,14 @@ mod tests {
         assert!(!row(0, 0.11, 1.0, 0).pass());
         assert!(!row(0, 0.01, 2.1, 0).pass());
         assert!(!row(0, 0.01, 1.0, 1).pass());
+        // The frame after the move is held to the same error bound, and its pixels count.
+        let mut lagging = row(0, 0.01, 1.0, 0);
+        lagging.moved.error = 0.11;
+        assert!(!lagging.pass());
+        let mut broken = row(0, 0.01, 1.0, 0);
+        broken.moved.non_finite = 1;
+        assert!(!broken.pass());
+        assert_eq!(broken.severity(), f64::INFINITY);
     }
 
     #[test]
@@ -165,7 +203,7 @@ mod tests {
         assert_eq!(lines.len(), 3);
         assert_eq!(
             lines[1],
-            "c,1,s,0,0.0000,0,0,1.0000e0,0.050000,0.1,1.0000,2,true"
+            "c,1,s,0,0.0000,0,0,1.0000e0,0.050000,0.025000,0.1,1.0000,2,true"
         );
         assert!(lines[2].ends_with(",false"), "{}", lines[2]);
         // The failing row alone, as its CSV line.

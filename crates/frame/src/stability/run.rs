@@ -138,6 +138,7 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
             position: i,
             t,
             figures: frame_figures(&v0.radiance, &v0.inscatter, &b0.inscatter, &b0.radiance),
+            moved: frame_figures(&v1.radiance, &v1.inscatter, &b1.inscatter, &b1.radiance),
             temporal: temporal_ratio(
                 [&v0.inscatter, &v1.inscatter],
                 [&b0.inscatter, &b1.inscatter],
