@@ -1,7 +1,7 @@
 //! A scene with nothing to shadow its light compiles to a frame without shadows: for every
 //! profile and both epipolar variants, no shadow map, no min/max tree, no epipolar sample or
 //! march resource and none of their passes, one unshadowed pass instead; the colonnade keeps
-//! them all. With `epigraph render --profile balanced` (640 x 360) the plan's bytes are
+//! them all. The froxel grid and the march light the medium without a shadow map there. With `epigraph render --profile balanced` (640 x 360) the plan's bytes are
 //! exactly its three screen textures and the point-light table. Pure compilation, no GPU.
 
 mod plan_support;
@@ -33,6 +33,18 @@ const SHADOW_RESOURCES: [&str; 10] = [
     "scatter/coordinates",
     "scatter/epipolar_z",
     "scatter/fixup_list",
+];
+
+/// (variant of another method, its pass that lights the medium without a shadow map)
+const PEERS_UNSHADOWED: [(&str, &str); 5] = [
+    ("froxel", "froxel/froxel_inject_unshadowed"),
+    (
+        "froxel_temporal",
+        "froxel/froxel_inject_unshadowed_jittered",
+    ),
+    ("march", "march/march_full_unshadowed"),
+    ("march_half", "march/march_half_unshadowed"),
+    ("march_jittered", "march/march_full_unshadowed"),
 ];
 
 /// `epigraph render`'s screen when neither `--size` nor the profile sets one.
@@ -134,12 +146,62 @@ fn the_brute_force_reference_marches_an_empty_shadow_map() {
     assert_ne!(placement(&p, "shadow_map"), Placement::Unused);
 }
 
+#[test]
+fn the_froxel_grid_and_the_march_read_no_shadow_map_where_nothing_casts_one() {
+    let names = ParamSet::profile_names(&profiles()).unwrap_or_else(|e| panic!("{e}"));
+    for (name, _) in UNSHADOWED {
+        let s = scene(name);
+        for profile in &names {
+            for (variant, pass) in PEERS_UNSHADOWED {
+                let p = plan(&s, variant, profile);
+                let at = format!("{name} / {variant} / {profile}");
+                assert_eq!(placement(&p, "shadow_map"), Placement::Unused, "{at}");
+                let live = live_passes(&p);
+                assert!(live.contains(&pass), "{at}: {live:?}");
+                assert!(!live.iter().any(|n| n.starts_with("shadow_map")), "{at}");
+            }
+        }
+    }
+    // The colonnade's grid and march still read its shadow map.
+    let colonnade = scene("spot_colonnade");
+    for (variant, pass) in PEERS_UNSHADOWED {
+        let p = plan(&colonnade, variant, "balanced");
+        assert_ne!(placement(&p, "shadow_map"), Placement::Unused, "{variant}");
+        assert!(!live_passes(&p).contains(&pass), "{variant}");
+    }
+}
+
+#[test]
+fn the_froxel_grid_and_the_march_save_exactly_the_shadow_map() {
+    // balanced: a 2048^2 depth32float map.
+    let map = 2048 * 2048 * 4;
+    for (name, _) in UNSHADOWED {
+        let s = scene(name);
+        for (variant, _) in PEERS_UNSHADOWED {
+            let after = balanced_bytes_of(variant, &s, None);
+            let before = balanced_bytes_of(variant, &s, Some(1.0));
+            println!(
+                "{name} {variant}: {before} B ({:.2} MiB) with a shadow map, {after} B \
+                 ({:.2} MiB) without",
+                mib(before),
+                mib(after)
+            );
+            assert_eq!(before - after, map, "{name} / {variant}");
+        }
+    }
+}
+
 /// Bytes of `scene`'s balanced plan at `epigraph render`'s screen, and with the scene fact forced to
 /// 1 (what every scene compiled to before the fact existed), bypassing the override check.
 fn balanced_bytes(scene: &Scene, shadow_casters: Option<f64>) -> u64 {
+    balanced_bytes_of("epipolar", scene, shadow_casters)
+}
+
+/// [`balanced_bytes`] of `variant`.
+fn balanced_bytes_of(variant: &str, scene: &Scene, shadow_casters: Option<f64>) -> u64 {
     let mut params = ParamSet::profile(&profiles(), "balanced")
         .unwrap_or_else(|e| panic!("{e}"))
-        .merged(&Variant::by_name("epipolar").unwrap().overrides());
+        .merged(&Variant::by_name(variant).unwrap().overrides());
     params = scene_params(scene, RENDER_SCREEN, ParamSet::default()).merged(&params);
     if let Some(v) = shadow_casters {
         params = params.with("shadow_casters", v);

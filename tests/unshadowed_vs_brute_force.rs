@@ -119,3 +119,63 @@ fn the_unshadowed_pass_matches_brute_force() {
         assert!(p99 <= P99, "{name}: p99 {p99:e}");
     }
 }
+
+/// Unshadowed scene `name` with a small box far below the camera's view and outside the
+/// light's frustum (for the sun, its shadow falls below anything a view ray reaches): the
+/// scene has a shadow caster, so every method reads a shadow map, and the map shadows nothing.
+fn with_a_hidden_caster(name: &str) -> Scene {
+    let path = root().join(format!("graphs/scenes/{name}.ron"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let line = "shadow: (size: 256),";
+    assert!(text.contains(line), "{}: no `{line}`", path.display());
+    let hidden = "primitives: [Box(center: (0.0, -25.0, 0.0), half_size: (0.1, 0.1, 0.1), \
+                  albedo: (0.5, 0.5, 0.5))],";
+    let edited = text.replacen(line, &format!("{hidden} {line}"), 1);
+    epigraph_scene::parse(&path, &edited).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The froxel grid and the march without a shadow map render, bit for bit, what they render
+/// reading a shadow map that shadows nothing.
+#[test]
+fn the_froxel_grid_and_the_march_without_a_shadow_map_render_what_an_empty_one_gives() {
+    let first = scene("unshadowed_point");
+    let plan = spec("froxel")
+        .compile(&first)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let gpu = open_gpu(plan.features).unwrap_or_else(|e| panic!("no GPU adapter: {e}"));
+    for name in [
+        "unshadowed_point",
+        "unshadowed_spot",
+        "unshadowed_directional",
+    ] {
+        let (open, hidden) = (scene(name), with_a_hidden_caster(name));
+        for variant in ["froxel", "froxel_temporal", "march", "march_half"] {
+            let (image, passes) = render(&gpu, &open, variant);
+            let (shadowed, shadowed_passes) = render(&gpu, &hidden, variant);
+            assert!(
+                !passes.iter().any(|p| p.starts_with("shadow_map")),
+                "{passes:?}"
+            );
+            assert!(
+                shadowed_passes.iter().any(|p| p == "shadow_map"),
+                "{shadowed_passes:?}"
+            );
+            let lit = image.data.iter().filter(|&&v| v > 0.0).count();
+            assert!(
+                lit > image.data.len() / 8,
+                "{name} / {variant}: a dark frame"
+            );
+            let differ = image
+                .data
+                .iter()
+                .zip(&shadowed.data)
+                .filter(|(a, b)| a != b)
+                .count();
+            println!(
+                "{name} {variant}: {differ} of {} values differ",
+                image.data.len()
+            );
+            assert_eq!(differ, 0, "{name} / {variant}");
+        }
+    }
+}

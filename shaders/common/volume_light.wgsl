@@ -1,7 +1,9 @@
 // Light scattered towards the camera per unit length at one point of the medium, for the
 // methods that sample the medium at points (froxel grid, per-pixel march); docs/methods.md.
-// The including shader declares `camera`, `light`, `medium`, `shadow_map`, `shadow_compare`
-// and `fn shaft_color(uv: vec2<f32>) -> vec3<f32>` (stained glass, or 1 without).
+// The including shader declares `camera`, `light`, `medium`, `fn shaft_color(uv: vec2<f32>)
+// -> vec3<f32>` (stained glass, or 1 without) and, with SHADOWED, `shadow_map` and
+// `shadow_compare`; without SHADOWED (a scene with nothing to shadow the light) every point in
+// the light's frustum is lit.
 #include "common/medium.wgsl"
 
 // Shadow-map UV (top-left origin), depth, and w = 1 when in front of the light.
@@ -31,8 +33,12 @@ fn volume_visibility(p: vec3<f32>) -> vec3<f32> {
     if outside {
         return vec3(select(1.0, 0.0, spot));
     }
+#if SHADOWED
     let lit = textureSampleCompareLevel(shadow_map, shadow_compare, s.xy, s.z);
     return lit * shaft_color(s.xy);
+#else
+    return shaft_color(s.xy);
+#endif
 }
 
 // Unshadowed inscattering density at p seen along unit view direction v: E P_sigma(cos) for

@@ -1,6 +1,7 @@
 // Light injection; the pass's define COLORED picks the stained glass (the light-colour
 // texture tints each cell's light) or white light, and TEMPORAL a jittered point in each cell
-// (the host's sequence, for the reprojection) or its centre, so each binds only what it reads.
+// (the host's sequence, for the reprojection) or its centre, and SHADOWED whether a shadow
+// map is read (a scene with nothing to shadow has none), so each binds only what it reads.
 #include "common/scene_types.wgsl"
 
 #if COLORED

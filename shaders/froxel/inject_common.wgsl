@@ -1,12 +1,14 @@
 // Light injection (docs/methods.md): each cell samples the scattering density at its centre
 // (the cell column's central ray at the slice's middle coordinate) times the light's
 // visibility there, the glass's colour averaged over the cell's footprint. inject.wgsl includes it with or without the stained-glass colour it
-// multiplies by (its COLORED define).
+// multiplies by (its COLORED define) and the shadow map (SHADOWED).
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> light: Light;
 @group(0) @binding(2) var<uniform> medium: Medium;
+#if SHADOWED
 @group(0) @binding(3) var shadow_map: texture_depth_2d;
 @group(0) @binding(4) var shadow_compare: sampler_comparison;
+#endif
 @group(0) @binding(5) var froxel_density: texture_storage_3d<rgba16float, write>;
 
 #include "common/volume_light.wgsl"

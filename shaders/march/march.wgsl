@@ -1,5 +1,6 @@
 // Fixed-step march at full and at half resolution; the pass's define COLORED picks the
-// stained glass (the light-colour texture) or white light, so each binds only what it reads.
+// stained glass (the light-colour texture) or white light and SHADOWED whether a shadow map is
+// read (a scene with nothing to shadow has none), so each binds only what it reads.
 #include "common/scene_types.wgsl"
 
 #if COLORED

@@ -3,13 +3,16 @@
 // times the light's visibility there, integrated analytically over the step and dimmed by
 // the medium in front of it. Without jitter the point is the step's middle; with JITTER = 1
 // it moves within the step by a per-pixel noise, trading banding for noise.
-// march.wgsl includes it with or without the stained glass (its COLORED define).
+// march.wgsl includes it with or without the stained glass (its COLORED define) and the
+// shadow map (SHADOWED).
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> light: Light;
 @group(0) @binding(2) var<uniform> medium: Medium;
 @group(0) @binding(3) var camera_depth: texture_depth_2d;
+#if SHADOWED
 @group(0) @binding(4) var shadow_map: texture_depth_2d;
 @group(0) @binding(5) var shadow_compare: sampler_comparison;
+#endif
 @group(0) @binding(6) var scene_radiance: texture_2d<f32>;
 // Full resolution: the radiance with inscattering added.
 @group(0) @binding(7) var scattered: texture_storage_2d<rgba16float, write>;
