@@ -6,6 +6,7 @@
 #[allow(dead_code)] // the window helpers are the viewer tests'
 mod view_support;
 
+use epigraph_frame::fly::{drag_light, initial_speed};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
@@ -115,10 +116,18 @@ fn page_rgb(path: &Path) -> Vec<u8> {
 
 /// `render`'s PNG of the page's scene, profile and size, with `extra` arguments.
 fn native(test: &str, extra: &[&str]) -> Vec<u8> {
+    native_of(test, Path::new(COLONNADE), extra)
+}
+
+/// The page's scene file, from the repository root.
+const COLONNADE: &str = "graphs/scenes/spot_colonnade.ron";
+
+/// [`native`] of the scene file `scene`.
+fn native_of(test: &str, scene: &Path, extra: &[&str]) -> Vec<u8> {
     let png = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{test}.png"));
     let run = Command::new(env!("CARGO_BIN_EXE_epigraph"))
         .current_dir(REPO)
-        .args(["render", "--scene", "graphs/scenes/spot_colonnade.ron"])
+        .args(["render", "--scene", &scene.display().to_string()])
         .args(["--profile", "lavapipe", "--size", SIZE])
         .args(["--out", &png.display().to_string()])
         .args(extra)
@@ -201,6 +210,70 @@ fn a_drag_on_the_canvas_turns_the_camera() {
     eprintln!("before vs after the drag: {change:.2} dB");
     assert!(
         change < 25.0,
+        "the drag left the frame as it was: {change:.2} dB"
+    );
+}
+
+/// A summary's `[x, y, z]` under `key`.
+fn vec3(summary: &serde_json::Value, key: &str) -> Vec<f64> {
+    summary[key]
+        .as_array()
+        .unwrap_or_else(|| panic!("no {key} in {summary:#}"))
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+#[test]
+fn a_shift_drag_on_the_canvas_moves_the_light_as_the_window_viewer_does() {
+    let args = [
+        "--query", QUERY, "--frames", "3", "--drag", "60", "--shift", "1",
+    ];
+    let (out, summary) = drive("web_light_drag", &args);
+    assert_clean(&summary);
+    // The window viewer's move for the same drag: the colonnade's fly speed is a tenth of its
+    // 60 m far plane, so 60 pixels carry the spot light 3.6 m across the ground.
+    let path = Path::new(REPO).join(COLONNADE);
+    let scene = epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let mut moved = scene.light;
+    drag_light(&mut moved, 60.0, 0.0, initial_speed(&scene.camera));
+    let (from, to) = (scene.light.kind.position(), moved.kind.position());
+    let (from, to) = (from.expect("a spot light"), to.expect("a spot light"));
+    assert!((to.x - from.x - 3.6).abs() < 1e-9, "{from} -> {to}");
+    assert_eq!(
+        vec3(&summary, "light_before"),
+        from.to_array(),
+        "{summary:#}"
+    );
+    let after = vec3(&summary, "light_after");
+    let off = after.iter().zip(to.to_array()).map(|(a, b)| (a - b).abs());
+    assert!(off.fold(0.0, f64::max) < 1e-9, "{after:?} against {to}");
+    // The page's frame is render's with the light moved there.
+    let text = std::fs::read_to_string(&path).expect("the scene file");
+    let (position, target) = ("position: (0.0, 9.0, -9.0),", "target: (0.0, 0.0, 5.0),");
+    assert!(
+        text.contains(position) && text.contains(target),
+        "the light's lines moved"
+    );
+    let edited = text
+        .replacen(position, &format!("position: ({}, 9.0, -9.0),", to.x), 1)
+        .replacen(target, &format!("target: ({}, 0.0, 5.0),", to.x), 1);
+    let moved_file = Path::new(env!("CARGO_TARGET_TMPDIR")).join("web_light_drag.ron");
+    std::fs::write(&moved_file, edited).expect("writes the moved scene");
+    let dragged = page_rgb(&out.join("dragged.rgba"));
+    let db = psnr(
+        &dragged,
+        &native_of("web_light_drag_native", &moved_file, &[]),
+    );
+    eprintln!("page after the light drag vs render of the moved light: {db:.2} dB");
+    assert!(
+        db >= SAME_IMAGE_DB,
+        "page vs render of the moved light: {db:.2} dB"
+    );
+    let before = page_rgb(&out.join("frame.rgba"));
+    let change = psnr(&before, &dragged);
+    assert!(
+        change < SAME_IMAGE_DB,
         "the drag left the frame as it was: {change:.2} dB"
     );
 }

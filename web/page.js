@@ -66,6 +66,7 @@ async function main() {
   };
   hooks.timings = () => JSON.parse(viewer.timings());
   hooks.controls = () => JSON.parse(viewer.controls());
+  hooks.light = () => Array.from(viewer.light());
   hooks.state = "running";
 
   // Frame rate over the last second of animation frames.

@@ -1,14 +1,9 @@
 //! Keys and mouse held since the last frame, turned into camera and light moves.
 
-use crate::fly::{fly, look, move_light, LOOK_PER_PIXEL};
-use glam::DVec3;
+use crate::fly::{drag_light, fly, look, step_light, LOOK_PER_PIXEL};
 use std::collections::BTreeSet;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::keyboard::{KeyCode, PhysicalKey};
-
-/// Light moves per second: a fraction of the camera speed (point and spot), radians
-/// (directional).
-const LIGHT_SPEED: f64 = 0.5;
 
 /// Input state between frames.
 #[derive(Debug)]
@@ -106,17 +101,7 @@ impl Input {
         let (dx, dy) = std::mem::take(&mut self.drag);
         if dx != 0.0 || dy != 0.0 {
             if self.shift {
-                let by = DVec3::new(dx, 0.0, dy) * self.speed * 0.01;
-                let directional = matches!(
-                    light.kind,
-                    epigraph_scene::light::LightKind::Directional { .. }
-                );
-                let by = if directional {
-                    DVec3::new(dx, -dy, 0.0) * LOOK_PER_PIXEL
-                } else {
-                    by
-                };
-                move_light(light, by);
+                drag_light(light, dx, dy, self.speed);
             } else {
                 look(camera, dx * LOOK_PER_PIXEL, -dy * LOOK_PER_PIXEL);
             }
@@ -130,20 +115,13 @@ impl Input {
             fly(camera, forward, right, up);
             moved = true;
         }
-        let lx = self.axis(KeyCode::ArrowRight, KeyCode::ArrowLeft);
-        let lz = self.axis(KeyCode::ArrowDown, KeyCode::ArrowUp);
-        let ly = self.axis(KeyCode::PageUp, KeyCode::PageDown);
-        if lx != 0.0 || ly != 0.0 || lz != 0.0 {
-            let directional = matches!(
-                light.kind,
-                epigraph_scene::light::LightKind::Directional { .. }
-            );
-            let by = if directional {
-                DVec3::new(lx, ly - lz, 0.0) * LIGHT_SPEED * dt
-            } else {
-                DVec3::new(lx, ly, lz) * self.speed * LIGHT_SPEED * dt
-            };
-            move_light(light, by);
+        let keys = [
+            self.axis(KeyCode::ArrowRight, KeyCode::ArrowLeft),
+            self.axis(KeyCode::PageUp, KeyCode::PageDown),
+            self.axis(KeyCode::ArrowDown, KeyCode::ArrowUp),
+        ];
+        if keys != [0.0; 3] {
+            step_light(light, keys, self.speed, dt);
             moved = true;
         }
         moved

@@ -5,7 +5,7 @@ use crate::canvas::{copy_into, Canvas};
 use crate::frame_pixels::read_rgba8;
 use crate::missing_features::missing_features;
 use crate::page_state::{Controls, Timings, TIMED_FRAMES};
-use epigraph_frame::fly::{fly, initial_speed, look, LOOK_PER_PIXEL};
+use epigraph_frame::fly::{drag_light, fly, initial_speed, look, step_light, LOOK_PER_PIXEL};
 use epigraph_frame::settings::Settings;
 use epigraph_frame::{FrameDriver, Variant};
 use epigraph_graph::GraphDesc;
@@ -197,6 +197,41 @@ impl WebViewer {
         let step = self.speed * seconds;
         fly(&mut self.camera, forward * step, right * step, up * step);
         self.apply_view()
+    }
+
+    /// Moves the light by a shift-drag of `dx`, `dy` pixels, as the window viewer's does: a
+    /// point or spot light across and along the ground, the sun turned.
+    pub fn drag_light(&mut self, dx: f64, dy: f64) -> Result<(), JsError> {
+        drag_light(&mut self.scene.light, dx, dy, self.speed);
+        self.apply_view()
+    }
+
+    /// Moves the light for `seconds` along held keys: `across` (right minus left arrow), `up`
+    /// (PgUp minus PgDn) and `along` (down minus up arrow), each -1, 0 or 1.
+    pub fn step_light(
+        &mut self,
+        across: f64,
+        up: f64,
+        along: f64,
+        seconds: f64,
+    ) -> Result<(), JsError> {
+        step_light(
+            &mut self.scene.light,
+            [across, up, along],
+            self.speed,
+            seconds,
+        );
+        self.apply_view()
+    }
+
+    /// The light's position (point and spot) or the direction it travels (directional), as
+    /// `[x, y, z]`.
+    pub fn light(&self) -> Vec<f64> {
+        let kind = &self.scene.light.kind;
+        kind.position()
+            .unwrap_or_else(|| kind.axis())
+            .to_array()
+            .to_vec()
     }
 
     /// The pickers and parameter controls, as JSON.
