@@ -40,7 +40,8 @@ pub struct CaseRun {
     pub worst: Option<WorstFrame>,
 }
 
-/// The radiance of the worst frame of a case.
+/// The radiance of the worst frame of a case: at the sweep position, or after its move where
+/// that frame is further from the brute force.
 pub struct WorstFrame {
     /// Index of the sweep position.
     pub position: usize,
@@ -148,10 +149,17 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
         };
         let severity = row.severity();
         if worst.as_ref().is_none_or(|(s, _)| severity > *s) {
+            // The frame after the move where it is the further from brute force (a lagging
+            // history shows there).
+            let (variant, reference) = if row.moved.error > row.figures.error {
+                (v1.radiance, b1.radiance)
+            } else {
+                (v0.radiance, b0.radiance)
+            };
             let frame = WorstFrame {
                 position: i,
-                variant: v0.radiance,
-                reference: b0.radiance,
+                variant,
+                reference,
             };
             worst = Some((severity, frame));
         }
