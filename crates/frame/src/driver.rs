@@ -5,7 +5,7 @@ use crate::error::FrameError;
 use crate::history::FrameHistory;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
-use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params};
+use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params, NOT_GRAPH_PARAMS};
 use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
@@ -14,6 +14,7 @@ use epigraph_resources::{texture_descriptor, Executor, FrameId, FrameStats, Gpu,
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
 use epigraph_scene::params::graph_params;
+use epigraph_scene::ranges::refit_shadow_range;
 use epigraph_scene::uniforms::{camera_uniform, light_uniform, primitives_gpu};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
@@ -177,6 +178,12 @@ impl FrameDriver {
         self.screen
     }
 
+    /// The scene the frames show: the last view [`Self::set_view`] or [`Self::set_scene`]
+    /// took, its light's shadow range fitted to it.
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
     /// The variant rendered.
     pub fn variant(&self) -> &'static Variant {
         self.variant
@@ -262,14 +269,20 @@ impl FrameDriver {
     }
 
     /// Moves the camera and the light without compiling anything: only their uniform blocks
-    /// are written (the next frame reads them). A moved light drops the temporal history, as
-    /// [`Self::set_scene`] says.
+    /// are written (the next frame reads them). The light's shadow range is fitted to the new
+    /// view as loading fits it; a view it cannot fit is an error and the previous view stays.
+    /// A moved light drops the temporal history, as [`Self::set_scene`] says.
     pub fn set_view(&mut self, camera: &Camera, light: &Light) -> Result<(), FrameError> {
-        if self.scene.light != *light {
-            self.history = FrameHistory::default();
-        }
+        let (was_camera, was_light) = (self.scene.camera, self.scene.light);
         self.scene.camera = *camera;
         self.scene.light = *light;
+        if let Err(why) = refit_shadow_range(&mut self.scene) {
+            (self.scene.camera, self.scene.light) = (was_camera, was_light);
+            return Err(FrameError::View(why));
+        }
+        if !same_light(&was_light, light) {
+            self.history = FrameHistory::default();
+        }
         if self.executor.uniform_size("camera").is_some() {
             let block = camera_uniform(&self.scene, self.screen);
             self.executor.set_uniform("camera", &block)?;
@@ -291,8 +304,11 @@ impl FrameDriver {
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), FrameError> {
         let mut next = scene.clone();
         next.shadow_size = self.scene.shadow_size;
+        refit_shadow_range(&mut next).map_err(FrameError::View)?;
         let implied = |s: &Scene| {
             let mut p = graph_params(s);
+            // The table's range reaches the shaders through the light block, not the plan.
+            p.retain(|name, _| !NOT_GRAPH_PARAMS.contains(&name.as_str()));
             p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
             p
         };
@@ -472,10 +488,16 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
 /// Whether `a` and `b` differ in their camera alone, the one change the temporal history can
 /// follow by reprojection.
 fn same_but_the_camera(a: &Scene, b: &Scene) -> bool {
-    a.light == b.light
+    same_light(&a.light, &b.light)
         && a.medium == b.medium
         && a.ambient == b.ambient
         && a.primitives == b.primitives
         && a.glass == b.glass
         && a.meshes == b.meshes
+}
+
+/// Whether two lights light the scene alike: the shadow range is fitted to the view, so it
+/// changes with the camera alone.
+fn same_light(a: &Light, b: &Light) -> bool {
+    a.kind == b.kind && a.radiance == b.radiance && a.casts_shadows == b.casts_shadows
 }

@@ -48,6 +48,10 @@ pub enum FrameError {
         /// The new scene's.
         to: f64,
     },
+    /// A moved camera or light the scene cannot take (a surface too near the light for its
+    /// shadow map's depth); the view before the move stays.
+    #[error("the moved view: {0}")]
+    View(String),
     /// A transient shares its texture with a later resident, so its contents are gone.
     #[error("`{name}` cannot be read after the frame: its texture slot was reused by `{by}`")]
     Overwritten {

@@ -14,7 +14,7 @@ use wgpu::util::DeviceExt;
 
 /// Parameters the scene implies that the graphs do not read: the point-light table's range
 /// reaches the shaders through the `light` block.
-const NOT_GRAPH_PARAMS: [&str; 1] = ["table_range"];
+pub(crate) const NOT_GRAPH_PARAMS: [&str; 1] = ["table_range"];
 
 /// Parameters the scene implies that overrides may still change (a quality setting).
 const OVERRIDABLE: [&str; 1] = ["shadow.size"];

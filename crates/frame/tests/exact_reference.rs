@@ -45,12 +45,17 @@ fn gpu() -> &'static Gpu {
 
 /// The variant's inscattering readback for `scene` under `profile`.
 fn render(scene: &Scene, variant: &str, profile: &str) -> Readback {
+    let mut driver =
+        FrameDriver::new(gpu(), scene, &spec(variant, profile)).unwrap_or_else(|e| panic!("{e}"));
+    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn spec(variant: &str, profile: &str) -> FrameSpec {
     let variant = Variant::by_name(variant).unwrap_or_else(|e| panic!("{e}"));
     let mut spec = FrameSpec::new(&root(), variant);
     spec.params = params(profile);
-    let mut driver = FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"));
-    driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
-    driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+    spec
 }
 
 // ---- The medium, as docs/technique.md section 1 defines it. ----
@@ -292,5 +297,40 @@ fn epipolar_high_quality_against_quadrature() {
         let (median, p99, _) = measure(name, "epipolar", "high_quality");
         assert!(median <= 1e-3, "{name}: median relative error {median:e}");
         assert!(p99 <= 1e-2, "{name}: p99 relative error {p99:e}");
+    }
+}
+
+/// The camera 80 m from the point light, beyond its 30 m far plane, where a fly camera can
+/// take it: loaded from a file, and moved there from the shipped view by `set_view`, the brute
+/// force still matches the quadrature. The table's range follows the light's distance; at
+/// twice the far plane, the range it had, rays reached past its end (max 1.7e-2).
+#[test]
+fn brute_force_with_the_light_beyond_the_far_plane_matches_quadrature() {
+    let path = root().join("graphs/scenes/unshadowed_point.ron");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{e}"));
+    let (from, to) = ("position: (0.0, 1.0, 8.0),", "position: (0.0, 1.0, 80.0),");
+    assert!(text.contains(from), "the camera's line moved");
+    let far =
+        epigraph_scene::parse(&path, &text.replacen(from, to, 1)).unwrap_or_else(|e| panic!("{e}"));
+    let exact = exact_image(&far);
+    let mut flown = FrameDriver::new(
+        gpu(),
+        &scene("unshadowed_point"),
+        &spec("brute_force", "high_quality"),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    flown
+        .set_view(&far.camera, &far.light)
+        .unwrap_or_else(|e| panic!("{e}"));
+    flown.run_frame().unwrap_or_else(|e| panic!("{e}"));
+    let flown = flown.inscatter().unwrap_or_else(|e| panic!("{e}"));
+    for (how, image) in [
+        ("loaded", render(&far, "brute_force", "high_quality")),
+        ("flown", flown),
+    ] {
+        let (median, p99, max, at) = errors(&image, &exact);
+        println!("light beyond the far plane, {how}: median {median:.2e}, p99 {p99:.2e}, max {max:.2e} at {at:?}");
+        assert!(max <= 1e-2, "{how}: max relative error {max:e}");
+        assert!(median <= 5e-4, "{how}: median relative error {median:e}");
     }
 }

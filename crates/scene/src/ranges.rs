@@ -8,6 +8,7 @@ use crate::light::LightKind;
 use crate::limits::{MAX_DEPTH_RATIO, REACH_OPTICAL_DEPTH, SHADOW_DEPTH_RATIO};
 use crate::medium::Medium;
 use crate::primitive::Primitive;
+use crate::scene::Scene;
 use glam::DVec3;
 
 /// Distance beyond which the medium passes less than e^-[`REACH_OPTICAL_DEPTH`] of the light
@@ -22,8 +23,8 @@ pub fn medium_reach(medium: &Medium) -> f64 {
 }
 
 /// The camera's tracing distance: the file's far plane, clamped to the medium's reach (what
-/// lies beyond adds less than the radiance targets resolve, and the point-light table spans
-/// twice this), never below the light's distance, which the table must cover, or 2 near.
+/// lies beyond adds less than the radiance targets resolve), never below the light's distance
+/// (the medium round the light is the brightest a ray passes), or 2 near.
 pub fn tracing_distance(camera: &Camera, medium: &Medium, light: &LightKind) -> f64 {
     let light_distance = light
         .position()
@@ -114,23 +115,48 @@ pub(crate) fn shadow_depth_range(
     camera: &Camera,
     nearest: Option<(f64, String)>,
 ) -> Option<(f64, f64)> {
+    let range = resolvable_shadow_planes(kind, camera, nearest);
+    if let Err(message) = &range {
+        c.fail_at(&["light", "position"], message.clone());
+    }
+    range.ok()
+}
+
+/// [`shadow_planes`], or why f32 depth cannot resolve the far / near ratio the nearest
+/// surface needs.
+fn resolvable_shadow_planes(
+    kind: &LightKind,
+    camera: &Camera,
+    nearest: Option<(f64, String)>,
+) -> Result<(f64, f64), String> {
     let (near, far) = shadow_planes(kind, camera, nearest.as_ref().map(|n| n.0));
     // An orthographic box's depth is linear: no ratio to keep.
     if near >= far / MAX_DEPTH_RATIO || kind.position().is_none() {
-        return Some((near, far));
+        return Ok((near, far));
     }
     let (distance, what) = nearest.unwrap_or_default();
     let cos = corner_cos(kind);
-    c.fail_at(
-        &["light", "position"],
-        format!(
-            "the light is {} m from {what}: its shadow map reaches {} m and f32 depth holds a far / near ratio of at most {}, so its frustum (corners {} degrees off its axis) needs every surface at least {} m away",
-            rounded(distance, false),
-            rounded(far, true),
-            num(MAX_DEPTH_RATIO),
-            rounded(cos.acos().to_degrees(), false),
-            rounded(far / MAX_DEPTH_RATIO / cos, true),
-        ),
-    );
-    None
+    Err(format!(
+        "the light is {} m from {what}: its shadow map reaches {} m and f32 depth holds a far / near ratio of at most {}, so its frustum (corners {} degrees off its axis) needs every surface at least {} m away",
+        rounded(distance, false),
+        rounded(far, true),
+        num(MAX_DEPTH_RATIO),
+        rounded(cos.acos().to_degrees(), false),
+        rounded(far / MAX_DEPTH_RATIO / cos, true),
+    ))
+}
+
+/// Sets the light's shadow depth range for the scene as it stands, by the rule loading
+/// applies: after the camera or the light has moved, the range must still reach the farthest
+/// point the camera traces and start before the nearest surface. An error, and the scene
+/// unchanged, when a surface is too near the light for f32 depth.
+pub fn refit_shadow_range(scene: &mut Scene) -> Result<(), String> {
+    let kind = scene.light.kind;
+    let nearest = kind
+        .position()
+        .and_then(|p| nearest_surface(&scene.primitives, scene.glass.as_ref(), p));
+    let (near, far) = resolvable_shadow_planes(&kind, &scene.camera, nearest)?;
+    scene.light.near = near;
+    scene.light.far = far;
+    Ok(())
 }

@@ -34,11 +34,19 @@ impl Scene {
         self.camera.far
     }
 
-    /// Range D of the point-light table G(h, a), h in [0, D], a in [-D, D]: twice the maximum
-    /// tracing distance, because the light lies within the far plane of the camera (checked on
-    /// load), so |s_c| <= far and the surface coordinate s_o = s_c + S <= 2 far.
+    /// Range D of the point-light table G(h, a), h in [0, D], a in [-D, D]: with the light d
+    /// from the camera, a ray's closest approach lies within d of the camera (|s_c| <= d, h <=
+    /// d) and its end at most far beyond it (s_o = s_c + S <= d + far), so D = far + max(far,
+    /// d): twice the tracing distance while the light is within it, more once a move has
+    /// carried the light (or the camera) farther apart.
     pub fn table_range(&self) -> f64 {
-        2.0 * self.camera.far
+        let far = self.camera.far;
+        let d = self
+            .light
+            .kind
+            .position()
+            .map_or(0.0, |p| (p - self.camera.position).length());
+        far + far.max(d)
     }
 
     /// What a rasteriser draws: [`Scene::meshes`] followed by the tessellated primitives

@@ -5,7 +5,7 @@
 
 use crate::atrium::generate;
 use crate::camera::Camera;
-use crate::checker::{num, Checker};
+use crate::checker::Checker;
 use crate::file::{
     CameraDesc, GlassDesc, LightDesc, MediumDesc, PhaseDesc, PrimitiveDesc, SceneFile,
 };
@@ -63,7 +63,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         }
     };
     let light = match (&file.light, gltf_light) {
-        (Some(d), _) => Some(c.field("light", |c| c.light(d, camera.as_ref()))),
+        (Some(d), _) => Some(c.field("light", |c| c.light(d))),
         (None, Some(mut d)) => c.field("gltf", |c| {
             if matches!(d, LightDesc::Directional { .. }) {
                 let Some(bounds) = meshes.bounds() else {
@@ -72,7 +72,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
                 };
                 fit_shadow_box(&mut d, bounds);
             }
-            Some(c.light(&d, camera.as_ref()))
+            Some(c.light(&d))
         }),
         (None, None) => {
             if file.gltf.is_none() {
@@ -234,8 +234,7 @@ impl Checker<'_> {
         (p, t)
     }
 
-    fn light(&mut self, d: &LightDesc, camera: Option<&Camera>) -> LightFields {
-        let errors = self.errors.len();
+    fn light(&mut self, d: &LightDesc) -> LightFields {
         let (kind, power, power_field, color, casts_shadows) = match *d {
             LightDesc::Point {
                 position,
@@ -292,21 +291,6 @@ impl Checker<'_> {
         };
         let power = self.field(power_field, |c| c.non_negative(power));
         let color = self.field("color", |c| c.non_negative_rgb(color));
-        // Distances from values already reported would only repeat those errors.
-        if let (Some(p), Some(camera), true) =
-            (kind.position(), camera, self.errors.len() == errors)
-        {
-            let d = (p - camera.position).length();
-            if d > camera.far {
-                self.field("position", |c| {
-                    c.fail(format!(
-                        "the light is {} m from the camera, beyond its far plane ({} m); the point-light table covers only distances up to twice the far plane",
-                        num(d),
-                        num(camera.far)
-                    ))
-                });
-            }
-        }
         LightFields {
             kind,
             power,

@@ -55,11 +55,15 @@ impl LiveFrame {
         })
     }
 
-    /// Writes the camera and light into the frame's uniforms.
+    /// Writes the camera and light into the frame's uniforms; a view the scene cannot take
+    /// is an error, and the camera and light go back to the last view the frame took.
     pub fn apply_view(&mut self) -> Result<(), String> {
-        self.driver
-            .set_view(&self.camera, &self.light)
-            .map_err(|e| e.to_string())
+        let applied = self.driver.set_view(&self.camera, &self.light);
+        if applied.is_err() {
+            let shown = self.driver.scene();
+            (self.camera, self.light) = (shown.camera, shown.light);
+        }
+        applied.map_err(|e| e.to_string())
     }
 
     /// Compiles the plan again for the current settings (a resize, a profile, variant or

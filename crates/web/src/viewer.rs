@@ -277,11 +277,16 @@ impl WebViewer {
         self.apply_view()
     }
 
-    /// Writes the camera as flown (and the scene's light) into the frame's uniforms.
+    /// Writes the camera as flown (and the scene's light) into the frame's uniforms; a view
+    /// the scene cannot take is an error, and the camera and light go back to the last view
+    /// the frame took.
     fn apply_view(&mut self) -> Result<(), JsError> {
-        self.driver
-            .set_view(&self.camera, &self.scene.light)
-            .map_err(to_js)
+        let applied = self.driver.set_view(&self.camera, &self.scene.light);
+        if applied.is_err() {
+            let shown = self.driver.scene();
+            (self.camera, self.scene.light) = (shown.camera, shown.light);
+        }
+        applied.map_err(to_js)
     }
 }
 

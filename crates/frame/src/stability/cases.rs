@@ -4,6 +4,7 @@
 
 use epigraph_scene::light::LightKind;
 use epigraph_scene::medium::Phase;
+use epigraph_scene::ranges::refit_shadow_range;
 use epigraph_scene::Scene;
 use glam::{DQuat, DVec3};
 
@@ -291,8 +292,9 @@ fn move_camera(scene: &mut Scene, to: DVec3, target: DVec3) {
 
 impl Case {
     /// `base` moved to sweep position `t` (any real; the sweep spans [0, 1]) for a screen of
-    /// aspect `aspect` (width over height).
-    pub fn scene_at(&self, base: &Scene, t: f64, aspect: f64) -> Scene {
+    /// aspect `aspect` (width over height), its light's shadow range fitted to the move as
+    /// loading fits it; an error where no range fits (a surface too near the light).
+    pub fn scene_at(&self, base: &Scene, t: f64, aspect: f64) -> Result<Scene, String> {
         let mut s = base.clone();
         let cam = base.camera;
         match self.sweep {
@@ -369,18 +371,8 @@ impl Case {
                 s.medium.mie_phase = Phase::HenyeyGreenstein(lerp(from, to, t));
             }
         }
-        refresh_shadow_range(&mut s);
-        s
-    }
-}
-
-/// A perspective light's shadow depth range after a move, by the loader's rule: far reaches
-/// the farthest point the camera sees, near = far / 4096 for depth32float precision.
-fn refresh_shadow_range(scene: &mut Scene) {
-    if let Some(position) = scene.light.kind.position() {
-        let far = (position - scene.camera.position).length() + scene.camera.far;
-        scene.light.near = far / 4096.0;
-        scene.light.far = far;
+        refit_shadow_range(&mut s).map_err(|why| format!("{} at t = {t}: {why}", self.name))?;
+        Ok(s)
     }
 }
 
@@ -420,7 +412,7 @@ mod tests {
     fn light_crosses_the_right_border_at_the_middle() {
         let (c, base) = case("light_across_screen_border");
         for (t, x) in [(0.0, 0.9), (0.5, 1.0), (1.0, 1.1)] {
-            let s = c.scene_at(&base, t, ASPECT);
+            let s = c.scene_at(&base, t, ASPECT).unwrap();
             let clip = s.camera.view_projection(ASPECT) * light(&s).extend(1.0);
             close(clip.x / clip.w, x);
             close(
@@ -438,7 +430,7 @@ mod tests {
         // Clip w of the light: positive in front of the camera, zero on its w = 0 plane.
         let (c, base) = case("light_behind_camera");
         let w = |t: f64| {
-            let s = c.scene_at(&base, t, ASPECT);
+            let s = c.scene_at(&base, t, ASPECT).unwrap();
             (s.camera.view_projection(ASPECT) * light(&s).extend(1.0)).w
         };
         close(w(0.0), 3.0);
@@ -446,14 +438,14 @@ mod tests {
         close(w(1.0), -3.0);
         let (c, base) = case("sun_through_camera_w0_plane");
         let w = |t: f64| {
-            let s = c.scene_at(&base, t, ASPECT);
+            let s = c.scene_at(&base, t, ASPECT).unwrap();
             let towards = -s.light.kind.axis();
             (s.camera.view_projection(ASPECT) * towards.extend(0.0)).w
         };
         close(w(0.5), 0.0);
         assert!(w(0.0) > 0.1 && w(1.0) < -0.1, "{} {}", w(0.0), w(1.0));
         // Over the camera: the sun stays above the horizon.
-        assert!(c.scene_at(&base, 1.0, ASPECT).light.kind.axis().y < -0.5);
+        assert!(c.scene_at(&base, 1.0, ASPECT).unwrap().light.kind.axis().y < -0.5);
     }
 
     #[test]
@@ -466,7 +458,7 @@ mod tests {
             panic!("spot")
         };
         for (t, k) in [(0.0, 0.6), (0.5, 1.0), (1.0, 1.4)] {
-            let s = c.scene_at(&base, t, ASPECT);
+            let s = c.scene_at(&base, t, ASPECT).unwrap();
             let to_camera = (s.camera.position - light(&s)).normalize();
             close(
                 to_camera.dot(s.light.kind.axis()).acos(),
@@ -480,7 +472,7 @@ mod tests {
         }
         let (c, base) = case("camera_through_light_plane");
         for (t, d) in [(0.0, 1.0), (0.5, 0.0), (1.0, -1.0)] {
-            let s = c.scene_at(&base, t, ASPECT);
+            let s = c.scene_at(&base, t, ASPECT).unwrap();
             close((s.camera.position - light(&s)).dot(s.light.kind.axis()), d);
         }
     }
@@ -489,7 +481,7 @@ mod tests {
     fn camera_approaches_the_light_looking_straight_at_it() {
         let (c, base) = case("looking_at_the_light");
         for (t, d) in [(0.0, 8.0), (1.0, 0.4)] {
-            let s = c.scene_at(&base, t, ASPECT);
+            let s = c.scene_at(&base, t, ASPECT).unwrap();
             close((light(&s) - s.camera.position).length(), d);
             close(
                 s.camera
@@ -505,16 +497,16 @@ mod tests {
     #[test]
     fn light_on_the_axis_short_traces_and_roll() {
         let (c, base) = case("light_on_the_view_axis");
-        let s = c.scene_at(&base, 0.3, ASPECT);
+        let s = c.scene_at(&base, 0.3, ASPECT).unwrap();
         let to_light = (light(&s) - s.camera.position).normalize();
         close(to_light.dot(s.camera.forward()), -1.0);
         let (c, base) = case("short_traces");
-        let s = c.scene_at(&base, 1.0, ASPECT);
+        let s = c.scene_at(&base, 1.0, ASPECT).unwrap();
         close(s.camera.position.y, 0.12);
         close(s.camera.forward().y, -1.0);
         let (c, base) = case("camera_roll_across_the_seam");
         let (_, up0) = camera_basis(&base);
-        let s = c.scene_at(&base, 1.0, ASPECT);
+        let s = c.scene_at(&base, 1.0, ASPECT).unwrap();
         // Rolled a quarter turn: the new up is the old right (or its opposite), still
         // perpendicular to an unchanged view direction.
         close(s.camera.up.dot(up0), 0.0);
@@ -522,9 +514,9 @@ mod tests {
         assert_eq!(s.camera.position, base.camera.position);
         // The thin-occluder sweep starts at the scene's own camera.
         let (c, base) = case("thin_occluders");
-        let s = c.scene_at(&base, 0.0, ASPECT);
+        let s = c.scene_at(&base, 0.0, ASPECT).unwrap();
         assert!((s.camera.position - base.camera.position).length() < 1e-3);
-        let end = c.scene_at(&base, 1.0, ASPECT).camera.position;
+        let end = c.scene_at(&base, 1.0, ASPECT).unwrap().camera.position;
         assert!(end.y > 0.2 && end.y < 0.4, "{end}");
     }
 
@@ -533,7 +525,7 @@ mod tests {
         let (c, base) = case("extreme_density");
         let ext = base.medium.extinction();
         for (t, k) in [(0.0, 1e-3), (1.0, 30.0)] {
-            let e = c.scene_at(&base, t, ASPECT).medium.extinction();
+            let e = c.scene_at(&base, t, ASPECT).unwrap().medium.extinction();
             assert!(
                 (e - ext * k).length() < 1e-12 * k.max(1.0),
                 "{e} vs {}",
@@ -541,8 +533,14 @@ mod tests {
             );
         }
         let (c, base) = case("extreme_anisotropy");
-        close(c.scene_at(&base, 0.0, ASPECT).medium.mie_phase.g(), -0.9);
-        close(c.scene_at(&base, 1.0, ASPECT).medium.mie_phase.g(), 0.95);
-        assert_eq!(c.scene_at(&base, 0.3, ASPECT).camera, base.camera);
+        close(
+            c.scene_at(&base, 0.0, ASPECT).unwrap().medium.mie_phase.g(),
+            -0.9,
+        );
+        close(
+            c.scene_at(&base, 1.0, ASPECT).unwrap().medium.mie_phase.g(),
+            0.95,
+        );
+        assert_eq!(c.scene_at(&base, 0.3, ASPECT).unwrap().camera, base.camera);
     }
 }

@@ -127,8 +127,10 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
     let mut rows = Vec::new();
     let mut worst: Option<(f64, WorstFrame)> = None;
     for (i, t) in positions(settings.positions).into_iter().enumerate() {
-        let here = case.scene_at(&base, t, aspect);
-        let moved = case.scene_at(&base, t + MOTION, aspect);
+        let here = case.scene_at(&base, t, aspect).map_err(FrameError::View)?;
+        let moved = case
+            .scene_at(&base, t + MOTION, aspect)
+            .map_err(FrameError::View)?;
         let (v0, v1) = render_pair(gpu, &here, &moved, settings.variant, settings)?;
         let b0 = render(gpu, &here, reference, settings)?;
         let b1 = render(gpu, &moved, reference, settings)?;
