@@ -42,7 +42,7 @@ pub fn for_variant(variant: &Variant, profile: &str) -> Bounds {
         Method::BruteForce | Method::Epipolar => for_profile(profile),
         // Worst measured: error 0.061 (sun_through_camera_w0_plane), temporal 3.07
         // (camera_roll_across_the_seam); reprojected, after one jitter period, 0.059 (the
-        // same case) and 2.84 (extreme_anisotropy, a settled grid against a first frame).
+        // same case) and 3.06 (looking_at_the_light).
         Method::Froxel => Bounds {
             error: 0.08,
             temporal: 4.0,
