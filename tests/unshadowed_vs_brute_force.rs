@@ -39,6 +39,14 @@ fn spec(variant: &str) -> FrameSpec {
     spec
 }
 
+/// A device with the features `variant`'s plan of an unshadowed scene needs.
+fn gpu_for(variant: &str) -> Gpu {
+    let plan = spec(variant)
+        .compile(&scene("unshadowed_point"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    open_gpu(plan.features).unwrap_or_else(|e| panic!("no GPU adapter: {e}"))
+}
+
 fn render(gpu: &Gpu, scene: &Scene, variant: &str) -> (Readback, Vec<String>) {
     let mut driver = FrameDriver::new(gpu, scene, &spec(variant)).unwrap_or_else(|e| panic!("{e}"));
     driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
@@ -77,11 +85,7 @@ fn relative_errors(image: &Readback, reference: &Readback) -> Vec<f64> {
 
 #[test]
 fn the_unshadowed_pass_matches_brute_force() {
-    let first = scene("unshadowed_point");
-    let plan = spec("epipolar")
-        .compile(&first)
-        .unwrap_or_else(|e| panic!("{e}"));
-    let gpu = open_gpu(plan.features).unwrap_or_else(|e| panic!("no GPU adapter: {e}"));
+    let gpu = gpu_for("epipolar");
     for (name, pass, s) in [
         (
             "unshadowed_point",
@@ -138,11 +142,7 @@ fn with_a_hidden_caster(name: &str) -> Scene {
 /// reading a shadow map that shadows nothing.
 #[test]
 fn the_froxel_grid_and_the_march_without_a_shadow_map_render_what_an_empty_one_gives() {
-    let first = scene("unshadowed_point");
-    let plan = spec("froxel")
-        .compile(&first)
-        .unwrap_or_else(|e| panic!("{e}"));
-    let gpu = open_gpu(plan.features).unwrap_or_else(|e| panic!("no GPU adapter: {e}"));
+    let gpu = gpu_for("froxel");
     for name in [
         "unshadowed_point",
         "unshadowed_spot",

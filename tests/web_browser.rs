@@ -108,6 +108,17 @@ fn assert_clean(summary: &serde_json::Value) {
     assert_eq!(summary["size"], serde_json::json!([160, 90]), "{summary:#}");
 }
 
+/// `after` is below `most_db` PSNR from the page's first frame in `out`: `what` changed it.
+fn assert_changed(out: &Path, after: &[u8], most_db: f64, what: &str) {
+    let before = page_rgb(&out.join("frame.rgba"));
+    let change = psnr(&before, after);
+    eprintln!("before vs after {what}: {change:.2} dB");
+    assert!(
+        change < most_db,
+        "{what} left the frame as it was: {change:.2} dB"
+    );
+}
+
 /// RGB bytes of the page's RGBA readback.
 fn page_rgb(path: &Path) -> Vec<u8> {
     let rgba = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -157,15 +168,9 @@ fn a_parameter_typed_into_the_overlay_changes_the_frame_as_render_does() {
     let (out, summary) = drive("web_edit", &args);
     assert_clean(&summary);
     assert_eq!(summary["edited_box"], "16", "{summary:#}");
-    let before = page_rgb(&out.join("frame.rgba"));
     let after = page_rgb(&out.join("edited.rgba"));
     // 16 slices instead of 128 moves the shafts' edges: a change far above rounding.
-    let change = psnr(&before, &after);
-    eprintln!("before vs after the edit: {change:.2} dB");
-    assert!(
-        change < 34.0,
-        "the edit left the frame as it was: {change:.2} dB"
-    );
+    assert_changed(&out, &after, 34.0, "the edit");
     let db = psnr(&after, &native("web_edit_native", &["--set", "slices=16"]));
     eprintln!("edited page vs render --set slices=16: {db:.2} dB");
     assert!(
@@ -203,15 +208,9 @@ fn a_drag_on_the_canvas_turns_the_camera() {
     let args = ["--query", QUERY, "--frames", "3", "--drag", "60"];
     let (out, summary) = drive("web_drag", &args);
     assert_clean(&summary);
-    let before = page_rgb(&out.join("frame.rgba"));
     let after = page_rgb(&out.join("dragged.rgba"));
     // 60 pixels of drag turn the view by 0.24 radians: most of the frame moves.
-    let change = psnr(&before, &after);
-    eprintln!("before vs after the drag: {change:.2} dB");
-    assert!(
-        change < 25.0,
-        "the drag left the frame as it was: {change:.2} dB"
-    );
+    assert_changed(&out, &after, 25.0, "the drag");
 }
 
 /// A summary's `[x, y, z]` under `key`.
@@ -270,12 +269,7 @@ fn a_shift_drag_on_the_canvas_moves_the_light_as_the_window_viewer_does() {
         db >= SAME_IMAGE_DB,
         "page vs render of the moved light: {db:.2} dB"
     );
-    let before = page_rgb(&out.join("frame.rgba"));
-    let change = psnr(&before, &dragged);
-    assert!(
-        change < SAME_IMAGE_DB,
-        "the drag left the frame as it was: {change:.2} dB"
-    );
+    assert_changed(&out, &dragged, SAME_IMAGE_DB, "the light drag");
 }
 
 /// The page opened with `query` stopped, showing an error with every one of `parts`, and

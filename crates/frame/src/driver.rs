@@ -304,7 +304,6 @@ impl FrameDriver {
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), FrameError> {
         let mut next = scene.clone();
         next.shadow_size = self.scene.shadow_size;
-        refit_shadow_range(&mut next).map_err(FrameError::View)?;
         let implied = |s: &Scene| {
             let mut p = graph_params(s);
             // The table's range reaches the shaders through the light block, not the plan.
@@ -320,10 +319,13 @@ impl FrameDriver {
                 to,
             });
         }
-        bind_scene_state(&mut self.executor, gpu, &next, self.screen)?;
-        if !same_but_the_camera(&self.scene, &next) {
-            self.history = FrameHistory::default();
+        // A new view alone writes two uniform blocks; nothing else needs binding again.
+        if same_but_the_view(&self.scene, &next) {
+            return self.set_view(&next.camera, &next.light);
         }
+        refit_shadow_range(&mut next).map_err(FrameError::View)?;
+        bind_scene_state(&mut self.executor, gpu, &next, self.screen)?;
+        self.history = FrameHistory::default();
         self.scene = next;
         Ok(())
     }
@@ -485,11 +487,10 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     Some(gpu.device.create_texture(&descriptor))
 }
 
-/// Whether `a` and `b` differ in their camera alone, the one change the temporal history can
-/// follow by reprojection.
-fn same_but_the_camera(a: &Scene, b: &Scene) -> bool {
-    same_light(&a.light, &b.light)
-        && a.medium == b.medium
+/// Whether `a` and `b` differ in their camera and light alone, what [`FrameDriver::set_view`]
+/// moves.
+fn same_but_the_view(a: &Scene, b: &Scene) -> bool {
+    a.medium == b.medium
         && a.ambient == b.ambient
         && a.primitives == b.primitives
         && a.glass == b.glass

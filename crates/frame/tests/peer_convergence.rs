@@ -11,7 +11,7 @@
 //! 16, 64, 256 steps gives 0.0068, 0.0182, 0.0012).
 
 use epigraph_frame::metrics::compare;
-use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
+use epigraph_frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::light::LightKind;
@@ -259,45 +259,26 @@ fn a_moved_light_starts_the_history_over_and_a_moved_camera_keeps_it() {
     position.x += 0.3;
     let mut looked = spot.clone();
     looked.camera.position.x += 0.05;
-    let settled = || {
+    // The frame after 16 settled frames and then `moved`.
+    let after = |moved: &dyn Fn(&mut FrameDriver) -> Result<(), FrameError>| {
         let mut driver = FrameDriver::new(gpu(), &spot, &spec("froxel_temporal", profile, &[]))
             .unwrap_or_else(|e| panic!("{e}"));
         driver
             .run_frames(16, |_| {})
             .unwrap_or_else(|e| panic!("{e}"));
-        driver
-    };
-    let next = |driver: &mut FrameDriver| {
+        moved(&mut driver).unwrap_or_else(|e| panic!("{e}"));
         driver.run_frame().unwrap_or_else(|e| panic!("{e}"));
-        driver.inscatter().unwrap_or_else(|e| panic!("{e}"))
+        driver.inscatter().unwrap_or_else(|e| panic!("{e}")).data
     };
-    let first_lit = inscatter(&lit, "froxel_temporal", profile);
-    let mut driver = settled();
-    driver
-        .set_scene(gpu(), &lit)
-        .unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(
-        next(&mut driver).data,
-        first_lit.data,
-        "set_scene kept the history"
-    );
-    let mut driver = settled();
-    driver
-        .set_view(&lit.camera, &lit.light)
-        .unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(
-        next(&mut driver).data,
-        first_lit.data,
-        "set_view kept the history"
-    );
-    let first_looked = inscatter(&looked, "froxel_temporal", profile);
-    let mut driver = settled();
-    driver
-        .set_scene(gpu(), &looked)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let first_lit = inscatter(&lit, "froxel_temporal", profile).data;
+    let by_scene = after(&|d| d.set_scene(gpu(), &lit));
+    assert_eq!(by_scene, first_lit, "set_scene kept the history");
+    let by_view = after(&|d| d.set_view(&lit.camera, &lit.light));
+    assert_eq!(by_view, first_lit, "set_view kept the history");
+    let first_looked = inscatter(&looked, "froxel_temporal", profile).data;
+    let looked_at = after(&|d| d.set_scene(gpu(), &looked));
     assert_ne!(
-        next(&mut driver).data,
-        first_looked.data,
+        looked_at, first_looked,
         "a moved camera dropped the history"
     );
 }
