@@ -156,6 +156,9 @@ pub enum ExecError {
         /// wgpu's message.
         message: String,
     },
+    /// The environment names a binding mode that does not exist.
+    #[error("{0}")]
+    UniformBinding(String),
     /// Writing an image failed.
     #[error("cannot write {}: {message}", path.display())]
     Image {

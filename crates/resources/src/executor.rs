@@ -14,6 +14,7 @@ use crate::samplers::Samplers;
 use crate::scoped::scoped;
 use crate::shader::ShaderLibrary;
 use crate::timestamps::TimingRing;
+use crate::uniform_binding::UniformBinding;
 use crate::uniforms::Uniforms;
 use epigraph_graph::plan::{PassKind, Plan};
 use std::collections::BTreeMap;
@@ -51,10 +52,21 @@ impl Executor {
     /// Loads every shader of `plan` from `shader_root`, checks every binding by reflection
     /// (all errors are collected), builds the pipelines and creates the plan's resources.
     pub fn new(gpu: &Gpu, plan: &Plan, shader_root: &Path) -> Result<Executor, ExecError> {
+        let binding = UniformBinding::for_adapter(&gpu.info).map_err(ExecError::UniformBinding)?;
+        Executor::with_uniform_binding(gpu, plan, shader_root, binding)
+    }
+
+    /// [`Executor::new`] with uniform blocks bound as `binding` says, whatever the adapter.
+    pub fn with_uniform_binding(
+        gpu: &Gpu,
+        plan: &Plan,
+        shader_root: &Path,
+        binding: UniformBinding,
+    ) -> Result<Executor, ExecError> {
         let mut executor = Executor {
             gpu: gpu.clone(),
             plan: plan.clone(),
-            cache: Cache::new(&gpu.adapter, &gpu.device, shader_root),
+            cache: Cache::new(&gpu.adapter, &gpu.device, shader_root, binding),
             samplers: Samplers::new(&gpu.device),
             pool: Pool::default(),
             uniforms: Uniforms::default(),
@@ -95,7 +107,7 @@ impl Executor {
             uniforms.realise(
                 device,
                 self.uniforms.clone(),
-                self.cache.uniforms_as_storage,
+                self.cache.uniform_binding.as_storage(),
             );
             (pool.realise(device, plan), self.timing_ring(plan))
         });
@@ -241,7 +253,13 @@ impl Executor {
     /// would otherwise compile every pipeline again for its uniform values each time it is
     /// bound and keep each copy (memory growing by every frame).
     pub fn uniforms_as_storage(&self) -> bool {
-        self.cache.uniforms_as_storage
+        self.cache.uniform_binding.as_storage()
+    }
+
+    /// How uniform blocks are bound ([`UniformBinding::for_adapter`]): every timing a host
+    /// reports should name it.
+    pub fn uniform_binding(&self) -> UniformBinding {
+        self.cache.uniform_binding
     }
 
     /// Whether `shadow_compare` clamps to a white border (else to the edge).

@@ -206,15 +206,7 @@ pub fn describe(info: &AdapterInfo) -> String {
     format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
 }
 
-/// Whether the adapter's driver specialises shaders on uniform values: lavapipe (Mesa's
-/// Vulkan on llvmpipe) inlines the uniforms that steer branches and compiles the pipeline
-/// again, each time it is bound in Mesa 22 and per distinct set of values later, keeping
-/// every copy. The executor binds uniform blocks as read-only storage there.
-pub fn specialises_on_uniforms(info: &AdapterInfo) -> bool {
-    info.backend == wgpu::Backend::Vulkan
-        && (info.driver.to_ascii_lowercase().contains("llvmpipe")
-            || info.name.to_ascii_lowercase().contains("llvmpipe"))
-}
+pub use crate::uniform_binding::specialises_on_uniforms;
 
 /// Space-separated names of a feature set, as wgpu spells them.
 pub(crate) fn feature_names(features: Features) -> String {
@@ -276,10 +268,10 @@ fn matches_filter(info: &AdapterInfo, filter: &str) -> bool {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn info(name: &str, backend: wgpu::Backend, device_type: DeviceType) -> AdapterInfo {
+    pub(crate) fn info(name: &str, backend: wgpu::Backend, device_type: DeviceType) -> AdapterInfo {
         AdapterInfo {
             name: name.to_owned(),
             ..AdapterInfo::new(device_type, backend)
@@ -301,20 +293,6 @@ mod tests {
         );
         assert!(matches_filter(&gpu, "discrete"));
         assert!(rank(gpu.device_type) < rank(lvp.device_type));
-    }
-
-    #[test]
-    fn only_vulkan_llvmpipe_specialises_on_uniforms() {
-        let lvp = info("llvmpipe (LLVM 15)", wgpu::Backend::Vulkan, DeviceType::Cpu);
-        assert!(specialises_on_uniforms(&lvp));
-        let gl = info("llvmpipe (LLVM 15)", wgpu::Backend::Gl, DeviceType::Cpu);
-        assert!(!specialises_on_uniforms(&gl));
-        let gpu = info(
-            "NVIDIA H100",
-            wgpu::Backend::Vulkan,
-            DeviceType::DiscreteGpu,
-        );
-        assert!(!specialises_on_uniforms(&gpu));
     }
 
     #[test]

@@ -56,6 +56,8 @@ pub struct PipelineKey {
     /// Globals rewritten in the IR: read-only storage widened to read-write
     /// ([`widened_globals`]) and uniform blocks read as storage ([`uniforms_as_storage`]).
     pub widened: Vec<String>,
+    /// How the pass's uniform blocks are bound.
+    pub uniform_binding: crate::UniformBinding,
     /// Entry points.
     pub stages: Stages,
     /// Layout entries per bind group, in group order.
@@ -148,7 +150,7 @@ pub fn widened_globals(
 }
 
 /// Uniform blocks bound as read-only storage buffers instead, on devices that specialise
-/// shaders on uniform values ([`crate::gpu::specialises_on_uniforms`]); the names of the
+/// shaders on uniform values ([`crate::UniformBinding`]); the names of the
 /// globals moved, for [`widen_module`].
 ///
 /// Lavapipe compiles a pipeline again for the values of the uniforms that steer its branches
@@ -171,10 +173,18 @@ pub fn uniforms_as_storage(bindings: &mut [ReflectedBinding]) -> Vec<String> {
 }
 
 /// A copy of `module` with the named globals rewritten: read-only storage made read-write
-/// ([`widened_globals`]), uniform blocks made read-only storage ([`uniforms_as_storage`]).
-pub fn widen_module(module: &naga::Module, widened: &[String]) -> naga::Module {
+/// ([`widened_globals`]), uniform blocks made read-only storage ([`uniforms_as_storage`]) and,
+/// with `copy_uniforms`, those blocks copied once at the entry points
+/// ([`crate::entry_copy::copy_at_entry`]); `info` describes `module`.
+pub fn widen_module(
+    module: &naga::Module,
+    info: &naga::valid::ModuleInfo,
+    widened: &[String],
+    copy_uniforms: bool,
+) -> naga::Module {
     let mut module = module.clone();
-    for (_, var) in module.global_variables.iter_mut() {
+    let mut moved = Vec::new();
+    for (handle, var) in module.global_variables.iter_mut() {
         if !var.name.as_ref().is_some_and(|n| widened.contains(n)) {
             continue;
         }
@@ -183,10 +193,14 @@ pub fn widen_module(module: &naga::Module, widened: &[String]) -> naga::Module {
             naga::AddressSpace::Uniform => {
                 var.space = naga::AddressSpace::Storage {
                     access: naga::StorageAccess::LOAD,
-                }
+                };
+                moved.push(handle);
             }
             _ => {}
         }
+    }
+    if copy_uniforms {
+        crate::entry_copy::copy_at_entry(&mut module, info, &moved);
     }
     module
 }

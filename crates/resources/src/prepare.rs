@@ -11,6 +11,7 @@ use crate::pipelines::{
 use crate::reflect::{reflect, BindingKind, ReflectedBinding};
 use crate::shader::{define_bits, Shader, ShaderLibrary};
 use crate::shader_limits::{check_dispatch, check_uniform};
+use crate::uniform_binding::UniformBinding;
 use crate::uniforms::Uniforms;
 use crate::vertex_layout::{match_inputs, vertex_inputs};
 use epigraph_graph::plan::{Access, Pass, PassKind, Plan, ResourceDesc};
@@ -47,14 +48,19 @@ pub struct Cache {
     pub fullscreen_vs: wgpu::ShaderModule,
     /// Every pipeline built so far; a plan reuses equal keys.
     pub pipelines: Vec<BuiltPipeline>,
-    /// Uniform blocks are bound as read-only storage ([`uniforms_as_storage`]).
-    pub uniforms_as_storage: bool,
+    /// How uniform blocks are bound ([`UniformBinding::for_adapter`]).
+    pub uniform_binding: UniformBinding,
 }
 
 impl Cache {
     /// An empty cache reading shaders from `root`, validated against what `adapter` and
-    /// `device` offer.
-    pub fn new(adapter: &wgpu::Adapter, device: &wgpu::Device, root: &std::path::Path) -> Self {
+    /// `device` offer, binding uniform blocks as `uniform_binding` says.
+    pub fn new(
+        adapter: &wgpu::Adapter,
+        device: &wgpu::Device,
+        root: &std::path::Path,
+        uniform_binding: UniformBinding,
+    ) -> Self {
         let fullscreen_vs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("fullscreen_vs"),
             source: wgpu::ShaderSource::Wgsl(crate::pipelines::FULLSCREEN_VS.into()),
@@ -70,7 +76,7 @@ impl Cache {
             modules: HashMap::new(),
             fullscreen_vs,
             pipelines: Vec::new(),
-            uniforms_as_storage: crate::gpu::specialises_on_uniforms(&adapter.get_info()),
+            uniform_binding,
         }
     }
 }
@@ -173,7 +179,7 @@ fn prepare_pass(
             pass,
             &shader_ref.path,
             b,
-            cache.uniforms_as_storage,
+            cache.uniform_binding.as_storage(),
             &limits,
         )
     }));
@@ -196,13 +202,14 @@ fn prepare_pass(
                 })?;
         }
     }
-    if cache.uniforms_as_storage {
+    if cache.uniform_binding.as_storage() {
         widened.extend(uniforms_as_storage(&mut bindings));
     }
     let key = PipelineKey {
         shader: shader_ref.path.clone(),
         defines: define_bits(&shader_ref.defines),
         widened,
+        uniform_binding: cache.uniform_binding,
         stages,
         groups: layout_entries(&bindings, &sources),
         colors: color_formats(plan, pass),
@@ -347,7 +354,9 @@ fn pipeline_for(
         } else {
             wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(widen_module(
                 &shader.module,
+                &shader.info,
                 &key.widened,
+                key.uniform_binding == UniformBinding::StorageCopied,
             )))
         };
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
