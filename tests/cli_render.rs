@@ -153,6 +153,12 @@ fn no_arguments_render_the_default_scene_to_out_render_png() {
         stdout.contains("rendered graphs/scenes/spot_colonnade.ron with epipolar (640x360"),
         "{stdout}"
     );
+    // Every timing names its adapter, binding mode and clock (lavapipe copies its blocks).
+    assert!(
+        stdout.contains("(Vulkan, Cpu), uniforms as storage-copied, GPU timestamps")
+            || stdout.contains(", uniforms as uniform, GPU timestamps"),
+        "{stdout}"
+    );
     let image = image::open(&png).expect("png").to_rgb8();
     assert_eq!(image.dimensions(), (640, 360));
 }

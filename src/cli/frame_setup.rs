@@ -78,3 +78,12 @@ pub fn timing_table(plan: &Plan, passes: &[PassMedian], frames: usize) -> String
     );
     out
 }
+
+/// How an executor on `gpu` binds uniform blocks, as every timing line says it
+/// (`uniforms as storage-copied`); an unknown `EPIGRAPH_UNIFORM_BINDING` is named.
+pub fn binding_mode(gpu: &epigraph_resources::Gpu) -> String {
+    match epigraph_resources::UniformBinding::for_adapter(&gpu.info) {
+        Ok(mode) => format!("uniforms as {mode}"),
+        Err(e) => e,
+    }
+}

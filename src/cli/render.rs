@@ -3,7 +3,7 @@
 
 use super::console::Out;
 use super::frame_files::FrameFiles;
-use super::frame_setup::{load_scene, param_set, timing_table};
+use super::frame_setup::{binding_mode, load_scene, param_set, timing_table};
 use super::graph_args::ParamArgs;
 use super::limit_args::LimitArgs;
 use super::numbers::at_least_one;
@@ -75,13 +75,14 @@ pub fn run(args: &RenderArgs, out: &mut Out) -> Result<(), String> {
     write_outputs(&driver, args, out)?;
     let [w, h] = driver.screen();
     out.line(format_args!(
-        "rendered {} with {} ({}x{}, {frames} frame{}) on {}",
+        "rendered {} with {} ({}x{}, {frames} frame{}) on {}, {}, GPU timestamps",
         args.files.scene.display(),
         driver.variant().name,
         w,
         h,
         if frames == 1 { "" } else { "s" },
-        describe(&gpu.info)
+        describe(&gpu.info),
+        binding_mode(&gpu)
     ));
     out.text(timing_table(driver.plan(), &pass_medians(&stats), frames));
     Ok(())

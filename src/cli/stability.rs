@@ -3,7 +3,7 @@
 //! any row fails its bound.
 
 use super::console::Out;
-use super::frame_setup::param_set;
+use super::frame_setup::{binding_mode, param_set};
 use super::graph_args::ParamArgs;
 use super::numbers::{at_least_one, finite_bound};
 use super::output::{check_dir, write_atomically, write_file};
@@ -73,12 +73,13 @@ pub fn run(args: &StabilityArgs, out: &mut Out) -> Result<(), String> {
     let path = args.out.join("stability.csv");
     write_file(&path, csv(&rows))?;
     out.line(format_args!(
-        "{} at {}x{}, profile {}, on {}",
+        "{} at {}x{}, profile {}, on {}, {}",
         settings.variant.name,
         size[0],
         size[1],
         args.profile,
-        describe(&gpu.info)
+        describe(&gpu.info),
+        binding_mode(&gpu)
     ));
     out.text(summary(&rows));
     out.line(format_args!(
