@@ -135,6 +135,57 @@ impl Ast {
     }
 }
 
+/// How a condition uses a parameter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum SwitchUse {
+    /// As a truth value: the whole condition, or an operand of `!`, `&&` or `||`.
+    Switch,
+    /// Compared with `==` or `!=` to a number (`method == 1`).
+    Selector,
+}
+
+impl Ast {
+    /// The parameters this expression, read as a condition, uses as switches or selectors,
+    /// each with its character offset, in the order written.
+    pub fn switch_uses(&self) -> Vec<(&str, usize, SwitchUse)> {
+        let mut out = Vec::new();
+        switch_uses(&self.node, true, &mut out);
+        out
+    }
+}
+
+/// `as_truth`: whether `node`'s value is read as true or false where it stands.
+fn switch_uses<'a>(node: &'a Node, as_truth: bool, out: &mut Vec<(&'a str, usize, SwitchUse)>) {
+    match node {
+        Node::Number(_) => {}
+        Node::Param { name, offset } => {
+            if as_truth {
+                out.push((name, *offset, SwitchUse::Switch));
+            }
+        }
+        Node::Unary(op, a) => switch_uses(a, *op == UnaryOp::Not, out),
+        Node::Binary(BinaryOp::Eq | BinaryOp::Ne, a, b) => {
+            for (x, y) in [(a, b), (b, a)] {
+                if let (Node::Param { name, offset }, Node::Number(_)) = (&**x, &**y) {
+                    out.push((name, *offset, SwitchUse::Selector));
+                }
+            }
+            switch_uses(a, false, out);
+            switch_uses(b, false, out);
+        }
+        Node::Binary(op, a, b) => {
+            let logical = matches!(op, BinaryOp::And | BinaryOp::Or);
+            switch_uses(a, logical, out);
+            switch_uses(b, logical, out);
+        }
+        Node::Call { args, .. } => {
+            for a in args {
+                switch_uses(a, false, out);
+            }
+        }
+    }
+}
+
 fn truth(b: bool) -> f64 {
     if b {
         1.0
@@ -434,6 +485,33 @@ mod tests {
                     message: format!("unknown parameter `{name}`"),
                 })
         })
+    }
+
+    #[test]
+    fn switch_uses_are_truth_values_and_equality_with_numbers() {
+        let uses = |text: &str| -> Vec<(String, usize, SwitchUse)> {
+            Ast::parse(text)
+                .expect("parses")
+                .switch_uses()
+                .into_iter()
+                .map(|(n, o, u)| (n.to_owned(), o, u))
+                .collect()
+        };
+        use SwitchUse::{Selector, Switch};
+        assert_eq!(uses("on"), [("on".to_owned(), 0, Switch)]);
+        assert_eq!(
+            uses("!a && (b || m == 2)"),
+            [
+                ("a".to_owned(), 1, Switch),
+                ("b".to_owned(), 7, Switch),
+                ("m".to_owned(), 12, Selector)
+            ]
+        );
+        assert_eq!(uses("1 != mode"), [("mode".to_owned(), 5, Selector)]);
+        // Sizes, comparisons of order and arithmetic are no switches.
+        assert!(uses("w > 100 && l < levels").is_empty());
+        assert!(uses("max(a, b) + c").is_empty());
+        assert!(uses("a == b").is_empty());
     }
 
     #[test]

@@ -5,7 +5,7 @@ use crate::error::{Errors, GraphError};
 use crate::expr::{Ast, ExprError};
 use crate::flat::{ExprAt, GraphDesc};
 use crate::plan::Location;
-use crate::ranges::check_ranges;
+use crate::ranges::{check_overrides, check_ranges};
 use crate::source::{load_ron, PathSeg};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -77,6 +77,20 @@ impl ParamSet {
             self.values.insert(name.clone(), o.clone());
         }
         self
+    }
+
+    /// Every override of this set outside the range `desc` declares for it, as an error at
+    /// the override (`--set`, a profile's entry, a script's step). The compiler checks the
+    /// values that win; a host that lays its own overrides over these (a variant's switches)
+    /// checks them with this, so that a value it replaces is still refused, not dropped.
+    /// Parameters the graph does not declare are skipped (the compiler reports those).
+    pub fn check_ranges(&self, desc: &GraphDesc) -> Result<(), Errors> {
+        check_overrides(
+            desc,
+            self.values
+                .iter()
+                .map(|(name, o)| (name.as_str(), o.value, &o.origin)),
+        )
     }
 
     /// The overrides of profile `name` in a profile file (`graphs/profiles.ron`). A graph

@@ -1,7 +1,7 @@
 //! Parameter values against the ranges the graph declares for them.
 
 use crate::error::{Errors, GraphError};
-use crate::flat::GraphDesc;
+use crate::flat::{At, GraphDesc};
 use crate::plan::Location;
 use crate::schema::RangeDecl;
 use std::collections::BTreeMap;
@@ -25,23 +25,54 @@ pub(crate) fn check_ranges(
         let Some(&v) = values.get(name) else {
             continue;
         };
-        if within(&range.value, v) {
-            continue;
-        }
         let (at, source) = match from(name) {
             Some(at) => (at, "set"),
             None => (def.value.location.clone(), "its default"),
         };
-        errors.push(GraphError::at(
-            &at,
-            format!(
-                "parameter `{name}` is {v} ({source}): expected {} (its range, declared at {})",
-                describe(&range.value),
-                range.location
-            ),
-        ));
+        if let Some(e) = out_of_range(name, v, range, &at, source) {
+            errors.push(e);
+        }
     }
     errors.into_result(())
+}
+
+/// Every override outside the range `desc` declares for it, at the override: what a host
+/// checks of overrides another set of its own replaces before the compiler sees them.
+pub(crate) fn check_overrides<'a>(
+    desc: &GraphDesc,
+    overrides: impl Iterator<Item = (&'a str, f64, &'a Location)>,
+) -> Result<(), Errors> {
+    let mut errors = Errors::default();
+    for (name, v, at) in overrides {
+        let Some(range) = desc.ranges.get(name) else {
+            continue;
+        };
+        if let Some(e) = out_of_range(name, v, range, at, "set") {
+            errors.push(e);
+        }
+    }
+    errors.into_result(())
+}
+
+/// The error for `name` at `v` (from `source`, written at `at`) where `range` excludes it.
+fn out_of_range(
+    name: &str,
+    v: f64,
+    range: &At<RangeDecl>,
+    at: &Location,
+    source: &str,
+) -> Option<GraphError> {
+    if within(&range.value, v) {
+        return None;
+    }
+    Some(GraphError::at(
+        at,
+        format!(
+            "parameter `{name}` is {v} ({source}): expected {} (its range, declared at {})",
+            describe(&range.value),
+            range.location
+        ),
+    ))
 }
 
 fn within(r: &RangeDecl, v: f64) -> bool {
