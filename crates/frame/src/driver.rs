@@ -9,7 +9,7 @@ use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params, NOT_G
 use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
-use epigraph_graph::{load_and_compile_with, Limits, ParamSet};
+use epigraph_graph::{compile_with, load, Limits, ParamSet};
 use epigraph_resources::{texture_descriptor, Executor, FrameId, FrameStats, Gpu, Readback};
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
@@ -82,14 +82,16 @@ impl FrameSpec {
 
     /// The compiled plan for `scene`, within [`Self::limits`] or else wgpu's default limits
     /// (no device needed).
+    ///
+    /// Every override is held to its declared range first, also one a variant's switch
+    /// replaces; then an override may not contradict the scene or the variant.
     pub fn compile(&self, scene: &Scene) -> Result<Plan, FrameError> {
         let limits = self.limits.unwrap_or_default();
+        let desc = load(&self.graph)?;
+        self.params.check_ranges(&desc)?;
         check_scene_overrides(scene, &self.params)?;
-        Ok(load_and_compile_with(
-            &self.graph,
-            &self.param_set(scene),
-            &limits,
-        )?)
+        self.variant.check_overrides(&self.params)?;
+        Ok(compile_with(&desc, &self.param_set(scene), &limits)?)
     }
 
     /// The compiled plan for `scene`, within `device`'s limits and [`Self::limits`].

@@ -19,6 +19,21 @@ pub(crate) const NOT_GRAPH_PARAMS: [&str; 1] = ["table_range"];
 /// Parameters the scene implies that overrides may still change (a quality setting).
 const OVERRIDABLE: [&str; 1] = ["shadow.size"];
 
+/// The parameters the scene decides, which no override may contradict and which an
+/// interactive host shows as facts of the scene rather than as controls: the light's kind,
+/// the glass, whether anything casts a shadow, the tracing distance and whether it brings
+/// meshes. (`graph_params` less the table range and the shadow map's size, and
+/// `scene_meshes`.)
+pub const SCENE_DECIDED: [&str; 7] = [
+    "point_light",
+    "spot_light",
+    "directional_light",
+    "colored_shafts",
+    "shadow_casters",
+    "max_distance",
+    "scene_meshes",
+];
+
 /// The scene's graph parameters (`point_light`, `shadow.size`, ...), the screen size and
 /// `primitives.bytes` as overrides on top of `base`.
 pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet {
@@ -56,6 +71,22 @@ pub fn check_scene_overrides(scene: &Scene, overrides: &ParamSet) -> Result<(), 
                 format!(
                     "`{name}` is set by the scene (to {value}): overriding it to {set} \
                      contradicts the scene's light and medium; change the scene file instead"
+                ),
+            ));
+        }
+    }
+    let meshes = if has_meshes(scene) { 1.0 } else { 0.0 };
+    if let (Some(set), Some(at)) = (
+        overrides.get("scene_meshes"),
+        overrides.origin("scene_meshes"),
+    ) {
+        if set != meshes {
+            errors.push(GraphError::at(
+                at,
+                format!(
+                    "`scene_meshes` is set by the scene (to {meshes}: whether it brings meshes): \
+                     overriding it to {set} contradicts the scene; `raster` chooses how the \
+                     analytic primitives are drawn"
                 ),
             ));
         }
@@ -113,4 +144,55 @@ pub fn bind_scene(
         ex.import_buffer("primitives", buffer)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    fn scene(name: &str) -> Scene {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../graphs/scenes")
+            .join(format!("{name}.ron"));
+        epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// What `scene_params` takes from the scene, less what overrides may change, is the
+    /// list the hosts show as facts.
+    #[test]
+    fn the_scene_decided_list_is_what_the_scene_sets() {
+        let s = scene("atrium");
+        let set = scene_params(&s, [64, 36], ParamSet::default());
+        let mut from_scene: Vec<String> = graph_params(&s)
+            .into_keys()
+            .filter(|n| !NOT_GRAPH_PARAMS.contains(&n.as_str()))
+            .filter(|n| !OVERRIDABLE.contains(&n.as_str()))
+            .chain(["scene_meshes".to_owned()])
+            .collect();
+        from_scene.sort();
+        let mut listed: Vec<&str> = SCENE_DECIDED.to_vec();
+        listed.sort_unstable();
+        assert_eq!(from_scene, listed);
+        for name in SCENE_DECIDED {
+            assert!(set.get(name).is_some(), "{name}");
+        }
+    }
+
+    #[test]
+    fn scene_meshes_follow_the_scene() {
+        let meshes = |v: f64| ParamSet::default().with("scene_meshes", v);
+        let atrium = scene("atrium");
+        assert!(check_scene_overrides(&atrium, &meshes(1.0)).is_ok());
+        let err = check_scene_overrides(&atrium, &meshes(0.0))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("`scene_meshes` is set by the scene (to 1: whether it brings meshes)"),
+            "{err}"
+        );
+        let colonnade = scene("spot_colonnade");
+        assert!(check_scene_overrides(&colonnade, &meshes(1.0)).is_err());
+        assert!(check_scene_overrides(&colonnade, &meshes(0.0)).is_ok());
+    }
 }

@@ -2,7 +2,7 @@
 //! used, and whether coloured shafts are forced off (otherwise they follow the scene).
 
 use crate::error::FrameError;
-use epigraph_graph::ParamSet;
+use epigraph_graph::{Errors, GraphError, ParamSet};
 
 /// The scattering method a variant runs: one subgraph of `graphs/frame.ron`
 /// (docs/methods.md).
@@ -130,6 +130,40 @@ impl Variant {
         set
     }
 
+    /// Every override of a switch this variant sets ([`Self::overrides`]) to another value:
+    /// the variant's switch would replace it without a word. The error is at the override
+    /// and names the variants that set the value asked for.
+    pub fn check_overrides(&self, overrides: &ParamSet) -> Result<(), Errors> {
+        let mut errors = Errors::default();
+        for (name, value) in self.overrides().iter() {
+            let (Some(set), Some(at)) = (overrides.get(name), overrides.origin(name)) else {
+                continue;
+            };
+            if set == value {
+                continue;
+            }
+            let others: Vec<&str> = VARIANTS
+                .iter()
+                .filter(|v| v.overrides().get(name) == Some(set))
+                .map(|v| v.name)
+                .collect();
+            let instead = if others.is_empty() {
+                "no variant sets it so".to_owned()
+            } else {
+                format!("pick the variant {} instead", others.join(", "))
+            };
+            errors.push(GraphError::at(
+                at,
+                format!(
+                    "`{name}` is set by the variant `{}` (to {value}): overriding it to {set} \
+                     would not reach the frame; {instead}",
+                    self.name
+                ),
+            ));
+        }
+        errors.into_result(())
+    }
+
     /// Whether frames blend with earlier ones (the froxel grid's temporal reprojection).
     pub fn temporal(&self) -> bool {
         self.method == Method::Froxel && self.jitter
@@ -204,6 +238,34 @@ mod tests {
             (None, "scattered_brute")
         );
         assert_eq!(b.reference().name, "brute_force");
+    }
+
+    #[test]
+    fn an_override_of_a_variant_switch_is_an_error_at_the_override() {
+        let v = Variant::by_name("epipolar").unwrap();
+        let mut set = ParamSet::default();
+        set.parse_set("use_trees=0").unwrap();
+        let errors = v.check_overrides(&set).unwrap_err();
+        assert_eq!(errors.list().len(), 1, "{errors}");
+        let e = &errors.list()[0];
+        assert_eq!(e.location.file, std::path::Path::new("--set"));
+        assert_eq!(
+            e.message,
+            "`use_trees` is set by the variant `epipolar` (to 1): overriding it to 0 would not \
+             reach the frame; pick the variant epipolar_no_trees, epipolar_no_trees_uncolored \
+             instead"
+        );
+        // The same value, and switches the variant leaves alone, are fine.
+        assert!(v
+            .check_overrides(&ParamSet::default().with("use_trees", 1.0))
+            .is_ok());
+        let froxel = Variant::by_name("froxel").unwrap();
+        assert!(froxel.check_overrides(&set).is_ok());
+        let far = froxel.check_overrides(&ParamSet::default().with("method", 7.0));
+        assert!(far
+            .unwrap_err()
+            .to_string()
+            .ends_with("no variant sets it so"));
     }
 
     #[test]
