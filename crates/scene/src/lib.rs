@@ -1,6 +1,7 @@
-//! Scenes for light-shaft rendering: camera, one light, a homogeneous medium and a few analytic
-//! primitives, read from RON (`graphs/scenes/*.ron`), with the matrices, graph parameters and
-//! GPU uniform blocks a frame needs.
+//! Scenes for light-shaft rendering: camera, one light, a homogeneous medium, a few analytic
+//! primitives and triangle meshes (a glTF file, generated ones), read from RON
+//! (`graphs/scenes/*.ron`), with the matrices, graph parameters, GPU uniform blocks and the
+//! meshes to rasterise ([`Scene::raster_meshes`]) a frame needs.
 //!
 //! Conventions: right-handed world, Y up, metres; cameras and lights look down their view -Z;
 //! clip depth in [0, 1] with 0 at the near plane (camera and shadow map alike, cleared to 1);
