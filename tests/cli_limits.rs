@@ -1,5 +1,6 @@
-//! `epigraph render` with figures over the device's limits, a parameter outside its range and
-//! an override that contradicts the scene: exit 1 with a positioned message, no panic.
+//! `epigraph render` with figures over the device's limits, a parameter outside its range (a
+//! switch or selector too, where the variant's switch would replace it) and an override that
+//! contradicts the scene or the variant: exit 1 with a positioned message, no panic.
 
 mod cli_support;
 
@@ -127,5 +128,43 @@ fn the_light_kind_follows_the_scene() {
         first_line(&e),
         "--set:1:1: `point_light` is set by the scene (to 1): overriding it to 0 contradicts \
          the scene's light and medium; change the scene file instead"
+    );
+}
+
+/// Switches and selectors out of their ranges are refused at the `--set`, though the
+/// variant's own switches (`epipolar`: use_trees 1, method 0) would replace them.
+#[test]
+fn switches_and_selectors_outside_their_ranges() {
+    let cases = [
+        (
+            "use_trees=-1",
+            "--set:1:1: parameter `use_trees` is -1 (set): expected a whole number from 0 to 1 \
+             (its range, declared at graphs/epipolar.ron:51:22)",
+        ),
+        (
+            "use_trees=3.5",
+            "--set:1:1: parameter `use_trees` is 3.5 (set): expected a whole number from 0 to 1 \
+             (its range, declared at graphs/epipolar.ron:51:22)",
+        ),
+        (
+            "method=1e9",
+            "--set:1:1: parameter `method` is 1000000000 (set): expected a whole number from 0 \
+             to 2 (its range, declared at graphs/frame.ron:37:19)",
+        ),
+    ];
+    for (set, message) in cases {
+        let e = fails(&["--size", "32x18", "--set", set]);
+        assert_eq!(first_line(&e), message, "{set}");
+    }
+}
+
+#[test]
+fn a_switch_the_variant_sets_cannot_be_overridden() {
+    let e = fails(&["--size", "32x18", "--set", "use_trees=0"]);
+    assert_eq!(
+        first_line(&e),
+        "--set:1:1: `use_trees` is set by the variant `epipolar` (to 1): overriding it to 0 \
+         would not reach the frame; pick the variant epipolar_no_trees, \
+         epipolar_no_trees_uncolored instead"
     );
 }
