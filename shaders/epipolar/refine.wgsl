@@ -1,9 +1,11 @@
-// Refine sample locations: one workgroup per segment between two initial samples of a slice
-// (workgroup x = segment, y = slice). Ray-marching samples (initial ones and both sides of
-// every depth break) are set as 1-bit flags in workgroup memory; each sample's interpolation
-// source is the nearest set bit at or below it (firstLeadingBit) and at or above it
-// (firstTrailingBit), packed left | right << 16. Initial samples are denser in segments near
-// the epipole. Rule: refine.rs.
+// Refine sample locations: a workgroup holds segments between two initial samples of a slice
+// (workgroup y = slice), as many as fit its 64 threads at one thread per interval rounded up
+// to a power of two (8 to 64 lanes a segment: 4 segments of the default 16 samples), so few
+// threads idle. Ray-marching samples (initial ones and both sides of every depth break) are
+// set as 1-bit flags in workgroup memory; each sample's interpolation source is the nearest
+// set bit at or below it (firstLeadingBit) and at or above it (firstTrailingBit), packed
+// left | right << 16. Initial samples are denser in segments near the epipole. Rule:
+// refine.rs.
 #include "epipolar/common.wgsl"
 
 @group(0) @binding(3) var epipolar_z: texture_2d<f32>;
@@ -14,35 +16,48 @@ const REFINE_THREADS: u32 = 64u;
 // Segments hold up to 256 intervals, so 257 flags.
 const MAX_STEP: u32 = 256u;
 const FLAG_WORDS: u32 = 9u;
+// Fewest lanes a segment gets, so at most 8 segments share a workgroup.
+const MIN_LANES: u32 = 8u;
+const MAX_SEGMENTS: u32 = REFINE_THREADS / MIN_LANES;
 
-var<workgroup> marched: array<atomic<u32>, FLAG_WORDS>;
+var<workgroup> marched: array<atomic<u32>, FLAG_WORDS * MAX_SEGMENTS>;
 
 fn breaks(z0: f32, z1: f32) -> bool {
     return !sample_valid(z0) || !sample_valid(z1) || abs(z0 - z1) > epipolar.thresholds.x;
 }
 
-fn set_flag(k: u32) {
-    atomicOr(&marched[k / 32u], 1u << (k % 32u));
+// Lanes per segment of `step` intervals: the power of two at or above it, within 8..64 (the
+// graph's dispatch divides the segments by 64 over the same count).
+fn segment_lanes(step: u32) -> u32 {
+    var lanes = MIN_LANES;
+    while lanes < step && lanes < REFINE_THREADS {
+        lanes *= 2u;
+    }
+    return lanes;
 }
 
-// Nearest flag at or below k (flag 0 is always set).
-fn flag_at_or_below(k: u32) -> u32 {
+fn set_flag(base: u32, k: u32) {
+    atomicOr(&marched[base + k / 32u], 1u << (k % 32u));
+}
+
+// Nearest flag at or below k in the segment's words from `base` (flag 0 is always set).
+fn flag_at_or_below(base: u32, k: u32) -> u32 {
     var word = k / 32u;
-    var bits = atomicLoad(&marched[word]) & (0xFFFFFFFFu >> (31u - k % 32u));
+    var bits = atomicLoad(&marched[base + word]) & (0xFFFFFFFFu >> (31u - k % 32u));
     while bits == 0u && word > 0u {
         word -= 1u;
-        bits = atomicLoad(&marched[word]);
+        bits = atomicLoad(&marched[base + word]);
     }
     return word * 32u + firstLeadingBit(bits);
 }
 
 // Nearest flag at or above k (the segment's last flag is always set).
-fn flag_at_or_above(k: u32) -> u32 {
+fn flag_at_or_above(base: u32, k: u32) -> u32 {
     var word = k / 32u;
-    var bits = atomicLoad(&marched[word]) & (0xFFFFFFFFu << (k % 32u));
+    var bits = atomicLoad(&marched[base + word]) & (0xFFFFFFFFu << (k % 32u));
     while bits == 0u && word + 1u < FLAG_WORDS {
         word += 1u;
-        bits = atomicLoad(&marched[word]);
+        bits = atomicLoad(&marched[base + word]);
     }
     return word * 32u + firstTrailingBit(bits);
 }
@@ -55,49 +70,56 @@ fn refine_main(
     let samples = epipolar.counts.y;
     let step = clamp(epipolar.counts.z, 1u, MAX_STEP);
     let density = max(epipolar.counts.w, 1u);
+    let lanes = segment_lanes(step);
+    let lane = thread % lanes;
+    let segment = group.x * (REFINE_THREADS / lanes) + thread / lanes;
+    let base = (thread / lanes) * FLAG_WORDS;
     let slice = group.y;
-    let first = group.x * step;
-    if first >= samples - 1u || slice >= epipolar.counts.x {
-        return;
-    }
+    let first = segment * step;
+    // Threads past the last segment idle but still meet the barriers.
+    let in_range = first < samples - 1u && slice < epipolar.counts.x;
     let last = min(first + step, samples - 1u);
-    let len = last - first;
-    var local_step = step;
-    let epipole = light_screen_position(light_clip());
-    let on_screen = light_on_screen(epipole, screen_border());
-    // Near the epipole, on screen or just off it, the inscattering climbs steeply.
-    let p = textureLoad(coordinates, vec2(first, slice), 0).xy;
-    let near = p.x > -2.0 && length((p - epipole) * pixels_per_ndc()) < f32(density * step);
-    if (on_screen && group.x < density) || near {
-        local_step = max(step / density, 1u);
-    }
+    let len = select(0u, last - first, in_range);
 
-    for (var w = thread; w < FLAG_WORDS; w += REFINE_THREADS) {
+    for (var w = thread; w < FLAG_WORDS * MAX_SEGMENTS; w += REFINE_THREADS) {
         atomicStore(&marched[w], 0u);
     }
     workgroupBarrier();
 
-    for (var k = thread; k <= len; k += REFINE_THREADS) {
-        if k % local_step == 0u || k == len {
-            set_flag(k);
+    if in_range {
+        var local_step = step;
+        let epipole = light_screen_position(light_clip());
+        let on_screen = light_on_screen(epipole, screen_border());
+        // Near the epipole, on screen or just off it, the inscattering climbs steeply.
+        let p = textureLoad(coordinates, vec2(first, slice), 0).xy;
+        let near = p.x > -2.0 && length((p - epipole) * pixels_per_ndc()) < f32(density * step);
+        if (on_screen && segment < density) || near {
+            local_step = max(step / density, 1u);
         }
-        if k < len {
-            let z0 = textureLoad(epipolar_z, vec2(first + k, slice), 0).x;
-            let z1 = textureLoad(epipolar_z, vec2(first + k + 1u, slice), 0).x;
-            if breaks(z0, z1) {
-                set_flag(k);
-                set_flag(k + 1u);
+        for (var k = lane; k <= len; k += lanes) {
+            if k % local_step == 0u || k == len {
+                set_flag(base, k);
+            }
+            if k < len {
+                let z0 = textureLoad(epipolar_z, vec2(first + k, slice), 0).x;
+                let z1 = textureLoad(epipolar_z, vec2(first + k + 1u, slice), 0).x;
+                if breaks(z0, z1) {
+                    set_flag(base, k);
+                    set_flag(base, k + 1u);
+                }
             }
         }
     }
     workgroupBarrier();
 
     // Each segment writes its samples [first, last); the final segment also writes the last.
-    for (var k = thread; k <= len; k += REFINE_THREADS) {
-        if k < len || last == samples - 1u {
-            let left = first + flag_at_or_below(k);
-            let right = first + flag_at_or_above(k);
-            textureStore(interpolation_source, vec2(first + k, slice), vec4(left | (right << 16u)));
+    if in_range {
+        for (var k = lane; k <= len; k += lanes) {
+            if k < len || last == samples - 1u {
+                let left = first + flag_at_or_below(base, k);
+                let right = first + flag_at_or_above(base, k);
+                textureStore(interpolation_source, vec2(first + k, slice), vec4(left | (right << 16u)));
+            }
         }
     }
 }

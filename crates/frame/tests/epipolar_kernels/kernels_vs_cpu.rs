@@ -225,8 +225,9 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
     let k = h.kernel("refine.wgsl");
     let mut rng = Rng::new(11);
     let z = random_depth_rows(&mut rng, slices as usize, samples as usize);
-    // Steps below, at and above the 64 threads of a workgroup (256: one segment, 7 words).
-    let steps = [(16, 4), (3, 1), (128, 2), (256, 8)];
+    // Steps below, at and above the 64 threads of a workgroup (256: one segment, 7 words);
+    // 16 and 3 share a workgroup among 4 and 8 segments, 20 among 2 (32 lanes each).
+    let steps = [(16, 4), (3, 1), (20, 4), (128, 2), (256, 8)];
     let lights = [Vec4::new(0.1, 0.2, 0.5, 1.0), Vec4::new(3.0, 0.2, 0.5, 1.0)];
     for ((initial_step, epipole_density), light) in steps
         .into_iter()
@@ -257,7 +258,7 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
                 output_texture(TextureFormat::R32Uint, samples, slices),
             ),
         ]);
-        let out = k.run("refine_main", [config.segments(), slices, 1], &binds);
+        let out = k.run("refine_main", [config.refine_groups(), slices, 1], &binds);
         let gpu = as_u32(&out["interpolation_source"]);
         let mut marched = 0;
         for s in 0..slices as usize {

@@ -69,9 +69,20 @@ impl EpipolarConfig {
         Vec2::new(self.width as f32 * 0.5, self.height as f32 * 0.5)
     }
 
-    /// Number of refine segments (workgroups) per slice.
+    /// Number of refine segments per slice (intervals of `initial_step` samples).
     pub fn segments(&self) -> u32 {
         (self.samples - 1).div_ceil(self.initial_step)
+    }
+
+    /// Threads of a refine workgroup that one segment takes: its interval count rounded up to
+    /// a power of two, within 8..=64 (the kernel's `segment_lanes`).
+    pub fn refine_lanes(&self) -> u32 {
+        self.initial_step.next_power_of_two().clamp(8, 64)
+    }
+
+    /// Refine workgroups per slice: the segments, 64 / [`Self::refine_lanes`] to a group.
+    pub fn refine_groups(&self) -> u32 {
+        self.segments().div_ceil(64 / self.refine_lanes())
     }
 }
 
