@@ -66,18 +66,14 @@ impl FrameSpec {
         ]
     }
 
-    /// Scene parameters, then the overrides, then the variant's switches; with `raster` set,
-    /// the bytes of the meshes' instance buffer.
+    /// Scene parameters, then the overrides, then the variant's switches, and the bytes of
+    /// the meshes' instance buffer (read only where the graph rasterises the scene: `raster`,
+    /// which the graph may derive from the scene's primitive count).
     pub fn param_set(&self, scene: &Scene) -> ParamSet {
-        let set = scene_params(scene, self.screen(), ParamSet::default())
+        scene_params(scene, self.screen(), ParamSet::default())
             .merged(&self.params)
-            .merged(&self.variant.overrides());
-        let raster = set.get("raster").or(set.get("scene_meshes"));
-        if raster == Some(1.0) {
-            let bytes = instance_bytes(scene);
-            return set.with("instances.bytes", bytes as f64);
-        }
-        set
+            .merged(&self.variant.overrides())
+            .with("instances.bytes", instance_bytes(scene) as f64)
     }
 
     /// The compiled plan for `scene`, within [`Self::limits`] or else wgpu's default limits
