@@ -1,6 +1,8 @@
-// The overlay: scene, variant and profile pickers, a control per graph parameter within its
-// declared range, and the per-pass GPU times. Every change goes through the viewer, which
-// compiles the plan again; a change the graph rejects is shown and the last frame keeps running.
+// The overlay: scene, variant and profile pickers, the graph's parameters (what the scene and
+// the variant decide as read-only facts, then a group per stage with a control per parameter
+// within its declared range: epigraph_frame::controls, as the window's overlay), and the
+// per-pass GPU times. Every change goes through the viewer, which compiles the plan again; a
+// change the graph rejects is shown and the last frame keeps running.
 
 export class Controls {
   /** `viewer` is the WebViewer; `onError` shows a message that does not stop the frame. */
@@ -10,6 +12,8 @@ export class Controls {
     this.status = document.getElementById("status");
     this.params = document.getElementById("params");
     this.timings = document.querySelector("#timings tbody");
+    // Titles of the parameter groups the user closed.
+    this.closed = new Set();
     this.picker("scene", (v) => viewer.set_scene(v));
     this.picker("variant", (v) => viewer.set_variant(v));
     this.picker("profile", (v) => viewer.set_profile(v));
@@ -39,7 +43,10 @@ export class Controls {
     fill("scene", state.scenes, state.scene);
     fill("variant", state.variants, state.variant);
     fill("profile", ["", ...state.profiles], state.profile ?? "");
-    this.params.replaceChildren(...state.params.map((p) => this.param(p)));
+    this.params.replaceChildren(
+      ...facts(state.facts),
+      ...state.groups.map((g) => this.group(g)),
+    );
     this.status.textContent =
       `${state.adapter} · ${state.screen[0]}x${state.screen[1]} · ` +
       (state.timestamps ? "GPU timestamps" : "no GPU timestamps");
@@ -48,6 +55,22 @@ export class Controls {
     document.getElementById("memory").textContent =
       `${m.passes} passes · allocated ${mib(m.allocated)} MiB (requested ${mib(m.requested)}, ` +
       `peak live ${mib(m.peak_live)}, imported ${mib(m.imported)})`;
+  }
+
+  /** A stage's controls under its title, open; a closed one stays closed across refreshes. */
+  group(g) {
+    const details = document.createElement("details");
+    details.className = "group";
+    details.dataset.group = g.title;
+    details.open = !this.closed.has(g.title);
+    details.addEventListener("toggle", () => {
+      if (details.open) this.closed.delete(g.title);
+      else this.closed.add(g.title);
+    });
+    const summary = document.createElement("summary");
+    summary.textContent = g.title;
+    details.append(summary, ...g.controls.map((p) => this.param(p)));
+    return details;
   }
 
   /** A row: name, a slider where the range has both bounds, and a number box. */
@@ -96,6 +119,30 @@ export class Controls {
       `${s.adapter} · ${s.screen[0]}x${s.screen[1]} · ${fps.toFixed(1)} fps · ` +
       `medians over ${t.frames} frames`;
   }
+}
+
+/** What the scene and the variant decide, a line each: "the scene decides: point light: yes · …". */
+function facts(list) {
+  const lines = [];
+  for (const [by, title] of [["scene", "the scene decides"], ["variant", "the variant decides"]]) {
+    const mine = list.filter((f) => f.by === by);
+    if (mine.length === 0) continue;
+    const line = document.createElement("p");
+    line.className = "facts";
+    line.dataset.by = by;
+    const head = document.createElement("strong");
+    head.textContent = `${title}: `;
+    line.append(head);
+    mine.forEach((f, i) => {
+      const fact = document.createElement("span");
+      fact.className = "fact";
+      fact.dataset.param = f.name;
+      fact.textContent = `${f.label}: ${f.text}`;
+      line.append(...(i > 0 ? [" · ", fact] : [fact]));
+    });
+    lines.push(line);
+  }
+  return lines;
 }
 
 function fill(id, values, current) {

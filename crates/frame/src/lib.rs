@@ -8,7 +8,8 @@
 //! image, the radiance, the inscattering alone or any resource by name, and compared with a
 //! reference ([`metrics`]). The render and bench commands run every frame through it; the
 //! [`stability`] suite sweeps failure cases through it and [`debug_views`] draws one frame's
-//! sample classification.
+//! sample classification. The interactive hosts (the window viewer, the web page) share their
+//! [`settings`] and the grouping of their parameter [`controls`].
 //!
 //! ```text
 //! FrameSpec { graph, variant, params } --FrameDriver::new(gpu, scene)--> executor bound to the
@@ -17,6 +18,7 @@
 
 #![warn(missing_docs)]
 
+pub mod controls;
 pub mod debug_views;
 pub mod driver;
 pub mod error;

@@ -27,6 +27,7 @@ pub mod options;
 mod overlay;
 mod overlay_charts;
 mod overlay_memory;
+mod overlay_params;
 mod present;
 pub mod screenshot;
 pub mod script;

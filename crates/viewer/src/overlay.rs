@@ -1,17 +1,18 @@
-//! The overlay: pickers for variant, profile and scene, a control per graph parameter within
-//! its declared range, the debug views, frame time, the stage chart, the memory table and
-//! timeline, and the last reload or error. It asks for changes; the viewer applies them.
+//! The overlay: pickers for variant, profile and scene, the graph's parameters (what the scene
+//! and the variant decide as facts, a control per other parameter within its declared range,
+//! grouped by stage: `overlay_params`), the debug views, frame time, the stage chart, the
+//! memory table and timeline, and the last reload or error. It asks for changes; the viewer
+//! applies them.
 
 use crate::debug_view::{DebugView, DEBUG_VIEWS};
 use crate::history::History;
 use crate::live_frame::{LiveFrame, Reload};
 use crate::overlay_charts::{stage_chart, timeline};
 use crate::overlay_memory::memory_table;
+use crate::overlay_params::parameters;
 use crate::settings::Settings;
 use egui::{Color32, Ui};
-use epigraph_frame::settings::HOST_SET;
 use epigraph_frame::{Variant, VARIANTS};
-use epigraph_graph::GraphDesc;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
@@ -47,7 +48,7 @@ pub struct Status<'a> {
 /// Values being dragged, kept until released so a slider does not recompile at every step.
 #[derive(Debug, Default)]
 pub struct Edits {
-    values: BTreeMap<String, f64>,
+    pub(crate) values: BTreeMap<String, f64>,
 }
 
 /// Draws the overlay and collects what it asks for.
@@ -67,9 +68,9 @@ pub fn overlay(
             pickers(ui, settings, status, &mut requests);
             egui::CollapsingHeader::new("parameters").show(ui, |ui| {
                 egui::ScrollArea::vertical()
-                    .max_height(180.0)
+                    .max_height(260.0)
                     .show(ui, |ui| {
-                        parameters(ui, live, edits, &mut requests);
+                        parameters(ui, settings, live, edits, &mut requests);
                     });
             });
             egui::CollapsingHeader::new("GPU time")
@@ -189,59 +190,4 @@ fn sibling_scenes(scene: &std::path::Path) -> Vec<PathBuf> {
         .unwrap_or_default();
     files.sort();
     files
-}
-
-/// A slider per parameter with a declared minimum and maximum, a drag value otherwise
-/// (clamped to the bound it has); whole numbers where the range says so.
-fn parameters(ui: &mut Ui, live: &LiveFrame, edits: &mut Edits, requests: &mut Vec<Request>) {
-    let Some(desc) = &live.desc else {
-        ui.label("the graph file does not load; its parameters return once it does");
-        return;
-    };
-    let plan = live.driver.plan();
-    egui::Grid::new("params").show(ui, |ui| {
-        for name in desc.params.keys() {
-            if HOST_SET.contains(&name.as_str()) {
-                continue;
-            }
-            let Some(&current) = plan.params.get(name) else {
-                continue;
-            };
-            let value = edits.values.entry(name.clone()).or_insert(current);
-            ui.label(name);
-            let response = control(ui, desc, name, value);
-            ui.end_row();
-            let released = response.drag_stopped() || (response.changed() && !response.dragged());
-            if released && *value != current {
-                requests.push(Request::Param(name.clone(), *value));
-            }
-            if !response.dragged() && !response.has_focus() && !released {
-                *value = current;
-            }
-        }
-    });
-}
-
-fn control(ui: &mut Ui, desc: &GraphDesc, name: &str, value: &mut f64) -> egui::Response {
-    let range = desc.ranges.get(name).map(|r| &r.value);
-    let integer = range.is_some_and(|r| r.integer);
-    match range.and_then(|r| Some((r.min?, r.max?))) {
-        Some((min, max)) => {
-            let mut slider = egui::Slider::new(value, min..=max);
-            if integer {
-                slider = slider.integer();
-            }
-            ui.add(slider)
-        }
-        None => {
-            let min = range.and_then(|r| r.min).unwrap_or(f64::NEG_INFINITY);
-            let max = range.and_then(|r| r.max).unwrap_or(f64::INFINITY);
-            let speed = (value.abs() * 0.01).max(if integer { 1.0 } else { 0.001 });
-            let mut drag = egui::DragValue::new(value).range(min..=max).speed(speed);
-            if integer {
-                drag = drag.fixed_decimals(0);
-            }
-            ui.add(drag)
-        }
-    }
 }

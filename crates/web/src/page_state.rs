@@ -1,7 +1,10 @@
-//! What the page's controls show, as JSON: the pickers' choices, the parameters with their
-//! declared ranges, and the pass timings of the last frames.
+//! What the page's controls show, as JSON: the pickers' choices, the parameters (what the
+//! scene and the variant decide as facts, the others grouped by stage with their declared
+//! ranges: [`epigraph_frame::controls::panel`], as the window's overlay shows them), and the
+//! pass timings of the last frames.
 
-use epigraph_frame::settings::{Settings, HOST_SET};
+use epigraph_frame::controls::{panel, Panel};
+use epigraph_frame::settings::Settings;
 use epigraph_frame::timing::{frame_median_ms, median, pass_medians};
 use epigraph_graph::plan::Plan;
 use epigraph_graph::GraphDesc;
@@ -11,16 +14,6 @@ use std::collections::VecDeque;
 
 /// Frames the timings are medians over.
 pub const TIMED_FRAMES: usize = 60;
-
-/// One parameter control.
-#[derive(Serialize)]
-pub struct Param {
-    name: String,
-    value: f64,
-    min: Option<f64>,
-    max: Option<f64>,
-    integer: bool,
-}
 
 /// The pickers and the parameter controls.
 #[derive(Serialize)]
@@ -34,7 +27,10 @@ pub struct Controls {
     variants: Vec<&'static str>,
     profile: Option<String>,
     profiles: Vec<String>,
-    params: Vec<Param>,
+    /// `facts` (name, label, value, text, by: scene or variant) and `groups` (title,
+    /// controls: name, value, min, max, integer).
+    #[serde(flatten)]
+    params: Panel,
     memory: Memory,
 }
 
@@ -70,7 +66,9 @@ impl Controls {
         plan: &Plan,
         desc: Option<&GraphDesc>,
     ) -> Controls {
-        let params = desc.map_or_else(Vec::new, |desc| parameters(plan, desc));
+        let params = desc.map_or_else(Panel::default, |desc| {
+            panel(desc, &plan.params, settings.variant)
+        });
         Controls {
             adapter,
             timestamps,
@@ -85,25 +83,6 @@ impl Controls {
             memory: Memory::of(plan),
         }
     }
-}
-
-/// Each parameter the graph declares that the host does not set, as the plan runs it.
-fn parameters(plan: &Plan, desc: &GraphDesc) -> Vec<Param> {
-    desc.params
-        .keys()
-        .filter(|name| !HOST_SET.contains(&name.as_str()))
-        .filter_map(|name| {
-            let value = *plan.params.get(name)?;
-            let range = desc.ranges.get(name).map(|r| &r.value);
-            Some(Param {
-                name: name.clone(),
-                value,
-                min: range.and_then(|r| r.min),
-                max: range.and_then(|r| r.max),
-                integer: range.is_some_and(|r| r.integer),
-            })
-        })
-        .collect()
 }
 
 /// The bundled scene files.
