@@ -2,33 +2,49 @@
 //! timestamps or per-pass wall clock, and always the frame's wall clock), timed against the
 //! brute force of the same profile and measured against one ground truth per scene and size
 //! (the brute force with the largest shadow map); writes CSV, JSON and two charts.
+//! `--suite` runs a suite file instead ([`super::bench_suite_run`]).
 
 use super::bench_charts::{ensure_font, speed_accuracy_chart, stages_chart};
 use super::bench_measure::{measure, Clock, Measured};
-use super::bench_report::{print_table, write_csv, write_json, BenchRow};
+use super::bench_report::{fill_ratios, print_table, write_csv, write_json, BenchEnv, BenchRow};
+use super::bench_select::{
+    plan_runs, profile_namespaces, select_profiles, select_scenes, select_variants, with_sweep,
+};
 use super::console::Out;
-use super::frame_setup::{load_scene, param_set};
+use super::frame_setup::param_set;
 use super::graph_args::ParamArgs;
 use super::limit_args::LimitArgs;
 use super::numbers::at_least_one;
 use super::output::{check_dir, write_atomically};
 use clap::Args;
 use epigraph_frame::metrics::compare;
-use epigraph_frame::variant::Method;
-use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant, VARIANTS};
-use epigraph_graph::source::load_ron;
+use epigraph_frame::scene_meshes::has_meshes;
+use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::gpu::describe;
-use epigraph_resources::{Gpu, Readback};
+use epigraph_resources::{Gpu, Readback, UniformBinding};
 use epigraph_scene::Scene;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::collections::hash_map::Entry;
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 /// Arguments of `epigraph bench`.
 #[derive(Args, Debug, Clone)]
 pub struct BenchArgs {
+    /// A suite file, `graphs/suites/NAME.ron` by name or a path to a .ron file: its scenes,
+    /// variants, profiles, sizes, scene paths, frames, clock and ground truth replace the
+    /// selection flags, and the bench writes a self-contained report.html besides the CSV
+    /// and JSON.
+    #[arg(long, value_name = "NAME|FILE", conflicts_with_all = [
+        "scenes", "variants", "profiles", "size", "sweep", "frames", "warmup", "clock",
+        "truth_shadow", "truth_substeps",
+    ])]
+    pub suite: Option<String>,
+    /// With --suite: keep the runs whose rows are already under --out/runs (from an
+    /// interrupted bench) and run only the others; the report is built from all of them.
+    #[arg(long, requires = "suite")]
+    pub resume: bool,
     /// Scene names (files in --scene-dir without `.ron`), comma-separated; default all.
     #[arg(long, value_delimiter = ',')]
     pub scenes: Vec<String>,
@@ -47,9 +63,9 @@ pub struct BenchArgs {
     /// Untimed frames first.
     #[arg(long, default_value_t = 1)]
     pub warmup: usize,
-    /// Output directory.
-    #[arg(long, default_value = "out/bench")]
-    pub out: PathBuf,
+    /// Output directory (default out/bench, or out/bench/NAME with --suite NAME).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
     /// Directory of scene files.
     #[arg(long, default_value = "graphs/scenes")]
     pub scene_dir: PathBuf,
@@ -91,133 +107,205 @@ fn at_least_one_u32(text: &str) -> Result<u32, String> {
     at_least_one(text).and_then(|n| u32::try_from(n).map_err(|e| e.to_string()))
 }
 
-/// One scene x profile x variant to run.
-struct Run {
-    scene: usize,
-    profile: String,
-    variant: &'static Variant,
-    /// Whether it becomes a row (references needed by a requested variant run anyway).
-    reported: bool,
+impl BenchArgs {
+    /// `--out`, else `out/bench`, or `out/bench/NAME` for `--suite NAME` (a path's stem).
+    pub fn out_dir(&self) -> PathBuf {
+        if let Some(out) = &self.out {
+            return out.clone();
+        }
+        let base = PathBuf::from("out/bench");
+        match self
+            .suite
+            .as_deref()
+            .map(Path::new)
+            .and_then(Path::file_stem)
+        {
+            Some(stem) => base.join(stem),
+            None => base,
+        }
+    }
 }
 
 /// Runs everything and writes `results.csv`, `results.json`, `speed_accuracy.png` and
 /// `stages.png` under `--out`.
 pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
-    check_dir("--out", &args.out)?;
+    if args.suite.is_some() {
+        return super::bench_suite_run::run(args, out);
+    }
+    check_dir("--out", &args.out_dir())?;
     // The charts' font, before a long bench rather than after it.
     ensure_font()?;
     let scenes = select_scenes(args)?;
     let profiles = with_sweep(select_profiles(args)?, args.sweep.as_deref())?;
     let requested = select_variants(args)?;
     let namespaces = profile_namespaces(&args.profiles_file)?;
-    let runs = plan_runs(&scenes, &profiles, &requested, &namespaces);
+    let of_scenes: Vec<&Scene> = scenes.iter().map(|(_, s)| s).collect();
+    let runs = plan_runs(&of_scenes, &profiles, &requested, &namespaces);
     if runs.iter().all(|r| !r.reported) {
         return Err("nothing to run: no selected variant applies to the selected scenes".into());
     }
     let first = &runs[0];
-    let spec = run_spec(args, &profiles_params(args, &first.profile)?, first.variant)?;
-    let plan = spec
-        .compile(&scenes[first.scene].1)
-        .map_err(|e| e.to_string())?;
-    let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
-    let adapter = describe(&gpu.info);
+    let gpu = open_for(args, &scenes[first.scene].1, &first.profile, first.variant)?;
+    let env = bench_env(&gpu, args.clock)?;
     let bar = progress(runs.len() as u64);
-    let mut references: HashMap<(usize, String, &str), Measured> = HashMap::new();
-    let mut truths: HashMap<(usize, &str), Readback> = HashMap::new();
+    let mut truths = Truths::default();
     let mut rows = Vec::new();
     for run in &runs {
         let (name, scene) = &scenes[run.scene];
-        let label = format!("{name} {} {}", run.profile, run.variant.name);
-        bar.set_message(label.clone());
-        let params = profiles_params(args, &run.profile)?;
-        let spec = run_spec(args, &params, run.variant)?;
-        let measured = measure(&gpu, scene, &spec, (args.warmup, args.frames), args.clock)
-            .map_err(|e| format!("{label}: {e}"))?;
-        let key = (run.scene, run.profile.clone(), run.variant.reference().name);
-        if run.reported {
-            let reference = match references.get(&key) {
-                Some(r) => r,
-                None if run.variant.name == key.2 => &measured,
-                None => return Err(format!("{name}: no {} reference was rendered", key.2)),
-            };
-            let truth = match truths.entry((run.scene, run.variant.reference().name)) {
-                Entry::Occupied(e) => e.into_mut(),
-                Entry::Vacant(e) => e.insert(
-                    ground_truth(args, &gpu, scene, run.variant.reference())
-                        .map_err(|e| format!("{name} ground truth: {e}"))?,
-                ),
-            };
-            let error = compare(&measured.radiance, truth)
-                .ok_or_else(|| format!("{name}: the ground truth has another size"))?;
-            if !error.rmse.is_finite() {
-                return Err(format!(
-                    "{label}: the error against {} is not finite",
-                    key.2
-                ));
-            }
-            rows.push(BenchRow {
-                scene: name.clone(),
-                variant: run.variant.name.to_owned(),
-                profile: run.profile.clone(),
-                width: measured.screen[0],
-                height: measured.screen[1],
-                frames: args.frames,
-                frame_ms: measured.frame_ms,
-                time_vs_brute_force: ratio(measured.frame_ms, reference.frame_ms),
-                wall_ms: measured.wall_ms,
-                wall_vs_brute_force: measured.wall_ms / reference.wall_ms,
-                scatter_ms: measured.scatter_ms,
-                scatter_vs_brute_force: ratio(measured.scatter_ms, reference.scatter_ms),
-                error,
-                truth_shadow: args.truth_shadow,
-                truth_substeps: args.truth_substeps,
-                bytes: measured.bytes,
-                stages: measured.stages.clone(),
-                passes: measured.passes.clone(),
-            });
-        }
-        if run.variant.brute_force {
-            references.insert((run.scene, run.profile.clone(), run.variant.name), measured);
-        }
+        bar.set_message(format!("{name} {} {}", run.profile, run.variant.name));
+        let (row, _) = measure_row(
+            args,
+            &gpu,
+            (name, scene),
+            &run.profile,
+            run.variant,
+            &mut truths,
+        )?;
+        rows.push(row);
         bar.inc(1);
     }
     bar.finish_and_clear();
-    write_outputs(args, &rows, &adapter, out)
+    fill_ratios(&mut rows)?;
+    let rows: Vec<BenchRow> = rows
+        .into_iter()
+        .zip(&runs)
+        .filter_map(|(row, run)| run.reported.then_some(row))
+        .collect();
+    write_outputs(args, &rows, &env, out)
+}
+
+/// The adapter, opened with the features the plan of one run declares.
+pub fn open_for(
+    args: &BenchArgs,
+    scene: &Scene,
+    profile: &str,
+    variant: &'static Variant,
+) -> Result<Gpu, String> {
+    let spec = run_spec(args, &profiles_params(args, profile)?, variant)?;
+    let plan = spec.compile(scene).map_err(|e| e.to_string())?;
+    open_gpu(plan.features).map_err(|e| e.to_string())
+}
+
+/// The adapter, the clock and the uniform binding the executors of `gpu` use.
+pub fn bench_env(gpu: &Gpu, clock: Clock) -> Result<BenchEnv, String> {
+    Ok(BenchEnv {
+        adapter: describe(&gpu.info),
+        driver: format!("{} {}", gpu.info.driver, gpu.info.driver_info)
+            .trim()
+            .to_owned(),
+        clock,
+        uniform_binding: UniformBinding::for_adapter(&gpu.info)?.name().to_owned(),
+    })
+}
+
+/// Measures one run and holds it against its scene's ground truth: its row, the ratios to
+/// brute force left for [`fill_ratios`], and what it measured.
+pub fn measure_row(
+    args: &BenchArgs,
+    gpu: &Gpu,
+    (name, scene): (&str, &Scene),
+    profile: &str,
+    variant: &'static Variant,
+    truths: &mut Truths,
+) -> Result<(BenchRow, Measured), String> {
+    let label = format!("{name} {profile} {}", variant.name);
+    let spec = run_spec(args, &profiles_params(args, profile)?, variant)?;
+    let measured = measure(gpu, scene, &spec, (args.warmup, args.frames), args.clock)
+        .map_err(|e| format!("{label}: {e}"))?;
+    let truth = truths.get(args, gpu, (name, scene), variant.reference())?;
+    let error = compare(&measured.radiance, truth)
+        .ok_or_else(|| format!("{name}: the ground truth has another size"))?;
+    if !error.rmse.is_finite() {
+        return Err(format!(
+            "{label}: the error against the ground truth is not finite"
+        ));
+    }
+    let row = BenchRow {
+        scene: name.to_owned(),
+        variant: variant.name.to_owned(),
+        profile: profile.to_owned(),
+        width: measured.screen[0],
+        height: measured.screen[1],
+        frames: args.frames,
+        frame_ms: measured.frame_ms,
+        time_vs_brute_force: None,
+        wall_ms: measured.wall_ms,
+        wall_vs_brute_force: f64::NAN,
+        scatter_ms: measured.scatter_ms,
+        scatter_vs_brute_force: None,
+        error,
+        truth_shadow: args.truth_shadow,
+        truth_substeps: args.truth_substeps,
+        bytes: measured.bytes,
+        memory: measured.memory,
+        scene_path: if measured.raster { "raster" } else { "raycast" }.to_owned(),
+        stages: measured.stages.clone(),
+        passes: measured.passes.clone(),
+    };
+    Ok((row, measured))
 }
 
 fn write_outputs(
     args: &BenchArgs,
     rows: &[BenchRow],
-    adapter: &str,
+    env: &BenchEnv,
     out: &mut Out,
 ) -> Result<(), String> {
-    let file = |name: &str| args.out.join(name);
+    let dir = args.out_dir();
+    let file = |name: &str| dir.join(name);
     write_csv(rows, &file("results.csv"))?;
-    write_json(rows, adapter, args.clock, &file("results.json"))?;
+    write_json(rows, env, &file("results.json"))?;
     write_atomically(&file("speed_accuracy.png"), |tmp| {
         speed_accuracy_chart(rows, args.clock, tmp)
     })?;
     write_atomically(&file("stages.png"), |tmp| {
         stages_chart(rows, args.clock, tmp)
     })?;
-    print_table(rows, adapter, args.clock, out);
+    print_table(rows, env, out);
     out.line(format_args!(
         "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png)",
-        args.out.display()
+        dir.display()
     ));
     Ok(())
 }
 
+/// The ground truths rendered so far, one per scene, size and reference (colouring).
+#[derive(Default)]
+pub struct Truths(HashMap<(String, String, &'static str), Readback>);
+
+impl Truths {
+    /// The truth of scene `name` at `args`' size, rendered on first use ([`ground_truth`]).
+    pub fn get(
+        &mut self,
+        args: &BenchArgs,
+        gpu: &Gpu,
+        (name, scene): (&str, &Scene),
+        reference: &'static Variant,
+    ) -> Result<&Readback, String> {
+        match self
+            .0
+            .entry((name.to_owned(), args.size.clone(), reference.name))
+        {
+            Entry::Occupied(e) => Ok(e.into_mut()),
+            Entry::Vacant(e) => {
+                let truth = ground_truth(args, gpu, scene, reference)
+                    .map_err(|e| format!("{name} ground truth: {e}"))?;
+                Ok(e.insert(truth))
+            }
+        }
+    }
+}
+
 /// The brute force `reference` at --size with a `--truth-shadow` shadow map and
-/// `--truth-substeps` steps a texel (and --set), one
-/// frame: what every row of the scene is measured against.
+/// `--truth-substeps` steps a texel (and --set), its scene passes ray-cast unless the scene
+/// brings meshes, one frame: what every row of the scene is measured against.
 fn ground_truth(
     args: &BenchArgs,
     gpu: &Gpu,
     scene: &Scene,
     reference: &'static Variant,
 ) -> Result<Readback, String> {
-    let params = param_set(&ParamArgs {
+    let mut params = param_set(&ParamArgs {
         profile: None,
         profiles: args.profiles_file.clone(),
         size: Some(args.size.clone()),
@@ -225,14 +313,13 @@ fn ground_truth(
     })?
     .with("shadow.size", f64::from(args.truth_shadow))
     .with("brute.substeps", f64::from(args.truth_substeps));
+    if !has_meshes(scene) {
+        params = params.with("raster", 0.0);
+    }
     let spec = run_spec(args, &params, reference)?;
     let mut driver = FrameDriver::new(gpu, scene, &spec).map_err(|e| e.to_string())?;
     driver.run_frame().map_err(|e| e.to_string())?;
     driver.radiance().map_err(|e| e.to_string())
-}
-
-fn ratio(a: Option<f64>, b: Option<f64>) -> Option<f64> {
-    Some(a? / b?)
 }
 
 fn run_spec(
@@ -250,7 +337,7 @@ fn run_spec(
 }
 
 /// The parameters of a profile label: the profile, `--set`, then the label's swept value.
-fn profiles_params(args: &BenchArgs, label: &str) -> Result<ParamSet, String> {
+pub fn profiles_params(args: &BenchArgs, label: &str) -> Result<ParamSet, String> {
     let (profile, swept) = match label.split_once(' ') {
         Some((profile, swept)) => (profile, Some(swept)),
         None => (label, None),
@@ -265,198 +352,11 @@ fn profiles_params(args: &BenchArgs, label: &str) -> Result<ParamSet, String> {
     })
 }
 
-/// Every profile once per value of `sweep` (`NAME=V1,V2,...`), labelled `profile NAME=V`.
-fn with_sweep(profiles: Vec<String>, sweep: Option<&str>) -> Result<Vec<String>, String> {
-    let Some(sweep) = sweep else {
-        return Ok(profiles);
-    };
-    let bad = || format!("--sweep `{sweep}`: expected NAME=V1,V2,... with numbers");
-    let (name, values) = sweep.split_once('=').ok_or_else(bad)?;
-    let values: Vec<&str> = values.split(',').map(str::trim).collect();
-    if name.trim().is_empty() || values.iter().any(|v| v.parse::<f64>().is_err()) {
-        return Err(bad());
-    }
-    Ok(profiles
-        .iter()
-        .flat_map(|p| {
-            values
-                .iter()
-                .map(move |v| format!("{p} {}={v}", name.trim()))
-        })
-        .collect())
-}
-
-/// Every scene x profile x variant, references first where a requested variant needs one;
-/// a profile that sets only one method's parameters (`froxel_16x64`, `march_64`) runs only
-/// that method's variants, since it would leave every other variant at its defaults.
-fn plan_runs(
-    scenes: &[(String, Scene)],
-    profiles: &[String],
-    requested: &[&'static Variant],
-    namespaces: &HashMap<String, Method>,
-) -> Vec<Run> {
-    let mut runs = Vec::new();
-    for (s, (_, scene)) in scenes.iter().enumerate() {
-        let applies = |v: &Variant| !v.uncolored || scene.glass.is_some();
-        for profile in profiles {
-            let base = profile.split_once(' ').map_or(profile.as_str(), |(p, _)| p);
-            let method = namespaces.get(base).copied();
-            let wanted: Vec<&Variant> = requested
-                .iter()
-                .copied()
-                .filter(|v| applies(v) && method.is_none_or(|m| same_graph(m, v.method)))
-                .collect();
-            for variant in VARIANTS {
-                let reported = wanted.contains(&variant);
-                let needed = wanted.iter().any(|w| w.reference() == variant);
-                if reported || needed {
-                    runs.push(Run {
-                        scene: s,
-                        profile: profile.clone(),
-                        variant,
-                        reported,
-                    });
-                }
-            }
-        }
-    }
-    runs
-}
-
-fn select_scenes(args: &BenchArgs) -> Result<Vec<(String, Scene)>, String> {
-    let mut names = args.scenes.clone();
-    if names.is_empty() {
-        names = scene_names(&args.scene_dir)?;
-    }
-    names
-        .iter()
-        .map(|name| {
-            let path = args.scene_dir.join(format!("{name}.ron"));
-            if !epigraph_source::file_exists(&path) {
-                let known = scene_names(&args.scene_dir).unwrap_or_default().join(", ");
-                return Err(format!(
-                    "--scenes: no scene `{name}` in {}; expected one of: {known}",
-                    args.scene_dir.display()
-                ));
-            }
-            Ok((name.clone(), load_scene(&path)?))
-        })
-        .collect()
-}
-
-fn scene_names(dir: &Path) -> Result<Vec<String>, String> {
-    // The shipped scenes answer where the folder is not on disk, as every file read does.
-    let paths: Vec<PathBuf> = match std::fs::read_dir(dir) {
-        Ok(entries) => entries.filter_map(|e| e.ok()).map(|e| e.path()).collect(),
-        Err(_) if dir.is_relative() && !dir.exists() => epigraph_source::bundled_paths()
-            .into_iter()
-            .map(PathBuf::from)
-            .filter(|p| p.parent() == Some(dir))
-            .collect(),
-        Err(e) => return Err(format!("{}: {e}", dir.display())),
-    };
-    let mut names: Vec<String> = paths
-        .into_iter()
-        .filter(|p| p.extension().is_some_and(|x| x == "ron"))
-        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
-        .collect();
-    names.sort();
-    Ok(names)
-}
-
-fn select_profiles(args: &BenchArgs) -> Result<Vec<String>, String> {
-    if !args.profiles.is_empty() {
-        for p in &args.profiles {
-            profiles_params(args, p)?;
-        }
-        return Ok(args.profiles.clone());
-    }
-    profile_names(&args.profiles_file)
-}
-
-/// The profile file's shape, for its names.
-#[derive(serde::Deserialize)]
-struct ProfileFile {
-    #[allow(dead_code)]
-    version: u32,
-    profiles: BTreeMap<String, BTreeMap<String, f64>>,
-}
-
-/// The profiles whose every parameter belongs to one method's graph (`froxel.*` to the
-/// froxel grid, `march.*` to the march), by name.
-fn profile_namespaces(path: &Path) -> Result<HashMap<String, Method>, String> {
-    let (file, _) = load_ron::<ProfileFile>(path).map_err(|e| e.to_string())?;
-    let of = |key: &str| match key.split_once('.') {
-        Some(("froxel", _)) => Some(Method::Froxel),
-        Some(("march", _)) => Some(Method::March),
-        _ => None,
-    };
-    Ok(file
-        .profiles
-        .into_iter()
-        .filter_map(|(name, values)| {
-            let mut methods = values.keys().map(|k| of(k));
-            let first = methods.next()??;
-            methods.all(|m| m == Some(first)).then_some((name, first))
-        })
-        .collect())
-}
-
-/// Whether two methods run the same graph (the march at full and at half resolution do).
-fn same_graph(a: Method, b: Method) -> bool {
-    let graph = |m| match m {
-        Method::MarchHalf => Method::March,
-        other => other,
-    };
-    graph(a) == graph(b)
-}
-
-/// The profile names of a profile file, sorted; syntax errors are positioned.
-fn profile_names(path: &Path) -> Result<Vec<String>, String> {
-    let (file, _) = load_ron::<ProfileFile>(path).map_err(|e| e.to_string())?;
-    Ok(file.profiles.into_keys().collect())
-}
-
-fn select_variants(args: &BenchArgs) -> Result<Vec<&'static Variant>, String> {
-    if args.variants.is_empty() {
-        return Ok(VARIANTS.iter().collect());
-    }
-    args.variants
-        .iter()
-        .map(|v| Variant::by_name(v).map_err(|e| format!("--variants: {e}")))
-        .collect()
-}
-
-fn progress(runs: u64) -> ProgressBar {
+/// A progress bar over `runs` runs (drawn on a terminal only).
+pub fn progress(runs: u64) -> ProgressBar {
     let bar = ProgressBar::new(runs);
     if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} runs {elapsed} {msg}") {
         bar.set_style(style);
     }
     bar
-}
-
-#[cfg(test)]
-mod tests {
-    use super::with_sweep;
-
-    #[test]
-    fn a_sweep_labels_every_profile_once_per_value() {
-        let profiles = vec!["low".to_owned(), "balanced".to_owned()];
-        assert_eq!(
-            with_sweep(profiles.clone(), Some("minmax_build=0, 2")).unwrap(),
-            [
-                "low minmax_build=0",
-                "low minmax_build=2",
-                "balanced minmax_build=0",
-                "balanced minmax_build=2"
-            ]
-        );
-        assert_eq!(with_sweep(profiles.clone(), None).unwrap(), profiles);
-        for bad in ["minmax_build", "=1", "minmax_build=1,x"] {
-            assert_eq!(
-                with_sweep(profiles.clone(), Some(bad)).unwrap_err(),
-                format!("--sweep `{bad}`: expected NAME=V1,V2,... with numbers")
-            );
-        }
-    }
 }

@@ -1,14 +1,16 @@
 //! One bench run measured under a clock: warm-up, timed frames, per-pass and per-stage
-//! medians, the frame's wall clock, the radiance for the error metrics.
+//! medians, the frame's wall clock, the plan's memory, the radiance for the error metrics.
 
 use super::pixel_check::check_frame;
 use clap::ValueEnum;
 use epigraph_frame::stages::{stage_of, STAGES};
 use epigraph_frame::timing::{frame_median_ms, frame_wall_median_ms, pass_medians, PassMedian};
 use epigraph_frame::{FrameDriver, FrameSpec};
+use epigraph_graph::accounting::Accounting;
+use epigraph_graph::plan::Plan;
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Where stage and pass times come from.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -39,7 +41,7 @@ impl Clock {
 }
 
 /// One stage's median times (sums of its passes' medians).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct StageTime {
     /// Stage name (`epigraph_frame::stages::STAGES`).
     pub stage: String,
@@ -65,8 +67,46 @@ pub struct Measured {
     pub passes: Vec<PassMedian>,
     /// Bytes the executor allocated.
     pub bytes: u64,
+    /// The plan's memory figures.
+    pub memory: MemoryFigures,
+    /// Whether the scene passes drew meshes (`raster` 1) rather than ray-casting.
+    pub raster: bool,
     /// The linear radiance of the last frame.
     pub radiance: Readback,
+}
+
+/// A plan's memory figures (`Plan::memory`) and the technique's share of them under the
+/// GDC 2013 slides' rule (`Accounting::slides`), in bytes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct MemoryFigures {
+    /// Every live non-imported resource, each on its own.
+    pub requested_bytes: u64,
+    /// What the plan allocates with aliasing: texture slots and the buffer arena.
+    pub allocated_bytes: u64,
+    /// The most bytes alive at any one pass.
+    pub peak_live_bytes: u64,
+    /// The host's imported resources.
+    pub imported_bytes: u64,
+    /// The technique's resources, each on its own (the slides' figure).
+    pub technique_bytes: u64,
+    /// The technique's resources as aliasing holds them.
+    pub technique_aliased_bytes: u64,
+}
+
+impl MemoryFigures {
+    /// The figures of `plan`.
+    pub fn of(plan: &Plan) -> MemoryFigures {
+        let m = &plan.memory;
+        let technique = Accounting::slides().technique(plan);
+        MemoryFigures {
+            requested_bytes: m.requested_bytes,
+            allocated_bytes: m.allocated_bytes,
+            peak_live_bytes: m.peak_live_bytes,
+            imported_bytes: m.imported_bytes,
+            technique_bytes: technique.requested_bytes,
+            technique_aliased_bytes: technique.allocated_bytes,
+        }
+    }
 }
 
 /// Runs `warmup` untimed frames, then `frames` timed ones under `clock`.
@@ -95,6 +135,8 @@ pub fn measure(
         stages,
         passes,
         bytes: driver.allocated_bytes(),
+        memory: MemoryFigures::of(driver.plan()),
+        raster: driver.plan().params.get("raster") == Some(&1.0),
         radiance: driver.radiance().map_err(|e| e.to_string())?,
     })
 }
@@ -111,7 +153,9 @@ fn scatter_ms(stages: &[StageTime], clock: Clock) -> Option<f64> {
 }
 
 /// Median GPU and wall ms per stage, in [`STAGES`] order, stages without passes left out;
-/// `stage` names the stage of a pass.
+/// `stage` names the stage of a pass. A stage's time is the sum of its timed passes (copies
+/// write no timestamps, a cached pass does not run), as the frame's time is; `None` when
+/// none of them was timed.
 fn stage_times<'a>(passes: &[PassMedian], stage: impl Fn(&str) -> &'a str) -> Vec<StageTime> {
     STAGES
         .iter()
@@ -121,11 +165,19 @@ fn stage_times<'a>(passes: &[PassMedian], stage: impl Fn(&str) -> &'a str) -> Ve
                 passes.iter().filter(|p| stage(&p.name) == name).collect();
             (!in_stage.is_empty()).then(|| StageTime {
                 stage: name.to_owned(),
-                gpu_ms: in_stage.iter().map(|p| p.gpu_ms).sum(),
-                wall_ms: in_stage.iter().map(|p| p.wall_ms).sum(),
+                gpu_ms: timed_sum(in_stage.iter().map(|p| p.gpu_ms)),
+                wall_ms: timed_sum(in_stage.iter().map(|p| p.wall_ms)),
             })
         })
         .collect()
+}
+
+/// The sum of the values there are; `None` when there are none.
+fn timed_sum(values: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    values.fold(None, |sum, v| match (sum, v) {
+        (s, None) => s,
+        (s, Some(v)) => Some(s.unwrap_or(0.0) + v),
+    })
 }
 
 #[cfg(test)]
@@ -165,8 +217,16 @@ mod tests {
         assert_eq!(names, ["scene", "ray march", "interpolation", "tonemap"]);
         assert_eq!(scatter_ms(&stages, Clock::Timestamps), Some(5.0));
         assert_eq!(scatter_ms(&stages, Clock::Isolated), Some(50.0));
-        // A pass without a figure leaves its stage without one.
+        // A stage none of whose passes has a figure has none; an untimed pass (a copy)
+        // beside timed ones adds nothing.
         let stages = stage_times(&[pass("scatter/interpolate", None, Some(1.0))], tag);
         assert_eq!(scatter_ms(&stages, Clock::Timestamps), None);
+        let passes = [
+            pass("scatter/ray_march_spot", Some(2.0), Some(20.0)),
+            pass("scatter/ray_march_spot", None, None),
+        ];
+        let stages = stage_times(&passes, tag);
+        assert_eq!(stages[0].gpu_ms, Some(2.0));
+        assert_eq!(scatter_ms(&stages, Clock::Isolated), Some(20.0));
     }
 }

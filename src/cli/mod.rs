@@ -2,8 +2,17 @@
 
 pub mod bench;
 pub mod bench_charts;
+pub mod bench_html;
+pub mod bench_html_checks;
+pub mod bench_images;
 pub mod bench_measure;
 pub mod bench_report;
+pub mod bench_resume;
+pub mod bench_select;
+pub mod bench_stability;
+pub mod bench_suite;
+pub mod bench_suite_file;
+pub mod bench_suite_run;
 pub mod console;
 pub mod debug_views;
 pub mod describe;

@@ -1,0 +1,469 @@
+//! The suite's self-contained report.html: where and how it ran, every run's figures, the
+//! scene paths side by side, the speed-against-accuracy charts (PNG data URIs), per-stage
+//! bars, then the memory, stability and image sections of [`super::bench_html_checks`].
+//! Inline CSS, no external file.
+
+use super::bench_html_checks::{images_section, memory_section, stability_section};
+use super::bench_images::png_data_uri;
+use super::bench_measure::Clock;
+use super::bench_report::{BenchEnv, BenchRow};
+use super::bench_resume::RunStore;
+use super::bench_stability::CaseLine;
+use super::bench_suite::{Suite, SuiteRun};
+use epigraph_frame::stages::STAGES;
+use std::fmt::Write;
+use std::path::PathBuf;
+
+/// What the report shows.
+pub struct ReportInput<'a> {
+    /// The suite.
+    pub suite: &'a Suite,
+    /// Its runs, in order.
+    pub runs: &'a [SuiteRun],
+    /// Their rows, in the same order, ratios filled.
+    pub rows: &'a [BenchRow],
+    /// Adapter, driver, clock, uniform binding.
+    pub env: &'a BenchEnv,
+    /// The speed-against-accuracy charts.
+    pub charts: &'a [Chart],
+    /// The stability lines.
+    pub stability: &'a [CaseLine],
+    /// Where the runs' images are.
+    pub store: &'a RunStore,
+    /// Seconds this invocation took.
+    pub seconds: f64,
+}
+
+/// A chart PNG and its caption.
+pub struct Chart {
+    /// Caption.
+    pub title: String,
+    /// The PNG file.
+    pub file: PathBuf,
+}
+
+const STYLE: &str = "body{font-family:sans-serif;margin:1.5em;color:#222}\
+table{border-collapse:collapse;margin:.5em 0 1.5em}\
+td,th{border:1px solid #ccc;padding:2px 6px;font-size:13px;text-align:right}\
+th{background:#eee}td.l,th.l{text-align:left}\
+.pass{color:#070}.fail{color:#b00;font-weight:bold}\
+.bar{display:flex;width:600px;height:14px;background:#f4f4f4}\
+.bar div{height:14px}.key{display:inline-block;width:12px;height:12px;margin:0 4px 0 12px}\
+figure{display:inline-block;margin:4px;font-size:12px;text-align:center}\
+img{image-rendering:pixelated}";
+
+/// Stage colours, in [`STAGES`] order then `other`.
+const COLOURS: [&str; 18] = [
+    "#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f", "#edc948", "#b07aa1", "#ff9da7",
+    "#9c755f", "#bab0ac", "#17becf", "#bcbd22", "#1f77b4", "#aec7e8", "#ff7f0e", "#2ca02c",
+    "#d62728", "#7f7f7f",
+];
+
+/// The whole document.
+pub fn report(input: &ReportInput) -> Result<String, String> {
+    let suite = input.suite;
+    let mut html = format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <title>epigraph bench: {}</title><style>{STYLE}</style></head><body>\n\
+         <h1>epigraph bench --suite {}</h1>\n",
+        esc(&suite.name),
+        esc(&suite.name)
+    );
+    html.push_str(&summary_section(input));
+    html.push_str(&runs_section(input.rows, input.env.clock));
+    html.push_str(&paths_section(input.rows, input.env.clock));
+    html.push_str(&charts_section(input.charts)?);
+    html.push_str(&stages_section(input.rows, input.env.clock));
+    html.push_str(&memory_section(input.rows, &suite.budgets));
+    html.push_str(&stability_section(
+        suite.stability.as_ref(),
+        input.stability,
+    ));
+    html.push_str(&images_section(input)?);
+    html.push_str("</body></html>\n");
+    Ok(html)
+}
+
+fn summary_section(input: &ReportInput) -> String {
+    let (suite, env) = (input.suite, input.env);
+    let mut items = vec![
+        ("suite file", suite.file.display().to_string()),
+        ("adapter", env.adapter.clone()),
+        ("driver", env.driver.clone()),
+        ("clock", clock_text(env.clock).to_owned()),
+        ("uniform binding", env.uniform_binding.clone()),
+        ("git commit", git_commit()),
+        ("date (UTC)", utc_now()),
+        ("command line", command_line()),
+        ("runs", input.runs.len().to_string()),
+        ("this invocation", format!("{:.1} s", input.seconds)),
+    ];
+    for g in &suite.groups {
+        items.push((
+            "size",
+            format!(
+                "{}x{}: {} frames after {} warm-up; ground truth brute force, {}^2 shadow map, {} step(s) a texel, ray-cast scene passes",
+                g.size[0], g.size[1], g.frames, g.warmup, g.truth_shadow, g.truth_substeps
+            ),
+        ));
+    }
+    let rows: Vec<Vec<String>> = items
+        .into_iter()
+        .map(|(k, v)| vec![left(k), left(&v)])
+        .collect();
+    section("summary", "Where and how it ran", &table(&[], &rows))
+}
+
+fn clock_text(clock: Clock) -> &'static str {
+    match clock {
+        Clock::Timestamps => "timestamps (GPU timestamps around each pass of whole frames)",
+        Clock::Isolated => "isolated (each pass submitted and waited for alone, wall clock)",
+    }
+}
+
+fn runs_section(rows: &[BenchRow], clock: Clock) -> String {
+    let head = head(&[
+        "frame ms",
+        "x bf",
+        "wall ms",
+        "x bf",
+        "scattering ms",
+        "x bf",
+        "RMSE",
+        "PSNR dB",
+        "p99",
+        "&gt;1/255",
+        "MiB",
+    ]);
+    let body: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| {
+            let mut cells = labels(r);
+            cells.extend([
+                ms(frame_time(r, clock)),
+                times(r.time_vs_brute_force),
+                ms(Some(r.wall_ms)),
+                times(Some(r.wall_vs_brute_force)),
+                ms(r.scatter_ms),
+                times(r.scatter_vs_brute_force),
+                format!("{:.3e}", r.error.rmse),
+                format!("{:.2}", r.error.psnr_db),
+                format!("{:.4}", r.error.p99),
+                format!("{:.4}", r.error.frac_over),
+                mib(r.bytes),
+            ]);
+            cells
+        })
+        .collect();
+    let note = "<p>Times are medians per frame; x bf is the time over the brute force's of \
+                the same scene, profile, size and scene path; the error is against the \
+                scene's ground truth (RMSE of linear radiance, the rest on tone-mapped values).</p>";
+    section(
+        "runs",
+        "Every run",
+        &format!("{note}{}", table(&head, &body)),
+    )
+}
+
+/// The headings of [`labels`].
+pub const LABELS: [&str; 5] = ["scene", "size", "scene path", "profile", "variant"];
+
+/// [`LABELS`] then `more`.
+pub fn head<'a>(more: &[&'a str]) -> Vec<&'a str> {
+    LABELS.iter().copied().chain(more.iter().copied()).collect()
+}
+
+/// Scene, size, scene path, profile, variant as left-aligned cells.
+pub fn labels(r: &BenchRow) -> Vec<String> {
+    let size = format!("{}x{}", r.width, r.height);
+    [&r.scene, &size, &r.scene_path, &r.profile, &r.variant]
+        .map(|s| left(s))
+        .to_vec()
+}
+
+/// A row's frame time under the clock: GPU timestamps, else the frame's wall clock.
+fn frame_time(r: &BenchRow, clock: Clock) -> Option<f64> {
+    match clock {
+        Clock::Timestamps => r.frame_ms.or(Some(r.wall_ms)),
+        Clock::Isolated => Some(r.wall_ms),
+    }
+}
+
+/// Whole-frame and scattering-only time and speed-up per scene path, side by side.
+fn paths_section(rows: &[BenchRow], clock: Clock) -> String {
+    let mut keys: Vec<(&str, u32, u32, &str, &str)> = Vec::new();
+    for r in rows {
+        let key = (
+            r.scene.as_str(),
+            r.width,
+            r.height,
+            r.profile.as_str(),
+            r.variant.as_str(),
+        );
+        if !keys.contains(&key) {
+            keys.push(key);
+        }
+    }
+    let paths = ["raster", "raycast"];
+    let mut head = vec!["scene", "size", "profile", "variant"];
+    for p in paths {
+        head.extend([p, "speed-up", "scattering", "speed-up"]);
+    }
+    let body: Vec<Vec<String>> = keys
+        .iter()
+        .map(|&(scene, w, h, profile, variant)| {
+            let mut cells: Vec<String> = [scene, &format!("{w}x{h}"), profile, variant]
+                .map(left)
+                .to_vec();
+            for p in paths {
+                let row = rows.iter().find(|r| {
+                    (r.scene.as_str(), r.width, r.height) == (scene, w, h)
+                        && (
+                            r.profile.as_str(),
+                            r.variant.as_str(),
+                            r.scene_path.as_str(),
+                        ) == (profile, variant, p)
+                });
+                let speed_up = |ratio: Option<f64>| times(ratio.map(|x| 1.0 / x));
+                cells.extend(match row {
+                    Some(r) => [
+                        ms(frame_time(r, clock)),
+                        speed_up(time_ratio(r, clock)),
+                        ms(r.scatter_ms),
+                        speed_up(r.scatter_vs_brute_force),
+                    ],
+                    None => ["-", "-", "-", "-"].map(String::from),
+                });
+            }
+            cells
+        })
+        .collect();
+    let note = "<p>The scene passes draw the analytic primitives as tessellated meshes \
+                (<code>raster</code>, an engine's case) or ray-cast them (<code>raycast</code>, \
+                the reference's). Speed-up is the brute force's time (same scene path) over \
+                the variant's: whole frame (ms per frame), then the scattering stages alone \
+                (the frame without the scene passes, point-light table and tonemap).</p>";
+    section(
+        "scene-paths",
+        "Scene paths: raster against ray-cast",
+        &format!("{note}{}", table(&head, &body)),
+    )
+}
+
+/// The whole-frame ratio to brute force under the clock.
+fn time_ratio(r: &BenchRow, clock: Clock) -> Option<f64> {
+    match (clock, r.time_vs_brute_force) {
+        (Clock::Timestamps, Some(t)) => Some(t),
+        _ => Some(r.wall_vs_brute_force),
+    }
+}
+
+fn charts_section(charts: &[Chart]) -> Result<String, String> {
+    let mut body = String::from(
+        "<p>RMSE against frame time on logarithmic axes, one point per variant and profile \
+         (circle brute force, triangle epipolar, square froxel, cross march), the Pareto \
+         front per scene drawn and ringed.</p>",
+    );
+    for chart in charts {
+        let _ = write!(
+            body,
+            "<figure><img alt=\"{0}\" width=\"1000\" src=\"{1}\"><figcaption>{0}</figcaption></figure>",
+            esc(&chart.title),
+            png_data_uri(&chart.file)?
+        );
+    }
+    Ok(section("speed-accuracy", "Speed against accuracy", &body))
+}
+
+/// One bar per run, its stages' times as segments, scaled to the slowest run of its size.
+fn stages_section(rows: &[BenchRow], clock: Clock) -> String {
+    let stage_names: Vec<&str> = STAGES.iter().copied().chain(["other"]).collect();
+    let colour = |stage: &str| {
+        let i = stage_names.iter().position(|s| *s == stage).unwrap_or(0);
+        COLOURS[i % COLOURS.len()]
+    };
+    let total = |r: &BenchRow| -> f64 { r.stages.iter().filter_map(|s| clock.stage_ms(s)).sum() };
+    let mut body = String::from("<p>");
+    for stage in &stage_names {
+        let _ = write!(
+            body,
+            "<span class=\"key\" style=\"background:{}\"></span>{}",
+            colour(stage),
+            esc(stage)
+        );
+    }
+    body.push_str("</p>");
+    let head = head(&["stage ms", "stages"]);
+    let lines: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| {
+            let widest = rows
+                .iter()
+                .filter(|o| (o.width, o.height) == (r.width, r.height))
+                .map(total)
+                .fold(1e-9, f64::max);
+            let mut bar = String::from("<div class=\"bar\">");
+            for s in &r.stages {
+                let ms = clock.stage_ms(s).unwrap_or(0.0);
+                let _ = write!(
+                    bar,
+                    "<div style=\"width:{:.2}%;background:{}\" title=\"{}: {ms:.3} ms\"></div>",
+                    100.0 * ms / widest,
+                    colour(&s.stage),
+                    esc(&s.stage)
+                );
+            }
+            bar.push_str("</div>");
+            let mut cells = labels(r);
+            cells.extend([format!("{:.3}", total(r)), left_html(&bar)]);
+            cells
+        })
+        .collect();
+    body.push_str(&table(&head, &lines));
+    section("stages", "Time per stage", &body)
+}
+
+/// `<section id=ID><h2>TITLE</h2>BODY</section>`.
+pub fn section(id: &str, title: &str, body: &str) -> String {
+    format!(
+        "<section id=\"{id}\"><h2>{}</h2>\n{body}\n</section>\n",
+        esc(title)
+    )
+}
+
+/// A table: `head` is HTML text (no header row when empty), each cell a finished `<td>` or
+/// plain text (right-aligned).
+pub fn table(head: &[&str], rows: &[Vec<String>]) -> String {
+    let mut out = String::from("<table>");
+    if !head.is_empty() {
+        out.push_str("<tr>");
+        for h in head {
+            let _ = write!(out, "<th>{h}</th>");
+        }
+        out.push_str("</tr>\n");
+    }
+    for row in rows {
+        out.push_str("<tr>");
+        for cell in row {
+            match cell.starts_with("<td") {
+                true => out.push_str(cell),
+                false => {
+                    let _ = write!(out, "<td>{}</td>", esc(cell));
+                }
+            }
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</table>");
+    out
+}
+
+/// A left-aligned cell of plain text.
+pub fn left(text: &str) -> String {
+    format!("<td class=\"l\">{}</td>", esc(text))
+}
+
+/// A left-aligned cell of HTML.
+pub fn left_html(html: &str) -> String {
+    format!("<td class=\"l\">{html}</td>")
+}
+
+/// `text` with `&`, `<`, `>` and `"` escaped.
+pub fn esc(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Milliseconds to three decimals, `-` for none.
+pub fn ms(v: Option<f64>) -> String {
+    v.map_or("-".to_owned(), |v| format!("{v:.3}"))
+}
+
+/// A ratio to three decimals, `-` for none.
+pub fn times(v: Option<f64>) -> String {
+    v.map_or("-".to_owned(), |v| format!("{v:.3}"))
+}
+
+/// Mebibytes to three decimals.
+pub fn mib(bytes: u64) -> String {
+    format!("{:.3}", bytes as f64 / f64::from(1u32 << 20))
+}
+
+/// `git rev-parse HEAD`, or `unknown` without git or a checkout.
+fn git_commit() -> String {
+    std::process::Command::new("git")
+        .args(["rev-parse", "HEAD"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "unknown".to_owned())
+}
+
+/// The command line, each argument quoted where a shell would need it.
+fn command_line() -> String {
+    let quote = |a: String| match a
+        .chars()
+        .all(|c| c.is_ascii_alphanumeric() || "-_=./,:@".contains(c))
+    {
+        true if !a.is_empty() => a,
+        _ => format!("'{}'", a.replace('\'', "'\\''")),
+    };
+    std::env::args().map(quote).collect::<Vec<_>>().join(" ")
+}
+
+/// Now as `YYYY-MM-DD HH:MM:SS` in UTC.
+fn utc_now() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let (days, rest) = (secs / 86_400, secs % 86_400);
+    let (y, m, d) = civil_from_days(days as i64);
+    format!(
+        "{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02}",
+        rest / 3600,
+        rest % 3600 / 60,
+        rest % 60
+    )
+}
+
+/// The proleptic Gregorian date `days` after 1970-01-01 (H. Hinnant's `civil_from_days`).
+fn civil_from_days(days: i64) -> (i64, u32, u32) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    (y, m, d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dates_follow_the_gregorian_calendar() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(59), (1970, 3, 1));
+        // 2000-02-29 (a leap day of a year divisible by 400) and 2024-12-31.
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+        assert_eq!(civil_from_days(20_088), (2024, 12, 31));
+    }
+
+    #[test]
+    fn text_is_escaped_and_plain_cells_right_aligned() {
+        assert_eq!(esc("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+        let t = table(&["x"], &[vec![left("<s>"), "1 & 2".to_owned()]]);
+        assert!(
+            t.contains("<td class=\"l\">&lt;s&gt;</td><td>1 &amp; 2</td>"),
+            "{t}"
+        );
+    }
+}
