@@ -4,12 +4,15 @@
 //! Inline CSS, no external file.
 
 use super::bench_html_checks::{images_section, memory_section, stability_section};
+use super::bench_html_table::{esc, head, labels, left, left_html, mib, ms, section, table, times};
 use super::bench_images::png_data_uri;
 use super::bench_measure::Clock;
+use super::bench_provenance::{command_line, git_commit, utc_now};
 use super::bench_report::{BenchEnv, BenchRow};
 use super::bench_resume::RunStore;
 use super::bench_stability::CaseLine;
-use super::bench_suite::{Suite, SuiteRun};
+use super::bench_suite::Suite;
+use super::bench_suite_runs::SuiteRun;
 use epigraph_frame::stages::STAGES;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -165,22 +168,6 @@ fn runs_section(rows: &[BenchRow], clock: Clock) -> String {
     )
 }
 
-/// The headings of [`labels`].
-pub const LABELS: [&str; 5] = ["scene", "size", "scene path", "profile", "variant"];
-
-/// [`LABELS`] then `more`.
-pub fn head<'a>(more: &[&'a str]) -> Vec<&'a str> {
-    LABELS.iter().copied().chain(more.iter().copied()).collect()
-}
-
-/// Scene, size, scene path, profile, variant as left-aligned cells.
-pub fn labels(r: &BenchRow) -> Vec<String> {
-    let size = format!("{}x{}", r.width, r.height);
-    [&r.scene, &size, &r.scene_path, &r.profile, &r.variant]
-        .map(|s| left(s))
-        .to_vec()
-}
-
 /// A row's frame time under the clock: GPU timestamps, else the frame's wall clock.
 fn frame_time(r: &BenchRow, clock: Clock) -> Option<f64> {
     match clock {
@@ -321,149 +308,4 @@ fn stages_section(rows: &[BenchRow], clock: Clock) -> String {
         .collect();
     body.push_str(&table(&head, &lines));
     section("stages", "Time per stage", &body)
-}
-
-/// `<section id=ID><h2>TITLE</h2>BODY</section>`.
-pub fn section(id: &str, title: &str, body: &str) -> String {
-    format!(
-        "<section id=\"{id}\"><h2>{}</h2>\n{body}\n</section>\n",
-        esc(title)
-    )
-}
-
-/// A table: `head` is HTML text (no header row when empty), each cell a finished `<td>` or
-/// plain text (right-aligned).
-pub fn table(head: &[&str], rows: &[Vec<String>]) -> String {
-    let mut out = String::from("<table>");
-    if !head.is_empty() {
-        out.push_str("<tr>");
-        for h in head {
-            let _ = write!(out, "<th>{h}</th>");
-        }
-        out.push_str("</tr>\n");
-    }
-    for row in rows {
-        out.push_str("<tr>");
-        for cell in row {
-            match cell.starts_with("<td") {
-                true => out.push_str(cell),
-                false => {
-                    let _ = write!(out, "<td>{}</td>", esc(cell));
-                }
-            }
-        }
-        out.push_str("</tr>\n");
-    }
-    out.push_str("</table>");
-    out
-}
-
-/// A left-aligned cell of plain text.
-pub fn left(text: &str) -> String {
-    format!("<td class=\"l\">{}</td>", esc(text))
-}
-
-/// A left-aligned cell of HTML.
-pub fn left_html(html: &str) -> String {
-    format!("<td class=\"l\">{html}</td>")
-}
-
-/// `text` with `&`, `<`, `>` and `"` escaped.
-pub fn esc(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// Milliseconds to three decimals, `-` for none.
-pub fn ms(v: Option<f64>) -> String {
-    v.map_or("-".to_owned(), |v| format!("{v:.3}"))
-}
-
-/// A ratio to three decimals, `-` for none.
-pub fn times(v: Option<f64>) -> String {
-    v.map_or("-".to_owned(), |v| format!("{v:.3}"))
-}
-
-/// Mebibytes to three decimals.
-pub fn mib(bytes: u64) -> String {
-    format!("{:.3}", bytes as f64 / f64::from(1u32 << 20))
-}
-
-/// `git rev-parse HEAD`, or `unknown` without git or a checkout.
-fn git_commit() -> String {
-    std::process::Command::new("git")
-        .args(["rev-parse", "HEAD"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
-        .filter(|s| !s.is_empty())
-        .unwrap_or_else(|| "unknown".to_owned())
-}
-
-/// The command line, each argument quoted where a shell would need it.
-fn command_line() -> String {
-    let quote = |a: String| match a
-        .chars()
-        .all(|c| c.is_ascii_alphanumeric() || "-_=./,:@".contains(c))
-    {
-        true if !a.is_empty() => a,
-        _ => format!("'{}'", a.replace('\'', "'\\''")),
-    };
-    std::env::args().map(quote).collect::<Vec<_>>().join(" ")
-}
-
-/// Now as `YYYY-MM-DD HH:MM:SS` in UTC.
-fn utc_now() -> String {
-    let secs = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_secs());
-    let (days, rest) = (secs / 86_400, secs % 86_400);
-    let (y, m, d) = civil_from_days(days as i64);
-    format!(
-        "{y:04}-{m:02}-{d:02} {:02}:{:02}:{:02}",
-        rest / 3600,
-        rest % 3600 / 60,
-        rest % 60
-    )
-}
-
-/// The proleptic Gregorian date `days` after 1970-01-01 (H. Hinnant's `civil_from_days`).
-fn civil_from_days(days: i64) -> (i64, u32, u32) {
-    let z = days + 719_468;
-    let era = z.div_euclid(146_097);
-    let doe = z.rem_euclid(146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
-    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
-    let y = yoe + era * 400 + i64::from(m <= 2);
-    (y, m, d)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn dates_follow_the_gregorian_calendar() {
-        assert_eq!(civil_from_days(0), (1970, 1, 1));
-        assert_eq!(civil_from_days(59), (1970, 3, 1));
-        // 2000-02-29 (a leap day of a year divisible by 400) and 2024-12-31.
-        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
-        assert_eq!(civil_from_days(20_088), (2024, 12, 31));
-    }
-
-    #[test]
-    fn text_is_escaped_and_plain_cells_right_aligned() {
-        assert_eq!(esc("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
-        let t = table(&["x"], &[vec![left("<s>"), "1 & 2".to_owned()]]);
-        assert!(
-            t.contains("<td class=\"l\">&lt;s&gt;</td><td>1 &amp; 2</td>"),
-            "{t}"
-        );
-    }
 }

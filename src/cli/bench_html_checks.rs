@@ -2,7 +2,8 @@
 //! suite's budgets, the stability cases against their bounds, and every run's image with its
 //! error map next to the scene's ground truth.
 
-use super::bench_html::{esc, head, labels, left, mib, section, table, ReportInput};
+use super::bench_html::ReportInput;
+use super::bench_html_table::{esc, head, labels, left, mib, section, table};
 use super::bench_images::{png_data_uri, shown_width, ERROR_FULL_SCALE};
 use super::bench_report::BenchRow;
 use super::bench_stability::CaseLine;

@@ -2,9 +2,10 @@
 //! the `file:line:column` of the value (`bench_suite` turns the checked values into a suite).
 
 use super::bench_measure::Clock;
-use super::bench_suite::{cases_of, Budget, ScenePath, Skip, StabilitySpec};
+use super::bench_suite::{Budget, ScenePath, StabilitySpec};
+use super::bench_suite_runs::Skip;
 use clap::ValueEnum;
-use epigraph_frame::stability::CASES;
+use epigraph_frame::stability::{Case, CASES};
 use epigraph_frame::Variant;
 use epigraph_graph::source::{PathSeg, SourceMap};
 use epigraph_graph::ParamSet;
@@ -393,4 +394,9 @@ impl<'a> Checker<'a> {
             cases,
         })
     }
+}
+
+/// The cases whose scene the suite runs, in report order.
+pub fn cases_of(scenes: &[&str]) -> Vec<&'static Case> {
+    CASES.iter().filter(|c| scenes.contains(&c.scene)).collect()
 }
