@@ -105,18 +105,22 @@ fn file_safe(text: &str) -> String {
 mod tests {
     use super::*;
     use crate::cli::bench_suite::load_suite;
-    use crate::cli::bench_suite_file::cases_of;
     use std::path::Path;
 
-    fn shipped(name: &str) -> (Suite, Vec<SuiteRun>) {
-        let profiles = Path::new("graphs/profiles.ron");
-        let suite = load_suite(name, Path::new("graphs/scenes"), profiles)
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let runs = suite.runs(profiles).expect("runs");
+    const PROFILES: &str = "graphs/profiles.ron";
+
+    fn expand(file: &Path) -> (Suite, Vec<SuiteRun>) {
+        let suite = load_suite(
+            file.to_str().unwrap(),
+            Path::new("graphs/scenes"),
+            Path::new(PROFILES),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+        let runs = suite.runs(Path::new(PROFILES)).expect("runs");
         (suite, runs)
     }
 
-    /// The runs of `runs` at `size` on `path`.
+    /// The runs at `size` on `path`.
     fn count(runs: &[SuiteRun], suite: &Suite, size: [u32; 2], path: ScenePath) -> usize {
         runs.iter()
             .filter(|r| suite.groups[r.group].size == size && r.path == path)
@@ -124,40 +128,77 @@ mod tests {
     }
 
     #[test]
-    fn the_shipped_suites_expand_into_their_runs_with_skips_and_per_size_lists() {
-        let (quick, runs) = shipped("quick");
-        // 2 scenes x 3 variants: lavapipe on both paths, high_quality on the raster one.
-        assert_eq!(runs.len(), 18);
-        assert_eq!(count(&runs, &quick, [64, 36], ScenePath::Raster), 12);
-        assert!(!runs
-            .iter()
-            .any(|r| r.profile == "high_quality" && r.path == ScenePath::Raycast));
+    fn a_suite_expands_per_size_and_path_with_references_skips_and_method_profiles() {
+        let file = std::env::temp_dir().join(format!("epigraph-suite-{}.ron", std::process::id()));
+        let text = r#"(
+            version: 1,
+            scenes: ["spot_colonnade", "sun_occluders"],
+            variants: ["epipolar", "froxel"],
+            profiles: ["lavapipe", "high_quality", "froxel_16x64"],
+            sizes: ["32x18", "64x36"],
+            skip: [
+                (profile: "high_quality", scene_path: "raycast"),
+                (scene: "sun_occluders", size: "32x18", profile: "lavapipe"),
+            ],
+            per_size: { "64x36": (scenes: ["spot_colonnade"], scene_paths: ["raster"]) },
+        )"#;
+        std::fs::write(&file, text).expect("suite");
+        let (suite, runs) = expand(&file);
+        std::fs::remove_file(&file).expect("remove");
+        // Per scene and profile: the brute force, epipolar and froxel; froxel_16x64 sets only
+        // the froxel grid's parameters, so the froxel grid and its reference alone.
+        let per_scene = |profiles: &[&str]| {
+            profiles
+                .iter()
+                .map(|p| if *p == "froxel_16x64" { 2 } else { 3 })
+                .sum::<usize>()
+        };
+        let all = ["lavapipe", "high_quality", "froxel_16x64"];
+        let raster = per_scene(&all) + per_scene(&all[1..]);
+        let raycast = per_scene(&["lavapipe", "froxel_16x64"]) + per_scene(&["froxel_16x64"]);
+        assert_eq!((raster, raycast), (13, 7));
+        assert_eq!(count(&runs, &suite, [32, 18], ScenePath::Raster), raster);
+        assert_eq!(count(&runs, &suite, [32, 18], ScenePath::Raycast), raycast);
+        assert_eq!(
+            count(&runs, &suite, [64, 36], ScenePath::Raster),
+            per_scene(&all)
+        );
+        assert_eq!(count(&runs, &suite, [64, 36], ScenePath::Raycast), 0);
+        assert_eq!(runs.len(), 28);
         assert_eq!(
             runs[0].id,
-            "64x36-raster-spot_colonnade-lavapipe-brute_force"
+            "32x18-raster-spot_colonnade-lavapipe-brute_force"
         );
-        let (full, runs) = shipped("full");
-        // 1280x720: 2 scenes x 4 variants x (3 profiles raster + 2 ray-cast); 2560x1600: the
-        // colonnade, 2 profiles, raster only.
-        assert_eq!(count(&runs, &full, [1280, 720], ScenePath::Raster), 24);
-        assert_eq!(count(&runs, &full, [1280, 720], ScenePath::Raycast), 16);
-        assert_eq!(count(&runs, &full, [2560, 1600], ScenePath::Raster), 8);
-        assert_eq!(runs.len(), 48);
-        let brute: Vec<&SuiteRun> = runs.iter().filter(|r| r.variant.brute_force).collect();
-        assert_eq!(brute.len(), 12);
-        let big = &full.groups[1];
-        assert_eq!((big.warmup, big.truth_substeps, big.frames), (0, 1, 2));
-        let mut ids: Vec<&str> = runs.iter().map(|r| r.id.as_str()).collect();
-        ids.sort();
-        ids.dedup();
-        assert_eq!(ids.len(), runs.len(), "ids are unique");
-        let stability = full.stability.expect("stability");
-        // The colonnade's cases and the sun's, by default.
-        assert!(stability.cases.iter().all(|c| c.scene != "point_room"));
-        assert_eq!(
-            stability.cases.len(),
-            cases_of(&["spot_colonnade", "sun_occluders"]).len()
-        );
+        assert_eq!(runs[1].id, "32x18-raster-spot_colonnade-lavapipe-epipolar");
+        assert!(!runs
+            .iter()
+            .any(|r| r.profile == "froxel_16x64" && r.variant.name == "epipolar"));
+        assert!(!runs
+            .iter()
+            .any(|r| suite.scenes[r.scene].0 == "sun_occluders"
+                && suite.groups[r.group].size == [64, 36]));
+    }
+
+    #[test]
+    fn the_shipped_suites_expand_into_unique_runs_each_with_its_reference() {
+        for name in ["quick", "full"] {
+            let (suite, runs) = expand(&Path::new("graphs/suites").join(format!("{name}.ron")));
+            assert!(!runs.is_empty(), "{name}");
+            let mut ids: Vec<&str> = runs.iter().map(|r| r.id.as_str()).collect();
+            ids.sort();
+            ids.dedup();
+            assert_eq!(ids.len(), runs.len(), "{name}: ids are unique");
+            for run in &runs {
+                let reference = run.variant.reference();
+                let found = runs.iter().any(|b| {
+                    b.variant == reference
+                        && (b.group, b.scene, b.path) == (run.group, run.scene, run.path)
+                        && b.profile == run.profile
+                });
+                assert!(found, "{name}: {} has no reference", run.id);
+            }
+            assert!(suite.stability.is_some(), "{name}");
+        }
     }
 
     #[test]
