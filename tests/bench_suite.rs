@@ -12,7 +12,11 @@
 //!   other; rows made under other settings are not kept; without --resume everything runs
 //! - `a_malformed_suite_is_an_error_at_its_position`: RON syntax, unknown field
 //! - `unknown_names_in_a_suite_are_errors_naming_them`: scene, variant, profile, size, scene
-//!   path, each at its line and column, all reported at once
+//!   path, each at its line and column, all reported at once; an unknown suite name lists
+//!   the shipped suites
+//! - `what_a_suite_cannot_run_is_an_error_at_its_value`: a scene with meshes on the ray-cast
+//!   path, a per-size entry and skip patterns naming what the suite does not run, a negative
+//!   budget, an unknown stability case
 
 mod cli_support;
 
@@ -380,4 +384,43 @@ fn unknown_names_in_a_suite_are_errors_naming_them() {
         "{stderr}"
     );
     assert!(stderr.contains("full, quick"), "{stderr}");
+}
+
+#[test]
+fn what_a_suite_cannot_run_is_an_error_at_its_value() {
+    let (file, stderr) = suite_error(
+        "suite_cannot_run",
+        r#"(
+    version: 1,
+    scenes: ["atrium"],
+    variants: ["epipolar"],
+    profiles: ["lavapipe"],
+    sizes: ["32x18"],
+    per_size: { "64x36": (frames: 1) },
+    skip: [(scene: "spot_colonnade", size: "16x9")],
+    memory_budgets: [(profile: "lavapipe", size: "32x18", mib: -1.0)],
+    stability: (size: "32x18", profile: "lavapipe", variants: ["epipolar"], cases: ["wobble"]),
+)"#,
+    );
+    let expect = [
+        (
+            3,
+            14,
+            "scene `atrium` brings meshes, which only the `raster` scene path draws",
+        ),
+        (7, 26, "`64x36` is not one of `sizes`"),
+        (8, 20, "`spot_colonnade` is not one of the suite's scenes"),
+        (8, 44, "`16x9` is not one of `sizes`"),
+        (9, 64, "expected a positive number of MiB"),
+        (
+            10,
+            85,
+            "no case `wobble`; expected one of: light_across_screen_border",
+        ),
+    ];
+    for (line, column, message) in expect {
+        let at = format!("{file}:{line}:{column}: {message}");
+        assert!(stderr.lines().any(|l| l.starts_with(&at)), "{at}\n{stderr}");
+    }
+    assert_eq!(stderr.lines().count(), expect.len(), "{stderr}");
 }

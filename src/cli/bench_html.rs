@@ -105,7 +105,7 @@ fn summary_section(input: &ReportInput) -> String {
         items.push((
             "size",
             format!(
-                "{}x{}: {} frames after {} warm-up; ground truth brute force, {}^2 shadow map, {} step(s) a texel, ray-cast scene passes",
+                "{}x{}: {} frames after {} warm-up; ground truth brute force, {}^2 shadow map, {} step(s) a texel, ray-cast scene passes (rasterised for scenes with meshes)",
                 g.size[0], g.size[1], g.frames, g.warmup, g.truth_shadow, g.truth_substeps
             ),
         ));
