@@ -131,25 +131,38 @@ fn the_light_kind_follows_the_scene() {
     );
 }
 
+/// Where `graph` declares the range of `name`: `file:line:column` of its `(min: ...)`.
+fn range_at(graph: &str, name: &str) -> String {
+    position(graph, &format!("\"{name}\": (min:"), "(min:")
+}
+
 /// Switches and selectors out of their ranges are refused at the `--set`, though the
 /// variant's own switches (`epipolar`: use_trees 1, method 0) would replace them.
 #[test]
 fn switches_and_selectors_outside_their_ranges() {
+    let trees = range_at("graphs/epipolar.ron", "use_trees");
+    let method = range_at("graphs/frame.ron", "method");
     let cases = [
         (
             "use_trees=-1",
-            "--set:1:1: parameter `use_trees` is -1 (set): expected a whole number from 0 to 1 \
-             (its range, declared at graphs/epipolar.ron:51:22)",
+            format!(
+                "--set:1:1: parameter `use_trees` is -1 (set): expected a whole number from 0 \
+                 to 1 (its range, declared at {trees})"
+            ),
         ),
         (
             "use_trees=3.5",
-            "--set:1:1: parameter `use_trees` is 3.5 (set): expected a whole number from 0 to 1 \
-             (its range, declared at graphs/epipolar.ron:51:22)",
+            format!(
+                "--set:1:1: parameter `use_trees` is 3.5 (set): expected a whole number from 0 \
+                 to 1 (its range, declared at {trees})"
+            ),
         ),
         (
             "method=1e9",
-            "--set:1:1: parameter `method` is 1000000000 (set): expected a whole number from 0 \
-             to 2 (its range, declared at graphs/frame.ron:37:19)",
+            format!(
+                "--set:1:1: parameter `method` is 1000000000 (set): expected a whole number \
+                 from 0 to 2 (its range, declared at {method})"
+            ),
         ),
     ];
     for (set, message) in cases {

@@ -1,7 +1,7 @@
 //! The brute-force reference on the three unshadowed scenes against an f64 quadrature of the
 //! single-scattering integral written here, independent of the table and of the CPU
 //! reference: every pixel at 160 x 90, the light's own pixels included. Figures print with
-//! `--nocapture`; docs/results.md records them.
+//! `--nocapture`; docs/changelog.md records them.
 //!
 //! Relative error of a pixel: the largest over the channels lit in either image of
 //! |render - quadrature| / max(quadrature, 1e-3 x the quadrature image's peak).

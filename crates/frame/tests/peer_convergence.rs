@@ -1,7 +1,7 @@
 //! The froxel grid and the per-pixel march against the brute force of the same scene and
 //! shadow map, as their resolution grows: froxel 32 px x 32 slices -> 16 x 64 -> 8 x 128,
 //! march 16 -> 64 -> 256 steps. The error must fall at each step and the finest setting
-//! stay within its bound. Figures print with `--nocapture`; docs/results.md records them.
+//! stay within its bound. Figures print with `--nocapture`; docs/changelog.md records them.
 //!
 //! Error: RMSE of the inscattering (radiance minus attenuated surface radiance) over the
 //! brute force's peak inscattering, so one bound reads the same on a dim and a bright scene.
@@ -133,7 +133,7 @@ fn assert_converges(variant: &str, profiles: [&str; 3], finest_bound: f64) {
     }
 }
 
-// Finest bounds: the worst finest figure measured over the scenes (docs/results.md), with
+// Finest bounds: the worst finest figure measured over the scenes (docs/changelog.md), with
 // margin. The froxel grid's floor is its cells' blur of shadow edges and of a point light's
 // peak (measured 0.018 on the shadowed sun at 8 px x 128 slices).
 #[test]

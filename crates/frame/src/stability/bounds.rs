@@ -33,7 +33,7 @@ pub fn for_profile(name: &str) -> Bounds {
 /// The bounds of `variant` at profile `profile`: epipolar sampling and the reference follow
 /// [`for_profile`]; the froxel grid and the march have their own, whatever the profile,
 /// measured on the suite at 96 x 54 (`lavapipe` profile with `froxel_16x64` or `march_64`,
-/// docs/results.md "Other methods") and held with margin over the worst row. The froxel grid
+/// docs/changelog.md "Other methods") and held with margin over the worst row. The froxel grid
 /// blurs shadow edges over its cells; the march's fixed steps lengthen with the ray, and at
 /// half resolution the upsample takes one neighbour's shaft at silhouettes, which flickers as
 /// the camera crosses the spot light's plane.
