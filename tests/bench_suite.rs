@@ -209,13 +209,12 @@ fn quick_suite_reports_every_run_with_its_charts_tables_and_images() {
     assert_eq!(paths.matches("<tr>").count(), 1 + lines.len(), "{paths}");
     let stages = section(&html, "stages");
     assert_eq!(stages.matches("class=\"bar\"").count(), keys.len());
-    // Every memory check passes: three a run.
+    // Every memory check passes: three a run, and high_quality's epipolar and froxel
+    // technique memory within the 88 MiB budget (lavapipe has none).
     let memory = section(&html, "memory");
-    assert_eq!(
-        memory.matches("class=\"pass\"").count(),
-        3 * keys.len(),
-        "{memory}"
-    );
+    let passes = memory.matches("class=\"pass\"").count();
+    assert_eq!(passes, 3 * keys.len() + 2, "{memory}");
+    assert_eq!(memory.matches("no budget").count(), 2, "{memory}");
     assert!(!memory.contains("class=\"fail\"") && memory.contains("88 MiB at 2560x1600"));
     // Two stability cases of the colonnade, both within their bounds.
     let stability = json["stability"].as_array().expect("stability");

@@ -1,5 +1,5 @@
-//! The report's checked sections: memory per run against the plan's own figures and the
-//! suite's budgets, the stability cases against their bounds, and every run's image with its
+//! The report's checked sections: memory per profile and size against the suite's budgets
+//! and per run against the plan's own figures, the stability cases against their bounds, and every run's image with its
 //! error map next to the scene's ground truth.
 
 use super::bench_html::ReportInput;
@@ -9,6 +9,7 @@ use super::bench_report::BenchRow;
 use super::bench_stability::CaseLine;
 use super::bench_suite::{Budget, StabilitySpec};
 use super::bench_suite_run::truth_image;
+use epigraph_frame::Variant;
 use std::fmt::Write;
 
 /// A check's cell: `pass` or `fail` with the class the tests and the eye look for.
@@ -106,10 +107,67 @@ pub fn memory_section(rows: &[BenchRow], budgets: &[Budget]) -> String {
         }
     }
     note.push_str("</p>");
+    let summary = budget_table(rows, budgets);
+    let per_run = table(&head, &body);
     section(
         "memory",
         "Memory",
-        &format!("{note}{}", table(&head, &body)),
+        &format!("{note}{summary}<p>Every run:</p>{per_run}"),
+    )
+}
+
+/// Per profile, size and variant (brute force left out): the most technique memory over the
+/// suite's scenes and scene paths, the budget and whether it holds.
+fn budget_table(rows: &[BenchRow], budgets: &[Budget]) -> String {
+    let technique = |r: &&BenchRow| Variant::by_name(&r.variant).is_ok_and(|v| !v.brute_force);
+    let mut keys: Vec<(&str, u32, u32, &str)> = Vec::new();
+    for r in rows.iter().filter(technique) {
+        let key = (r.profile.as_str(), r.width, r.height, r.variant.as_str());
+        if !keys.contains(&key) {
+            keys.push(key);
+        }
+    }
+    let body: Vec<Vec<String>> = keys
+        .into_iter()
+        .map(|(profile, w, h, variant)| {
+            let of = rows.iter().filter(|r| {
+                (r.profile.as_str(), r.width, r.height, r.variant.as_str())
+                    == (profile, w, h, variant)
+            });
+            let most = of
+                .clone()
+                .map(|r| r.memory.technique_bytes)
+                .max()
+                .unwrap_or(0);
+            let aliased = of
+                .map(|r| r.memory.technique_aliased_bytes)
+                .max()
+                .unwrap_or(0);
+            let budget = budget_at(budgets, profile, [w, h]);
+            let within = budget.map(|b| most as f64 <= b.mib * f64::from(1u32 << 20));
+            vec![
+                left(profile),
+                left(&format!("{w}x{h}")),
+                left(variant),
+                mib(most),
+                mib(aliased),
+                budget.map_or("-".to_owned(), |b| format!("{}", b.mib)),
+                within.map_or("no budget".to_owned(), verdict),
+            ]
+        })
+        .collect();
+    let head = [
+        "profile",
+        "size",
+        "variant",
+        "technique MiB",
+        "aliased MiB",
+        "budget MiB",
+        "within budget",
+    ];
+    format!(
+        "<p>Per profile and size, the most over the scenes:</p>{}",
+        table(&head, &body)
     )
 }
 
