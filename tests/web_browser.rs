@@ -119,6 +119,46 @@ fn assert_changed(out: &Path, after: &[u8], most_db: f64, what: &str) {
     );
 }
 
+/// The overlay shows what the scene and the variant decide as lines, not boxes, and the
+/// other parameters in their stage's group (`epigraph_frame::controls`).
+fn assert_parameters_grouped(summary: &serde_json::Value) {
+    let strings = |key: &str| -> Vec<String> {
+        summary[key]
+            .as_array()
+            .unwrap_or_else(|| panic!("{key}: {summary:#}"))
+            .iter()
+            .map(|v| v.as_str().unwrap_or_default().to_owned())
+            .collect()
+    };
+    let facts = strings("facts");
+    assert_eq!(facts.len(), 2, "{facts:?}");
+    assert!(
+        facts[0].starts_with("the scene decides: point light: yes · spot light: yes"),
+        "{facts:?}"
+    );
+    assert!(
+        facts[1].starts_with("the variant decides: brute force: no · method: 0"),
+        "{facts:?}"
+    );
+    let groups = strings("groups");
+    assert_eq!(
+        groups[..2],
+        ["epipolar sampling", "min/max trees"],
+        "{groups:?}"
+    );
+    let boxes = strings("boxes");
+    assert!(boxes.contains(&"slices".to_owned()), "{boxes:?}");
+    for decided in [
+        "point_light",
+        "shadow_casters",
+        "use_trees",
+        "method",
+        "screen.w",
+    ] {
+        assert!(!boxes.contains(&decided.to_owned()), "{decided} has a box");
+    }
+}
+
 /// RGB bytes of the page's RGBA readback.
 fn page_rgb(path: &Path) -> Vec<u8> {
     let rgba = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -156,6 +196,7 @@ fn the_page_renders_what_render_renders() {
     assert_clean(&summary);
     let status = summary["status"].as_str().unwrap_or_default();
     assert!(status.contains("swiftshader"), "status: {status}");
+    assert_parameters_grouped(&summary);
     let page = page_rgb(&out.join("frame.rgba"));
     let db = psnr(&page, &native("web_render_native", &[]));
     eprintln!("page vs render: {db:.2} dB");

@@ -93,6 +93,14 @@ async function main() {
     summary.state = await page.evaluate(() => window.epigraph.state);
     summary.error = await page.evaluate(() => window.epigraph.error);
     summary.status = await page.textContent("#status");
+    // The parameters as shown: the facts' lines, the groups' titles, the boxes' names.
+    summary.facts = await page.$$eval("#params .facts", (lines) => lines.map((l) => l.textContent));
+    summary.groups = await page.$$eval("#params details.group > summary", (s) =>
+      s.map((t) => t.textContent),
+    );
+    summary.boxes = await page.$$eval("#params input[type=number]", (b) =>
+      b.map((i) => i.dataset.param),
+    );
     const first = await frameAfter(page, frames);
     if (first) {
       await writeFile(join(out, "frame.rgba"), Buffer.from(first.rgba, "base64"));
