@@ -119,6 +119,8 @@ pub fn speed_accuracy_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Res
         .map_err(text_err)?;
     chart
         .configure_mesh()
+        .x_label_formatter(&|v| short(*v))
+        .y_label_formatter(&|v| short(*v))
         .x_desc(format!("{} (log)", time.axis))
         .y_desc("RMSE against the ground truth (linear radiance, log)")
         .draw()
@@ -187,7 +189,27 @@ fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() || hi <= 0.0 {
         return (1e-3, 1.0);
     }
-    (lo / 1.5, hi * 1.5)
+    let (lo, hi) = (lo / 1.5, hi * 1.5);
+    // Within one decade a log axis has no labelled tick: take the whole decade.
+    let decade = lo.log10().floor();
+    match hi.log10().floor() == decade {
+        true => (10f64.powf(decade), 10f64.powf(decade + 1.0)),
+        false => (lo, hi),
+    }
+}
+
+/// An axis label: two significant digits, trailing zeros dropped (`0.002`, `0.01`, `1000`),
+/// so ticks a rounding error apart read the same.
+fn short(v: f64) -> String {
+    if v <= 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let decimals = (1 - v.log10().floor() as i32).max(0) as usize;
+    let text = format!("{v:.decimals$}");
+    match text.contains('.') {
+        true => text.trim_end_matches('0').trim_end_matches('.').to_owned(),
+        false => text,
+    }
 }
 
 /// The method a variant name belongs to, for its marker.
@@ -322,6 +344,26 @@ pub fn stages_chart(rows: &[BenchRow], clock: Clock, path: &Path) -> Result<(), 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn log_axes_hold_a_labelled_decade_and_read_short() {
+        // A point whose margins stay within a decade gets the whole decade; one whose
+        // margins hold a decade's tick keeps them.
+        assert_eq!(log_range([2000.0].into_iter()), (1000.0, 10000.0));
+        assert_eq!(log_range([1100.0].into_iter()), (1100.0 / 1.5, 1650.0));
+        let (lo, hi) = log_range([0.0009, 0.02].into_iter());
+        assert!(
+            (lo - 0.0006).abs() < 1e-12 && (hi - 0.03).abs() < 1e-12,
+            "{lo} {hi}"
+        );
+        assert_eq!(log_range(std::iter::empty()), (1e-3, 1.0));
+        assert_eq!(short(0.0100000000001), "0.01");
+        assert_eq!(short(0.01), "0.01");
+        assert_eq!(short(0.002), "0.002");
+        assert_eq!(short(0.0025), "0.0025");
+        assert_eq!(short(1000.0), "1000");
+        assert_eq!(short(2.5), "2.5");
+    }
 
     #[test]
     fn pareto_front_keeps_the_undominated_points_by_time() {
