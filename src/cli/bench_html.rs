@@ -193,8 +193,8 @@ fn paths_section(rows: &[BenchRow], clock: Clock) -> String {
     }
     let paths = ["raster", "raycast"];
     let mut head = vec!["scene", "size", "profile", "variant"];
-    for p in paths {
-        head.extend([p, "speed-up", "scattering", "speed-up"]);
+    for frame in ["raster frame ms", "raycast frame ms"] {
+        head.extend([frame, "speed-up", "scattering ms", "speed-up"]);
     }
     let body: Vec<Vec<String>> = keys
         .iter()

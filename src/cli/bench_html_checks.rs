@@ -253,16 +253,16 @@ pub fn images_section(input: &ReportInput) -> Result<String, String> {
             .iter()
             .filter(|(_, r)| (r.scene.as_str(), r.width, r.height) == (scene, w, h))
             .collect();
-        let mut truths: Vec<String> = Vec::new();
+        let mut truths: Vec<(String, &str)> = Vec::new();
         for (run, _) in &of {
-            let truth = truth_image(run, input.suite);
+            let truth = (truth_image(run, input.suite), run.variant.reference().name);
             if !truths.contains(&truth) {
                 truths.push(truth);
             }
         }
-        for truth in truths {
+        for (truth, reference) in truths {
             let uri = png_data_uri(&input.store.file(&truth))?;
-            body.push_str(&figure(&format!("ground truth ({truth})"), &uri, width));
+            body.push_str(&figure(&format!("ground truth ({reference})"), &uri, width));
         }
         body.push_str("<br>");
         for (run, row) in of {
