@@ -234,3 +234,26 @@ fn no_matching_adapter_is_an_error_that_lists_the_adapters() {
         "{stderr}"
     );
 }
+
+#[test]
+fn an_unknown_binding_mode_in_the_environment_is_an_error_naming_the_modes() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_epigraph"))
+        .args([
+            "render",
+            "--size",
+            "32x18",
+            "--out",
+            "target/tmp/binding_mode.png",
+        ])
+        .env("EPIGRAPH_UNIFORM_BINDING", "ubo")
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("epigraph runs");
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = text(&out.stderr);
+    assert_eq!(
+        stderr.trim(),
+        "EPIGRAPH_UNIFORM_BINDING=\"ubo\": not a binding mode (one of uniform, storage, \
+         storage-copied)"
+    );
+}

@@ -13,6 +13,7 @@ use clap::Args;
 use epigraph_frame::timing::pass_medians;
 use epigraph_frame::{open_gpu, FrameDriver, FrameError, FrameSpec, Variant};
 use epigraph_resources::gpu::describe;
+use epigraph_resources::ExecError;
 use epigraph_resources::{save_exr, save_png, Gpu, Readback, ToneMap};
 use epigraph_scene::Scene;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -62,6 +63,8 @@ pub fn run(args: &RenderArgs, out: &mut Out) -> Result<(), String> {
     let gpu = open_gpu(plan.features).map_err(|e| e.to_string())?;
     let mut driver = match (FrameDriver::new(&gpu, &scene, &spec), &args.files.variant) {
         (Ok(d), _) => d,
+        // A binding mode the environment names wrongly fails every variant alike.
+        (Err(FrameError::Exec(ExecError::UniformBinding(e))), _) => return Err(e),
         (Err(FrameError::Exec(e)), None) => fallback(&gpu, &scene, &spec, &e.to_string())?,
         (Err(e), _) => return Err(e.to_string()),
     };
