@@ -206,8 +206,6 @@ pub fn describe(info: &AdapterInfo) -> String {
     format!("{} ({:?}, {:?})", info.name, info.backend, info.device_type)
 }
 
-pub use crate::uniform_binding::specialises_on_uniforms;
-
 /// Space-separated names of a feature set, as wgpu spells them.
 pub(crate) fn feature_names(features: Features) -> String {
     features

@@ -56,8 +56,6 @@ pub struct PipelineKey {
     /// Globals rewritten in the IR: read-only storage widened to read-write
     /// ([`widened_globals`]) and uniform blocks read as storage ([`uniforms_as_storage`]).
     pub widened: Vec<String>,
-    /// How the pass's uniform blocks are bound.
-    pub uniform_binding: crate::UniformBinding,
     /// Entry points.
     pub stages: Stages,
     /// Layout entries per bind group, in group order.

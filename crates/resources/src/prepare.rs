@@ -209,7 +209,6 @@ fn prepare_pass(
         shader: shader_ref.path.clone(),
         defines: define_bits(&shader_ref.defines),
         widened,
-        uniform_binding: cache.uniform_binding,
         stages,
         groups: layout_entries(&bindings, &sources),
         colors: color_formats(plan, pass),
@@ -356,7 +355,7 @@ fn pipeline_for(
                 &shader.module,
                 &shader.info,
                 &key.widened,
-                key.uniform_binding == UniformBinding::StorageCopied,
+                cache.uniform_binding == UniformBinding::StorageCopied,
             )))
         };
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
