@@ -141,6 +141,7 @@ impl AtriumParams {
             set.materials.push(Material {
                 base_color: rgb,
                 emissive: [0.0; 3],
+                ..Material::default()
             });
         }
         let place = |set: &mut MeshSet, mesh: usize, material: usize, world: DMat4| {

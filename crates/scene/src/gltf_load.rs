@@ -6,13 +6,15 @@
 
 use crate::checker::{num, Checker};
 use crate::file::{CameraDesc, GltfDesc, LightDesc};
-use crate::gltf_read::{read_buffers, Accessors};
+use crate::gltf_extensions;
+use crate::gltf_images::Images;
+use crate::gltf_lights::{read_lights, GltfLight};
+use crate::gltf_read::{read_buffers, Accessors, UvSet};
 use crate::limits::{F16_MAX, MAX_LENGTH, MIN_ANGLE_DEGREES, MIN_LENGTH};
-use crate::mesh::{Instance, Material, MeshSet};
+use crate::mesh::{AlphaMode, Instance, Material, MeshSet};
 use epigraph_source::Error;
 use glam::{DMat4, DVec3};
 use gltf::camera::Projection;
-use gltf::khr_lights_punctual::Kind;
 use gltf::mesh::Mode;
 use gltf::{Document, Gltf, Node};
 use std::path::{Path, PathBuf};
@@ -30,12 +32,6 @@ pub const MAX_NODE_DEPTH: usize = 256;
 /// Most instances the node tree may place (nodes shared by several parents multiply).
 pub const MAX_INSTANCES: usize = 1 << 20;
 
-/// Material given to primitives without one: glTF's default, white and not emissive.
-const DEFAULT_MATERIAL: Material = Material {
-    base_color: [1.0; 3],
-    emissive: [0.0; 3],
-};
-
 /// What a glTF file gives a scene.
 pub(crate) struct Imported {
     /// Every mesh primitive, placed by the nodes.
@@ -44,6 +40,11 @@ pub(crate) struct Imported {
     pub camera: Option<CameraDesc>,
     /// The chosen light, when asked for; a directional light's shadow box is still to fit.
     pub light: Option<LightDesc>,
+    /// Every light the nodes place, checked, in the order of their first placement.
+    #[allow(dead_code)] // Kept for scenes of several lights.
+    pub lights: Vec<GltfLight>,
+    /// What was left out (one line per ignored extension) and which light was used.
+    pub notes: Vec<String>,
 }
 
 /// Errors inside one glTF file, all at its start.
@@ -83,7 +84,9 @@ pub(crate) fn import(
             return None;
         }
     };
-    let gltf = match Gltf::from_slice(&bytes) {
+    // The gltf crate's own validation refuses every required extension it does not know;
+    // `gltf_extensions::check` runs the same schema checks and sorts the extensions itself.
+    let gltf = match Gltf::from_slice_without_validation(&bytes) {
         Ok(g) => g,
         Err(e) => {
             c.errors.extend(parse_errors(&file, e));
@@ -94,6 +97,11 @@ pub(crate) fn import(
         file: &file,
         errors: Vec::new(),
     };
+    let mut notes = gltf_extensions::check(&mut f, &gltf.document);
+    if !f.errors.is_empty() {
+        c.errors.append(&mut f.errors);
+        return None;
+    }
     let buffers = read_buffers(&mut f, &gltf.document, gltf.blob.clone());
     let placed = buffers.and_then(|b| {
         let acc = Accessors { buffers: &b };
@@ -116,15 +124,26 @@ pub(crate) fn import(
         .flatten()
         .and_then(|(i, world)| camera(&mut f, &gltf.document, i, world));
     let light_count = gltf.document.lights().map_or(0, |l| l.len());
+    let lights = read_lights(&mut f, &gltf.document, &placed.lights);
     let light = want_light
         .then(|| pick(c, "light", d.light, light_count, &placed.lights))
         .flatten()
-        .and_then(|(i, world)| light(&mut f, &gltf.document, i, world));
+        .and_then(|(i, _)| lights.iter().find(|l| l.index == i));
+    if let Some(l) = light {
+        notes.push(format!(
+            "{}: glTF {} of {light_count} used",
+            file.display(),
+            l.label()
+        ));
+    }
+    let light = light.map(|l| l.desc.clone());
     c.errors.append(&mut f.errors);
     Some(Imported {
         meshes: placed.meshes,
         camera,
         light,
+        lights,
+        notes,
     })
 }
 
@@ -172,14 +191,23 @@ struct Placed {
 /// every root node when there is no scene) composing transforms.
 fn place(f: &mut InFile, doc: &Document, acc: &Accessors) -> Option<Placed> {
     let mut set = MeshSet::default();
+    let mut images = Images::new(acc.buffers, doc.images().len());
+    // The texture coordinates each material's base colour texture reads.
+    let mut uvs = Vec::new();
     for m in doc.materials() {
         if let Some(i) = m.index() {
             let what = named("material", m.name(), i);
-            set.materials.push(material(f, &what, &m));
+            set.materials.push(material(f, &what, &m, &mut images));
+            uvs.push(
+                m.pbr_metallic_roughness()
+                    .base_color_texture()
+                    .map(|t| UvSet::of(&t)),
+            );
         }
     }
+    set.textures = images.textures;
     let default_material = set.materials.len();
-    set.materials.push(DEFAULT_MATERIAL);
+    set.materials.push(Material::default());
     // Our meshes (with their material) of each glTF mesh, one per primitive.
     let mut parts: Vec<Vec<(usize, usize)>> = Vec::new();
     for mesh in doc.meshes() {
@@ -203,12 +231,11 @@ fn place(f: &mut InFile, doc: &Document, acc: &Accessors) -> Option<Placed> {
             } else {
                 base
             };
-            match acc.triangles(&p, name) {
+            let material = p.material().index().unwrap_or(default_material);
+            let uv = uvs.get(material).copied().flatten();
+            match acc.triangles(&p, name, uv.as_ref()) {
                 Ok(m) => {
-                    these.push((
-                        set.meshes.len(),
-                        p.material().index().unwrap_or(default_material),
-                    ));
+                    these.push((set.meshes.len(), material));
                     set.meshes.push(m);
                 }
                 Err(e) => f.fail(format!("{at}: {e}")),
@@ -237,7 +264,7 @@ fn place(f: &mut InFile, doc: &Document, acc: &Accessors) -> Option<Placed> {
     for root in roots {
         walk(f, &root, DMat4::IDENTITY, &parts, &mut placed, &mut path);
     }
-    if placed.meshes.materials.last() == Some(&DEFAULT_MATERIAL)
+    if placed.meshes.materials.last() == Some(&Material::default())
         && !placed
             .meshes
             .instances
@@ -250,27 +277,51 @@ fn place(f: &mut InFile, doc: &Document, acc: &Accessors) -> Option<Placed> {
     Some(placed)
 }
 
-fn material(f: &mut InFile, what: &str, m: &gltf::Material) -> Material {
-    let [r, g, b, _] = m.pbr_metallic_roughness().base_color_factor();
+fn material(f: &mut InFile, what: &str, m: &gltf::Material, images: &mut Images) -> Material {
+    let pbr = m.pbr_metallic_roughness();
+    let [r, g, b, alpha] = pbr.base_color_factor();
     let base = [r, g, b];
-    if base.iter().any(|x| !(0.0..=1.0).contains(x)) {
+    if [r, g, b, alpha].iter().any(|x| !(0.0..=1.0).contains(x)) {
         f.fail(format!(
-            "{what}: baseColorFactor {base:?}: every component must be in [0, 1]"
+            "{what}: baseColorFactor {:?}: every component must be in [0, 1]",
+            [r, g, b, alpha]
         ));
     }
-    let emissive = m.emissive_factor();
+    let strength = m.emissive_strength().unwrap_or(1.0);
+    let emissive = m.emissive_factor().map(|e| e * strength);
     if emissive
         .iter()
         .any(|x| !(*x >= 0.0 && f64::from(*x) <= F16_MAX))
     {
         f.fail(format!(
-            "{what}: emissiveFactor {emissive:?}: every component must be in [0, {}]",
+            "{what}: emissiveFactor {:?} x emissive strength {strength}: every component must be in [0, {}]",
+            m.emissive_factor(),
             num(F16_MAX)
         ));
     }
+    let alpha_mode = match m.alpha_mode() {
+        gltf::material::AlphaMode::Opaque => AlphaMode::Opaque,
+        gltf::material::AlphaMode::Mask => {
+            let cutoff = m.alpha_cutoff().unwrap_or(0.5);
+            if !(cutoff >= 0.0 && cutoff.is_finite()) {
+                f.fail(format!(
+                    "{what}: alphaCutoff {cutoff} must be a finite number >= 0"
+                ));
+            }
+            AlphaMode::Mask(cutoff)
+        }
+        gltf::material::AlphaMode::Blend => AlphaMode::Blend,
+    };
+    let texture = pbr.base_color_texture().and_then(|t| {
+        let source = t.texture().source();
+        images.texture(f, &source, what)
+    });
     Material {
         base_color: base,
         emissive,
+        alpha,
+        alpha_mode,
+        texture,
     }
 }
 
@@ -400,7 +451,7 @@ fn pick(
 }
 
 /// Eye position, unit forward (-Z) and unit up (+Y) of a node's world matrix.
-fn frame(world: DMat4) -> Option<(DVec3, DVec3, DVec3)> {
+pub(crate) fn frame(world: DMat4) -> Option<(DVec3, DVec3, DVec3)> {
     let forward = world.transform_vector3(DVec3::NEG_Z).try_normalize()?;
     let up = world.transform_vector3(DVec3::Y).try_normalize()?;
     Some((world.transform_point3(DVec3::ZERO), forward, up))
@@ -458,69 +509,6 @@ fn camera(f: &mut InFile, doc: &Document, i: usize, world: DMat4) -> Option<Came
         near,
         far: far.unwrap_or(near),
     })
-}
-
-fn light(f: &mut InFile, doc: &Document, i: usize, world: DMat4) -> Option<LightDesc> {
-    let light = doc.lights()?.nth(i)?;
-    let what = named("light", light.name(), i);
-    let errors = f.errors.len();
-    let intensity = f64::from(light.intensity());
-    if !(intensity >= 0.0 && intensity.is_finite()) {
-        f.fail(format!(
-            "{what}: intensity {intensity} must be a finite number >= 0"
-        ));
-    }
-    let color = light.color().map(f64::from);
-    if color.iter().any(|x| !(*x >= 0.0 && x.is_finite())) {
-        f.fail(format!(
-            "{what}: color {color:?}: every component must be a finite number >= 0"
-        ));
-    }
-    let Some((position, forward, _)) = frame(world) else {
-        f.fail(format!("{what}: its node's transform has no direction"));
-        return None;
-    };
-    let (position, target) = (position.to_array(), (position + forward).to_array());
-    let power = intensity / LUMENS_PER_WATT;
-    let desc = match light.kind() {
-        Kind::Point => LightDesc::Point {
-            position,
-            target,
-            shadow_fov_degrees: 120.0,
-            intensity: power,
-            color,
-            casts_shadows: true,
-        },
-        Kind::Spot {
-            outer_cone_angle, ..
-        } => {
-            let half = f64::from(outer_cone_angle).to_degrees();
-            if !(MIN_ANGLE_DEGREES..90.0).contains(&half) {
-                f.fail(format!(
-                    "{what}: outerConeAngle {outer_cone_angle} rad ({} degrees) must be in [{} degrees, pi / 2)",
-                    num(half),
-                    num(MIN_ANGLE_DEGREES)
-                ));
-            }
-            LightDesc::Spot {
-                position,
-                target,
-                cone_half_angle_degrees: half,
-                intensity: power,
-                color,
-                casts_shadows: true,
-            }
-        }
-        Kind::Directional => LightDesc::Directional {
-            direction: forward.to_array(),
-            irradiance: power,
-            color,
-            shadow_center: [0.0; 3],
-            shadow_extent: 1.0,
-            casts_shadows: true,
-        },
-    };
-    (f.errors.len() == errors).then_some(desc)
 }
 
 /// Sets a directional light's shadow box to the sphere around `bounds` (min, max): any

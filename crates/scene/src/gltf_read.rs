@@ -3,13 +3,14 @@
 //! hold, so a short or lying file is an error, never a panic.
 
 use crate::base64;
-use crate::checker::num;
 use crate::gltf_load::{named, read_bytes, InFile};
+use crate::gltf_quantized::Accepts;
 use crate::limits::MAX_LENGTH;
 use crate::mesh::Mesh;
 use gltf::accessor::{DataType, Dimensions};
 use gltf::buffer::Source;
 use gltf::mesh::Semantic;
+use gltf::texture::Info;
 use gltf::{Accessor, Document};
 use std::path::Path;
 
@@ -41,16 +42,77 @@ pub(crate) fn read_buffers(
     (out.len() == doc.buffers().len()).then_some(out)
 }
 
-/// A `data:...;base64,` URI's bytes, or a file's relative to the glTF file.
-fn from_uri(gltf: &Path, uri: &str) -> Result<Vec<u8>, String> {
+/// A `data:...;base64,` URI's bytes, or a file's relative to the glTF file (`%XX` escapes
+/// decoded).
+pub(crate) fn from_uri(gltf: &Path, uri: &str) -> Result<Vec<u8>, String> {
     if let Some(rest) = uri.strip_prefix("data:") {
         let (_, payload) = rest
             .split_once(";base64,")
             .ok_or("a data URI that is not base64")?;
         return base64::decode(payload).map_err(|e| format!("data URI: {e}"));
     }
-    let file = gltf.parent().unwrap_or(Path::new("")).join(uri);
+    let file = gltf
+        .parent()
+        .unwrap_or(Path::new(""))
+        .join(percent_decoded(uri));
     read_bytes(&file).map_err(|e| format!("{}: {e}", file.display()))
+}
+
+/// The texture coordinate set a base colour texture reads, and its `KHR_texture_transform`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct UvSet {
+    /// `TEXCOORD_n`'s n.
+    pub set: u32,
+    /// Rows of the 2x3 matrix taking (u, v, 1) to the transformed coordinates.
+    pub transform: [[f32; 3]; 2],
+}
+
+impl UvSet {
+    /// The set and transform of a texture reference (the transform's `texCoord` wins).
+    pub fn of(info: &Info) -> UvSet {
+        let Some(t) = info.texture_transform() else {
+            return UvSet {
+                set: info.tex_coord(),
+                transform: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            };
+        };
+        let ([ox, oy], [sx, sy], r) = (t.offset(), t.scale(), t.rotation());
+        let (sin, cos) = r.sin_cos();
+        UvSet {
+            set: t.tex_coord().unwrap_or(info.tex_coord()),
+            // translation x rotation x scale, as the extension composes them.
+            transform: [[cos * sx, sin * sy, ox], [-sin * sx, cos * sy, oy]],
+        }
+    }
+
+    /// `c` transformed.
+    pub fn apply(&self, [u, v]: [f32; 2]) -> [f32; 2] {
+        self.transform.map(|[a, b, c]| a * u + b * v + c)
+    }
+}
+
+/// A relative URI's path with `%XX` escapes decoded (an invalid escape stays as written).
+fn percent_decoded(uri: &str) -> String {
+    let bytes = uri.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = bytes
+            .get(i + 1..i + 3)
+            .and_then(|h| std::str::from_utf8(h).ok())
+            .and_then(|h| u8::from_str_radix(h, 16).ok());
+        match (bytes[i], hex) {
+            (b'%', Some(v)) => {
+                out.push(v);
+                i += 3;
+            }
+            (b, _) => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
 }
 
 /// Reads accessors out of loaded buffers.
@@ -60,7 +122,7 @@ pub(crate) struct Accessors<'a> {
 
 impl Accessors<'_> {
     /// The element byte slices of `a`, after checking that the view and buffer hold them.
-    fn elements<'b>(&'b self, a: &Accessor) -> Result<Vec<&'b [u8]>, String> {
+    pub(crate) fn elements<'b>(&'b self, a: &Accessor) -> Result<Vec<&'b [u8]>, String> {
         let what = format!("accessor {}", a.index());
         if a.sparse().is_some() {
             return Err(format!("{what}: sparse accessors are not supported"));
@@ -103,35 +165,6 @@ impl Accessors<'_> {
             .collect())
     }
 
-    /// A FLOAT VEC3 accessor's finite elements of magnitude at most `limit`.
-    fn vec3s(&self, a: &Accessor, limit: f64) -> Result<Vec<[f32; 3]>, String> {
-        let what = format!("accessor {}", a.index());
-        if a.data_type() != DataType::F32 || a.dimensions() != Dimensions::Vec3 {
-            return Err(format!(
-                "{what}: expected FLOAT VEC3, found {:?} {:?}",
-                a.data_type(),
-                a.dimensions()
-            ));
-        }
-        let elements = self.elements(a)?;
-        let mut out = Vec::with_capacity(elements.len());
-        for (i, e) in elements.into_iter().enumerate() {
-            let v: [f32; 3] = std::array::from_fn(|k| {
-                f32::from_le_bytes(e[4 * k..4 * k + 4].try_into().unwrap_or_default())
-            });
-            if v.iter()
-                .any(|x| !(x.is_finite() && f64::from(x.abs()) <= limit))
-            {
-                return Err(format!(
-                    "{what}: element {i} {v:?} is not finite or exceeds {} in magnitude",
-                    num(limit)
-                ));
-            }
-            out.push(v);
-        }
-        Ok(out)
-    }
-
     /// An unsigned SCALAR accessor's elements.
     fn indices(&self, a: &Accessor) -> Result<Vec<u32>, String> {
         let width = match (a.data_type(), a.dimensions()) {
@@ -158,12 +191,18 @@ impl Accessors<'_> {
     }
 
     /// A TRIANGLES primitive as a mesh named `name`: positions, normals (computed when the
-    /// file has none) and indices (0, 1, 2, ... when it has none), every index in range.
-    pub fn triangles(&self, p: &gltf::Primitive, name: String) -> Result<Mesh, String> {
+    /// file has none), the texture coordinates `uv` asks for, and indices (0, 1, 2, ... when
+    /// it has none), every index in range.
+    pub fn triangles(
+        &self,
+        p: &gltf::Primitive,
+        name: String,
+        uv: Option<&UvSet>,
+    ) -> Result<Mesh, String> {
         let positions = p
             .get(&Semantic::Positions)
             .ok_or("has no POSITION attribute")?;
-        let positions = self.vec3s(&positions, MAX_LENGTH)?;
+        let positions = self.decoded::<3>(&positions, Accepts::Integer, MAX_LENGTH)?;
         let indices = match p.indices() {
             Some(a) => self.indices(&a)?,
             None => (0..positions.len() as u32).collect(),
@@ -186,7 +225,7 @@ impl Accessors<'_> {
         }
         let normals = match p.get(&Semantic::Normals) {
             Some(a) => {
-                let n = self.vec3s(&a, f64::from(f32::MAX))?;
+                let n = self.decoded::<3>(&a, Accepts::SignedNormalized, f64::from(f32::MAX))?;
                 if n.len() != positions.len() {
                     return Err(format!(
                         "{} normals for {} positions",
@@ -198,11 +237,32 @@ impl Accessors<'_> {
             }
             None => smooth_normals(&positions, &indices),
         };
+        let texcoords = match uv {
+            Some(uv) => {
+                let a = p.get(&Semantic::TexCoords(uv.set)).ok_or_else(|| {
+                    format!(
+                        "its material's base colour texture reads TEXCOORD_{}, which it does not have",
+                        uv.set
+                    )
+                })?;
+                let t = self.decoded::<2>(&a, Accepts::Integer, MAX_LENGTH)?;
+                if t.len() != positions.len() {
+                    return Err(format!(
+                        "{} texture coordinates for {} positions",
+                        t.len(),
+                        positions.len()
+                    ));
+                }
+                t.into_iter().map(|c| uv.apply(c)).collect()
+            }
+            None => Vec::new(),
+        };
         Ok(Mesh {
             name,
             positions,
             normals,
             indices,
+            texcoords,
         })
     }
 }

@@ -26,6 +26,9 @@ pub struct Scene {
     pub glass: Option<Glass>,
     /// Meshes the file brings (glTF, generated); empty for scenes of analytic primitives only.
     pub meshes: MeshSet,
+    /// What loading left out or chose, one line each (a glTF file's ignored extensions, the
+    /// glTF light used), for the user to read.
+    pub notes: Vec<String>,
 }
 
 impl Scene {

@@ -39,6 +39,7 @@ impl Scene {
             set.materials.push(Material {
                 base_color: p.albedo.as_vec3().to_array(),
                 emissive: [0.0; 3],
+                ..Material::default()
             });
             set.instances.push(Instance {
                 mesh: i,

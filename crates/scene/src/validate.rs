@@ -39,9 +39,9 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         .gltf
         .as_ref()
         .and_then(|g| c.field("gltf", |c| gltf_load::import(c, path, g, want.0, want.1)));
-    let (mut meshes, gltf_camera, gltf_light) = match imported {
-        Some(i) => (i.meshes, i.camera, i.light),
-        None => (MeshSet::default(), None, None),
+    let (mut meshes, gltf_camera, gltf_light, notes) = match imported {
+        Some(i) => (i.meshes, i.camera, i.light, i.notes),
+        None => (MeshSet::default(), None, None, Vec::new()),
     };
     c.field("generated", |c| {
         for (i, g) in file.generated.iter().enumerate() {
@@ -133,6 +133,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             primitives,
             glass,
             meshes,
+            notes,
         };
         if let Some(scene) = derive(&mut c, scene, &light) {
             return Ok(scene);

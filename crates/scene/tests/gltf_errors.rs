@@ -132,7 +132,7 @@ fn non_finite_and_out_of_range_numbers_are_reported() {
     doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = json!([1.5, 0, 0, 1]);
     let e = error_of("albedo", &doc);
     assert!(
-        e.starts_with("t.gltf:1:1: material 0: baseColorFactor [1.5, 0.0, 0.0]"),
+        e.starts_with("t.gltf:1:1: material 0: baseColorFactor [1.5, 0.0, 0.0, 1.0]"),
         "{e}"
     );
 }
