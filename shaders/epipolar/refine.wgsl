@@ -4,13 +4,25 @@
 // threads idle. Ray-marching samples (initial ones and both sides of every depth break) are
 // set as 1-bit flags in workgroup memory; each sample's interpolation source is the nearest
 // set bit at or below it (firstLeadingBit) and at or above it (firstTrailingBit), packed
-// left | right << 16. Initial samples are denser in segments near the epipole. Rule:
-// refine.rs.
+// left | right << 16. Initial samples are denser in segments near the epipole. Neighbours
+// break where their camera z differs by more than the threshold times the nearer one (a
+// relative depth, so the same for a scene at any scale) or, with the pass's define
+// INSCATTER_CRITERION, where their coarse unshadowed inscattering differs by more than the
+// threshold times the larger (POINT_LIGHT picks the table or the sun's closed form); an
+// invalid neighbour always breaks. Rule: refine.rs.
 #include "epipolar/common.wgsl"
+#if INSCATTER_CRITERION
+#include "epipolar/unshadowed.wgsl"
+#endif
 
 @group(0) @binding(3) var epipolar_z: texture_2d<f32>;
 @group(0) @binding(4) var interpolation_source: texture_storage_2d<r32uint, write>;
 @group(0) @binding(5) var coordinates: texture_2d<f32>;
+#if INSCATTER_CRITERION
+@group(0) @binding(6) var<uniform> medium: Medium;
+@group(0) @binding(7) var point_light_table: texture_2d<f32>;
+@group(0) @binding(8) var linear_clamp: sampler;
+#endif
 
 const REFINE_THREADS: u32 = 64u;
 // Segments hold up to 256 intervals, so 257 flags.
@@ -22,8 +34,33 @@ const MAX_SEGMENTS: u32 = REFINE_THREADS / MIN_LANES;
 
 var<workgroup> marched: array<atomic<u32>, FLAG_WORDS * MAX_SEGMENTS>;
 
-fn breaks(z0: f32, z1: f32) -> bool {
-    return !sample_valid(z0) || !sample_valid(z1) || abs(z0 - z1) > epipolar.thresholds.x;
+#if INSCATTER_CRITERION
+// The unshadowed inscattering along sample `texel`'s view ray.
+fn coarse_inscatter(texel: vec2<u32>, z: f32) -> vec3<f32> {
+    let ray = view_ray(textureLoad(coordinates, texel, 0).xy, z);
+#if POINT_LIGHT
+    return unshadowed_positional(ray);
+#else
+    return unshadowed_directional(ray);
+#endif
+}
+#endif
+
+fn breaks(texel: vec2<u32>) -> bool {
+    let next = texel + vec2(1u, 0u);
+    let z0 = textureLoad(epipolar_z, texel, 0).x;
+    let z1 = textureLoad(epipolar_z, next, 0).x;
+    if !sample_valid(z0) || !sample_valid(z1) {
+        return true;
+    }
+#if INSCATTER_CRITERION
+    let l0 = coarse_inscatter(texel, z0);
+    let l1 = coarse_inscatter(next, z1);
+    let apart = abs(l0 - l1) > epipolar.thresholds.w * max(l0, l1);
+    return any(apart);
+#else
+    return abs(z0 - z1) > epipolar.thresholds.x * min(z0, z1);
+#endif
 }
 
 // Lanes per segment of `step` intervals: the power of two at or above it, within 8..64 (the
@@ -101,9 +138,7 @@ fn refine_main(
                 set_flag(base, k);
             }
             if k < len {
-                let z0 = textureLoad(epipolar_z, vec2(first + k, slice), 0).x;
-                let z1 = textureLoad(epipolar_z, vec2(first + k + 1u, slice), 0).x;
-                if breaks(z0, z1) {
+                if breaks(vec2(first + k, slice)) {
                     set_flag(base, k);
                     set_flag(base, k + 1u);
                 }

@@ -1,7 +1,8 @@
 // Unwarp: one thread per pixel finds its epipolar line (through the epipole and the pixel),
 // the two slices either side of it and its position along each, and filters the 2x2
 // neighbourhood's shadowed fractions (interpolate.wgsl) bilaterally: bilinear weights times
-// (T / max(|dz|, T))^4, over the samples where it is defined. 1 - fraction times the pixel's
+// (T / max(|dz|, T))^4 with T the threshold times the pixel's own camera z (a relative depth,
+// the same at any scene scale), over the samples where it is defined. 1 - fraction times the pixel's
 // own unshadowed inscattering is composited over the attenuated scene radiance; a pixel that
 // sees no unshadowed light gets none, and one whose defined weight is below the fix-up
 // minimum, or that lies next to a point or spot light's epipole, is listed for the fix-up
@@ -103,7 +104,7 @@ fn neighbourhood(id: vec2<u32>) -> Neighbourhood {
     }
     let s0 = u32(floor(slice_f)) % slices;
     let fs = fract(slice_f);
-    let threshold = epipolar.thresholds.y;
+    let threshold = epipolar.thresholds.y * z;
     var total = 0.0;
     var sum = vec3(0.0);
     for (var j = 0u; j < 2u; j++) {

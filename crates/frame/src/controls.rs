@@ -86,6 +86,8 @@ const GROUPS: &[(&str, &[&str])] = &[
             "initial_step",
             "epipole_density",
             "refine_threshold",
+            "refine_criterion",
+            "inscatter_threshold",
             "fixup_steps",
             "work_list",
         ],

@@ -450,7 +450,7 @@ fn bind_scene_state(
 ) -> Result<(), FrameError> {
     bind_scene(executor, gpu, scene, screen)?;
     if executor.uniform_size("epipolar").is_some() {
-        let (_, block) = from_plan_params(&executor.plan().params, scene.max_distance())?;
+        let (_, block) = from_plan_params(&executor.plan().params)?;
         executor.set_uniform("epipolar", &block)?;
     }
     if draws_meshes(executor) {

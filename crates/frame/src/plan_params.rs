@@ -26,27 +26,14 @@ fn count(params: &BTreeMap<String, f64>, name: &'static str) -> Result<u32, Plan
     Ok(value as u32)
 }
 
-/// Maximum tracing distance over scene extent (docs/technique.md section 6): 10 for point and
-/// spot lights, 1.5 for a directional light.
-pub fn tracing_distance_over_extent(point_light: bool) -> f64 {
-    if point_light {
-        10.0
-    } else {
-        1.5
-    }
-}
-
-/// The sampling configuration and the uniform block. `refine_threshold` is a fraction of the
-/// scene extent, which is `max_distance` (the maximum tracing distance, the camera's far
-/// plane) over [`tracing_distance_over_extent`] for the plan's `point_light`; the bilateral
-/// threshold T is the same depth difference.
+/// The sampling configuration and the uniform block. `refine_threshold` is a relative depth
+/// difference (over the nearer camera z), and the bilateral weight's threshold is the same
+/// fraction of the pixel's own camera z, so neither depends on the scene's scale;
+/// `inscatter_threshold` is the relative inscattering difference of `refine_criterion` 1.
 pub fn from_plan_params(
     params: &BTreeMap<String, f64>,
-    max_distance: f64,
 ) -> Result<(EpipolarConfig, EpipolarParams), PlanParamsError> {
-    let point_light = get(params, "point_light")? != 0.0;
-    let extent = max_distance / tracing_distance_over_extent(point_light);
-    let threshold = (get(params, "refine_threshold")? * extent) as f32;
+    let threshold = get(params, "refine_threshold")? as f32;
     let config = EpipolarConfig {
         width: count(params, "screen.w")?,
         height: count(params, "screen.h")?,
@@ -55,6 +42,7 @@ pub fn from_plan_params(
         initial_step: count(params, "initial_step")?,
         epipole_density: count(params, "epipole_density")?,
         refine_threshold: threshold,
+        inscatter_threshold: get(params, "inscatter_threshold")? as f32,
     };
     config.validate()?;
     let layout = TreeLayout::new(count(params, "minmax_res")?, count(params, "max_step")?)?;
@@ -99,24 +87,14 @@ mod tests {
 
     #[test]
     fn the_graph_defaults_fill_the_block() {
-        // A point light 500 units deep: a 50-unit scene.
-        let (config, block) = from_plan_params(&graph_params(), 500.0).unwrap();
+        let (config, block) = from_plan_params(&graph_params()).unwrap();
         assert_eq!(block.counts, [config.slices, config.samples, 16, 4]);
         assert_eq!((config.width, config.height), (1280, 720));
         // shadow.size 1024: R = 1024, max step 1024 / 32, fix-up steps min(1024 / 4, 256).
         assert_eq!(block.tree, [1024, 32, 256, 0]);
-        // 0.02 of a 50-unit scene.
-        assert_eq!(block.thresholds, [1.0, 1.0, FIXUP_MIN_WEIGHT, 0.0]);
+        // Relative thresholds, whatever the scene's size.
+        assert_eq!(block.thresholds, [0.02, 0.02, FIXUP_MIN_WEIGHT, 0.03]);
         assert_eq!(block.ranges, [100.0, 0.0, 0.0, 0.0]);
-    }
-
-    #[test]
-    fn a_directional_scene_extends_two_thirds_of_the_tracing_distance() {
-        let mut params = graph_params();
-        params.insert("point_light".into(), 0.0);
-        // 75 units traced: a 50-unit scene, threshold 1.
-        let (_, block) = from_plan_params(&params, 75.0).unwrap();
-        assert_eq!(block.thresholds[..2], [1.0, 1.0]);
     }
 
     #[test]
@@ -124,18 +102,18 @@ mod tests {
         let mut params = graph_params();
         params.remove("epipole_density");
         assert_eq!(
-            from_plan_params(&params, 1.0).unwrap_err().to_string(),
+            from_plan_params(&params).unwrap_err().to_string(),
             "graph parameter `epipole_density` is missing"
         );
         let mut params = graph_params();
         params.insert("slices".into(), 1000.5);
         assert_eq!(
-            from_plan_params(&params, 1.0).unwrap_err().to_string(),
+            from_plan_params(&params).unwrap_err().to_string(),
             "graph parameter `slices` = 1000.5: expected a whole count"
         );
         params.insert("slices".into(), 1022.0);
         assert_eq!(
-            from_plan_params(&params, 1.0).unwrap_err(),
+            from_plan_params(&params).unwrap_err(),
             PlanParamsError::Epipolar(EpipolarError::SliceCount { slices: 1022 })
         );
     }
@@ -147,11 +125,11 @@ mod tests {
         params.insert("minmax_res".into(), 8192.0);
         for build in [0.0, 1.0, 2.0] {
             params.insert("minmax_build".into(), build);
-            assert!(from_plan_params(&params, 1.0).is_ok(), "build {build}");
+            assert!(from_plan_params(&params).is_ok(), "build {build}");
         }
         params.insert("minmax_build".into(), 3.0);
         assert_eq!(
-            from_plan_params(&params, 1.0).unwrap_err(),
+            from_plan_params(&params).unwrap_err(),
             PlanParamsError::TreeBuild(3.0)
         );
     }

@@ -30,6 +30,7 @@ pub mod params;
 mod peak;
 pub mod primitive;
 pub mod ranges;
+pub mod scale;
 pub mod scene;
 mod tessellate;
 pub mod uniforms;

@@ -186,13 +186,14 @@ pub(crate) fn render_with(setup: &Setup) -> Vec<f32> {
         samples: 64,
         initial_step: setup.initial_step,
         epipole_density: 4,
-        refine_threshold: 0.5,
+        refine_threshold: 0.05,
+        inscatter_threshold: 0.03,
     };
     let march = MarchParams {
         min_max_resolution: SHADOW,
         max_step: 8,
         fixup_steps: 16,
-        bilateral_threshold: 0.5,
+        bilateral_threshold: 0.05,
         fixup_min_weight: 1e-3,
         max_distance: FAR,
     };

@@ -66,7 +66,7 @@ impl Frame {
             min_max_resolution: self.tree[0],
             max_step: self.tree[1],
             fixup_steps: 16,
-            bilateral_threshold: 0.5,
+            bilateral_threshold: 0.05,
             fixup_min_weight: 1e-3,
             max_distance: 100.0,
         };

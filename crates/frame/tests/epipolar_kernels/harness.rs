@@ -2,7 +2,7 @@
 //! reads every bound resource back. No adapter is a test failure that says how to get one.
 
 use epigraph_resources::readback::{read_buffer, read_texture};
-use epigraph_resources::shader::{load_shader, Shader};
+use epigraph_resources::shader::{load_shader_defined, Shader};
 use epigraph_resources::{Gpu, GpuRequest};
 use std::collections::HashMap;
 use std::path::Path;
@@ -83,9 +83,16 @@ impl Harness {
 
     /// Loads `shaders/epipolar/<file>` through the include scheme.
     pub fn kernel(&self, file: &str) -> Kernel<'_> {
+        self.kernel_defined(file, &[])
+    }
+
+    /// [`Harness::kernel`] of the permutation `defines` select.
+    pub fn kernel_defined(&self, file: &str, defines: &[(&str, f64)]) -> Kernel<'_> {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
-        let shader =
-            load_shader(&root, &Path::new("epipolar").join(file)).unwrap_or_else(|e| panic!("{e}"));
+        let defines: Vec<(String, f64)> =
+            defines.iter().map(|(n, v)| (n.to_string(), *v)).collect();
+        let shader = load_shader_defined(&root, &Path::new("epipolar").join(file), &defines)
+            .unwrap_or_else(|e| panic!("{e}"));
         Kernel {
             harness: self,
             shader,

@@ -222,7 +222,10 @@ fn slice_coordinates(
 fn refine_kernel_matches_cpu_sample_for_sample() {
     let (slices, samples) = (ROWS.slices, ROWS.samples);
     let h = Harness::new();
-    let k = h.kernel("refine.wgsl");
+    let k = h.kernel_defined(
+        "refine.wgsl",
+        &[("INSCATTER_CRITERION", 0.0), ("POINT_LIGHT", 0.0)],
+    );
     let mut rng = Rng::new(11);
     let z = random_depth_rows(&mut rng, slices as usize, samples as usize);
     // Steps below, at and above the 64 threads of a workgroup (256: one segment, 7 words);

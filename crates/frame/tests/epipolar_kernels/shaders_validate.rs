@@ -30,7 +30,6 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         ("cone_interval.wgsl", &[]),
         ("slice_end_points.wgsl", &["slice_end_points_main"]),
         ("coordinates.wgsl", &["coordinates_main"]),
-        ("refine.wgsl", &["refine_main"]),
         (
             "mark_ray_march.wgsl",
             &["clear_march_args_main", "mark_ray_march_main"],
@@ -81,7 +80,7 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         .collect();
     on_disk.sort();
     let mut listed: Vec<String> = want.iter().map(|(f, _)| f.to_string()).collect();
-    listed.push("ray_march.wgsl".to_owned());
+    listed.extend(["ray_march.wgsl".to_owned(), "refine.wgsl".to_owned()]);
     listed.extend(fragments.iter().map(|f| f.to_string()));
     listed.sort();
     assert_eq!(on_disk, listed);
@@ -178,4 +177,31 @@ fn ray_march_permutations_validate_and_bind_only_what_they_read() {
         ),
         "{error}"
     );
+}
+
+/// The refine file per criterion: depth binds neither the medium nor the table, inscattering
+/// binds the medium, and the table only for point and spot lights.
+#[test]
+fn refine_permutations_validate_and_bind_only_what_they_read() {
+    for (inscatter, point) in [(0.0, 0.0), (1.0, 1.0), (1.0, 0.0)] {
+        let defines = [
+            ("INSCATTER_CRITERION".to_owned(), inscatter),
+            ("POINT_LIGHT".to_owned(), point),
+        ];
+        let path = Path::new("epipolar/refine.wgsl");
+        let shader = load_shader_defined(&shader_root(), path, &defines)
+            .unwrap_or_else(|e| panic!("{defines:?}: {e}"));
+        assert_eq!(entry_points(&shader), ["refine_main"], "{defines:?}");
+        let reads = |name| {
+            shader
+                .module
+                .global_variables
+                .iter()
+                .any(|(_, g)| g.name.as_deref() == Some(name))
+                && uses_global(&shader, "refine_main", name)
+        };
+        assert_eq!(reads("medium"), inscatter == 1.0, "{defines:?}");
+        assert_eq!(reads("point_light_table"), point == 1.0, "{defines:?}");
+        assert!(reads("epipolar_z"), "{defines:?}");
+    }
 }

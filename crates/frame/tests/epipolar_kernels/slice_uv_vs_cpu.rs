@@ -16,7 +16,8 @@ const CONFIG: EpipolarConfig = EpipolarConfig {
     samples: 64,
     initial_step: 16,
     epipole_density: 4,
-    refine_threshold: 0.5,
+    refine_threshold: 0.05,
+    inscatter_threshold: 0.03,
 };
 
 fn spot_frame(camera: Vec3, look: Vec3) -> Frame {

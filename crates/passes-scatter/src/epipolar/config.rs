@@ -21,8 +21,13 @@ pub struct EpipolarConfig {
     pub initial_step: u32,
     /// How much denser initial samples are near the epipole.
     pub epipole_density: u32,
-    /// Camera-z difference above which neighbouring samples break.
+    /// Relative camera-z difference above which neighbouring samples break: |z0 - z1| over
+    /// the nearer of the two.
     pub refine_threshold: f32,
+    /// Relative difference of neighbours' unshadowed inscattering above which they break,
+    /// per channel over the larger, where refinement goes by inscattering (the graph's
+    /// `refine_criterion` 1).
+    pub inscatter_threshold: f32,
 }
 
 impl EpipolarConfig {
@@ -96,7 +101,8 @@ impl EpipolarConfig {
         samples: 128,
         initial_step: 16,
         epipole_density: 4,
-        refine_threshold: 0.5,
+        refine_threshold: 0.05,
+        inscatter_threshold: 0.03,
     };
 }
 

@@ -110,7 +110,8 @@ mod tests {
         samples: 40,
         initial_step: 8,
         epipole_density: 2,
-        refine_threshold: 0.5,
+        refine_threshold: 0.05,
+        inscatter_threshold: 0.03,
     };
 
     /// Camera z that grows by one per pixel column.

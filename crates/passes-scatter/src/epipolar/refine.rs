@@ -13,7 +13,7 @@ pub struct RefineRule {
     /// `epipole_density` segments when the slice starts at the epipole, and in every segment
     /// whose first sample lies within `epipole_density * initial_step` pixels of it.
     pub epipole_density: u32,
-    /// Camera-z difference above which two neighbours break.
+    /// Relative camera-z difference above which two neighbours break.
     pub threshold: f32,
     /// Whether the light is on screen (so every slice starts at the epipole).
     pub light_on_screen: bool,
@@ -66,10 +66,11 @@ impl RefineRule {
     }
 }
 
-/// Whether two neighbouring samples break: a depth jump above the threshold, or an invalid
-/// sample on either side.
+/// Whether two neighbouring samples break: a depth jump above `threshold` times the nearer
+/// camera z (relative, so that a scene scaled by any factor breaks at the same samples), or an
+/// invalid sample on either side.
 pub fn breaks(z0: f32, z1: f32, threshold: f32) -> bool {
-    z0 == INVALID_Z || z1 == INVALID_Z || (z0 - z1).abs() > threshold
+    z0 == INVALID_Z || z1 == INVALID_Z || (z0 - z1).abs() > threshold * z0.min(z1)
 }
 
 /// Packs an interpolation source as the kernel stores it.

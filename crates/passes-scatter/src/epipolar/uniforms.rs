@@ -12,7 +12,8 @@ pub struct EpipolarParams {
     pub counts: [u32; 4],
     /// Min/max resolution R, maximum step, fix-up steps, 0.
     pub tree: [u32; 4],
-    /// Refine threshold, bilateral depth threshold T, fix-up minimum weight, 0.
+    /// Relative refine threshold, relative bilateral threshold, fix-up minimum weight,
+    /// relative inscattering threshold.
     pub thresholds: [f32; 4],
     /// Maximum tracing distance, 0, 0, 0 (the point-light table's range is the scene's
     /// `Light.params.w`).
@@ -28,7 +29,8 @@ pub struct MarchParams {
     pub max_step: u32,
     /// Steps of the fix-up march.
     pub fixup_steps: u32,
-    /// Depth threshold T of the bilateral weight (T / max(|dz|, T))^4.
+    /// Relative depth threshold t of the bilateral weight (T / max(|dz|, T))^4, T = t z at a
+    /// pixel of camera z.
     pub bilateral_threshold: f32,
     /// Total bilateral weight below which a pixel is fixed up.
     pub fixup_min_weight: f32,
@@ -56,7 +58,7 @@ impl EpipolarParams {
                 config.refine_threshold,
                 march.bilateral_threshold,
                 march.fixup_min_weight,
-                0.0,
+                config.inscatter_threshold,
             ],
             ranges: [march.max_distance, 0.0, 0.0, 0.0],
         }
