@@ -1,42 +1,79 @@
-// Rasterised scene passes: the host's meshes (the `scene_meshes` geometry, positions and
-// normals, one draw per instance) into the shadow map and into camera depth and shaded
-// radiance, shaded exactly as the ray-cast camera pass shades a hit (camera.wgsl's `shade`),
-// plus each material's emission. Per-instance data comes from `instances` by instance index.
+// Rasterised scene passes: the host's meshes (the `scene_meshes` geometry, positions,
+// normals and base-colour texture coordinates, one draw per instance) into the shadow map
+// and into camera depth and shaded radiance, shaded exactly as the ray-cast camera pass
+// shades a hit (camera.wgsl's `shade`), plus each material's emission. Per-instance data
+// comes from `instances` by instance index; the base colour is the material's factor times
+// a texel of its layer of `base_colors` (layer 0 is white), and a masked material's
+// fragments below its alpha cutoff are discarded in both passes.
 #include "scene/unshadowed.wgsl"
 
 struct InstanceData {
     world: mat4x4<f32>,
     // inverse transpose of the world matrix's upper 3x3
     normal_world: mat3x3<f32>,
+    // factor RGB, alpha
     base_color: vec4<f32>,
     emissive: vec4<f32>,
+    // texture layer, alpha cutoff (0: nothing cut), 1 when blended, unused
+    surface: vec4<f32>,
 }
 
 @group(0) @binding(7) var<storage, read> instances: array<InstanceData>;
+@group(0) @binding(8) var base_colors: texture_2d_array<f32>;
+@group(0) @binding(9) var linear_clamp: sampler;
+
+// Factor x texel; the texture repeats (fract), filtered within one period.
+fn base_color(instance: u32, uv: vec2<f32>) -> vec4<f32> {
+    let data = instances[instance];
+    let texel = textureSampleLevel(base_colors, linear_clamp, fract(uv), i32(data.surface.x), 0.0);
+    return data.base_color * texel;
+}
+
+// A masked material's fragment below its cutoff is no surface.
+fn cut(instance: u32, alpha: f32) {
+    if alpha < instances[instance].surface.y {
+        discard;
+    }
+}
+
+struct ShadowOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) uv: vec2<f32>,
+    @location(1) @interpolate(flat) instance: u32,
+}
 
 @vertex
 fn shadow_vs(
     @location(0) position: vec3<f32>,
+    @location(2) texcoord: vec2<f32>,
     @builtin(instance_index) instance: u32,
-) -> @builtin(position) vec4<f32> {
-    return light.view_proj * (instances[instance].world * vec4(position, 1.0));
+) -> ShadowOut {
+    var out: ShadowOut;
+    out.clip = light.view_proj * (instances[instance].world * vec4(position, 1.0));
+    out.uv = texcoord;
+    out.instance = instance;
+    return out;
 }
 
-// Depth only: the rasteriser writes it.
+// Depth only (the rasteriser writes it), where the mask keeps the surface.
 @fragment
-fn shadow_fs() {}
+fn shadow_fs(in: ShadowOut) {
+    cut(in.instance, base_color(in.instance, in.uv).a);
+}
 
 struct CameraOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) normal: vec3<f32>,
-    @location(2) @interpolate(flat) instance: u32,
+    @location(2) uv: vec2<f32>,
+    @location(3) @interpolate(flat) instance: u32,
 }
 
 @vertex
 fn camera_vs(
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
+    @location(2) texcoord: vec2<f32>,
     @builtin(instance_index) instance: u32,
 ) -> CameraOut {
     let data = instances[instance];
@@ -45,17 +82,20 @@ fn camera_vs(
     out.clip = camera.view_proj * world;
     out.world = world.xyz;
     out.normal = data.normal_world * normal;
+    out.uv = texcoord;
     out.instance = instance;
     return out;
 }
 
 // The rasterised fragment as the ray-cast pass's surface: facing the viewer, the fragment's
-// own depth.
+// own depth, the textured base colour (cut by the mask).
 fn raster_surface(in: CameraOut) -> Surface {
     let view = in.world - camera.position.xyz;
     let n = normalize(in.normal);
     let facing = select(n, -n, dot(n, view) > 0.0);
-    return Surface(true, in.world, facing, instances[in.instance].base_color.xyz, in.clip.z);
+    let color = base_color(in.instance, in.uv);
+    cut(in.instance, color.a);
+    return Surface(true, in.world, facing, color.xyz, in.clip.z);
 }
 
 fn emitted(in: CameraOut) -> vec4<f32> {

@@ -6,7 +6,7 @@ use crate::history::FrameHistory;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params, NOT_GRAPH_PARAMS};
-use crate::scene_meshes::{bind_meshes, draws_meshes, instance_bytes};
+use crate::scene_meshes::{bind_meshes, draws_meshes, mesh_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
 use epigraph_graph::{compile_with, load, Limits, ParamSet};
@@ -73,7 +73,7 @@ impl FrameSpec {
         scene_params(scene, self.screen(), ParamSet::default())
             .merged(&self.params)
             .merged(&self.variant.overrides())
-            .with("instances.bytes", instance_bytes(scene) as f64)
+            .merged(&mesh_params(scene))
     }
 
     /// The compiled plan for `scene`, within [`Self::limits`] or else wgpu's default limits

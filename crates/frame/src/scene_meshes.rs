@@ -1,10 +1,13 @@
-//! The scene's meshes for the rasterised scene passes: the geometry `scene_meshes` (positions
-//! and normals, u32 indices, one draw per instance, tagged `shadow_casters` when it casts
-//! shadows) and the `instances` storage buffer the shaders index by instance.
+//! The scene's meshes for the rasterised scene passes: the geometry `scene_meshes` (positions,
+//! normals and texture coordinates, u32 indices, one draw per instance, tagged
+//! `shadow_casters` when it casts shadows), the `instances` storage buffer the shaders index
+//! by instance and the `base_colors` texture array of the materials' textures.
 
 use epigraph_graph::plan::PassKind;
+use epigraph_graph::ParamSet;
 use epigraph_resources::{DrawRange, ExecError, Executor, Geometry, Gpu};
 use epigraph_scene::mesh::{InstanceGpu, MeshSet};
+use epigraph_scene::texture_layers::{layer_size, TextureLayers};
 use epigraph_scene::Scene;
 use wgpu::util::DeviceExt;
 
@@ -13,6 +16,9 @@ pub const GEOMETRY: &str = "scene_meshes";
 
 /// The per-instance storage buffer they read.
 pub const INSTANCES: &str = "instances";
+
+/// The texture array of base colours they sample.
+pub const BASE_COLORS: &str = "base_colors";
 
 /// The tag of draws that go into the shadow map.
 pub const SHADOW_CASTERS: &str = "shadow_casters";
@@ -28,6 +34,19 @@ pub fn has_meshes(scene: &Scene) -> bool {
 pub fn instance_bytes(scene: &Scene) -> u64 {
     let instances = scene.meshes.instances.len() + scene.primitives.len();
     (instances.max(1) * std::mem::size_of::<InstanceGpu>()) as u64
+}
+
+/// The parameters sizing the meshes' host buffers and texture: `instances.bytes`
+/// ([`instance_bytes`]), `base_colors.size` and `base_colors.layers` (a white layer and one
+/// per texture; only the scene's own meshes have textures).
+pub fn mesh_params(scene: &Scene) -> ParamSet {
+    ParamSet::default()
+        .with("instances.bytes", instance_bytes(scene) as f64)
+        .with("base_colors.size", f64::from(layer_size(&scene.meshes)))
+        .with(
+            "base_colors.layers",
+            (1 + scene.meshes.textures.len()) as f64,
+        )
 }
 
 /// Whether some pass of the executor's plan draws the scene's meshes.
@@ -60,6 +79,11 @@ pub fn bind_meshes(ex: &mut Executor, gpu: &Gpu, set: &MeshSet) -> Result<(), Ex
         vec![[0.0f32, 1.0, 0.0]]
     } else {
         flat.normals
+    };
+    let texcoords = if flat.texcoords.is_empty() {
+        vec![[0.0f32; 2]]
+    } else {
+        flat.texcoords
     };
     let indices = if flat.indices.is_empty() {
         vec![0u32]
@@ -98,6 +122,10 @@ pub fn bind_meshes(ex: &mut Executor, gpu: &Gpu, set: &MeshSet) -> Result<(), Ex
                     "normal".into(),
                     buffer("normals", bytemuck::cast_slice(&normals), vertex),
                 ),
+                (
+                    "texcoord".into(),
+                    buffer("texcoords", bytemuck::cast_slice(&texcoords), vertex),
+                ),
             ],
             index: Some(buffer(
                 "indices",
@@ -111,5 +139,29 @@ pub fn bind_meshes(ex: &mut Executor, gpu: &Gpu, set: &MeshSet) -> Result<(), Ex
     ex.import_buffer(
         INSTANCES,
         buffer(INSTANCES, bytemuck::cast_slice(&instances), storage),
+    )?;
+    ex.import_texture(BASE_COLORS, base_colors(gpu, &set.texture_layers()))
+}
+
+/// The layers as an sRGB texture array (decoded to linear when sampled).
+fn base_colors(gpu: &Gpu, layers: &TextureLayers) -> wgpu::Texture {
+    gpu.device.create_texture_with_data(
+        &gpu.queue,
+        &wgpu::TextureDescriptor {
+            label: Some(BASE_COLORS),
+            size: wgpu::Extent3d {
+                width: layers.size,
+                height: layers.size,
+                depth_or_array_layers: layers.layers,
+            },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Rgba8UnormSrgb,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        &layers.rgba,
     )
 }

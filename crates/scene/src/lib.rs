@@ -21,6 +21,7 @@ pub mod gltf_lights;
 pub mod gltf_load;
 mod gltf_quantized;
 mod gltf_read;
+pub mod gltf_scene;
 pub mod light;
 pub mod limits;
 pub mod load;
@@ -33,6 +34,7 @@ pub mod ranges;
 pub mod scale;
 pub mod scene;
 mod tessellate;
+pub mod texture_layers;
 pub mod uniforms;
 pub mod validate;
 
