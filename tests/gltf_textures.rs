@@ -3,6 +3,8 @@
 //! - `a_textured_quad_shows_its_texels`: a quad facing the camera under a sun of pi W/m^2
 //!   along the view, with a 2x2 texture (red, green, blue, sRGB grey 128): the camera pass's
 //!   radiance at each quadrant's centre is the texel's linear colour (within 2%);
+//! - `a_blended_quad_lies_over_the_background_without_depth`: a white quad of alpha 0.5
+//!   (`BLEND`) over the black background: radiance 0.5 (within 2%), camera depth left at 1;
 //! - `a_masked_caster_lets_the_light_through_its_holes`: a quad with a checker alpha texture
 //!   (2x2, alpha 1, 0, 0, 1) above a floor, the sun straight down: the shadow-map texels at
 //!   the quad's depth are half as many with `MASK` as with `OPAQUE` (within 15%).
@@ -155,6 +157,26 @@ fn a_textured_quad_shows_its_texels() {
             );
         }
     }
+}
+
+#[test]
+fn a_blended_quad_lies_over_the_background_without_depth() {
+    let doc = gltf(
+        &png(&[255; 16]),
+        r#"{ "alphaMode": "BLEND", "pbrMetallicRoughness": { "baseColorFactor": [1, 1, 1, 0.5] } }"#,
+        &[r#"{ "mesh": 0 }"#],
+        r#""translation": [0, 0, 3]"#,
+        r#""translation": [0, 0, 5]"#,
+    );
+    let d = frame("blend", &doc);
+    let r = d.read("scene_radiance").unwrap_or_else(|e| panic!("{e}"));
+    let depth = d.read("camera_depth").unwrap_or_else(|e| panic!("{e}"));
+    let got = texel(&r, 32, 18);
+    assert!(
+        got.iter().all(|c| (c - 0.5).abs() <= 0.01),
+        "radiance {got:?}"
+    );
+    assert_eq!(depth.data[(18 * depth.width + 32) as usize], 1.0);
 }
 
 /// Shadow-map texels nearer the light than the floor: those the raised quad covers.

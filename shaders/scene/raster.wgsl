@@ -4,7 +4,8 @@
 // shades a hit (camera.wgsl's `shade`), plus each material's emission. Per-instance data
 // comes from `instances` by instance index; the base colour is the material's factor times
 // a texel of its layer of `base_colors` (layer 0 is white), and a masked material's
-// fragments below its alpha cutoff are discarded in both passes.
+// fragments below its alpha cutoff are discarded in both passes. Blended materials are drawn
+// by the `*_blend_fs` entries after the opaque ones, blended by alpha over them.
 #include "scene/unshadowed.wgsl"
 
 struct InstanceData {
@@ -107,6 +108,22 @@ fn camera_fs(in: CameraOut) -> Shaded {
     var out = shade(raster_surface(in));
     out.color += emitted(in);
     return out;
+}
+
+// A blended material's fragment: its shaded colour and alpha, over what the opaque draws
+// left (the pass blends by alpha and writes no depth).
+@fragment
+fn camera_blend_fs(in: CameraOut) -> @location(0) vec4<f32> {
+    let shaded = shade(raster_surface(in));
+    let alpha = base_color(in.instance, in.uv).a;
+    return vec4(shaded.color.xyz + emitted(in).xyz, alpha);
+}
+
+@fragment
+fn camera_unshadowed_blend_fs(in: CameraOut) -> @location(0) vec4<f32> {
+    let shaded = shade_unshadowed(raster_surface(in));
+    let alpha = base_color(in.instance, in.uv).a;
+    return vec4(shaded.color.xyz + emitted(in).xyz, alpha);
 }
 
 // A light nothing shadows: lit wherever it reaches (the spot cone alone limits it).

@@ -1,12 +1,12 @@
 //! The scene's meshes for the rasterised scene passes: the geometry `scene_meshes` (positions,
 //! normals and texture coordinates, u32 indices, one draw per instance, tagged
-//! `shadow_casters` when it casts shadows), the `instances` storage buffer the shaders index
+//! `shadow_casters` when it casts shadows and `opaque` or `blended`), the `instances` storage buffer the shaders index
 //! by instance and the `base_colors` texture array of the materials' textures.
 
 use epigraph_graph::plan::PassKind;
 use epigraph_graph::ParamSet;
 use epigraph_resources::{DrawRange, ExecError, Executor, Geometry, Gpu};
-use epigraph_scene::mesh::{InstanceGpu, MeshSet};
+use epigraph_scene::mesh::{AlphaMode, InstanceGpu, MeshSet};
 use epigraph_scene::texture_layers::{layer_size, TextureLayers};
 use epigraph_scene::Scene;
 use wgpu::util::DeviceExt;
@@ -23,6 +23,12 @@ pub const BASE_COLORS: &str = "base_colors";
 /// The tag of draws that go into the shadow map.
 pub const SHADOW_CASTERS: &str = "shadow_casters";
 
+/// The tag of draws the camera pass draws first, writing depth (opaque and masked materials).
+pub const OPAQUE: &str = "opaque";
+
+/// The tag of draws blended over them afterwards, writing no depth (`BLEND` materials).
+pub const BLENDED: &str = "blended";
+
 /// Whether the scene brings meshes, which only the rasterised scene passes draw.
 pub fn has_meshes(scene: &Scene) -> bool {
     !scene.meshes.instances.is_empty()
@@ -38,9 +44,16 @@ pub fn instance_bytes(scene: &Scene) -> u64 {
 
 /// The parameters sizing the meshes' host buffers and texture: `instances.bytes`
 /// ([`instance_bytes`]), `base_colors.size` and `base_colors.layers` (a white layer and one
-/// per texture; only the scene's own meshes have textures).
+/// per texture; only the scene's own meshes have textures), and `blended_meshes` (1 when an
+/// instance's material is alpha blended, which enables the blend passes).
 pub fn mesh_params(scene: &Scene) -> ParamSet {
+    let set = &scene.meshes;
+    let blended = set
+        .instances
+        .iter()
+        .any(|i| set.materials[i.material].alpha_mode == AlphaMode::Blend);
     ParamSet::default()
+        .with("blended_meshes", f64::from(u8::from(blended)))
         .with("instances.bytes", instance_bytes(scene) as f64)
         .with("base_colors.size", f64::from(layer_size(&scene.meshes)))
         .with(
@@ -103,11 +116,15 @@ pub fn bind_meshes(ex: &mut Executor, gpu: &Gpu, set: &MeshSet) -> Result<(), Ex
             count: d.index_count,
             base_vertex: d.base_vertex,
             instances: d.instance..d.instance + 1,
-            tags: if d.casts_shadows {
-                vec![SHADOW_CASTERS.to_owned()]
-            } else {
-                Vec::new()
-            },
+            tags: [
+                (d.casts_shadows, SHADOW_CASTERS),
+                (!d.blended, OPAQUE),
+                (d.blended, BLENDED),
+            ]
+            .into_iter()
+            .filter(|(on, _)| *on)
+            .map(|(_, tag)| tag.to_owned())
+            .collect(),
         })
         .collect();
     ex.set_geometry(

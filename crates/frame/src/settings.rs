@@ -12,13 +12,14 @@ pub const MODEST_SIZE: [u32; 2] = [640, 360];
 
 /// Parameters the host sets itself, which its controls do not list: the screen's size and
 /// the scene's buffer sizes.
-pub const HOST_SET: [&str; 6] = [
+pub const HOST_SET: [&str; 7] = [
     "screen.w",
     "screen.h",
     "primitives.bytes",
     "instances.bytes",
     "base_colors.size",
     "base_colors.layers",
+    "blended_meshes",
 ];
 
 /// The inputs a frame is compiled from; changed by the host's controls and its window.

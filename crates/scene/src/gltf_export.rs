@@ -1,12 +1,13 @@
 //! A scene as glTF 2.0 JSON: what a rasteriser draws ([`Scene::raster_meshes`]) with its
-//! materials, the camera and the light (`KHR_lights_punctual`, photometric units), in one
-//! `.gltf` file whose buffer is embedded as a base64 data URI. [`crate::gltf_load`] reads it
+//! materials (alpha modes and base-colour textures, as PNG data URIs, with the meshes'
+//! texture coordinates), the camera and the light (`KHR_lights_punctual`, photometric units),
+//! in one `.gltf` file whose buffer is embedded as a base64 data URI. [`crate::gltf_load`] reads it
 //! back to the same meshes, materials, camera and light (within f32 rounding).
 
 use crate::base64;
 use crate::gltf_load::LUMENS_PER_WATT;
 use crate::light::{up_hint, Light, LightKind};
-use crate::mesh::MeshSet;
+use crate::mesh::{AlphaMode, MeshSet, Texture};
 use crate::Scene;
 use glam::{DMat4, DVec3};
 use serde_json::{json, Value};
@@ -21,6 +22,10 @@ const UNSIGNED_INT: u32 = 5125;
 /// A spot light's glTF inner cone over its outer: glTF needs inner < outer; this keeps the
 /// falloff a hard edge, like the scene's cone.
 pub const SPOT_INNER_FRACTION: f64 = 0.999;
+
+/// A mesh's accessors: positions, normals, indices and, when it has them, texture
+/// coordinates.
+type Accessors = (usize, usize, usize, Option<usize>);
 
 /// The one buffer and its views and accessors, growing as arrays are added.
 #[derive(Default)]
@@ -37,6 +42,17 @@ impl Arrays {
             bytemuck::cast_slice(v),
             v.len(),
             "VEC3",
+            FLOAT,
+            ARRAY_BUFFER,
+        )
+    }
+
+    /// Adds a vertex attribute of two floats, returning its accessor.
+    fn vec2s(&mut self, v: &[[f32; 2]]) -> usize {
+        self.push(
+            bytemuck::cast_slice(v),
+            v.len(),
+            "VEC2",
             FLOAT,
             ARRAY_BUFFER,
         )
@@ -89,12 +105,12 @@ pub fn to_gltf(scene: &Scene) -> String {
     let mut nodes = Vec::new();
     // One glTF mesh per mesh and material an instance pairs (glTF binds materials to meshes).
     let mut pairs: Vec<(usize, usize)> = Vec::new();
-    let mut geometry: Vec<Option<(usize, usize, usize)>> = vec![None; set.meshes.len()];
+    let mut geometry: Vec<Option<Accessors>> = vec![None; set.meshes.len()];
     for instance in &set.instances {
         let key = (instance.mesh, instance.material);
         let index = pairs.iter().position(|p| *p == key).unwrap_or_else(|| {
             let m = &set.meshes[instance.mesh];
-            let (pos, nrm, idx) = *geometry[instance.mesh].get_or_insert_with(|| {
+            let (pos, nrm, idx, uv) = *geometry[instance.mesh].get_or_insert_with(|| {
                 (
                     arrays.vec3s(&m.positions),
                     arrays.vec3s(&m.normals),
@@ -105,12 +121,17 @@ pub fn to_gltf(scene: &Scene) -> String {
                         UNSIGNED_INT,
                         ELEMENT_ARRAY_BUFFER,
                     ),
+                    (!m.texcoords.is_empty()).then(|| arrays.vec2s(&m.texcoords)),
                 )
             });
+            let mut attributes = json!({ "POSITION": pos, "NORMAL": nrm });
+            if let Some(uv) = uv {
+                attributes["TEXCOORD_0"] = json!(uv);
+            }
             meshes.push(json!({
                 "name": m.name,
                 "primitives": [{
-                    "attributes": { "POSITION": pos, "NORMAL": nrm },
+                    "attributes": attributes,
                     "indices": idx,
                     "material": instance.material,
                     "mode": 4,
@@ -145,6 +166,12 @@ pub fn to_gltf(scene: &Scene) -> String {
             },
         }],
     });
+    if !set.textures.is_empty() {
+        doc["images"] = set.textures.iter().map(image).collect();
+        doc["textures"] = (0..set.textures.len())
+            .map(|i| json!({ "source": i }))
+            .collect();
+    }
     if !arrays.bytes.is_empty() {
         doc["buffers"] = json!([{
             "byteLength": arrays.bytes.len(),
@@ -168,16 +195,41 @@ fn materials(set: &MeshSet) -> Vec<Value> {
         .iter()
         .map(|m| {
             let [r, g, b] = m.base_color;
-            json!({
+            let mut out = json!({
                 "pbrMetallicRoughness": {
-                    "baseColorFactor": [r, g, b, 1.0],
+                    "baseColorFactor": [r, g, b, m.alpha],
                     "metallicFactor": 0.0,
                     "roughnessFactor": 1.0,
                 },
                 "emissiveFactor": m.emissive,
-            })
+            });
+            if let Some(t) = m.texture {
+                out["pbrMetallicRoughness"]["baseColorTexture"] = json!({ "index": t });
+            }
+            match m.alpha_mode {
+                AlphaMode::Opaque => {}
+                AlphaMode::Mask(cutoff) => {
+                    out["alphaMode"] = json!("MASK");
+                    out["alphaCutoff"] = json!(cutoff);
+                }
+                AlphaMode::Blend => out["alphaMode"] = json!("BLEND"),
+            }
+            out
         })
         .collect()
+}
+
+/// A texture as a glTF image: its texels as a PNG data URI.
+fn image(t: &Texture) -> Value {
+    let mut png = std::io::Cursor::new(Vec::new());
+    let encoded = image::RgbaImage::from_raw(t.width, t.height, t.rgba.clone())
+        .map(|img| img.write_to(&mut png, image::ImageFormat::Png));
+    let uri = match encoded {
+        Some(Ok(())) => format!("data:image/png;base64,{}", base64::encode(png.get_ref())),
+        // A texture whose texels do not fill it cannot come from loading: none is written.
+        _ => String::new(),
+    };
+    json!({ "name": t.name, "uri": uri })
 }
 
 /// The light node's world matrix: at the light (the shadow box's centre for a directional

@@ -47,7 +47,9 @@ impl<'a> Images<'a> {
         match self.bytes(f.file, image).and_then(|b| decode(&b)) {
             Ok((width, height, rgba)) => {
                 self.textures.push(Texture {
-                    name: what,
+                    name: image
+                        .name()
+                        .map_or_else(|| format!("image {}", image.index()), str::to_owned),
                     width,
                     height,
                     rgba,

@@ -71,7 +71,7 @@ impl Default for Material {
 /// A base-colour image: 8-bit sRGB RGBA texels, row after row from the top left.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Texture {
-    /// The image's name for errors (the glTF image name or index).
+    /// The image's name (the glTF image's name, or `image i`).
     pub name: String,
     /// Width in texels.
     pub width: u32,
