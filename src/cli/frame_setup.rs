@@ -28,12 +28,7 @@ pub fn param_set(args: &ParamArgs) -> Result<ParamSet, String> {
 /// shadow and ambient; the error lists every problem at `file:line:column`. The scene's
 /// notes (ignored glTF extensions, the glTF light used) go to stderr, one line each.
 pub fn load_scene(path: &Path) -> Result<Scene, String> {
-    let scene = if epigraph_scene::gltf_scene::is_gltf(path) {
-        epigraph_scene::gltf_scene::load_gltf(path)
-    } else {
-        epigraph_scene::load(path)
-    }
-    .map_err(|e| e.to_string())?;
+    let scene = epigraph_scene::load(path).map_err(|e| e.to_string())?;
     for note in &scene.notes {
         eprintln!("{note}");
     }

@@ -36,26 +36,10 @@ struct Arrays {
 }
 
 impl Arrays {
-    /// Adds a vertex attribute of three floats, returning its accessor.
-    fn vec3s(&mut self, v: &[[f32; 3]]) -> usize {
-        self.push(
-            bytemuck::cast_slice(v),
-            v.len(),
-            "VEC3",
-            FLOAT,
-            ARRAY_BUFFER,
-        )
-    }
-
-    /// Adds a vertex attribute of two floats, returning its accessor.
-    fn vec2s(&mut self, v: &[[f32; 2]]) -> usize {
-        self.push(
-            bytemuck::cast_slice(v),
-            v.len(),
-            "VEC2",
-            FLOAT,
-            ARRAY_BUFFER,
-        )
+    /// Adds a vertex attribute of `N` floats (`kind`: `VEC2`, `VEC3`), returning its
+    /// accessor.
+    fn floats<T: bytemuck::Pod>(&mut self, v: &[T], kind: &str) -> usize {
+        self.push(bytemuck::cast_slice(v), v.len(), kind, FLOAT, ARRAY_BUFFER)
     }
 
     /// Adds an array of `count` elements of `kind` (`VEC3`, `SCALAR`), returning its accessor.
@@ -112,8 +96,8 @@ pub fn to_gltf(scene: &Scene) -> String {
             let m = &set.meshes[instance.mesh];
             let (pos, nrm, idx, uv) = *geometry[instance.mesh].get_or_insert_with(|| {
                 (
-                    arrays.vec3s(&m.positions),
-                    arrays.vec3s(&m.normals),
+                    arrays.floats(&m.positions, "VEC3"),
+                    arrays.floats(&m.normals, "VEC3"),
                     arrays.push(
                         bytemuck::cast_slice(&m.indices),
                         m.indices.len(),
@@ -121,7 +105,7 @@ pub fn to_gltf(scene: &Scene) -> String {
                         UNSIGNED_INT,
                         ELEMENT_ARRAY_BUFFER,
                     ),
-                    (!m.texcoords.is_empty()).then(|| arrays.vec2s(&m.texcoords)),
+                    (!m.texcoords.is_empty()).then(|| arrays.floats(&m.texcoords, "VEC2")),
                 )
             });
             let mut attributes = json!({ "POSITION": pos, "NORMAL": nrm });

@@ -6,8 +6,12 @@ use crate::validate::validate;
 use epigraph_source::{parse_ron, read_text, Errors, SourceMap};
 use std::path::Path;
 
-/// Reads, parses and validates the scene file at `path`.
+/// Reads, parses and validates the scene file at `path`; a glTF file (`.gltf`, `.glb`) is
+/// read as a scene by itself ([`crate::gltf_scene::load_gltf`]).
 pub fn load(path: &Path) -> Result<Scene, Errors> {
+    if crate::gltf_scene::is_gltf(path) {
+        return crate::gltf_scene::load_gltf(path);
+    }
     let src = read_text(path)?;
     parse(path, &src)
 }

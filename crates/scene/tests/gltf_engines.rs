@@ -302,3 +302,29 @@ fn bad_images_are_errors_naming_the_image_and_the_material() {
         "{e}"
     );
 }
+
+#[test]
+fn a_gltf_file_loads_as_a_scene_by_itself() {
+    let d = gltf_support::dir("by-itself");
+    let path = d.join("t.gltf");
+    std::fs::write(&path, good().to_string()).expect("write glTF");
+    let s = epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.shadow_size, 1024);
+    assert_eq!(s.ambient, 0.03);
+    assert_eq!(s.meshes.instances.len(), 1);
+    assert!((s.camera.position - glam::DVec3::new(0.0, 1.0, 10.0)).length() < 1e-6);
+    let mut doc = good();
+    doc["nodes"][3]
+        .as_object_mut()
+        .expect("node")
+        .remove("extensions");
+    std::fs::write(&path, doc.to_string()).expect("write glTF");
+    let e = epigraph_scene::load(&path)
+        .expect_err("no light")
+        .to_string()
+        .replace(&format!("{}/", d.display()), "");
+    assert_eq!(
+        e,
+        "t.gltf:1:1: the glTF file places no light: add a node with a KHR_lights_punctual light, or open it through a scene file that gives `light` (gltf: (path: ...))"
+    );
+}
