@@ -196,7 +196,7 @@ fn bench_rejects_unknown_names() {
     let stderr = text(&out.stderr);
     assert!(
         stderr.contains(
-            "--scenes: no scene `nowhere` in graphs/scenes; expected one of: atrium, point_room"
+            "--scenes: no scene `nowhere` in graphs/scenes; expected one of: atrium, foliage_screen"
         ),
         "{stderr}"
     );
