@@ -328,3 +328,29 @@ fn a_gltf_file_loads_as_a_scene_by_itself() {
         "t.gltf:1:1: the glTF file places no light: add a node with a KHR_lights_punctual light, or open it through a scene file that gives `light` (gltf: (path: ...))"
     );
 }
+
+#[test]
+fn an_image_in_a_buffer_view_is_decoded() {
+    let texels = [
+        10, 20, 30, 255, 40, 50, 60, 255, 70, 80, 90, 255, 100, 110, 120, 255,
+    ];
+    let image = png(2, 2, &texels);
+    let mut doc = textured(&image);
+    // The PNG appended to the buffer, as a GLB's binary chunk holds it.
+    let mut bytes = gltf_support::triangle_bytes();
+    bytes.extend_from_slice(&[0, 0]);
+    for v in [0.0f32, 0.0, 1.0, 0.0, 0.0, 1.0] {
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    let at = bytes.len();
+    bytes.extend_from_slice(&image);
+    doc["buffers"][0] = json!({ "byteLength": bytes.len(), "uri": data_uri(&bytes) });
+    doc["bufferViews"]
+        .as_array_mut()
+        .expect("views")
+        .push(json!({ "buffer": 0, "byteOffset": at, "byteLength": image.len() }));
+    doc["images"][0] = json!({ "name": "packed", "bufferView": 3, "mimeType": "image/png" });
+    let s = loaded("view-image", &doc);
+    assert_eq!(s.meshes.textures[0].rgba, texels);
+    assert_eq!(s.meshes.textures[0].name, "packed");
+}
