@@ -188,7 +188,7 @@ fn data_uri(mime: &str, bytes: &[u8]) -> String {
     format!("data:{mime};base64,{}", base64::encode(bytes))
 }
 
-/// A matrix as glTF writes it: 16 numbers, column after column.
+/// `m` column-major, the order of a glTF node's `matrix`.
 fn columns(m: DMat4) -> Vec<f64> {
     m.to_cols_array().to_vec()
 }
