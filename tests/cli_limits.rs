@@ -62,7 +62,7 @@ fn samples_over_the_2d_limit() {
     let e = fails(&["--size", "32x18", "--set", "samples=1000000"]);
     assert_eq!(
         first_line(&e),
-        "graphs/epipolar.ron:73:60: width of `scatter/coordinates` `samples` gives 1000000: over \
+        "graphs/epipolar.ron:82:60: width of `scatter/coordinates` `samples` gives 1000000: over \
          the device's max_texture_dimension_2d 8192"
     );
 }
@@ -106,7 +106,7 @@ fn a_fixup_list_over_the_storage_binding_limit() {
     let e = fails(&["--size", "8192x8192"]);
     assert_eq!(
         first_line(&e),
-        "graphs/epipolar.ron:94:37: `scatter/fixup_list` is 268435456 bytes and bound as \
+        "graphs/epipolar.ron:103:37: `scatter/fixup_list` is 268435456 bytes and bound as \
          storage: over the device's max_storage_buffer_binding_size 134217728"
     );
 }
@@ -117,7 +117,7 @@ fn a_negative_refine_threshold_is_outside_its_range() {
     assert_eq!(
         first_line(&e),
         "--set:1:1: parameter `refine_threshold` is -1 (set): expected at least 0 (its range, \
-         declared at graphs/epipolar.ron:45:29)"
+         declared at graphs/epipolar.ron:52:29)"
     );
 }
 

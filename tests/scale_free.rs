@@ -1,5 +1,6 @@
-//! The same scene at a tenth, once and ten times its size (camera, geometry, light, medium and
-//! far plane scaled together, `Scene::scaled`) is the same image: epipolar high-quality
+//! The same scene (two analytic ones and a glTF room) at a tenth, once and ten times its size
+//! (camera, geometry, light, medium and far plane scaled together, `Scene::scaled`) is the
+//! same image: epipolar high-quality
 //! sampling against brute force at 160 x 90 reads the same PSNR within 0.5 dB at every
 //! scale, so no criterion of the technique depends on the scene's units. Figures print with
 //! `--nocapture`.
@@ -53,7 +54,7 @@ fn gpu(scene: &Scene) -> Gpu {
 
 #[test]
 fn a_scene_scaled_by_a_tenth_or_ten_keeps_its_image_error() {
-    let names = ["point_room", "sun_occluders"];
+    let names = ["point_room", "sun_occluders", "room_low_sun"];
     let gpu = gpu(&scene(names[0]));
     for name in names {
         let base = scene(name);

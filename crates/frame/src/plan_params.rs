@@ -93,7 +93,7 @@ mod tests {
         // shadow.size 1024: R = 1024, max step 1024 / 32, fix-up steps min(1024 / 4, 256).
         assert_eq!(block.tree, [1024, 32, 256, 0]);
         // Relative thresholds, whatever the scene's size.
-        assert_eq!(block.thresholds, [0.02, 0.02, FIXUP_MIN_WEIGHT, 0.03]);
+        assert_eq!(block.thresholds, [0.01, 0.01, FIXUP_MIN_WEIGHT, 0.03]);
         assert_eq!(block.ranges, [100.0, 0.0, 0.0, 0.0]);
     }
 
