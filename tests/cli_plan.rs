@@ -43,11 +43,11 @@ fn plan_prints_order_culled_timeline_and_memory() {
             .any(|l| l.trim_start().starts_with("0 reconstruct_z")),
         "{stdout}"
     );
-    // 13 variant passes (the sun's interpolation and unwarp among them), the 2 unshadowed
-    // passes, the one-dispatch build, the fragment build's 36 repeated passes (levels 2 ..= 13,
+    // 13 variant passes (the sun's interpolation and unwarp among them), the 2 refine passes
+    // of the inscattering criterion, the 2 unshadowed passes, the one-dispatch build, the fragment build's 36 repeated passes (levels 2 ..= 13,
     // their odd twins and copies) and the compute build's levels 4 ..= 13 (minmax_build 2,
     // max_step 8).
-    assert!(stdout.contains("culled (62):"), "{stdout}");
+    assert!(stdout.contains("culled (64):"), "{stdout}");
     assert!(
         stdout
             .lines()
@@ -83,8 +83,9 @@ fn plan_json_has_passes_culled_resources_and_memory() {
     assert_eq!(v["passes"][0]["name"], "reconstruct_z");
     assert_eq!(v["passes"][0]["stage"], "coordinates");
     // max_step 32: the compute build's levels 2 ..= 5 run, 6 ..= 13 are culled (with the
-    // variants, the 2 unshadowed passes and the other builds' repeated passes).
-    assert_eq!(v["culled"].as_array().map(Vec::len), Some(60));
+    // variants, the inscattering criterion's 2 refine passes, the 2 unshadowed passes and the
+    // other builds' repeated passes).
+    assert_eq!(v["culled"].as_array().map(Vec::len), Some(62));
     let resources = v["resources"].as_array().expect("resources");
     let end_points = resources
         .iter()
