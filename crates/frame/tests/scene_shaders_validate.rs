@@ -94,8 +94,10 @@ fn rasterised_scene_passes() {
     entries.sort_by(|a, b| a.0.cmp(&b.0));
     let (v, f) = (naga::ShaderStage::Vertex, naga::ShaderStage::Fragment);
     let expected: Vec<(String, naga::ShaderStage)> = [
+        ("camera_blend_fs", f),
         ("camera_fs", f),
         ("camera_main", f),
+        ("camera_unshadowed_blend_fs", f),
         ("camera_unshadowed_fs", f),
         ("camera_unshadowed_main", f),
         ("camera_vs", v),

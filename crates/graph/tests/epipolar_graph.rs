@@ -186,14 +186,15 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
 fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     let desc = load(&graph("frame.ron")).expect("loads");
     // Counting the unshadowed scene passes, the two unshadowed scattering passes, the sun's
-    // own interpolation and unwarp, and the three rasterised scene passes (62), the min/max
+    // own interpolation and unwarp, the three rasterised scene passes, the two blended ones
+    // and the inscattering criterion's two refine passes (66), the min/max
     // level builds' repeated passes unrolled for levels 2 ..= 13 (31 more than the 17 they
     // replaced), then the froxel grid's 11 (six injections, plain and jittered, each with
     // glass, without and without a shadow map, the reprojection and its history copy, two
     // integrations, apply), the march's 7 (full and half resolution, each with glass, without
     // and without a shadow map, and the upsample), their 2 tonemaps and the light colour's mip
     // chain for the froxel grid (levels 1 ..= 13).
-    assert_eq!(desc.passes.len(), 62 + 31 + 11 + 7 + 2 + 13);
+    assert_eq!(desc.passes.len(), 66 + 31 + 11 + 7 + 2 + 13);
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
     let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");
