@@ -31,6 +31,15 @@ impl Checker<'_> {
         v
     }
 
+    /// Runs `f` at `path` below the current path (a light's `lights[2]`, say).
+    pub fn within<T>(&mut self, path: &[PathSeg], f: impl FnOnce(&mut Self) -> T) -> T {
+        let depth = self.at.len();
+        self.at.extend_from_slice(path);
+        let v = f(self);
+        self.at.truncate(depth);
+        v
+    }
+
     /// Records an error at the current path (or its nearest written ancestor).
     pub fn fail(&mut self, message: impl std::fmt::Display) {
         let at = self.map.locate_nearest(&self.at);

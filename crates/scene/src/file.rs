@@ -15,12 +15,17 @@ pub struct SceneFile {
     /// The viewer; may be left out when `gltf` brings a camera (this one wins when both do).
     #[serde(default)]
     pub camera: Option<CameraDesc>,
-    /// The one light; may be left out when `gltf` brings a light (this one wins when both do).
+    /// The light, when the scene has one; may be left out when `lights` or `gltf` gives the
+    /// lights (this one wins over the glTF file's).
     #[serde(default)]
     pub light: Option<LightDesc>,
+    /// The lights, first first, at most [`crate::limits::MAX_LIGHTS`]; an alternative to
+    /// `light` (giving both is an error), winning over the glTF file's lights when not empty.
+    #[serde(default)]
+    pub lights: Vec<LightDesc>,
     /// The homogeneous participating medium.
     pub medium: MediumDesc,
-    /// The light's shadow map.
+    /// Every light's shadow map (each light has its own, all of this size).
     pub shadow: ShadowDesc,
     /// Radiance added to every lit or unlit surface (albedo x ambient), so shadows are not black;
     /// albedo x ambient at most 65504.
@@ -32,7 +37,7 @@ pub struct SceneFile {
     /// A stained-glass pane that tints the light behind it (coloured shafts).
     #[serde(default)]
     pub glass: Option<GlassDesc>,
-    /// A glTF 2.0 file whose meshes join the scene's meshes, and whose camera and light serve
+    /// A glTF 2.0 file whose meshes join the scene's meshes, and whose camera and lights serve
     /// where the scene gives none.
     #[serde(default)]
     pub gltf: Option<GltfDesc>,
@@ -50,7 +55,8 @@ pub struct GltfDesc {
     /// Index into the glTF `cameras`; default: the first camera a node places.
     #[serde(default)]
     pub camera: Option<usize>,
-    /// Index into the glTF `KHR_lights_punctual` lights; default: the first light a node places.
+    /// Index into the glTF `KHR_lights_punctual` lights: that light alone; default: every
+    /// light a node places, in the order of their first placement.
     #[serde(default)]
     pub light: Option<usize>,
 }
@@ -131,7 +137,7 @@ fn up_y() -> [f64; 3] {
     [0.0, 1.0, 0.0]
 }
 
-/// The light source. Its intensity or irradiance times colour must keep the brightest
+/// A light source. Its intensity or irradiance times colour must keep the brightest
 /// radiance it forms (on the surface nearest it, and along rays passing it) within 65504, the
 /// largest 16-bit float; a point or spot light must be far enough from every surface for its
 /// shadow map to start in front of them (the errors give both figures).

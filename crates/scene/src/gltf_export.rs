@@ -1,8 +1,8 @@
 //! A scene as glTF 2.0 JSON: what a rasteriser draws ([`Scene::raster_meshes`]) with its
 //! materials (alpha modes and base-colour textures, as PNG data URIs, with the meshes'
-//! texture coordinates), the camera and the light (`KHR_lights_punctual`, photometric units),
+//! texture coordinates), the camera and every light (`KHR_lights_punctual`, photometric units),
 //! in one `.gltf` file whose buffer is embedded as a base64 data URI. [`crate::gltf_load`] reads it
-//! back to the same meshes, materials, camera and light (within f32 rounding).
+//! back to the same meshes, materials, camera and lights (within f32 rounding).
 
 use crate::base64;
 use crate::gltf_load::LUMENS_PER_WATT;
@@ -128,14 +128,18 @@ pub fn to_gltf(scene: &Scene) -> String {
     }
     let camera = &scene.camera;
     nodes.push(json!({ "camera": 0, "matrix": columns(camera.view().inverse()) }));
-    nodes.push(json!({
-        "extensions": { "KHR_lights_punctual": { "light": 0 } },
-        "matrix": columns(light_world(&scene.light)),
-    }));
+    // One node per light, in the scene's order, which is the order a scene reading it takes.
+    for (k, l) in scene.lights().enumerate() {
+        nodes.push(json!({
+            "extensions": { "KHR_lights_punctual": { "light": k } },
+            "matrix": columns(light_world(l)),
+        }));
+    }
+    let lights: Vec<Value> = scene.lights().map(light).collect();
     let mut doc = json!({
         "asset": { "version": "2.0", "generator": "epigraph export-gltf" },
         "extensionsUsed": ["KHR_lights_punctual"],
-        "extensions": { "KHR_lights_punctual": { "lights": [light(&scene.light)] } },
+        "extensions": { "KHR_lights_punctual": { "lights": lights } },
         "scene": 0,
         "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }],
         "nodes": nodes,

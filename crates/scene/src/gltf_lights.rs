@@ -1,13 +1,15 @@
 //! A glTF file's `KHR_lights_punctual` lights, every one checked and converted to the scene's
-//! units and kept with its name, each at the first node that places it.
+//! units and kept with its name, each at the first node that places it; and the ones a scene
+//! without lights of its own takes.
 
-use crate::checker::num;
+use crate::checker::{num, Checker};
 use crate::file::LightDesc;
-use crate::gltf_load::{frame, named, InFile, LUMENS_PER_WATT};
-use crate::limits::MIN_ANGLE_DEGREES;
+use crate::gltf_load::{frame, named, pick, InFile, LUMENS_PER_WATT};
+use crate::limits::{MAX_LIGHTS, MIN_ANGLE_DEGREES};
 use glam::DMat4;
 use gltf::khr_lights_punctual::Kind;
 use gltf::Document;
+use std::path::Path;
 
 /// One light of the file, placed.
 #[derive(Debug, Clone, PartialEq)]
@@ -61,6 +63,45 @@ pub(crate) fn read_lights(
         }
     }
     out
+}
+
+/// The lights a scene that gives none takes from `file`: light `index` alone, or else every
+/// light of `lights` (the placed ones, checked), at most [`MAX_LIGHTS`]; each used one is
+/// named in `notes`. `c` stands at the scene's `gltf` field; `count` is the file's number of
+/// lights and `placed` where nodes place them.
+pub(crate) fn chosen(
+    c: &mut Checker,
+    file: &Path,
+    index: Option<usize>,
+    (count, placed): (usize, &[(usize, DMat4)]),
+    lights: &[GltfLight],
+    notes: &mut Vec<String>,
+) -> Vec<GltfLight> {
+    let used: Vec<GltfLight> = if index.is_some() || placed.is_empty() {
+        // One light by index, or the error saying the file places none.
+        pick(c, "light", index, count, placed)
+            .and_then(|(i, _)| lights.iter().find(|l| l.index == i))
+            .cloned()
+            .into_iter()
+            .collect()
+    } else if lights.len() > MAX_LIGHTS {
+        c.fail(format!(
+            "the glTF file {} places {} lights, more than the {MAX_LIGHTS} a scene may have: pick one with `light: k`, or give the scene file `light` or `lights`",
+            file.display(),
+            lights.len()
+        ));
+        Vec::new()
+    } else {
+        lights.to_vec()
+    };
+    for l in &used {
+        notes.push(format!(
+            "{}: glTF {} of {count} used",
+            file.display(),
+            l.label()
+        ));
+    }
+    used
 }
 
 fn light(f: &mut InFile, doc: &Document, i: usize, world: DMat4) -> Option<LightDesc> {

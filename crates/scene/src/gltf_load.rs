@@ -1,5 +1,5 @@
 //! Reading a glTF 2.0 file a scene references: its meshes (triangles only) placed by the node
-//! hierarchy, materials' base colour and emissive factors, and a camera and a punctual light
+//! hierarchy, materials' base colour and emissive factors, and a camera and punctual lights
 //! for scenes that give none. Problems with the reference are positioned at the scene file's
 //! `gltf` field; problems inside the glTF file at `file.gltf:1:1` (or the JSON's line and
 //! column), naming the mesh, primitive, node, accessor, camera or light.
@@ -8,7 +8,7 @@ use crate::checker::{num, Checker};
 use crate::file::{CameraDesc, GltfDesc, LightDesc};
 use crate::gltf_extensions;
 use crate::gltf_images::Images;
-use crate::gltf_lights::{read_lights, GltfLight};
+use crate::gltf_lights::{chosen, read_lights, GltfLight};
 use crate::gltf_read::{read_buffers, Accessors, UvSet};
 use crate::limits::{F16_MAX, MAX_LENGTH, MIN_ANGLE_DEGREES, MIN_LENGTH};
 use crate::mesh::{AlphaMode, Instance, Material, MeshSet};
@@ -38,12 +38,10 @@ pub(crate) struct Imported {
     pub meshes: MeshSet,
     /// The chosen camera, when asked for.
     pub camera: Option<CameraDesc>,
-    /// The chosen light, when asked for; a directional light's shadow box is still to fit.
-    pub light: Option<LightDesc>,
-    /// Every light the nodes place, checked, in the order of their first placement.
-    #[allow(dead_code)] // Kept for scenes of several lights.
+    /// The chosen lights, when asked for (the `light` index alone, or every light the nodes
+    /// place in the order of their first placement); directional shadow boxes still to fit.
     pub lights: Vec<GltfLight>,
-    /// What was left out (one line per ignored extension) and which light was used.
+    /// What was left out (one line per ignored extension) and which lights were used.
     pub notes: Vec<String>,
 }
 
@@ -68,7 +66,7 @@ pub(crate) fn named(kind: &str, name: Option<&str>, index: usize) -> String {
 }
 
 /// Reads the file `d` names, relative to `scene`'s directory; `c` stands at the `gltf`
-/// field. A camera or light is looked up only when the scene gives none (`want_*`).
+/// field. A camera or lights are looked up only when the scene gives none (`want_*`).
 pub(crate) fn import(
     c: &mut Checker,
     scene: &Path,
@@ -125,23 +123,16 @@ pub(crate) fn import(
         .and_then(|(i, world)| camera(&mut f, &gltf.document, i, world));
     let light_count = gltf.document.lights().map_or(0, |l| l.len());
     let lights = read_lights(&mut f, &gltf.document, &placed.lights);
-    let light = want_light
-        .then(|| pick(c, "light", d.light, light_count, &placed.lights))
-        .flatten()
-        .and_then(|(i, _)| lights.iter().find(|l| l.index == i));
-    if let Some(l) = light {
-        notes.push(format!(
-            "{}: glTF {} of {light_count} used",
-            file.display(),
-            l.label()
-        ));
-    }
-    let light = light.map(|l| l.desc.clone());
+    let lights = if want_light {
+        let placement = (light_count, placed.lights.as_slice());
+        chosen(c, &file, d.light, placement, &lights, &mut notes)
+    } else {
+        Vec::new()
+    };
     c.errors.append(&mut f.errors);
     Some(Imported {
         meshes: placed.meshes,
         camera,
-        light,
         lights,
         notes,
     })
@@ -417,7 +408,7 @@ fn within_range(world: DMat4, positions: &[[f32; 3]]) -> bool {
 
 /// The camera or light the scene's `gltf.camera` / `gltf.light` index names (or the first
 /// placed), with the world matrix of the first node placing it.
-fn pick(
+pub(crate) fn pick(
     c: &mut Checker,
     kind: &str,
     index: Option<usize>,

@@ -1,5 +1,5 @@
 //! A glTF file opened as a scene by itself (`epigraph render --scene room.glb`): the file's
-//! meshes, camera and light with default medium, shadow map and ambient.
+//! meshes, camera and lights with default medium, shadow map and ambient.
 
 use crate::load::parse;
 use crate::scene::Scene;
@@ -18,9 +18,9 @@ pub fn is_gltf(path: &Path) -> bool {
         .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"))
 }
 
-/// The scene of the glTF file at `path` alone: its meshes, the first camera and light its
-/// nodes place, and [`DEFAULTS`]. A file without a camera or a light is an error saying
-/// what to add.
+/// The scene of the glTF file at `path` alone: its meshes, the first camera and every light
+/// (at most [`crate::limits::MAX_LIGHTS`]) its nodes place, and [`DEFAULTS`]. A file without
+/// a camera or a light is an error saying what to add.
 pub fn load_gltf(path: &Path) -> Result<Scene, Errors> {
     let name = path
         .file_name()

@@ -1,4 +1,4 @@
-//! Scenes for light-shaft rendering: camera, one light, a homogeneous medium, a few analytic
+//! Scenes for light-shaft rendering: camera, 1 to 16 lights, a homogeneous medium, a few analytic
 //! primitives and triangle meshes (a glTF file, generated ones), read from RON
 //! (`graphs/scenes/*.ron`), with the matrices, graph parameters, GPU uniform blocks and the
 //! meshes to rasterise ([`Scene::raster_meshes`]) a frame needs.
@@ -23,6 +23,7 @@ mod gltf_quantized;
 mod gltf_read;
 pub mod gltf_scene;
 pub mod light;
+mod light_list;
 pub mod limits;
 pub mod load;
 pub mod medium;
@@ -31,6 +32,7 @@ pub mod params;
 mod peak;
 pub mod primitive;
 pub mod ranges;
+pub mod reach;
 pub mod scale;
 pub mod scene;
 mod tessellate;

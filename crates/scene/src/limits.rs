@@ -55,3 +55,8 @@ pub const TABLE_ROWS: f64 = 512.0;
 /// Most stained-glass tiles across or down: the shader converts the counts to f32 and
 /// indexes tiles as row x across + column in u32; 65536 keeps both exact.
 pub const MAX_GLASS_TILES: u32 = 65536;
+
+/// Most lights a scene may have (`light` or `lights`, or a glTF file's): each is a shadow map,
+/// a set of uniforms and a pass of the frame, and the graph's light masks are bits of one f64
+/// (exact to 2^53).
+pub const MAX_LIGHTS: usize = 16;

@@ -63,29 +63,35 @@ fn per_unit_power(s: &PeakInputs) -> (DVec3, DVec3) {
     (radiance, s.color * irradiance)
 }
 
-/// Reports a light power (at `power_path`) or ambient factor beyond what the frame holds.
+/// Reports an ambient factor beyond what the frame holds (at `ambient`); whether it fits.
+pub(crate) fn check_ambient(c: &mut Checker, albedo: DVec3, ambient: f64) -> bool {
+    let ambient_limit = (F16_MAX / albedo.max_element()).min(F32_MAX);
+    if ambient <= ambient_limit {
+        return true;
+    }
+    let why = if ambient_limit < F32_MAX {
+        format!(
+            "albedo times ambient exceeds {}, the largest 16-bit float",
+            num(F16_MAX)
+        )
+    } else {
+        "beyond it f32 overflows".to_owned()
+    };
+    c.fail_at(
+        &["ambient"],
+        format!(
+            "{} is outside the range the GPU can hold (at most {}: {why})",
+            num(ambient),
+            rounded(ambient_limit, false),
+        ),
+    );
+    false
+}
+
+/// Reports a light power (at `power_path`) beyond what the frame holds, for an ambient that
+/// fits ([`check_ambient`]). Each light is checked alone: its peaks lie where it is nearest.
 pub(crate) fn check_peak(c: &mut Checker, s: &PeakInputs, power: f64, power_path: &[&str]) {
     let fixed = s.albedo * s.ambient;
-    let ambient_limit = (F16_MAX / s.albedo.max_element()).min(F32_MAX);
-    if s.ambient > ambient_limit {
-        let why = if ambient_limit < F32_MAX {
-            format!(
-                "albedo times ambient exceeds {}, the largest 16-bit float",
-                num(F16_MAX)
-            )
-        } else {
-            "beyond it f32 overflows".to_owned()
-        };
-        c.fail_at(
-            &["ambient"],
-            format!(
-                "{} is outside the range the GPU can hold (at most {}: {why})",
-                num(s.ambient),
-                rounded(ambient_limit, false),
-            ),
-        );
-        return;
-    }
     let (radiance, irradiance) = per_unit_power(s);
     let limit = |capacity: DVec3, per_unit: DVec3| -> f64 {
         (0..3)

@@ -23,12 +23,14 @@ pub fn medium_reach(medium: &Medium) -> f64 {
 }
 
 /// The camera's tracing distance: the file's far plane, clamped to the medium's reach (what
-/// lies beyond adds less than the radiance targets resolve), never below the light's distance
-/// (the medium round the light is the brightest a ray passes), or 2 near.
-pub fn tracing_distance(camera: &Camera, medium: &Medium, light: &LightKind) -> f64 {
-    let light_distance = light
-        .position()
-        .map_or(0.0, |p| (p - camera.position).length());
+/// lies beyond adds less than the radiance targets resolve), never below the farthest
+/// light's distance (the medium round a light is the brightest a ray passes), or 2 near.
+pub fn tracing_distance(camera: &Camera, medium: &Medium, lights: &[LightKind]) -> f64 {
+    let light_distance = lights
+        .iter()
+        .filter_map(LightKind::position)
+        .map(|p| (p - camera.position).length())
+        .fold(0.0, f64::max);
     let needed = medium_reach(medium)
         .max(light_distance)
         .max(2.0 * camera.near);
@@ -107,8 +109,9 @@ pub fn shadow_planes(kind: &LightKind, camera: &Camera, nearest: Option<f64>) ->
     (near.min(far / SHADOW_DEPTH_RATIO), far)
 }
 
-/// [`shadow_planes`], or `None` with an error at the light's position when the near plane a
-/// surface needs makes a far / near ratio f32 depth does not resolve.
+/// [`shadow_planes`], or `None` with an error at the light's `position` (`c` stands at the
+/// light) when the near plane a surface needs makes a far / near ratio f32 depth does not
+/// resolve.
 pub(crate) fn shadow_depth_range(
     c: &mut Checker,
     kind: &LightKind,
@@ -117,7 +120,7 @@ pub(crate) fn shadow_depth_range(
 ) -> Option<(f64, f64)> {
     let range = resolvable_shadow_planes(kind, camera, nearest);
     if let Err(message) = &range {
-        c.fail_at(&["light", "position"], message.clone());
+        c.fail_at(&["position"], message.clone());
     }
     range.ok()
 }
@@ -146,17 +149,32 @@ fn resolvable_shadow_planes(
     ))
 }
 
-/// Sets the light's shadow depth range for the scene as it stands, by the rule loading
-/// applies: after the camera or the light has moved, the range must still reach the farthest
+/// Sets every light's shadow depth range for the scene as it stands, by the rule loading
+/// applies: after the camera or a light has moved, each range must still reach the farthest
 /// point the camera traces and start before the nearest surface. An error, and the scene
-/// unchanged, when a surface is too near the light for f32 depth.
+/// unchanged, when a surface is too near a light for f32 depth (naming the light, `light 2:`,
+/// in a scene of several).
 pub fn refit_shadow_range(scene: &mut Scene) -> Result<(), String> {
-    let kind = scene.light.kind;
-    let nearest = kind
-        .position()
-        .and_then(|p| nearest_surface(&scene.primitives, scene.glass.as_ref(), p));
-    let (near, far) = resolvable_shadow_planes(&kind, &scene.camera, nearest)?;
-    scene.light.near = near;
-    scene.light.far = far;
+    let several = scene.light_count() > 1;
+    let ranges = scene
+        .lights()
+        .enumerate()
+        .map(|(k, light)| {
+            let nearest = light
+                .kind
+                .position()
+                .and_then(|p| nearest_surface(&scene.primitives, scene.glass.as_ref(), p));
+            resolvable_shadow_planes(&light.kind, &scene.camera, nearest).map_err(|why| {
+                if several {
+                    format!("light {k}: {why}")
+                } else {
+                    why
+                }
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    for (light, (near, far)) in scene.lights_mut().zip(ranges) {
+        (light.near, light.far) = (near, far);
+    }
     Ok(())
 }

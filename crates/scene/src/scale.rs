@@ -3,15 +3,15 @@
 //! therefore the image stay what they were. Used to check that nothing a frame decides
 //! depends on the scene's units.
 
-use crate::light::LightKind;
+use crate::light::{Light, LightKind};
 use crate::primitive::Shape;
 use crate::Scene;
 use glam::DMat4;
 
 impl Scene {
-    /// This scene at `s` times its size (`s` finite and positive): camera, light, shadow
-    /// planes, primitives, glass and mesh instances scaled together, with the medium's
-    /// coefficients divided by `s` and a point or spot light's intensity multiplied by s^2
+    /// This scene at `s` times its size (`s` finite and positive): camera, every light and its
+    /// shadow planes, primitives, glass and mesh instances scaled together, with the medium's
+    /// coefficients divided by `s` and each point or spot light's intensity multiplied by s^2
     /// (its irradiance falls off as 1 / d^2); a directional light's irradiance is kept.
     pub fn scaled(&self, s: f64) -> Scene {
         assert!(
@@ -22,40 +22,9 @@ impl Scene {
         let c = &mut out.camera;
         (c.position, c.target) = (c.position * s, c.target * s);
         (c.near, c.far) = (c.near * s, c.far * s);
-        let l = &mut out.light;
-        l.kind = match l.kind {
-            LightKind::Point {
-                position,
-                target,
-                shadow_fov,
-            } => LightKind::Point {
-                position: position * s,
-                target: target * s,
-                shadow_fov,
-            },
-            LightKind::Spot {
-                position,
-                target,
-                cone_half_angle,
-            } => LightKind::Spot {
-                position: position * s,
-                target: target * s,
-                cone_half_angle,
-            },
-            LightKind::Directional {
-                direction,
-                shadow_center,
-                shadow_extent,
-            } => LightKind::Directional {
-                direction,
-                shadow_center: shadow_center * s,
-                shadow_extent: shadow_extent * s,
-            },
-        };
-        if l.kind.position().is_some() {
-            l.radiance *= s * s;
+        for l in out.lights_mut() {
+            scale_light(l, s);
         }
-        (l.near, l.far) = (l.near * s, l.far * s);
         let m = &mut out.medium;
         (m.rayleigh, m.mie, m.mie_absorption) = (m.rayleigh / s, m.mie / s, m.mie_absorption / s);
         for p in &mut out.primitives {
@@ -71,6 +40,44 @@ impl Scene {
         }
         out
     }
+}
+
+/// A light at `s` times its distances: positions, shadow box and shadow planes; a point or
+/// spot light's intensity times s^2.
+fn scale_light(l: &mut Light, s: f64) {
+    l.kind = match l.kind {
+        LightKind::Point {
+            position,
+            target,
+            shadow_fov,
+        } => LightKind::Point {
+            position: position * s,
+            target: target * s,
+            shadow_fov,
+        },
+        LightKind::Spot {
+            position,
+            target,
+            cone_half_angle,
+        } => LightKind::Spot {
+            position: position * s,
+            target: target * s,
+            cone_half_angle,
+        },
+        LightKind::Directional {
+            direction,
+            shadow_center,
+            shadow_extent,
+        } => LightKind::Directional {
+            direction,
+            shadow_center: shadow_center * s,
+            shadow_extent: shadow_extent * s,
+        },
+    };
+    if l.kind.position().is_some() {
+        l.radiance *= s * s;
+    }
+    (l.near, l.far) = (l.near * s, l.far * s);
 }
 
 fn scaled_shape(shape: Shape, s: f64) -> Shape {

@@ -2,7 +2,7 @@
 //! (vec3 data padded into vec4s so both sides agree on 16-byte alignment).
 
 use crate::glass::MAX_GLASS_COLORS;
-use crate::light::LightKind;
+use crate::light::{Light, LightKind};
 use crate::primitive::{Primitive, Shape};
 use crate::scene::Scene;
 use bytemuck::{Pod, Zeroable};
@@ -137,9 +137,17 @@ pub fn camera_uniform(scene: &Scene, size: [u32; 2]) -> CameraUniform {
     }
 }
 
-/// Light block.
+/// Light block of the first light, [`Scene::light`] ([`light_uniform_of`] with `first`).
 pub fn light_uniform(scene: &Scene) -> LightUniform {
-    let l = &scene.light;
+    light_uniform_of(scene, &scene.light, true)
+}
+
+/// Light block of one of the scene's lights. The stained glass tints the first light's shafts
+/// alone ([`Scene::light`], whose `casts_shadows` loading checks against the glass), so only
+/// `first` sets the glass flag `kind.y`; the shadow-map size and the point-light table's
+/// range are the scene's, shared by every light.
+pub fn light_uniform_of(scene: &Scene, light: &Light, first: bool) -> LightUniform {
+    let l = light;
     let vp = l.view_projection();
     let eye = l.view().inverse().transform_point3(DVec3::ZERO);
     let (w, cos_cone, frustum) = match l.kind {
@@ -163,7 +171,12 @@ pub fn light_uniform(scene: &Scene) -> LightUniform {
             (1.0 / size) as f32,
             scene.table_range() as f32,
         ),
-        kind: UVec4::new(l.kind.code(), u32::from(scene.glass.is_some()), 0, 0),
+        kind: UVec4::new(
+            l.kind.code(),
+            u32::from(first && scene.glass.is_some()),
+            0,
+            0,
+        ),
         frustum: Vec4::new(frustum as f32, 0.0, 0.0, 0.0),
     }
 }

@@ -1,7 +1,8 @@
 //! Checks a parsed [`SceneFile`] and builds the [`Scene`], reporting every problem with the
 //! file, line and column of the offending value. Values are checked one by one first (ranges
 //! in [`crate::limits`]); a scene whose values all pass then has its derived ranges checked:
-//! depth resolution of the camera and the shadow map, and the brightest radiance it forms.
+//! depth resolution of the camera and of every light's shadow map, and the brightest radiance
+//! each light forms.
 
 use crate::atrium::generate;
 use crate::camera::Camera;
@@ -10,16 +11,16 @@ use crate::file::{
     CameraDesc, GlassDesc, LightDesc, MediumDesc, PhaseDesc, PrimitiveDesc, SceneFile,
 };
 use crate::glass::{Glass, MAX_GLASS_COLORS};
-use crate::gltf_load::{self, fit_shadow_box};
+use crate::gltf_load;
 use crate::light::{Light, LightKind};
+use crate::light_list::{light_sources, wants_gltf_lights};
 use crate::medium::{Medium, Phase};
 use crate::mesh::MeshSet;
-use crate::peak::{check_peak, PeakInputs};
+use crate::peak::{check_ambient, check_peak, PeakInputs};
 use crate::primitive::{Primitive, Shape};
 use crate::ranges::{check_camera_depth, nearest_surface, shadow_depth_range, tracing_distance};
 use crate::scene::Scene;
-use epigraph_source::Errors;
-use epigraph_source::SourceMap;
+use epigraph_source::{Errors, PathSeg, SourceMap};
 use glam::DVec3;
 use std::path::Path;
 
@@ -34,14 +35,14 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         errors: Vec::new(),
         at: Vec::new(),
     };
-    let want = (file.camera.is_none(), file.light.is_none());
+    let want = (file.camera.is_none(), wants_gltf_lights(file));
     let imported = file
         .gltf
         .as_ref()
         .and_then(|g| c.field("gltf", |c| gltf_load::import(c, path, g, want.0, want.1)));
-    let (mut meshes, gltf_camera, gltf_light, notes) = match imported {
-        Some(i) => (i.meshes, i.camera, i.light, i.notes),
-        None => (MeshSet::default(), None, None, Vec::new()),
+    let (mut meshes, gltf_camera, gltf_lights, notes) = match imported {
+        Some(i) => (i.meshes, i.camera, i.lights, i.notes),
+        None => (MeshSet::default(), None, Vec::new(), Vec::new()),
     };
     c.field("generated", |c| {
         for (i, g) in file.generated.iter().enumerate() {
@@ -62,27 +63,14 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             None
         }
     };
-    let light = match (&file.light, gltf_light) {
-        (Some(d), _) => Some(c.field("light", |c| c.light(d))),
-        (None, Some(mut d)) => c.field("gltf", |c| {
-            if matches!(d, LightDesc::Directional { .. }) {
-                let Some(bounds) = meshes.bounds() else {
-                    c.fail("a directional glTF light's shadow box fits the meshes, and there are none; give the scene a `light`");
-                    return None;
-                };
-                fit_shadow_box(&mut d, bounds);
-            }
-            Some(c.light(&d))
-        }),
-        (None, None) => {
-            if file.gltf.is_none() {
-                c.field("light", |c| {
-                    c.fail("the scene has no light: give `light`, or a `gltf` file with one")
-                });
-            }
-            None
-        }
-    };
+    let lights: Vec<LightFields> = light_sources(&mut c, file, gltf_lights, &meshes)
+        .into_iter()
+        .map(|s| {
+            let mut fields = c.within(&s.at, |c| c.light(&s.desc));
+            fields.at = s.at;
+            fields
+        })
+        .collect();
     let medium = c.field("medium", |c| c.medium(&file.medium));
     let shadow_size = file.shadow.size;
     if shadow_size == 0 || shadow_size > MAX_SHADOW_SIZE {
@@ -106,12 +94,12 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
         .glass
         .as_ref()
         .map(|g| c.field("glass", |c| c.glass(g)));
-    let (Some(camera), Some(light)) = (camera, light) else {
+    let (Some(camera), Some(first)) = (camera, lights.first()) else {
         return Err(Errors(c.errors));
     };
-    if glass.is_some() && !light.casts_shadows {
+    if glass.is_some() && !first.casts_shadows {
         // The glass colours the light through the shadow map's pass: without one, no colour.
-        c.field("light", |c| {
+        c.within(&first.at, |c| {
             c.field("casts_shadows", |c| {
                 c.fail("a light that casts no shadows cannot shine through stained glass")
             })
@@ -120,13 +108,8 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
     if c.errors.is_empty() {
         let scene = Scene {
             camera,
-            light: Light {
-                kind: light.kind,
-                radiance: light.color * light.power,
-                near: 0.0,
-                far: 0.0,
-                casts_shadows: light.casts_shadows,
-            },
+            light: first.light(),
+            more_lights: lights[1..].iter().map(LightFields::light).collect(),
             medium,
             shadow_size,
             ambient,
@@ -135,7 +118,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             meshes,
             notes,
         };
-        if let Some(scene) = derive(&mut c, scene, &light) {
+        if let Some(scene) = derive(&mut c, scene, &lights) {
             return Ok(scene);
         }
     }
@@ -150,21 +133,30 @@ struct LightFields {
     /// Field of the power: `intensity` or `irradiance`.
     power_field: &'static str,
     casts_shadows: bool,
+    /// Where the file gives it (`light`, `lights[2]`, ...).
+    at: Vec<PathSeg>,
 }
 
-/// Sets the tracing distance and the light's shadow range, and checks what the whole scene
-/// implies; `None` when that fails.
-fn derive(c: &mut Checker, mut scene: Scene, light: &LightFields) -> Option<Scene> {
+impl LightFields {
+    /// The scene's light, its shadow range still to derive.
+    fn light(&self) -> Light {
+        Light {
+            kind: self.kind,
+            radiance: self.color * self.power,
+            near: 0.0,
+            far: 0.0,
+            casts_shadows: self.casts_shadows,
+        }
+    }
+}
+
+/// Sets the tracing distance and every light's shadow range, and checks what the whole scene
+/// implies, each light's figures at that light; `None` when that fails.
+fn derive(c: &mut Checker, mut scene: Scene, lights: &[LightFields]) -> Option<Scene> {
     let file_far = scene.camera.far;
-    scene.camera.far = tracing_distance(&scene.camera, &scene.medium, &light.kind);
+    let kinds: Vec<LightKind> = lights.iter().map(|l| l.kind).collect();
+    scene.camera.far = tracing_distance(&scene.camera, &scene.medium, &kinds);
     check_camera_depth(c, &scene.camera, file_far);
-    let at_light = light.kind.position();
-    let occluder =
-        at_light.and_then(|p| nearest_surface(&scene.primitives, scene.glass.as_ref(), p));
-    let (near, far) = shadow_depth_range(c, &light.kind, &scene.camera, occluder)?;
-    scene.light.near = near;
-    scene.light.far = far;
-    let reflector = at_light.and_then(|p| nearest_surface(&scene.primitives, None, p));
     let albedo = scene
         .primitives
         .iter()
@@ -177,16 +169,36 @@ fn derive(c: &mut Checker, mut scene: Scene, light: &LightFields) -> Option<Scen
                 .map(|m| m.base_color.map(f64::from).into()),
         )
         .fold(DVec3::ZERO, DVec3::max);
-    let peak = PeakInputs {
-        kind: &light.kind,
-        color: light.color,
-        medium: &scene.medium,
-        far: scene.camera.far,
-        albedo,
-        nearest: reflector.map_or(f64::INFINITY, |n| n.0),
-        ambient: scene.ambient,
-    };
-    check_peak(c, &peak, light.power, &["light", light.power_field]);
+    let ambient_fits = check_ambient(c, albedo, scene.ambient);
+    let mut ranges = Vec::with_capacity(lights.len());
+    for light in lights {
+        let at_light = light.kind.position();
+        let occluder =
+            at_light.and_then(|p| nearest_surface(&scene.primitives, scene.glass.as_ref(), p));
+        let range = c.within(&light.at, |c| {
+            shadow_depth_range(c, &light.kind, &scene.camera, occluder)
+        });
+        ranges.push(range.unwrap_or_default());
+        if range.is_none() || !ambient_fits {
+            continue;
+        }
+        let reflector = at_light.and_then(|p| nearest_surface(&scene.primitives, None, p));
+        let peak = PeakInputs {
+            kind: &light.kind,
+            color: light.color,
+            medium: &scene.medium,
+            far: scene.camera.far,
+            albedo,
+            nearest: reflector.map_or(f64::INFINITY, |n| n.0),
+            ambient: scene.ambient,
+        };
+        c.within(&light.at, |c| {
+            check_peak(c, &peak, light.power, &[light.power_field])
+        });
+    }
+    for (light, (near, far)) in scene.lights_mut().zip(ranges) {
+        (light.near, light.far) = (near, far);
+    }
     c.errors.is_empty().then_some(scene)
 }
 
@@ -298,6 +310,7 @@ impl Checker<'_> {
             color,
             power_field,
             casts_shadows,
+            at: Vec::new(),
         }
     }
 

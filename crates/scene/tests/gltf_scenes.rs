@@ -142,3 +142,113 @@ fn unindexed_meshes_get_flat_normals() {
     assert_eq!(&m.normals[..3], &[[0.0, 0.0, 1.0]; 3]);
     assert_eq!(&m.normals[3..], &[[1.0, 0.0, 0.0]; 3]);
 }
+
+/// `good()` with a warm point lamp at (1, 4, 2) and a blue spot at (0, 6, 0) pointing down
+/// added after its sun, placed in the order sun, lamp, spot.
+fn three_lights() -> serde_json::Value {
+    let mut doc = good();
+    doc["extensions"]["KHR_lights_punctual"]["lights"]
+        .as_array_mut()
+        .expect("lights")
+        .extend([
+            serde_json::json!({ "name": "lamp", "type": "point", "intensity": 683.0 * 2.0, "color": [1.0, 0.5, 0.25] }),
+            serde_json::json!({ "name": "spot", "type": "spot", "intensity": 683.0 * 8.0, "color": [0.5, 0.5, 1.0],
+                                "spot": { "outerConeAngle": 0.4 } }),
+        ]);
+    let down = [
+        -std::f64::consts::FRAC_1_SQRT_2,
+        0.0,
+        0.0,
+        std::f64::consts::FRAC_1_SQRT_2,
+    ];
+    doc["nodes"].as_array_mut().expect("nodes").extend([
+        serde_json::json!({ "translation": [1, 4, 2], "extensions": { "KHR_lights_punctual": { "light": 1 } } }),
+        serde_json::json!({ "translation": [0, 6, 0], "rotation": down,
+                            "extensions": { "KHR_lights_punctual": { "light": 2 } } }),
+    ]);
+    doc["scenes"][0]["nodes"] = serde_json::json!([0, 2, 3, 4, 5]);
+    doc
+}
+
+#[test]
+fn a_scene_without_lights_takes_every_gltf_light_in_placement_order() {
+    let (_, r) = load_with("three", &three_lights().to_string(), &scene_text(""));
+    let s = r.unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.light_count(), 3);
+    let LightKind::Directional { direction, .. } = s.light.kind else {
+        panic!("the sun first")
+    };
+    assert!(close(direction, DVec3::NEG_Y), "{direction}");
+    assert!(close(s.light.radiance, DVec3::new(5.0, 4.5, 4.0)));
+    let lamp = &s.more_lights[0];
+    assert_eq!(lamp.kind.code(), 0);
+    assert!(close(
+        lamp.kind.position().expect("positional"),
+        DVec3::new(1.0, 4.0, 2.0)
+    ));
+    assert!(
+        close(lamp.radiance, DVec3::new(2.0, 1.0, 0.5)),
+        "{}",
+        lamp.radiance
+    );
+    let spot = &s.more_lights[1];
+    let LightKind::Spot {
+        position,
+        cone_half_angle,
+        ..
+    } = spot.kind
+    else {
+        panic!("the spot last")
+    };
+    assert!(close(position, DVec3::new(0.0, 6.0, 0.0)), "{position}");
+    assert!(
+        close(spot.kind.axis(), DVec3::NEG_Y),
+        "{}",
+        spot.kind.axis()
+    );
+    assert!((cone_half_angle - 0.4).abs() < 1e-7);
+    assert!(
+        close(spot.radiance, DVec3::new(4.0, 4.0, 8.0)),
+        "{}",
+        spot.radiance
+    );
+    let used: Vec<&String> = s
+        .notes
+        .iter()
+        .filter(|n| n.ends_with("of 3 used"))
+        .collect();
+    assert_eq!(used.len(), 3, "{:?}", s.notes);
+    assert!(
+        used[1].ends_with("glTF light 1 `lamp` of 3 used"),
+        "{used:?}"
+    );
+}
+
+#[test]
+fn a_gltf_light_index_still_picks_that_light_alone() {
+    let text = scene_text(", light: 2");
+    let (_, r) = load_with("pick-one", &three_lights().to_string(), &text);
+    let s = r.unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.light_count(), 1);
+    assert_eq!(s.light.kind.code(), 1);
+}
+
+#[test]
+fn more_gltf_lights_than_a_scene_holds_is_an_error_naming_the_file() {
+    let mut doc = good();
+    let lamp = serde_json::json!({ "type": "point", "intensity": 683.0 });
+    doc["extensions"]["KHR_lights_punctual"]["lights"] = serde_json::json!(vec![lamp; 17]);
+    let nodes: Vec<serde_json::Value> = (0..17)
+        .map(|k| serde_json::json!({ "translation": [k, 5, 0], "extensions": { "KHR_lights_punctual": { "light": k } } }))
+        .collect();
+    doc["nodes"] = serde_json::json!([doc["nodes"][0], doc["nodes"][1], doc["nodes"][2]]);
+    doc["nodes"].as_array_mut().expect("nodes").extend(nodes);
+    doc["scenes"][0]["nodes"] = serde_json::json!((0..20).filter(|&n| n != 1).collect::<Vec<_>>());
+    let (d, r) = load_with("seventeen", &doc.to_string(), &scene_text(""));
+    let e = r.expect_err("17 lights").to_string();
+    let e = e.replace(&format!("{}/", d.display()), "");
+    assert!(
+        e.starts_with("s.ron:2:11: gltf: the glTF file t.gltf places 17 lights, more than the 16 a scene may have"),
+        "{e}"
+    );
+}

@@ -4,20 +4,12 @@
 mod support;
 
 use std::f64::consts::PI;
-use support::{good_with, only_error, scene, SPOT, SUN};
+use support::{good_with, only_error, position_of, scene, SPOT, SUN};
 
 /// 1-based line and column of `value` in `key: value` of `src` (the first such).
 fn value_at(src: &str, key: &str, value: &str) -> (u32, u32) {
-    let written = format!("{key}: {value}");
-    let start = src
-        .find(&written)
-        .unwrap_or_else(|| panic!("no `{written}`"))
-        + key.len()
-        + 2;
-    let before = &src[..start];
-    let line = before.matches('\n').count() + 1;
-    let column = start - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-    (line as u32, column as u32)
+    let (line, column) = position_of(src, &format!("{key}: {value}"));
+    (line, column + key.len() as u32 + 2)
 }
 
 /// The error of `GOOD` with `key: from` written `key: to`, which must be at the new value.

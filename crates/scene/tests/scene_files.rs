@@ -127,3 +127,45 @@ fn open_scenes_have_nothing_to_cast_shadows() {
     assert_eq!(surfaces_uniform(&s).counts.x, 0);
     assert_eq!(s.light.radiance, DVec3::splat(100.0));
 }
+
+#[test]
+fn three_lights_has_a_sun_a_lamp_and_a_spot_in_one_room() {
+    let s = scene("three_lights.ron");
+    let codes: Vec<u32> = s.lights().map(|l| l.kind.code()).collect();
+    assert_eq!(codes, [2, 0, 1]);
+    assert!(s.lights().all(|l| l.casts_shadows));
+    assert_eq!(epigraph_scene::reach::rendered_lights(&s), [0, 1, 2]);
+    let p = graph_params(&s);
+    assert_eq!(p["lights"], 3.0);
+    assert_eq!(
+        (p["lights.point"], p["lights.spot"], p["lights.shadowed"]),
+        (6.0, 4.0, 7.0)
+    );
+    assert_eq!((p["directional_light"], p["point_light"]), (1.0, 0.0));
+    let cast = |from: DVec3, to: DVec3| {
+        epigraph_scene::primitive::cast(&s.primitives, from, (to - from).normalize(), 1e-6)
+            .map(|(i, _)| i)
+    };
+    // The sun reaches the floor through the window's south pane, and the wall beside it.
+    let sun = s.light.kind.axis();
+    let pane = DVec3::new(6.1, 2.0, 0.75);
+    assert_eq!(
+        cast(pane - sun * 20.0, pane + sun),
+        Some(0),
+        "the floor inside"
+    );
+    let pier = DVec3::new(6.1, 2.0, 2.5);
+    assert_eq!(
+        cast(pier - sun * 20.0, pier + sun),
+        Some(8),
+        "the south pier"
+    );
+    // The spot's axis lands on the floor, past the column its cone holds.
+    let spot = s.more_lights[1].kind.position().expect("positional");
+    assert_eq!(cast(spot, DVec3::new(-3.8, 0.0, 0.8)), Some(0));
+    assert_eq!(
+        cast(spot, DVec3::new(-2.7, 2.0, 1.8)),
+        Some(13),
+        "the column"
+    );
+}

@@ -72,3 +72,21 @@ pub fn only_error(src: &str) -> (u32, u32, String) {
     assert_eq!(e.location.file, Path::new("bad.ron"));
     (e.location.line, e.location.column, e.to_string())
 }
+
+/// [`GOOD`] with its `light` replaced by a `lights` list of `lights`, one a line.
+pub fn with_lights(lights: &[&str]) -> String {
+    let list: String = lights.iter().map(|l| format!("        {l},\n")).collect();
+    good_with(&[(
+        &format!("light: {SPOT},\n"),
+        &format!("lights: [\n{list}    ],\n"),
+    )])
+}
+
+/// 1-based line and column where `needle` first starts in `src`.
+pub fn position_of(src: &str, needle: &str) -> (u32, u32) {
+    let start = src.find(needle).unwrap_or_else(|| panic!("no `{needle}`"));
+    let before = &src[..start];
+    let line = before.matches('\n').count() + 1;
+    let column = start - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    (line as u32, column as u32)
+}
