@@ -65,7 +65,10 @@ pub fn compile_with(desc: &GraphDesc, params: &ParamSet, limits: &Limits) -> Res
     let (texture_slots, arena) = place(&mut resources, passes.len());
     let memory = memory_report(&resources, &texture_slots, &arena, passes.len());
     check_fit(&resources, declared, &arena, &memory, limits)?;
-    let mut uniforms: Vec<String> = passes.iter().flat_map(|p| p.uniforms.clone()).collect();
+    let mut uniforms: Vec<String> = passes
+        .iter()
+        .flat_map(|p| p.uniforms.iter().map(|u| u.block.clone()))
+        .collect();
     uniforms.sort();
     uniforms.dedup();
     Ok(Plan {

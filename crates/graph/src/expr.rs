@@ -1,9 +1,10 @@
 //! The expression language of sizes, counts and conditions.
 //!
-//! Numbers, parameter names (dotted: `shadow.size`), `+ - * / %`, parentheses, comparisons,
-//! `&& || !` (booleans are 1 and 0) and the functions min, max, ceil, floor, round, log2, pow,
-//! sqrt, abs. Errors carry the character offset inside the expression text.
+//! Numbers, parameter names (dotted: `shadow.size`; prefixed locals: `light_3/point_light`),
+//! `+ - * / %`, parentheses, comparisons, `&& || !` (booleans are 1 and 0) and the functions
+//! min, max, ceil, floor, round, log2, pow, sqrt, abs. Errors carry the character offset.
 
+use crate::names::{continues_name, continues_number, starts_name};
 use std::fmt;
 
 /// A problem inside an expression, at a character offset of its text.
@@ -381,7 +382,7 @@ impl Parser {
         if c.is_ascii_digit() || c == '.' {
             return self.number();
         }
-        if c.is_alphabetic() || c == '_' {
+        if starts_name(c) {
             return self.name();
         }
         Err(self.error(format!(
@@ -393,8 +394,7 @@ impl Parser {
         let start = self.pos;
         let mut text = String::new();
         while let Some(c) = self.peek() {
-            let sign = matches!(c, '+' | '-') && text.ends_with(['e', 'E']);
-            if c.is_ascii_digit() || c == '.' || c == '_' || matches!(c, 'e' | 'E') || sign {
+            if continues_number(c, &text) {
                 if c != '_' {
                     text.push(c);
                 }
@@ -415,7 +415,7 @@ impl Parser {
         let start = self.pos;
         let mut name = String::new();
         while let Some(c) = self.peek() {
-            if c.is_alphanumeric() || c == '_' || c == '.' {
+            if continues_name(c, self.chars.get(self.pos + 1).copied()) {
                 name.push(c);
                 self.pos += 1;
             } else {

@@ -47,13 +47,14 @@ pub struct ParamDef {
 pub struct GraphDesc {
     /// The root file.
     pub file: PathBuf,
-    /// One global parameter namespace.
+    /// One global parameter namespace; the local parameters of a repeated subgraph's copy
+    /// carry its prefix (`light_3/point_light`).
     pub params: BTreeMap<String, ParamDef>,
     /// Declared parameter ranges, each with where it was written (the first file's wins).
     pub ranges: BTreeMap<String, At<RangeDecl>>,
     /// Feature names.
     pub features: Vec<At<String>>,
-    /// Uniform block names.
+    /// Uniform block names the host registers (a subgraph's `uniforms` mapping applied).
     pub uniforms: Vec<At<String>>,
     /// Geometry declarations (host-registered, not prefixed by subgraph).
     pub geometry: Vec<GeometryDef>,
@@ -182,7 +183,7 @@ pub struct UseDef {
     /// The access.
     pub kind: UseKind,
     /// The resource or uniform block; `local` is the WGSL global it binds to (the view's
-    /// `binding` when written).
+    /// `binding` when written), a uniform's `full` the host's block.
     pub name: NameRef,
     /// The mips and layers it sees, when written.
     pub view: Option<ViewDef>,
@@ -229,6 +230,8 @@ pub enum PassKindDef {
         vertices: ExprAt,
         /// Instance count.
         instances: ExprAt,
+        /// Colour blending.
+        blend: crate::schema::Blend,
     },
     /// Draws of host geometry (boxed: the other variants are small).
     Draw(Box<DrawDef>),

@@ -114,6 +114,10 @@ mod tests {
             parse_feature("float32_filterable"),
             Some(Features::FLOAT32_FILTERABLE)
         );
+        assert_eq!(
+            parse_feature("float32_blendable"),
+            Some(Features::FLOAT32_BLENDABLE)
+        );
         assert_eq!(parse_feature("FLOAT32_FILTERABLE"), None);
         assert_eq!(parse_feature("float32_filterble"), None);
     }

@@ -21,6 +21,7 @@ pub mod formats;
 mod limits;
 mod limits_file;
 mod load;
+mod names;
 mod order;
 mod params;
 pub mod plan;

@@ -282,7 +282,7 @@ impl Resolver<'_> {
             if !self.desc.params.contains_key(param) {
                 self.errors.push(GraphError::at(
                     &e.location_at(offset),
-                    format!("unknown parameter `{param}`"),
+                    unknown_parameter(param),
                 ));
                 failed = true;
                 return Ok(f64::NAN);
@@ -314,8 +314,21 @@ pub(crate) fn eval(e: &ExprAt, params: &BTreeMap<String, f64>) -> Result<f64, Gr
     ast.eval(&mut |name, offset| {
         params.get(name).copied().ok_or(ExprError {
             offset,
-            message: format!("unknown parameter `{name}`"),
+            message: unknown_parameter(name),
         })
     })
     .map_err(|err| GraphError::at(&e.location_at(err.offset), err.message))
+}
+
+/// The error of a name no parameter has; a `/` between names joins them into one (as local
+/// parameters are named), which a division without spaces may not mean.
+fn unknown_parameter(name: &str) -> String {
+    if name.contains('/') {
+        format!(
+            "unknown parameter `{name}` (a `/` between two names makes one name, as a repeated \
+             subgraph's local parameters are named; write ` / ` to divide)"
+        )
+    } else {
+        format!("unknown parameter `{name}`")
+    }
 }

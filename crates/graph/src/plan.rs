@@ -21,7 +21,8 @@ pub struct Plan {
     pub params: BTreeMap<String, f64>,
     /// wgpu features the graph declared (and so the device must have).
     pub features: Features,
-    /// Uniform block names used by live passes.
+    /// The uniform blocks live passes bind, sorted: what the host must fill
+    /// ([`UniformRef::block`]).
     pub uniforms: Vec<String>,
     /// Every declared geometry, in declaration order (`Draw` passes index it).
     pub geometry: Vec<GeometryLayout>,
@@ -458,6 +459,23 @@ pub struct ShaderRef {
     pub defines: Vec<(String, f64)>,
 }
 
+/// A uniform block a pass binds.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UniformRef {
+    /// The WGSL global it binds to: the block's name as the pass's own graph file writes it.
+    pub binding: String,
+    /// The block the host registers and fills: `binding`, unless a subgraph's `uniforms`
+    /// maps it to another (`light` -> `light3`).
+    pub block: String,
+}
+
+/// Serialises as its block name, the name the host fills (`epigraph plan --json`).
+impl serde::Serialize for UniformRef {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.block)
+    }
+}
+
 /// A live pass.
 #[derive(Debug, Clone)]
 pub struct Pass {
@@ -473,8 +491,11 @@ pub struct Pass {
     pub shader: Option<ShaderRef>,
     /// Resource accesses in declaration order.
     pub uses: Vec<Use>,
-    /// Uniform blocks it binds, by name.
-    pub uniforms: Vec<String>,
+    /// Uniform blocks it binds: each WGSL global and the host block behind it.
+    pub uniforms: Vec<UniformRef>,
+    /// Colour blending of every colour target of a `Render` pass (a `Draw` pass's is
+    /// [`DrawPass::blend`]); `None` overwrites.
+    pub blend: Option<wgpu_types::BlendState>,
     /// Draws only: the attachment rectangle drawn to, `None` for all of it.
     pub viewport: Option<Rect>,
     /// Pipeline-overridable constants, sorted by name.

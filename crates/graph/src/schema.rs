@@ -181,6 +181,15 @@ pub struct SubgraphDecl {
     /// Child export name -> the name it takes in the including graph.
     #[serde(default)]
     pub exports: BTreeMap<String, String>,
+    /// Child uniform block name (one its `uniforms` lists) -> the block the host registers
+    /// that its passes, and those of its own subgraphs, bind instead (`{ "light": "light3" }`).
+    #[serde(default)]
+    pub uniforms: BTreeMap<String, String>,
+    /// Includes the file once per index value: `{index}` in `name` and in the values of
+    /// `imports`, `exports` and `uniforms` becomes the value, the index is a number in the
+    /// `params` expressions, and the mapped parameters are the copy's own (local).
+    #[serde(default)]
+    pub repeat: Option<RepeatDecl>,
 }
 
 /// One pass.
@@ -228,12 +237,13 @@ pub struct PassDecl {
     pub repeat: Option<RepeatDecl>,
 }
 
-/// The index of a repeated pass and its values, `from ..= to` (integers fixed when the file is
-/// read; copies the parameters do not need are culled by their `enabled_if`).
+/// The index of a repeated pass or subgraph and its values, `from ..= to` (integers fixed when
+/// the file is read; copies the parameters do not need are culled by their `enabled_if`).
 #[derive(Debug, Clone, PartialEq, Eq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RepeatDecl {
-    /// The index's name, an identifier; within the pass it hides a parameter of that name.
+    /// The index's name, an identifier; within the pass (a subgraph's `params`) it hides a
+    /// parameter of that name.
     pub index: String,
     /// First value.
     pub from: i64,
@@ -317,7 +327,7 @@ pub enum FrontFace {
     Cw,
 }
 
-/// How a `Draw` pass combines its colour with the attachment's.
+/// How a `Draw` or `Render` pass combines its colour with the attachment's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
 pub enum Blend {
     /// Overwrite.
@@ -346,6 +356,9 @@ pub enum PassKindDecl {
         /// Instance count.
         #[serde(default = "Expr::one")]
         instances: Expr,
+        /// Colour blending.
+        #[serde(default)]
+        blend: Blend,
     },
     /// The host's geometry: each of its draws (or those tagged `only`) with the pass's
     /// vertex and fragment entry points.

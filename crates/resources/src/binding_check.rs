@@ -159,7 +159,8 @@ pub enum BindingSource {
         /// The access.
         access: Access,
     },
-    /// A host uniform block.
+    /// A host uniform block, by the name the host registers it under (a subgraph's
+    /// `uniforms` may map the WGSL global to another block).
     Uniform(String),
     /// A built-in sampler.
     Sampler(wgpu::SamplerBindingType),
@@ -198,9 +199,9 @@ pub fn check_pass(
             }
         } else if let Some(kind) = sampler_type(&b.name) {
             check_sampler(&b.name, kind, &b.kind).map(|()| BindingSource::Sampler(kind))
-        } else if pass.uniforms.contains(&b.name) {
+        } else if let Some(u) = pass.uniforms.iter().find(|u| u.binding == b.name) {
             match b.kind {
-                BindingKind::Uniform { .. } => Ok(BindingSource::Uniform(b.name.clone())),
+                BindingKind::Uniform { .. } => Ok(BindingSource::Uniform(u.block.clone())),
                 _ => Err(Problem::Access {
                     declared: "a uniform block".into(),
                     found: b.kind.to_string(),
@@ -240,12 +241,12 @@ pub fn check_pass(
             ));
         }
     }
-    for name in &pass.uniforms {
-        if !used(name) {
+    for u in &pass.uniforms {
+        if !used(&u.binding) {
             let access = "a uniform block".to_owned();
             errors.push(error(
                 &pass.origin,
-                name,
+                &u.binding,
                 Problem::NotUsedByShader { access },
             ));
         }

@@ -365,7 +365,13 @@ impl Executor {
         let pass = &self.plan.passes[i];
         pass.uniforms
             .iter()
-            .flat_map(|u| self.uniforms.data(u).unwrap_or_default().iter().copied())
+            .flat_map(|u| {
+                self.uniforms
+                    .data(&u.block)
+                    .unwrap_or_default()
+                    .iter()
+                    .copied()
+            })
             .collect()
     }
 

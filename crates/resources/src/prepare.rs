@@ -231,8 +231,8 @@ fn prepare_pass(
     })
 }
 
-/// Draw passes only: the attribute each vertex buffer slot binds, the pipeline's vertex
-/// layout (format and location per slot) and the fixed-function state.
+/// Draw passes: the attribute each vertex buffer slot binds and the pipeline's vertex layout
+/// (format and location per slot); every pass: the fixed-function state.
 type DrawInputs = (Vec<usize>, Vec<(wgpu::VertexFormat, u32)>, Raster);
 
 fn draw_inputs(
@@ -242,7 +242,12 @@ fn draw_inputs(
     stages: &Stages,
 ) -> Result<DrawInputs, Vec<LoadError>> {
     let (PassKind::Draw(draw), Stages::Render { vertex, .. }) = (&pass.kind, stages) else {
-        return Ok((Vec::new(), Vec::new(), Raster::default()));
+        // A Render pass's blending; every other pass draws with the default state.
+        let raster = Raster {
+            blend: pass.blend,
+            ..Raster::default()
+        };
+        return Ok((Vec::new(), Vec::new(), raster));
     };
     let layout = &plan.geometry[draw.geometry];
     let inputs = vertex_inputs(&shader.module, vertex);

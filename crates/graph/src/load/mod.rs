@@ -3,9 +3,14 @@
 //! One [`Loader`] walks the root file and, depth first, every subgraph it includes
 //! (`subgraph`), each in a [`scope::Scope`] that maps its local names to full names; a file's
 //! resources (`resources`) and passes (`passes`, unrolled by `repeat`) land in one
-//! [`GraphDesc`]. Once flattened, `switches` checks that every parameter an `enabled_if` or a
-//! shader define uses as a switch or selector declares its range.
+//! [`GraphDesc`]. A repeated subgraph is included once per index value (`instances`), each
+//! copy flattened on its own so that `local` can give its parameters its prefix (`exprs`
+//! reaches every expression). Once flattened, `switches` checks that every parameter an
+//! `enabled_if` or a shader define uses as a switch or selector declares its range.
 
+mod exprs;
+mod instances;
+mod local;
 mod passes;
 mod repeat;
 mod resources;
@@ -34,21 +39,9 @@ pub fn load(path: &Path) -> Result<GraphDesc, Errors> {
 /// Like [`load`] for text already in memory; subgraph files are read relative to `file`.
 pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
     let mut loader = Loader {
-        out: GraphDesc {
-            file: file.to_path_buf(),
-            params: BTreeMap::new(),
-            ranges: BTreeMap::new(),
-            features: Vec::new(),
-            uniforms: Vec::new(),
-            geometry: Vec::new(),
-            textures: Vec::new(),
-            buffers: Vec::new(),
-            imports: Vec::new(),
-            exports: Vec::new(),
-            passes: Vec::new(),
-            bindings: Vec::new(),
-        },
+        out: empty(file),
         ranks: HashMap::new(),
+        carried_ranges: BTreeSet::new(),
         errors: Errors::default(),
         stack: vec![canonical(file)],
     };
@@ -63,6 +56,7 @@ pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
                 index: Default::default(),
             };
             loader.file(&graph, &scope);
+            loader.drop_carried_ranges();
             loader.switch_ranges();
         }
         Err(e) => loader.errors.push(e),
@@ -74,10 +68,31 @@ fn canonical(path: &Path) -> PathBuf {
     path.canonicalize().unwrap_or_else(|_| path.to_path_buf())
 }
 
+/// A description with nothing in it yet.
+fn empty(file: &Path) -> GraphDesc {
+    GraphDesc {
+        file: file.to_path_buf(),
+        params: BTreeMap::new(),
+        ranges: BTreeMap::new(),
+        features: Vec::new(),
+        uniforms: Vec::new(),
+        geometry: Vec::new(),
+        textures: Vec::new(),
+        buffers: Vec::new(),
+        imports: Vec::new(),
+        exports: Vec::new(),
+        passes: Vec::new(),
+        bindings: Vec::new(),
+    }
+}
+
 struct Loader {
     out: GraphDesc,
     /// Strength of each parameter's winning definition: lower wins.
     ranks: HashMap<String, usize>,
+    /// Ranges of parameters that repeated copies made local, under their own names: kept
+    /// only where some file still declares the parameter itself (`local`).
+    carried_ranges: BTreeSet<String>,
     errors: Errors,
     stack: Vec<PathBuf>,
 }
@@ -96,7 +111,7 @@ impl Loader {
         }
         self.duplicate_keys(s, &[f("params")], "parameter");
         for (i, _) in g.subgraphs.iter().enumerate() {
-            for field in ["params", "imports", "exports"] {
+            for field in ["params", "imports", "exports", "uniforms"] {
                 let path = [f("subgraphs"), PathSeg::Index(i), f(field)];
                 self.duplicate_keys(s, &path, "mapping");
             }
@@ -117,9 +132,12 @@ impl Loader {
         self.out
             .features
             .extend(located(&g.features, "features", s));
-        self.out
-            .uniforms
-            .extend(located(&g.uniforms, "uniforms", s));
+        // A block an includer maps is registered under the host's name for it.
+        let uniforms = located(&g.uniforms, "uniforms", s).into_iter();
+        self.out.uniforms.extend(uniforms.map(|u| At {
+            value: s.names.block(&u.value),
+            location: u.location,
+        }));
         for (i, geometry) in g.geometry.iter().enumerate() {
             self.geometry(geometry, i, s);
         }
@@ -151,7 +169,10 @@ impl Loader {
         }
         for (i, sub) in g.subgraphs.iter().enumerate() {
             let path = [f("subgraphs"), PathSeg::Index(i)];
-            declared.extend(self.subgraph(sub, &path, s));
+            declared.extend(match &sub.repeat {
+                None => self.subgraph(sub, &path, s),
+                Some(repeat) => self.instances(sub, repeat, &path, s),
+            });
         }
         declared
     }

@@ -34,9 +34,11 @@ pub(super) fn pass(p: &PassDecl, path: &[PathSeg], s: &Scope) -> PassDef {
         PassKindDecl::Render {
             vertices,
             instances,
+            blend,
         } => PassKindDef::Render {
             vertices: s.expr(&vertices.0, &join(&kind_path, &[f("vertices")])),
             instances: s.expr(&instances.0, &join(&kind_path, &[f("instances")])),
+            blend: *blend,
         },
         PassKindDecl::Draw {
             geometry,
@@ -144,9 +146,10 @@ fn use_def(u: &UseDecl, path: &[PathSeg], s: &Scope) -> UseDef {
     let (name, view) = u.target();
     let name_path = join(path, &[PathSeg::Index(0)]);
     let mut name = if kind == UseKind::Uniform {
-        // Uniform blocks are registered by the host under one global name.
+        // Uniform blocks are registered by the host under one global name, or the one a
+        // subgraph's `uniforms` maps them to.
         NameRef {
-            full: name.to_owned(),
+            full: s.names.block(name),
             local: name.to_owned(),
             location: s.at(&name_path),
         }

@@ -1,13 +1,17 @@
 //! Repeated passes (`repeat: (index, from, to)`): a run of passes unrolled once per index
-//! value, the index bound as a number in every expression and `{index}` in the names.
+//! value, the index bound as a number in every expression and `{index}` in the names. The
+//! index's checks serve repeated subgraphs too (`instances`).
 
 use super::passes::pass;
 use super::scope::{f, Scope};
 use super::Loader;
 use crate::error::GraphError;
+use crate::names::rename;
+use crate::plan::Location;
 use crate::resolve::constants::is_identifier;
 use crate::schema::{PassDecl, RepeatDecl};
 use crate::source::PathSeg;
+use std::ops::RangeInclusive;
 
 /// Most copies one repeat may make.
 const MAX_REPEAT: i64 = 1024;
@@ -23,25 +27,10 @@ impl Loader {
         s: &Scope,
     ) {
         let at = s.at(&[f("passes"), PathSeg::Index(first), f("repeat")]);
-        let count = repeat.to.saturating_sub(repeat.from).saturating_add(1);
-        if !is_identifier(&repeat.index) {
-            self.errors.push(GraphError::at(
-                &at,
-                format!("repeat index `{}`: expected an identifier", repeat.index),
-            ));
+        let Some(values) = self.repeat_values(repeat, &at) else {
             return;
-        }
-        if !(1..=MAX_REPEAT).contains(&count) {
-            self.errors.push(GraphError::at(
-                &at,
-                format!(
-                    "repeat `{}` from {} to {}: expected 1 to {MAX_REPEAT} values",
-                    repeat.index, repeat.from, repeat.to
-                ),
-            ));
-            return;
-        }
-        for value in repeat.from..=repeat.to {
+        };
+        for value in values {
             *s.index.borrow_mut() = Some((repeat.index.clone(), value));
             for (k, p) in run.iter().enumerate() {
                 let mut p = p.clone();
@@ -54,31 +43,40 @@ impl Loader {
         }
         *s.index.borrow_mut() = None;
     }
+
+    /// The values of a repeat (written at `at`), or none with the error recorded: the index
+    /// must be an identifier, the values 1 to [`MAX_REPEAT`].
+    pub(super) fn repeat_values(
+        &mut self,
+        repeat: &RepeatDecl,
+        at: &Location,
+    ) -> Option<RangeInclusive<i64>> {
+        let count = repeat.to.saturating_sub(repeat.from).saturating_add(1);
+        if !is_identifier(&repeat.index) {
+            self.errors.push(GraphError::at(
+                at,
+                format!("repeat index `{}`: expected an identifier", repeat.index),
+            ));
+            return None;
+        }
+        if !(1..=MAX_REPEAT).contains(&count) {
+            self.errors.push(GraphError::at(
+                at,
+                format!(
+                    "repeat `{}` from {} to {}: expected 1 to {MAX_REPEAT} values",
+                    repeat.index, repeat.from, repeat.to
+                ),
+            ));
+            return None;
+        }
+        Some(repeat.from..=repeat.to)
+    }
 }
 
 /// `text` with every whole name `index` replaced by `value` (names may hold dots, as
 /// `screen.w` does, so `l` in `l.x` is not the index).
 pub(super) fn bind_index(text: &str, index: &str, value: i64) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut rest = text;
-    while let Some(start) = rest.find(|c: char| c.is_ascii_alphabetic() || c == '_') {
-        let (before, from) = rest.split_at(start);
-        out.push_str(before);
-        let end = from
-            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '.'))
-            .unwrap_or(from.len());
-        let name = &from[..end];
-        // A name right after a digit is part of a number (`1e5`).
-        let in_number = before.ends_with(|c: char| c.is_ascii_digit() || c == '.');
-        if name == index && !in_number {
-            out.push_str(&format!("({value})"));
-        } else {
-            out.push_str(name);
-        }
-        rest = &from[end..];
-    }
-    out.push_str(rest);
-    out
+    rename(text, |name| (name == index).then(|| format!("({value})")))
 }
 
 #[cfg(test)]

@@ -18,6 +18,8 @@ pub(super) struct Names {
     pub(super) renames: HashMap<String, String>,
     /// Where each mapped import was mapped (in the including file).
     pub(super) import_sites: HashMap<String, Location>,
+    /// Mapped uniform blocks, the includers' mappings included: name here -> host block.
+    pub(super) uniforms: HashMap<String, String>,
 }
 
 impl Names {
@@ -26,6 +28,14 @@ impl Names {
             Some(full) => full.clone(),
             None => format!("{}{local}", self.prefix),
         }
+    }
+
+    /// The host block a uniform block of this file binds.
+    pub(super) fn block(&self, local: &str) -> String {
+        self.uniforms
+            .get(local)
+            .cloned()
+            .unwrap_or_else(|| local.to_owned())
     }
 }
 

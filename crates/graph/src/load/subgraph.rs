@@ -1,10 +1,11 @@
 //! Including a subgraph: its file read relative to the includer's, nesting and cycles
-//! checked, its imports and exports mapped, its names prefixed, its parameters overridden
-//! from the including file's mapping.
+//! checked, its imports, exports and uniform blocks mapped, its names prefixed, its
+//! parameters overridden from the including file's mapping.
 
 use super::scope::{f, join, Names, Scope};
 use super::{canonical, Loader, MAX_NESTING};
 use crate::error::GraphError;
+use crate::flat::ExprAt;
 use crate::plan::Location;
 use crate::schema::{GraphFile, SubgraphDecl};
 use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
@@ -19,10 +20,29 @@ impl Loader {
         path: &[PathSeg],
         s: &Scope,
     ) -> BTreeSet<String> {
+        let Some(declared) = self.include(sub, &sub.name, path, s) else {
+            return BTreeSet::new();
+        };
+        for (name, value) in self.param_mapping(sub, &sub.name, path, s, &declared) {
+            self.define_param(&name, value, 2 * s.depth);
+        }
+        declared
+    }
+
+    /// Reads, maps and flattens one subgraph (or one copy of a repeated one, its errors
+    /// naming the declaration `label`); returns the parameter names its subtree declares, or
+    /// none where it could not be read.
+    pub(super) fn include(
+        &mut self,
+        sub: &SubgraphDecl,
+        label: &str,
+        path: &[PathSeg],
+        s: &Scope,
+    ) -> Option<BTreeSet<String>> {
         let here = s.at(path);
         let fail = |this: &mut Self, message: String| {
             this.errors.push(GraphError::at(&here, message));
-            BTreeSet::new()
+            None
         };
         if sub.name.is_empty() || sub.name.contains('/') {
             return fail(
@@ -58,16 +78,16 @@ impl Loader {
         }
         let src = match read_text(&child_file) {
             Ok(src) => src,
-            Err(e) => return fail(self, format!("subgraph `{}`: {}", sub.name, e.message)),
+            Err(e) => return fail(self, format!("subgraph `{label}`: {}", e.message)),
         };
         let child = match parse_ron::<GraphFile>(&child_file, &src) {
             Ok(g) => g,
             Err(e) => {
                 self.errors.push(e);
-                return BTreeSet::new();
+                return None;
             }
         };
-        let names = self.child_names(sub, &child, path, s);
+        let names = self.child_names(sub, label, &child, path, s);
         let map = SourceMap::build(&src);
         let scope = Scope {
             file: &child_file,
@@ -79,46 +99,71 @@ impl Loader {
         self.stack.push(key);
         let declared = self.file(&child, &scope);
         self.stack.pop();
+        Some(declared)
+    }
+
+    /// The subgraph's parameter overrides, evaluated in the including file's scope; a name
+    /// its subtree does not declare is an error.
+    pub(super) fn param_mapping(
+        &mut self,
+        sub: &SubgraphDecl,
+        label: &str,
+        path: &[PathSeg],
+        s: &Scope,
+        declared: &BTreeSet<String>,
+    ) -> Vec<(String, ExprAt)> {
+        let mut mapped = Vec::new();
         for (name, expr) in &sub.params {
             let at = join(path, &[f("params"), PathSeg::key(name)]);
             if !declared.contains(name) {
                 self.errors.push(GraphError::at(
                     &s.at(&at),
                     format!(
-                        "subgraph `{}` ({}) has no parameter `{name}`",
-                        sub.name, sub.file
+                        "subgraph `{label}` ({}) has no parameter `{name}`",
+                        sub.file
                     ),
                 ));
                 continue;
             }
-            self.define_param(name, s.expr(&expr.0, &at), 2 * s.depth);
+            mapped.push((name.clone(), s.expr(&expr.0, &at)));
         }
-        declared
+        mapped
     }
 
-    /// Checks the import and export mappings of a subgraph and builds its name table.
+    /// Checks the import, export and uniform mappings of a subgraph and builds its name
+    /// table.
     fn child_names(
         &mut self,
         sub: &SubgraphDecl,
+        label: &str,
         child: &GraphFile,
         path: &[PathSeg],
         s: &Scope,
     ) -> Names {
         let mut names = Names {
-            prefix: format!("{}{}/", s.names.prefix, sub.name),
+            prefix: prefix_of(sub, s),
+            // The includers' uniform mappings reach every file below them.
+            uniforms: s.names.uniforms.clone(),
             ..Names::default()
         };
+        let at = |field: &str, key: &str| s.at(&join(path, &[f(field), PathSeg::key(key)]));
         for (import, parent) in &sub.imports {
-            let at = s.at(&join(path, &[f("imports"), PathSeg::key(import)]));
-            if self.mapped(import, &child.imports, "import", &sub.file, &at) {
+            let at = at("imports", import);
+            if self.mapped(import, &child.imports, IMPORT, &sub.file, &at) {
                 names.renames.insert(import.clone(), s.names.full(parent));
                 names.import_sites.insert(import.clone(), at);
             }
         }
         for (export, parent) in &sub.exports {
-            let at = s.at(&join(path, &[f("exports"), PathSeg::key(export)]));
-            if self.mapped(export, &child.exports, "export", &sub.file, &at) {
+            let at = at("exports", export);
+            if self.mapped(export, &child.exports, EXPORT, &sub.file, &at) {
                 names.renames.insert(export.clone(), s.names.full(parent));
+            }
+        }
+        for (block, host) in &sub.uniforms {
+            let at = at("uniforms", block);
+            if self.mapped(block, &child.uniforms, UNIFORM, &sub.file, &at) {
+                names.uniforms.insert(block.clone(), s.names.block(host));
             }
         }
         for import in &child.imports {
@@ -126,8 +171,8 @@ impl Loader {
                 self.errors.push(GraphError::at(
                     &s.at(path),
                     format!(
-                        "subgraph `{}` leaves its import `{import}` unmapped (add it to `imports`)",
-                        sub.name
+                        "subgraph `{label}` leaves its import `{import}` unmapped (add it to \
+                         `imports`)"
                     ),
                 ));
             }
@@ -135,27 +180,39 @@ impl Loader {
         names
     }
 
-    /// Whether a subgraph mapping names one of the child's imports or exports (`what`).
+    /// Whether a subgraph mapping names one of the child's imports, exports or uniform
+    /// blocks (the list `what` names).
     fn mapped(
         &mut self,
         name: &str,
         list: &[String],
-        what: &str,
+        what: (&str, &str),
         file: &str,
         at: &Location,
     ) -> bool {
         let known = list.iter().any(|n| n == name);
         if !known {
+            let (noun, verb) = what;
             self.errors.push(GraphError::at(
                 at,
                 format!(
-                    "`{name}` is not an {what} of {file} (it {what}s: {})",
+                    "`{name}` is not {noun} of {file} (it {verb}: {})",
                     list_or_none(list)
                 ),
             ));
         }
         known
     }
+}
+
+/// What each mapping names, for its error: the noun and the verb of the child's list.
+const IMPORT: (&str, &str) = ("an import", "imports");
+const EXPORT: (&str, &str) = ("an export", "exports");
+const UNIFORM: (&str, &str) = ("a uniform block", "declares");
+
+/// The prefix of a subgraph's names: the includer's and its own name.
+pub(super) fn prefix_of(sub: &SubgraphDecl, s: &Scope) -> String {
+    format!("{}{}/", s.names.prefix, sub.name)
 }
 
 fn list_or_none(names: &[String]) -> String {

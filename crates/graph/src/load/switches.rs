@@ -35,6 +35,8 @@ impl Loader {
                     if !reported.insert(name.to_owned()) {
                         continue;
                     }
+                    // A copy's local parameter takes its range from the child's own name.
+                    let bare = name.rsplit('/').next().unwrap_or(name);
                     let (how, max) = match usage {
                         SwitchUse::Switch => ("as a switch", "1"),
                         SwitchUse::Selector => ("as a selector", "its largest value"),
@@ -43,7 +45,7 @@ impl Loader {
                         &e.location_at(offset),
                         format!(
                             "parameter `{name}` is used {how} in {what} of pass `{}` but \
-                             declares no range (add `\"{name}\": (min: 0, max: {max}, integer: \
+                             declares no range (add `\"{bare}\": (min: 0, max: {max}, integer: \
                              true)` to `ranges`)",
                             pass.name.value
                         ),

@@ -1,12 +1,13 @@
 //! What a resource's kind and format allow: texture binding, filtering, storage modes,
-//! attachments, indirect arguments, under the declared features.
+//! attachments, blending, indirect arguments, under the declared features.
 
 use super::context::PassContext;
-use crate::flat::NameRef;
+use crate::flat::{NameRef, PassDef, PassKindDef};
 use crate::formats::format_name;
 use crate::plan::{
-    Access, Features, ResourceDesc, ResourceId, TextureDimension, TextureFormat, TextureUsages,
+    Access, Features, ResourceDesc, ResourceId, TextureDimension, TextureFormat, TextureUsages, Use,
 };
+use crate::schema::Blend;
 use wgpu_types::TextureFormatFeatureFlags;
 
 impl PassContext<'_> {
@@ -107,6 +108,54 @@ impl PassContext<'_> {
         match problem {
             Some(why) => fail(self, why),
             None => true,
+        }
+    }
+}
+
+impl PassContext<'_> {
+    /// A blending draw's colour targets must be blendable under the declared features (wgpu
+    /// refuses the pipeline otherwise); an error at each attachment that is not.
+    pub(crate) fn check_blend(&mut self, p: &PassDef, uses: &[Use]) {
+        let blend = match &p.kind {
+            PassKindDef::Render { blend, .. } => *blend,
+            PassKindDef::Draw(draw) => draw.blend,
+            _ => return,
+        };
+        if blend == Blend::Replace {
+            return;
+        }
+        let blendable = |f: TextureFormat, features: Features| {
+            let ff = f.guaranteed_format_features(features);
+            let colour = ff.allowed_usages.contains(TextureUsages::RENDER_ATTACHMENT)
+                && !f.has_depth_aspect()
+                && !f.has_stencil_aspect();
+            // Formats that are no colour attachment at all are reported by the access check.
+            !colour || ff.flags.contains(TextureFormatFeatureFlags::BLENDABLE)
+        };
+        for u in uses
+            .iter()
+            .filter(|u| matches!(u.access, Access::Color { .. }))
+        {
+            let r = &self.resources[u.resource.0 as usize];
+            let ResourceDesc::Texture(t) = &r.desc else {
+                continue;
+            };
+            if blendable(t.format, self.features) {
+                continue;
+            }
+            let why = if blendable(t.format, self.features | Features::FLOAT32_BLENDABLE) {
+                "32-bit float formats blend only with the feature `float32_blendable` (add it \
+                 to `features`)"
+            } else {
+                "the format cannot be blended (use `blend: Replace`)"
+            };
+            let message = format!(
+                "pass `{}` blends ({blend:?}) into `{}` ({}): {why}",
+                p.name.value,
+                r.name,
+                format_name(t.format)
+            );
+            self.err(&u.origin, message);
         }
     }
 }

@@ -194,14 +194,19 @@ pub(super) fn draw_pass(
         },
         depth_bias,
         slope_bias,
-        blend: match def.blend {
-            Blend::Replace => None,
-            Blend::Alpha => Some(BlendState::ALPHA_BLENDING),
-            Blend::Additive => Some(BlendState {
-                color: add(),
-                alpha: add(),
-            }),
-        },
+        blend: blend_state(def.blend),
+    }
+}
+
+/// The blend state of every colour target of a draw; `None` overwrites.
+pub(super) fn blend_state(blend: Blend) -> Option<BlendState> {
+    match blend {
+        Blend::Replace => None,
+        Blend::Alpha => Some(BlendState::ALPHA_BLENDING),
+        Blend::Additive => Some(BlendState {
+            color: add(),
+            alpha: add(),
+        }),
     }
 }
 

@@ -75,6 +75,7 @@ impl PassContext<'_> {
             PassKindDef::Render {
                 vertices,
                 instances,
+                ..
             } => {
                 let v = num(self, vertices, "vertex count", 1.0);
                 let i = num(self, instances, "instance count", 1.0);

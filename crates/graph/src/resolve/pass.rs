@@ -2,11 +2,12 @@
 
 use super::constants::{eval_constants, eval_defines};
 use super::context::PassContext;
+use super::geometry::blend_state;
 use super::uses::DeclaredView;
 use crate::error::GraphError;
 use crate::flat::{DispatchDef, PassDef, PassKindDef, UseKind};
 use crate::params::eval;
-use crate::plan::{Access, LoadOp, Pass, PassId, ShaderRef, Written};
+use crate::plan::{Access, LoadOp, Pass, PassId, ShaderRef, UniformRef, Written};
 use crate::schema::{ColorLoad, DepthLoad, DepthWrite};
 use std::path::PathBuf;
 
@@ -63,7 +64,10 @@ impl PassContext<'_> {
                         ),
                     );
                 }
-                uniforms.push(u.name.full.clone());
+                uniforms.push(UniformRef {
+                    binding: u.name.local.clone(),
+                    block: u.name.full.clone(),
+                });
                 continue;
             }
             let access = match &u.kind {
@@ -103,6 +107,7 @@ impl PassContext<'_> {
         }
         let kind = self.kind(p, &mut uses, enabled, &mut ok);
         self.check_kind(p);
+        self.check_blend(p, &uses);
         let attachment = self.check_attachment_sizes(p, &uses);
         let viewport = match (&p.viewport, enabled) {
             (Some(r), true) => self.viewport(p, r, attachment),
@@ -148,6 +153,10 @@ impl PassContext<'_> {
             shader,
             uses,
             uniforms,
+            blend: match &p.kind {
+                PassKindDef::Render { blend, .. } => blend_state(*blend),
+                _ => None,
+            },
             viewport,
             constants,
             stage: p.stage.as_ref().map(|s| s.value.clone()),

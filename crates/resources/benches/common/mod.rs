@@ -33,7 +33,11 @@ pub fn executor(gpu: &Gpu, graph: &Path, params: &ParamSet, shaders: &Path) -> E
 
 /// Sets every uniform block to ones: no pass of a bench graph divides by them.
 fn placeholder_uniforms(plan: &Plan, ex: &mut Executor) {
-    let mut names: Vec<&String> = plan.passes.iter().flat_map(|p| &p.uniforms).collect();
+    let mut names: Vec<&String> = plan
+        .passes
+        .iter()
+        .flat_map(|p| p.uniforms.iter().map(|u| &u.block))
+        .collect();
     names.sort();
     names.dedup();
     for name in names {
