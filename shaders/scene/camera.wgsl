@@ -76,17 +76,22 @@ fn glass_tint(p: vec3<f32>) -> vec3<f32> {
     return glass_transmittance(source, source + normalize(p - source) * reach);
 }
 
-fn shade(s: Surface) -> Shaded {
-    if !s.hit {
-        return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
-    }
+// Radiance the light alone reflects off a surface it may shadow (no ambient): what each
+// further light of a scene adds.
+fn direct_light(s: Surface) -> vec3<f32> {
     let e = irradiance_at(s.p);
     let tint = glass_tint(s.p);
     let cos_n = max(dot(s.n, e[1]), 0.0);
     let v = surface_visibility(s.p, s.n);
-    let direct = s.albedo / PI * e[0] * tint * (cos_n * v);
+    return s.albedo / PI * e[0] * tint * (cos_n * v);
+}
+
+fn shade(s: Surface) -> Shaded {
+    if !s.hit {
+        return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
+    }
     let ambient = s.albedo * surfaces.ambient.x;
-    return Shaded(vec4(direct + ambient, 1.0), s.depth);
+    return Shaded(vec4(direct_light(s) + ambient, 1.0), s.depth);
 }
 
 @fragment

@@ -133,3 +133,15 @@ fn camera_unshadowed_fs(in: CameraOut) -> Shaded {
     out.color += emitted(in);
     return out;
 }
+
+// A further light of the scene: what it alone reflects off the opaque surface the first
+// light's pass left in depth (drawn again, depth equal, added to the radiance).
+@fragment
+fn camera_light_fs(in: CameraOut) -> @location(0) vec4<f32> {
+    return vec4(direct_light(raster_surface(in)), 0.0);
+}
+
+@fragment
+fn camera_light_unshadowed_fs(in: CameraOut) -> @location(0) vec4<f32> {
+    return vec4(direct_unshadowed(raster_surface(in)), 0.0);
+}

@@ -8,10 +8,14 @@ fn shade_unshadowed(s: Surface) -> Shaded {
     if !s.hit {
         return Shaded(vec4(0.0, 0.0, 0.0, 1.0), 1.0);
     }
+    return Shaded(vec4(direct_unshadowed(s) + s.albedo * surfaces.ambient.x, 1.0), s.depth);
+}
+
+// What the light alone reflects where nothing shadows it (no ambient).
+fn direct_unshadowed(s: Surface) -> vec3<f32> {
     let e = irradiance_at(s.p);
     let cos_n = max(dot(s.n, e[1]), 0.0);
-    let direct = s.albedo / PI * e[0] * (cos_n * in_cone(s.p));
-    return Shaded(vec4(direct + s.albedo * surfaces.ambient.x, 1.0), s.depth);
+    return s.albedo / PI * e[0] * (cos_n * in_cone(s.p));
 }
 
 @fragment

@@ -2,6 +2,7 @@
 //! per profile, under `accounting::Accounting::slides()`.
 
 use super::graph_args::{GraphArgs, ParamArgs};
+use super::memory_lights::light_share_line;
 use epigraph_graph::accounting::{Accounting, TechniqueMemory};
 use epigraph_graph::plan::Plan;
 use epigraph_graph::{Errors, ParamSet};
@@ -102,6 +103,16 @@ fn render(rows: &[Row]) -> String {
             })
             .collect();
         let _ = writeln!(out, "{}", cells.join("  "));
+    }
+    let shares: Vec<String> = rows
+        .iter()
+        .filter_map(|row| light_share_line(&row.profile, &row.plan))
+        .collect();
+    if !shares.is_empty() {
+        out.push_str("each light's share (its pass set and shadow map, all memory):\n");
+        for line in shares {
+            let _ = writeln!(out, "{line}");
+        }
     }
     out
 }

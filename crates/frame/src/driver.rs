@@ -5,7 +5,9 @@ use crate::error::FrameError;
 use crate::history::FrameHistory;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
-use crate::scene_inputs::{bind_scene, check_scene_overrides, scene_params, NOT_GRAPH_PARAMS};
+use crate::scene_inputs::{
+    bind_scene, check_scene_overrides, scene_params, set_light_blocks, NOT_GRAPH_PARAMS,
+};
 use crate::scene_meshes::{bind_meshes, draws_meshes, mesh_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
@@ -15,7 +17,7 @@ use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
 use epigraph_scene::params::graph_params;
 use epigraph_scene::ranges::refit_shadow_range;
-use epigraph_scene::uniforms::{camera_uniform, light_uniform, primitives_gpu};
+use epigraph_scene::uniforms::{camera_uniform, primitives_gpu};
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -266,29 +268,52 @@ impl FrameDriver {
         Ok(self.executor.texture(BACK_BUFFER)?)
     }
 
-    /// Moves the camera and the light without compiling anything: only their uniform blocks
-    /// are written (the next frame reads them). The light's shadow range is fitted to the new
-    /// view as loading fits it; a view it cannot fit is an error and the previous view stays.
-    /// A moved light drops the temporal history, as [`Self::set_scene`] says.
+    /// Moves the camera and the first light without compiling anything: only their uniform
+    /// blocks are written (the next frame reads them). The light's shadow range is fitted to
+    /// the new view as loading fits it; a view it cannot fit is an error and the previous
+    /// view stays. A moved light drops the temporal history, as [`Self::set_scene`] says.
     pub fn set_view(&mut self, camera: &Camera, light: &Light) -> Result<(), FrameError> {
-        let (was_camera, was_light) = (self.scene.camera, self.scene.light);
+        let mut lights: Vec<Light> = self.scene.lights().copied().collect();
+        lights[0] = *light;
+        self.set_view_lights(camera, &lights)
+    }
+
+    /// Moves the camera and every light (`lights`, as many as the scene has, first first),
+    /// as [`Self::set_view`] moves one. A move that changes which lights the frame renders
+    /// (a spot turned out of view or into it) or their kinds needs another plan: that is
+    /// [`FrameError::SceneNeedsPlan`], and the previous view stays.
+    pub fn set_view_lights(&mut self, camera: &Camera, lights: &[Light]) -> Result<(), FrameError> {
+        if lights.len() != self.scene.light_count() {
+            return Err(FrameError::View(format!(
+                "{} lights given for a scene of {}",
+                lights.len(),
+                self.scene.light_count()
+            )));
+        }
+        let was = self.scene.clone();
         self.scene.camera = *camera;
-        self.scene.light = *light;
+        self.scene.light = lights[0];
+        self.scene.more_lights = lights[1..].to_vec();
         if let Err(why) = refit_shadow_range(&mut self.scene) {
-            (self.scene.camera, self.scene.light) = (was_camera, was_light);
+            self.scene = was;
             return Err(FrameError::View(why));
         }
-        if !same_light(&was_light, light) {
+        if let Some(err) = needs_plan(&was, &self.scene) {
+            self.scene = was;
+            return Err(err);
+        }
+        let moved = was
+            .lights()
+            .zip(self.scene.lights())
+            .any(|(a, b)| !same_light(a, b));
+        if moved {
             self.history = FrameHistory::default();
         }
         if self.executor.uniform_size("camera").is_some() {
             let block = camera_uniform(&self.scene, self.screen);
             self.executor.set_uniform("camera", &block)?;
         }
-        if self.executor.uniform_size("light").is_some() {
-            self.executor
-                .set_uniform("light", &light_uniform(&self.scene))?;
-        }
+        set_light_blocks(&mut self.executor, &self.scene)?;
         Ok(())
     }
 
@@ -302,24 +327,13 @@ impl FrameDriver {
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), FrameError> {
         let mut next = scene.clone();
         next.shadow_size = self.scene.shadow_size;
-        let implied = |s: &Scene| {
-            let mut p = graph_params(s);
-            // The table's range reaches the shaders through the light block, not the plan.
-            p.retain(|name, _| !NOT_GRAPH_PARAMS.contains(&name.as_str()));
-            p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
-            p
-        };
-        let (now, then) = (implied(&self.scene), implied(&next));
-        if let Some((name, &to)) = then.iter().find(|(k, v)| now.get(*k) != Some(*v)) {
-            return Err(FrameError::SceneNeedsPlan {
-                name: name.clone(),
-                from: now.get(name).copied().unwrap_or(f64::NAN),
-                to,
-            });
+        if let Some(err) = needs_plan(&self.scene, &next) {
+            return Err(err);
         }
-        // A new view alone writes two uniform blocks; nothing else needs binding again.
+        // A new view alone writes the camera and light blocks; nothing else needs binding.
         if same_but_the_view(&self.scene, &next) {
-            return self.set_view(&next.camera, &next.light);
+            let lights: Vec<Light> = next.lights().copied().collect();
+            return self.set_view_lights(&next.camera, &lights);
         }
         refit_shadow_range(&mut next).map_err(FrameError::View)?;
         bind_scene_state(&mut self.executor, gpu, &next, self.screen)?;
@@ -487,6 +501,25 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
 
 /// Whether `a` and `b` differ in their camera and light alone, what [`FrameDriver::set_view`]
 /// moves.
+/// The plan parameter `then` implies differently from `now` (the lights rendered and their
+/// kinds, the glass, the tracing distance, the primitive count), as the error that says so.
+fn needs_plan(now: &Scene, then: &Scene) -> Option<FrameError> {
+    let implied = |s: &Scene| {
+        let mut p = graph_params(s);
+        // The table's range reaches the shaders through the light block, not the plan.
+        p.retain(|name, _| !NOT_GRAPH_PARAMS.contains(&name.as_str()));
+        p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
+        p
+    };
+    let (now, then) = (implied(now), implied(then));
+    let (name, &to) = then.iter().find(|(k, v)| now.get(*k) != Some(*v))?;
+    Some(FrameError::SceneNeedsPlan {
+        name: name.clone(),
+        from: now.get(name).copied().unwrap_or(f64::NAN),
+        to,
+    })
+}
+
 fn same_but_the_view(a: &Scene, b: &Scene) -> bool {
     a.medium == b.medium
         && a.ambient == b.ambient

@@ -5,9 +5,10 @@ use crate::scene_meshes::has_meshes;
 use epigraph_graph::plan::Role;
 use epigraph_graph::{Errors, GraphError, ParamSet};
 use epigraph_resources::{ExecError, Executor, Gpu};
-use epigraph_scene::params::graph_params;
+use epigraph_scene::params::{graph_params, rendered_lights};
 use epigraph_scene::uniforms::{
-    camera_uniform, light_uniform, medium_uniform, primitives_gpu, surfaces_uniform, PrimitiveGpu,
+    camera_uniform, light_uniform_of, medium_uniform, primitives_gpu, surfaces_uniform,
+    PrimitiveGpu,
 };
 use epigraph_scene::Scene;
 use wgpu::util::DeviceExt;
@@ -20,11 +21,16 @@ pub(crate) const NOT_GRAPH_PARAMS: [&str; 1] = ["table_range"];
 const OVERRIDABLE: [&str; 1] = ["shadow.size"];
 
 /// The parameters the scene decides, which no override may contradict and which an
-/// interactive host shows as facts of the scene rather than as controls: the light's kind,
+/// interactive host shows as facts of the scene rather than as controls: the lights it
+/// renders and their kinds and shadows (as masks), the first light's kind,
 /// the glass, whether anything casts a shadow, the tracing distance and whether it brings
 /// meshes. (`graph_params` less the table range and the shadow map's size, and
 /// `scene_meshes`.)
-pub const SCENE_DECIDED: [&str; 7] = [
+pub const SCENE_DECIDED: [&str; 11] = [
+    "lights",
+    "lights.point",
+    "lights.spot",
+    "lights.shadowed",
     "point_light",
     "spot_light",
     "directional_light",
@@ -107,6 +113,29 @@ pub fn check_scene_overrides(scene: &Scene, overrides: &ParamSet) -> Result<(), 
     errors.into_result(())
 }
 
+/// The uniform block of the `k`-th light the frame renders: `light` for the first, then
+/// `light1`, `light2`, ... (the blocks frame.ron maps each further light's copy to).
+pub fn light_block_name(k: usize) -> String {
+    if k == 0 {
+        "light".to_owned()
+    } else {
+        format!("light{k}")
+    }
+}
+
+/// Writes the block of every light the frame renders ([`rendered_lights`], in that order)
+/// that some pass of the plan binds.
+pub fn set_light_blocks(ex: &mut Executor, scene: &Scene) -> Result<(), ExecError> {
+    for (k, &index) in rendered_lights(scene).iter().enumerate() {
+        let name = light_block_name(k);
+        if ex.uniform_size(&name).is_some() {
+            let block = light_uniform_of(scene, scene.light_at(index), index == 0);
+            ex.set_uniform(&name, &block)?;
+        }
+    }
+    Ok(())
+}
+
 /// Sets every scene uniform block some pass of the executor's plan binds (`camera`, `light`,
 /// `medium`, `surfaces`) and, when the plan imports `primitives`, creates and imports the
 /// primitive storage buffer.
@@ -119,9 +148,7 @@ pub fn bind_scene(
     if ex.uniform_size("camera").is_some() {
         ex.set_uniform("camera", &camera_uniform(scene, screen))?;
     }
-    if ex.uniform_size("light").is_some() {
-        ex.set_uniform("light", &light_uniform(scene))?;
-    }
+    set_light_blocks(ex, scene)?;
     if ex.uniform_size("medium").is_some() {
         ex.set_uniform("medium", &medium_uniform(scene))?;
     }

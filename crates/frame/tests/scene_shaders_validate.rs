@@ -96,6 +96,8 @@ fn rasterised_scene_passes() {
     let expected: Vec<(String, naga::ShaderStage)> = [
         ("camera_blend_fs", f),
         ("camera_fs", f),
+        ("camera_light_fs", f),
+        ("camera_light_unshadowed_fs", f),
         ("camera_main", f),
         ("camera_unshadowed_blend_fs", f),
         ("camera_unshadowed_fs", f),
@@ -109,4 +111,33 @@ fn rasterised_scene_passes() {
     .map(|(n, s)| (n.to_string(), *s))
     .collect();
     assert_eq!(entries, expected);
+}
+
+/// A further light's ray-cast surface pass and the sums of several lights: each its own
+/// vertex stage (Render passes, blended) and the fragment entries frame.ron names.
+#[test]
+fn further_light_passes() {
+    let (v, f) = (naga::ShaderStage::Vertex, naga::ShaderStage::Fragment);
+    let named = |list: &[(&str, naga::ShaderStage)]| -> Vec<(String, naga::ShaderStage)> {
+        list.iter().map(|(n, s)| (n.to_string(), *s)).collect()
+    };
+    let mut light = entry_points("scene/camera_light.wgsl");
+    light.sort_by(|a, b| a.0.cmp(&b.0));
+    assert_eq!(
+        light,
+        named(&[
+            ("camera_light_main", f),
+            ("camera_light_unshadowed_main", f),
+            ("camera_main", f),
+            ("camera_unshadowed_main", f),
+            ("light_pass_vs", v),
+            ("shadow_map_cleared_main", f),
+        ])
+    );
+    let mut sums = entry_points("accumulate.wgsl");
+    sums.sort_by(|a, b| a.0.cmp(&b.0));
+    assert_eq!(
+        sums,
+        named(&[("accumulate_main", f), ("black_main", f), ("light_pass_vs", v)])
+    );
 }

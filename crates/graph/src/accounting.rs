@@ -27,7 +27,9 @@ impl Accounting {
     /// The slides' rule: the back buffer (here also the radiance the technique reads and the
     /// `scattered` output it writes in place of adding to the back buffer), the depth buffer,
     /// the shadow map, the light-colour texture and primitive array (scene data like the
-    /// shadow map) and camera-space z (counted with the scene's buffers) are left out. The point-light table,
+    /// shadow map) and camera-space z (counted with the scene's buffers) are left out, and so
+    /// are the further lights' shadow maps, the black radiance they scatter against and each
+    /// one's inscattering before it is added to the output. The point-light table,
     /// the epipolar textures, the min/max trees and the fix-up list (the screen stencil)
     /// count, whether the graph allocates or imports them. The froxel grid's and the march's
     /// outputs are left out as the epipolar one is; their volumes and half-resolution
@@ -47,6 +49,13 @@ impl Accounting {
             // The other methods' outputs, the same screen image in place of the back buffer.
             "scattered_froxel",
             "scattered_march",
+            // Several lights: what the further lights scatter against, and each one's
+            // inscattering, which is added to the frame's output at once.
+            "black_radiance",
+            "light_epipolar",
+            "light_brute",
+            "light_froxel",
+            "light_march",
         ];
         Accounting {
             scene: scene.iter().map(|s| (*s).to_owned()).collect(),
@@ -56,7 +65,12 @@ impl Accounting {
     /// Whether `resource` is live and technique data under this rule.
     pub fn counts(&self, resource: &Resource) -> bool {
         let local = resource.name.rsplit('/').next().unwrap_or(&resource.name);
-        resource.lifetime.is_some() && !self.scene.iter().any(|s| s == local)
+        // A further light's shadow map, `shadow_map_3`, is scene data as the first one is.
+        let numbered = local
+            .rsplit_once('_')
+            .filter(|(_, n)| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+            .map_or(local, |(stem, _)| stem);
+        resource.lifetime.is_some() && !self.scene.iter().any(|s| s == local || s == numbered)
     }
 
     /// The counted resources of `plan` and their bytes with and without aliasing.
