@@ -25,6 +25,7 @@ pub mod frame_files;
 pub mod frame_setup;
 pub mod graph_args;
 pub mod limit_args;
+pub mod memory_lights;
 pub mod memory_table;
 pub mod numbers;
 pub mod output;
