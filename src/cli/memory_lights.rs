@@ -1,4 +1,5 @@
-//! `plan --memory-table` with several lights: each light's share of the plan, from the pass
+//! Several lights in `plan`: which light a pass or resource belongs to, and each light's share
+//! of the plan for `plan --memory-table`, from the pass
 //! set the frame graph gives it (`light_{k}/`, `light_{k}_scatter/` for a further light, the
 //! frame's own passes for the first).
 
@@ -6,7 +7,7 @@ use epigraph_graph::plan::Plan;
 
 /// Which light a resource belongs to: `Some(k)` for light k's copy or shadow map, `Some(0)`
 /// for the first light's subgraphs and shadow map, `None` for what all lights share.
-fn owner(name: &str) -> Option<usize> {
+pub fn owner(name: &str) -> Option<usize> {
     let first = ["scatter/", "brute/", "froxel/", "march/"];
     if name == "shadow_map" || first.iter().any(|p| name.starts_with(p)) {
         return Some(0);

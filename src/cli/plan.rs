@@ -3,6 +3,7 @@
 use super::console::Out;
 use super::describe;
 use super::graph_args::GraphArgs;
+use super::memory_lights::owner;
 use super::memory_table::memory_table;
 use super::plan_json::plan_json;
 use clap::Args;
@@ -71,7 +72,26 @@ pub fn plan_text(plan: &Plan) -> String {
         );
     }
     let _ = writeln!(out, "culled ({}):", plan.culled.len());
-    for c in &plan.culled {
+    // The copies of the per-light pass sets past the scene's lights, in one line.
+    let lights = plan
+        .params
+        .get("lights")
+        .map_or(usize::MAX, |&n| n as usize);
+    let past = |name: &str| owner(name).is_some_and(|k| k >= lights);
+    let unused: Vec<usize> = plan
+        .culled
+        .iter()
+        .filter(|c| past(&c.name))
+        .filter_map(|c| owner(&c.name))
+        .collect();
+    if let Some(last) = unused.iter().max() {
+        let _ = writeln!(
+            out,
+            "      {} passes of the light copies {lights} to {last} (past `lights` = {lights})",
+            unused.len()
+        );
+    }
+    for c in plan.culled.iter().filter(|c| !past(&c.name)) {
         let _ = writeln!(
             out,
             "      {:<width$}  {}",
