@@ -157,7 +157,9 @@ pub fn panel(desc: &GraphDesc, values: &BTreeMap<String, f64>, variant: &Variant
     let mut placed_controls: Vec<((usize, usize), String, Control)> = Vec::new();
     let mut extra_groups: Vec<String> = Vec::new();
     for name in desc.params.keys() {
-        if HOST_SET.contains(&name.as_str()) {
+        // A repeated copy's own parameters (`light_2_scatter/point_light`) follow the
+        // scene's light masks, which the panel shows as facts.
+        if HOST_SET.contains(&name.as_str()) || name.contains('/') {
             continue;
         }
         let Some(&value) = values.get(name) else {
@@ -358,8 +360,9 @@ mod tests {
             .map(|c| c.name.as_str())
             .collect();
         assert_eq!(&sampling[..3], ["slices", "samples", "initial_step"]);
-        // Every parameter but the host's is shown once: as a fact or a control.
-        for name in desc.params.keys() {
+        // Every parameter but the host's and the light copies' own is shown once: as a fact
+        // or a control.
+        for name in desc.params.keys().filter(|n| !n.contains('/')) {
             let shown = usize::from(fact(&panel, name).is_some())
                 + panel
                     .groups

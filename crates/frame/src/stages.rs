@@ -20,6 +20,8 @@ pub const STAGES: &[&str] = &[
     "froxel apply",
     "upsample",
     "brute force",
+    // Each further light's inscattering added to the output (and the black radiance).
+    "lights",
     "tonemap",
 ];
 
