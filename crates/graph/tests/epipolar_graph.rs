@@ -83,8 +83,9 @@ fn memory_report_matches_a_hand_computation() {
 
 #[test]
 fn directional_scene_has_no_point_light_table_and_no_light_colour() {
-    let plan =
-        load_and_compile(&graph("frame.ron"), &small().with("point_light", 0.0)).expect("compiles");
+    // The first light directional, and no further light a point light either.
+    let params = small().with("point_light", 0.0).with("lights.point", 0.0);
+    let plan = load_and_compile(&graph("frame.ron"), &params).expect("compiles");
     for name in ["point_light_table", "light_color"] {
         let r = plan.resources.iter().find(|r| r.name == name).expect(name);
         assert_eq!(r.placement, Placement::Unused, "{name}");
@@ -194,7 +195,13 @@ fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     // integrations, apply), the march's 7 (full and half resolution, each with glass, without
     // and without a shadow map, and the upsample), their 2 tonemaps and the light colour's mip
     // chain for the froxel grid (levels 1 ..= 13).
-    assert_eq!(desc.passes.len(), 66 + 31 + 11 + 7 + 2 + 13);
+    // Then the black radiance the further lights scatter against, and each of the 15
+    // further lights' copies: light_scene.ron's 7 passes, light_scatter.ron's 4 sums and the
+    // four methods' 102 passes, as the first light has them (130 less the frame's own 28).
+    assert_eq!(
+        desc.passes.len(),
+        66 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (7 + 4 + 102)
+    );
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
     let plan = load_and_compile(&graph("frame.ron"), &small()).expect("compiles");

@@ -26,6 +26,7 @@ use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
 use scope::{f, located, Names, Scope};
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
+use std::rc::Rc;
 
 /// Deepest subgraph nesting accepted.
 const MAX_NESTING: usize = 16;
@@ -44,6 +45,7 @@ pub fn load_str(file: &Path, src: &str) -> Result<GraphDesc, Errors> {
         carried_ranges: BTreeSet::new(),
         errors: Errors::default(),
         stack: vec![canonical(file)],
+        parsed: HashMap::new(),
     };
     match parse_ron::<GraphFile>(file, src) {
         Ok(graph) => {
@@ -95,6 +97,8 @@ struct Loader {
     carried_ranges: BTreeSet<String>,
     errors: Errors,
     stack: Vec<PathBuf>,
+    /// Subgraph files already read, by canonical path, with their source maps.
+    parsed: HashMap<PathBuf, Rc<(GraphFile, SourceMap)>>,
 }
 
 impl Loader {

@@ -11,6 +11,7 @@ use crate::schema::{GraphFile, SubgraphDecl};
 use crate::source::{parse_ron, read_text, PathSeg, SourceMap};
 use std::collections::BTreeSet;
 use std::path::Path;
+use std::rc::Rc;
 
 impl Loader {
     /// Includes one subgraph; returns the parameter names its subtree declares.
@@ -76,28 +77,38 @@ impl Loader {
                 format!("subgraph includes itself: {}", chain.join(" -> ")),
             );
         }
-        let src = match read_text(&child_file) {
-            Ok(src) => src,
-            Err(e) => return fail(self, format!("subgraph `{label}`: {}", e.message)),
-        };
-        let child = match parse_ron::<GraphFile>(&child_file, &src) {
-            Ok(g) => g,
-            Err(e) => {
-                self.errors.push(e);
-                return None;
+        // Each copy of a repeated subgraph (and each light's copy of the same method) reads
+        // the same file: parse it once.
+        let parsed = match self.parsed.get(&key) {
+            Some(parsed) => Rc::clone(parsed),
+            None => {
+                let src = match read_text(&child_file) {
+                    Ok(src) => src,
+                    Err(e) => return fail(self, format!("subgraph `{label}`: {}", e.message)),
+                };
+                let child = match parse_ron::<GraphFile>(&child_file, &src) {
+                    Ok(g) => g,
+                    Err(e) => {
+                        self.errors.push(e);
+                        return None;
+                    }
+                };
+                let parsed = Rc::new((child, SourceMap::build(&src)));
+                self.parsed.insert(key.clone(), Rc::clone(&parsed));
+                parsed
             }
         };
-        let names = self.child_names(sub, label, &child, path, s);
-        let map = SourceMap::build(&src);
+        let (child, map) = (&parsed.0, &parsed.1);
+        let names = self.child_names(sub, label, child, path, s);
         let scope = Scope {
             file: &child_file,
-            map: &map,
+            map,
             names,
             depth: s.depth + 1,
             index: Default::default(),
         };
         self.stack.push(key);
-        let declared = self.file(&child, &scope);
+        let declared = self.file(child, &scope);
         self.stack.pop();
         Some(declared)
     }
