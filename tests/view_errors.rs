@@ -1,7 +1,8 @@
 //! Bad viewer input fails with a positioned message and exit code 1: a script that does not
-//! parse (before any window opens), a step naming an unknown variant, an edit whose text is
-//! not in the file, and a screenshot that cannot be written. A parameter the graph rejects is
-//! reported at its step and leaves the last good frame running.
+//! parse (before any window opens), a step naming an unknown variant or a light the scene
+//! lacks, an edit whose text is not in the file, and a screenshot that cannot be written. A
+//! parameter the graph rejects is reported at its step and leaves the last good frame
+//! running.
 
 mod view_support;
 
@@ -40,6 +41,20 @@ fn an_unknown_variant_is_an_error_at_its_step() {
     );
     assert!(
         log.contains("script.ron:2:5: unknown variant `epipolr`"),
+        "{log}"
+    );
+}
+
+#[test]
+fn a_light_the_scene_lacks_is_an_error_at_its_step() {
+    // The colonnade has one light: 0 is the only one to select.
+    let log = failing(
+        "view_error_light",
+        "(steps: [\n    (frame: 1, do: SelectLight(0)),\n    (frame: 1, do: SelectLight(1)),\n])",
+        &[],
+    );
+    assert!(
+        log.contains("script.ron:3:5: no light 1: the scene has 1 light (0)"),
         "{log}"
     );
 }

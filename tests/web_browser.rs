@@ -99,13 +99,18 @@ fn drive(test: &str, args: &[&str]) -> (PathBuf, serde_json::Value) {
     )
 }
 
-/// The page ran without a console error or an uncaught exception.
+/// The page ran without a console error or an uncaught exception, at 160x90.
 fn assert_clean(summary: &serde_json::Value) {
+    assert_clean_at(summary, [160, 90]);
+}
+
+/// [`assert_clean`] of a page at `size`.
+fn assert_clean_at(summary: &serde_json::Value, size: [u32; 2]) {
     assert_eq!(summary["state"], "running", "{summary:#}");
     assert_eq!(summary["final_state"], "running", "{summary:#}");
     let errors = summary["errors"].as_array().expect("errors");
     assert!(errors.is_empty(), "the page reported errors: {errors:#?}");
-    assert_eq!(summary["size"], serde_json::json!([160, 90]), "{summary:#}");
+    assert_eq!(summary["size"], serde_json::json!(size), "{summary:#}");
 }
 
 /// `after` is below `most_db` PSNR from the page's first frame in `out`: `what` changed it.
@@ -132,8 +137,13 @@ fn assert_parameters_grouped(summary: &serde_json::Value) {
     };
     let facts = strings("facts");
     assert_eq!(facts.len(), 2, "{facts:?}");
+    // The colonnade's one spot light: the light count and masks, then the first one's kind.
     assert!(
-        facts[0].starts_with("the scene decides: point light: yes · spot light: yes"),
+        facts[0].starts_with("the scene decides: lights: 1 · lights point: 1 · lights spot: 1"),
+        "{facts:?}"
+    );
+    assert!(
+        facts[0].contains("point light: yes · spot light: yes"),
         "{facts:?}"
     );
     assert!(
@@ -175,18 +185,23 @@ const COLONNADE: &str = "graphs/scenes/spot_colonnade.ron";
 
 /// [`native`] of the scene file `scene`.
 fn native_of(test: &str, scene: &Path, extra: &[&str]) -> Vec<u8> {
+    native_at(test, scene, SIZE, extra)
+}
+
+/// [`native_of`] at `size`.
+fn native_at(test: &str, scene: &Path, size: &str, extra: &[&str]) -> Vec<u8> {
     let png = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{test}.png"));
     let run = Command::new(env!("CARGO_BIN_EXE_epigraph"))
         .current_dir(REPO)
         .args(["render", "--scene", &scene.display().to_string()])
-        .args(["--profile", "lavapipe", "--size", SIZE])
+        .args(["--profile", "lavapipe", "--size", size])
         .args(["--out", &png.display().to_string()])
         .args(extra)
         .output()
         .expect("runs epigraph");
     assert!(run.status.success(), "render failed: {run:?}");
     let (w, h, pixels) = rgb(&png);
-    assert_eq!([w, h], [160, 90]);
+    assert_eq!(format!("{w}x{h}"), size);
     pixels
 }
 
@@ -311,6 +326,84 @@ fn a_shift_drag_on_the_canvas_moves_the_light_as_the_window_viewer_does() {
         "page vs render of the moved light: {db:.2} dB"
     );
     assert_changed(&out, &dragged, SAME_IMAGE_DB, "the light drag");
+}
+
+/// The `at` of every light in the summary's light list under `key` (`lights()`).
+fn lights_at(summary: &serde_json::Value, key: &str) -> Vec<[f64; 3]> {
+    let list = summary[key]
+        .as_array()
+        .unwrap_or_else(|| panic!("no {key} in {summary:#}"));
+    list.iter()
+        .map(|light| {
+            let at = light["at"].as_array().expect("at");
+            [0, 1, 2].map(|i| at[i].as_f64().expect("a number"))
+        })
+        .collect()
+}
+
+#[test]
+fn a_light_selected_in_the_list_is_the_one_a_shift_drag_moves() {
+    // The three-light room (sun, lamp, spot) small: SwiftShader renders three lights slowly.
+    let query = "scene=three_lights&profile=lavapipe&size=64x36";
+    let args = [
+        "--query", query, "--frames", "3", "--select", "1", "--drag", "40", "--shift", "1",
+    ];
+    let (out, summary) = drive("web_select_light", &args);
+    assert_clean_at(&summary, [64, 36]);
+    assert_eq!(summary["selected"], serde_json::json!(["1"]), "{summary:#}");
+    // The window viewer's move of the lamp for the same drag: 40 pixels at a tenth of the
+    // room's 30 m far plane carry it 1.2 m across.
+    let path = Path::new(REPO).join("graphs/scenes/three_lights.ron");
+    let scene = epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let lamp = scene.more_lights[0];
+    let mut moved = lamp;
+    drag_light(&mut moved, 40.0, 0.0, initial_speed(&scene.camera));
+    let (from, to) = (lamp.kind.position(), moved.kind.position());
+    let (from, to) = (from.expect("a point light"), to.expect("a point light"));
+    let (before, after) = (
+        lights_at(&summary, "lights_before"),
+        lights_at(&summary, "lights_after"),
+    );
+    assert_eq!(before.len(), 3, "{summary:#}");
+    assert_eq!(before[1], from.to_array(), "{summary:#}");
+    let off = after[1]
+        .iter()
+        .zip(to.to_array())
+        .map(|(a, b)| (a - b).abs());
+    assert!(
+        off.fold(0.0, f64::max) < 1e-9,
+        "{:?} against {to}",
+        after[1]
+    );
+    assert_eq!(
+        vec3(&summary, "light_after"),
+        after[1].to_vec(),
+        "{summary:#}"
+    );
+    // The sun and the spot stayed.
+    assert_eq!((after[0], after[2]), (before[0], before[2]), "{summary:#}");
+    // The page's frame is render's with the lamp moved there.
+    let text = std::fs::read_to_string(&path).expect("the scene file");
+    let (position, target) = ("position: (0.3, 2.8, 0.3),", "target: (-3.5, 0.8, -1.5),");
+    assert!(
+        text.contains(position) && text.contains(target),
+        "the lamp's lines moved"
+    );
+    let by = to.x - from.x;
+    let edited = text
+        .replacen(position, &format!("position: ({:?}, 2.8, 0.3),", to.x), 1)
+        .replacen(target, &format!("target: ({:?}, 0.8, -1.5),", -3.5 + by), 1);
+    let moved_file = Path::new(env!("CARGO_TARGET_TMPDIR")).join("web_select_light.ron");
+    std::fs::write(&moved_file, edited).expect("writes the moved scene");
+    let dragged = page_rgb(&out.join("dragged.rgba"));
+    let native = native_at("web_select_light_native", &moved_file, "64x36", &[]);
+    let db = psnr(&dragged, &native);
+    eprintln!("page after the lamp's drag vs render of the moved lamp: {db:.2} dB");
+    assert!(
+        db >= SAME_IMAGE_DB,
+        "page vs render of the moved lamp: {db:.2} dB"
+    );
+    assert_changed(&out, &dragged, SAME_IMAGE_DB, "the lamp's drag");
 }
 
 /// The page opened with `query` stopped, showing an error with every one of `parts`, and

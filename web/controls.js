@@ -1,4 +1,5 @@
-// The overlay: scene, variant and profile pickers, the graph's parameters (what the scene and
+// The overlay: scene, variant and profile pickers, the scene's lights (a row each; the
+// selected one is what the keys and a shift-drag move), the graph's parameters (what the scene and
 // the variant decide as read-only facts, then a group per stage with a control per parameter
 // within its declared range: epigraph_frame::controls, as the window's overlay), and the
 // per-pass GPU times. Every change goes through the viewer, which compiles the plan again; a
@@ -11,6 +12,7 @@ export class Controls {
     this.onError = onError;
     this.status = document.getElementById("status");
     this.params = document.getElementById("params");
+    this.lights = document.getElementById("lights");
     this.timings = document.querySelector("#timings tbody");
     // Titles of the parameter groups the user closed.
     this.closed = new Set();
@@ -43,6 +45,7 @@ export class Controls {
     fill("scene", state.scenes, state.scene);
     fill("variant", state.variants, state.variant);
     fill("profile", ["", ...state.profiles], state.profile ?? "");
+    this.showLights();
     this.params.replaceChildren(
       ...facts(state.facts),
       ...state.groups.map((g) => this.group(g)),
@@ -55,6 +58,37 @@ export class Controls {
     document.getElementById("memory").textContent =
       `${m.passes} passes · allocated ${mib(m.allocated)} MiB (requested ${mib(m.requested)}, ` +
       `peak live ${mib(m.peak_live)}, imported ${mib(m.imported)})`;
+  }
+
+  /** A row per light of the scene: swatch, index and kind, shadows, whether the frame renders
+   * it; clicking a row selects its light (`button[data-light=K]`, `.selected` on the one). */
+  showLights() {
+    const list = JSON.parse(this.viewer.lights());
+    // Rebuilt only when what a row shows changed, so that a click is not lost to a rebuild.
+    const shown = JSON.stringify(list.map(({ at, ...row }) => row));
+    if (shown === this.lightsShown) return;
+    this.lightsShown = shown;
+    const rows = list.map((l) => {
+      const row = document.createElement("button");
+      row.type = "button";
+      row.className = l.selected ? "light selected" : "light";
+      row.dataset.light = l.index;
+      const swatch = document.createElement("span");
+      swatch.className = "swatch";
+      const srgb = l.color.map((c) => Math.round(255 * Math.min(Math.max(c, 0), 1) ** (1 / 2.2)));
+      swatch.style.background = `rgb(${srgb.join(", ")})`;
+      const name = document.createElement("span");
+      name.textContent = `${l.index} ${l.kind}`;
+      const shadows = document.createElement("span");
+      shadows.textContent = l.casts_shadows ? "shadows" : "no shadows";
+      const rendered = document.createElement("span");
+      rendered.textContent = l.rendered ? "rendered" : "not rendered";
+      if (!l.rendered) rendered.className = "off";
+      row.append(swatch, name, shadows, rendered);
+      row.addEventListener("click", () => this.apply(() => this.viewer.select_light(l.index)));
+      return row;
+    });
+    this.lights.replaceChildren(...rows);
   }
 
   /** A stage's controls under its title, open; a closed one stays closed across refreshes. */

@@ -1,5 +1,6 @@
 // The page: starts the viewer on the canvas with the query's options, runs one frame per
-// animation frame, and exposes `window.epigraph` for tests (frame count, readback, errors).
+// animation frame, and exposes `window.epigraph` for tests (frame count, readback, errors,
+// the selected light and the light list).
 import init, { WebViewer } from "./epigraph_web.js";
 import { Controls } from "./controls.js";
 import { FlyInput } from "./input.js";
@@ -67,6 +68,7 @@ async function main() {
   hooks.timings = () => JSON.parse(viewer.timings());
   hooks.controls = () => JSON.parse(viewer.controls());
   hooks.light = () => Array.from(viewer.light());
+  hooks.lights = () => JSON.parse(viewer.lights());
   hooks.state = "running";
 
   // Frame rate over the last second of animation frames.
@@ -88,6 +90,8 @@ async function main() {
       windowStart = now;
       windowFrames = 0;
       controls.showTimings(hooks.fps);
+      // A move can take a spot out of the view or into it.
+      controls.showLights();
     }
     requestAnimationFrame(loop);
   };

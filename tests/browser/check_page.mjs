@@ -1,7 +1,8 @@
 // Drives the built page (web/dist) in headless Chromium on SwiftShader's WebGPU: renders a
 // scene and takes the frame out through the page's readback, edits a parameter in the
-// overlay as a user would and takes the frame again, drags the canvas (--drag PIXELS, with
-// --shift 1 to move the light), optionally measures the frame rate and
+// overlay as a user would and takes the frame again, selects a light in the overlay's light
+// list (--select K), drags the canvas (--drag PIXELS, with --shift 1 to move the selected
+// light), optionally measures the frame rate and
 // the pass timings, and opens a page that must stop with an error (--broken QUERY: a graph
 // needing a feature the adapter lacks, a malformed option). Writes what it
 // saw into --out (raw RGBA frames, summary.json); tests/web_browser.rs asserts on them.
@@ -124,12 +125,20 @@ async function main() {
       if (picked) await writeFile(join(out, "picked.rgba"), Buffer.from(picked.rgba, "base64"));
       summary.picked = await page.locator(`select#${id}`).inputValue();
     }
+    if (first && args.select) {
+      // As a user would: click the light's row in the overlay's light list.
+      await page.click(`#lights button[data-light="${args.select}"]`);
+      summary.selected = await page.$$eval("#lights button.selected", (rows) =>
+        rows.map((r) => r.dataset.light),
+      );
+    }
     if (first && args.drag) {
       // As a user would: drag across the canvas with the left button to look aside, or with
       // shift held (--shift) to move the light.
       const box = await page.locator("canvas#frame").boundingBox();
       const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
       summary.light_before = await page.evaluate(() => window.epigraph.light());
+      summary.lights_before = await page.evaluate(() => window.epigraph.lights());
       if (args.shift) await page.keyboard.down("Shift");
       await page.mouse.move(x, y);
       await page.mouse.down();
@@ -137,6 +146,7 @@ async function main() {
       await page.mouse.up();
       if (args.shift) await page.keyboard.up("Shift");
       summary.light_after = await page.evaluate(() => window.epigraph.light());
+      summary.lights_after = await page.evaluate(() => window.epigraph.lights());
       const dragged = await frameAfter(page, frames);
       if (dragged) await writeFile(join(out, "dragged.rgba"), Buffer.from(dragged.rgba, "base64"));
     }

@@ -117,10 +117,16 @@ pub fn view(dir: &Path, extra: &[&str]) -> Output {
 /// `out`, which must succeed.
 #[allow(dead_code)] // the error tests render nothing
 pub fn render(dir: &Path, scene: &str, out: &str) {
+    render_at(dir, scene, SIZE, out);
+}
+
+/// [`render`] at `size`.
+#[allow(dead_code)] // the error tests render nothing
+pub fn render_at(dir: &Path, scene: &str, size: &str, out: &str) {
     assert_success(&on_copy(
         dir,
         "render",
-        SIZE,
+        size,
         &["--scene", scene, "--out", out],
     ));
 }

@@ -103,8 +103,23 @@ impl Viewer {
                 self.debug_view = view;
                 return;
             }
+            Request::SelectLight(k) => {
+                if let Err(e) = self.live.select(k) {
+                    self.error = Some(e);
+                }
+                return;
+            }
         }
         self.change(settings, "overlay change");
+    }
+
+    /// Writes the camera and lights as moved into the frame; a move that changed which
+    /// lights the frame renders compiled the plan again, reported as every plan change is.
+    pub(crate) fn move_view(&mut self) -> Result<(), String> {
+        if let Some(why) = self.live.apply_view()? {
+            self.report_plan(&why);
+        }
+        Ok(())
     }
 
     /// Resizes the surface and compiles the plan at the new size.

@@ -1,5 +1,7 @@
-//! The last frames' GPU times by stage and the frame rate, for the overlay and `--fps-report`.
+//! The last frames' GPU times by stage and by light, and the frame rate, for the overlay and
+//! `--fps-report`.
 
+use crate::lights::rendered_light_of;
 use epigraph_frame::stages::{stage_of, STAGES};
 use epigraph_graph::plan::Plan;
 use epigraph_resources::FrameStats;
@@ -22,6 +24,9 @@ pub fn stage_names() -> Vec<&'static str> {
 pub struct History {
     /// GPU times per stage of the last [`KEPT`] timed frames, oldest first.
     pub stages: VecDeque<StageTimes>,
+    /// GPU times per rendered light of the same frames (index k: the k-th light the frame
+    /// renders, its passes summed: [`rendered_light_of`]).
+    pub lights: VecDeque<Vec<f64>>,
     /// Instants frames were presented, the last second's.
     presented: VecDeque<Instant>,
     /// Frames presented in all.
@@ -38,6 +43,7 @@ impl History {
         }
         let names = stage_names();
         let mut times = vec![0.0; names.len()];
+        let mut lights = Vec::new();
         for pass in &stats.passes {
             let Some(span) = pass.gpu else { continue };
             let stage = stage_of(plan, &pass.name);
@@ -46,10 +52,17 @@ impl History {
                 .position(|n| *n == stage)
                 .unwrap_or(names.len() - 1);
             times[i] += span.ms();
+            let light = rendered_light_of(&pass.name);
+            if lights.len() <= light {
+                lights.resize(light + 1, 0.0);
+            }
+            lights[light] += span.ms();
         }
         self.stages.push_back(times);
+        self.lights.push_back(lights);
         while self.stages.len() > KEPT {
             self.stages.pop_front();
+            self.lights.pop_front();
         }
     }
 

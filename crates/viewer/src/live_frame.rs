@@ -3,7 +3,7 @@
 
 use crate::settings::Settings;
 use crate::watch::Change;
-use epigraph_frame::FrameDriver;
+use epigraph_frame::{FrameDriver, FrameError, FrameSpec};
 use epigraph_graph::{load, GraphDesc};
 use epigraph_resources::Gpu;
 use epigraph_scene::camera::Camera;
@@ -12,7 +12,7 @@ use epigraph_scene::Scene;
 use std::collections::BTreeSet;
 use std::time::Instant;
 
-/// The driver, the scene it was bound with and the camera and light as moved since.
+/// The driver, the scene it was bound with and the camera and lights as moved since.
 pub struct LiveFrame {
     /// The device.
     pub gpu: Gpu,
@@ -24,8 +24,14 @@ pub struct LiveFrame {
     pub desc: Option<GraphDesc>,
     /// The eye as flown.
     pub camera: Camera,
-    /// The light as moved.
-    pub light: Light,
+    /// Every light of the scene as moved, in [`Scene::lights`] order.
+    pub lights: Vec<Light>,
+    /// The light the keys, the mouse and a script's `MoveLight` move: an index into
+    /// [`Self::lights`].
+    pub selected: usize,
+    /// What the running plan was compiled from: a move that changes which lights the frame
+    /// renders compiles it again.
+    spec: FrameSpec,
 }
 
 /// What a reload did.
@@ -49,38 +55,79 @@ impl LiveFrame {
             gpu: gpu.clone(),
             desc: load(&settings.graph).ok(),
             camera: scene.camera,
-            light: scene.light,
+            lights: scene.lights().copied().collect(),
+            selected: 0,
             scene,
             driver,
+            spec,
         })
     }
 
-    /// Writes the camera and light into the frame's uniforms; a view the scene cannot take
-    /// is an error, and the camera and light go back to the last view the frame took.
-    pub fn apply_view(&mut self) -> Result<(), String> {
-        let applied = self.driver.set_view(&self.camera, &self.light);
+    /// Selects light `index` of the scene's lights (0-based) as the one moves move.
+    pub fn select(&mut self, index: usize) -> Result<(), String> {
+        let count = self.lights.len();
+        if index >= count {
+            let lights = match count {
+                1 => "1 light (0)".to_owned(),
+                n => format!("{n} lights (0 to {})", n - 1),
+            };
+            return Err(format!("no light {index}: the scene has {lights}"));
+        }
+        self.selected = index;
+        Ok(())
+    }
+
+    /// The selected light, to move.
+    pub fn selected_light(&mut self) -> &mut Light {
+        &mut self.lights[self.selected]
+    }
+
+    /// The scene with the camera and lights as moved.
+    fn moved_scene(&self) -> Scene {
+        let mut scene = self.scene.clone();
+        scene.camera = self.camera;
+        scene.light = self.lights[0];
+        scene.more_lights = self.lights[1..].to_vec();
+        scene
+    }
+
+    /// Writes the camera and lights into the frame's uniforms. A move that changes which
+    /// lights the frame renders (a spot turned out of view or into it) compiles the plan
+    /// again for the moved scene; that is `Some` with the reason. A view the scene cannot
+    /// take is an error, and the camera and lights go back to the last view the frame took.
+    pub fn apply_view(&mut self) -> Result<Option<String>, String> {
+        let applied = match self.driver.set_view_lights(&self.camera, &self.lights) {
+            Ok(()) => Ok(None),
+            Err(FrameError::SceneNeedsPlan { name, from, to }) => self
+                .driver
+                .recompile(&self.gpu, &self.moved_scene(), &self.spec)
+                .map(|()| Some(format!("moved view: `{name}` {from} -> {to}"))),
+            Err(e) => Err(e),
+        };
         if applied.is_err() {
             let shown = self.driver.scene();
-            (self.camera, self.light) = (shown.camera, shown.light);
+            self.camera = shown.camera;
+            self.lights = shown.lights().copied().collect();
         }
         applied.map_err(|e| e.to_string())
     }
 
     /// Compiles the plan again for the current settings (a resize, a profile, variant or
-    /// parameter change, a graph edit), keeping the camera and light.
+    /// parameter change, a graph edit), keeping the camera and lights as moved.
     pub fn recompile(&mut self, settings: &Settings) -> Result<(), String> {
         let spec = settings.spec()?;
         self.driver
-            .recompile(&self.gpu, &self.scene, &spec)
+            .recompile(&self.gpu, &self.moved_scene(), &spec)
             .map_err(|e| e.to_string())?;
+        self.spec = spec;
         if let Ok(desc) = load(&settings.graph) {
             self.desc = Some(desc);
         }
-        self.apply_view()
+        Ok(())
     }
 
     /// Reloads what `changes` name, least work first: shaders rebuild pipelines, a scene
-    /// edit reloads the scene (the camera and light go back to the file's) and compiles the
+    /// edit reloads the scene (the camera and lights go back to the file's) and compiles the
     /// plan, a graph or profile edit compiles the plan.
     pub fn reload(&mut self, settings: &Settings, changes: &BTreeSet<Change>) -> Reload {
         let start = Instant::now();
@@ -115,8 +162,10 @@ impl LiveFrame {
             .recompile(&self.gpu, &scene, &spec)
             .map_err(|e| e.to_string())?;
         self.camera = scene.camera;
-        self.light = scene.light;
+        self.lights = scene.lights().copied().collect();
+        self.selected = self.selected.min(self.lights.len() - 1);
         self.scene = scene;
-        self.apply_view()
+        self.spec = spec;
+        Ok(())
     }
 }

@@ -1,13 +1,15 @@
-//! The overlay: pickers for variant, profile and scene, the graph's parameters (what the scene
-//! and the variant decide as facts, a control per other parameter within its declared range,
-//! grouped by stage: `overlay_params`), the debug views, frame time, the stage chart, the
-//! memory table and timeline, and the last reload or error. It asks for changes; the viewer
-//! applies them.
+//! The overlay: pickers for variant, profile and scene, the scene's lights (which one moves:
+//! `overlay_lights`), the graph's parameters (what the scene and the variant decide as facts,
+//! a control per other parameter within its declared range, grouped by stage:
+//! `overlay_params`), the debug views, frame time, the stage and light charts, the memory
+//! table and timeline, and the last reload or error. It asks for changes; the viewer applies
+//! them.
 
 use crate::debug_view::{DebugView, DEBUG_VIEWS};
 use crate::history::History;
 use crate::live_frame::{LiveFrame, Reload};
 use crate::overlay_charts::{stage_chart, timeline};
+use crate::overlay_lights::{light_chart, light_list};
 use crate::overlay_memory::memory_table;
 use crate::overlay_params::parameters;
 use crate::settings::Settings;
@@ -29,6 +31,8 @@ pub enum Request {
     Param(String, f64),
     /// Show a debug view, or the frame.
     DebugView(Option<DebugView>),
+    /// Move light k of the scene from now on.
+    SelectLight(usize),
 }
 
 /// What the overlay shows besides the frame.
@@ -66,6 +70,9 @@ pub fn overlay(
         .show(ctx, |ui| {
             summary(ui, settings, live, status);
             pickers(ui, settings, status, &mut requests);
+            egui::CollapsingHeader::new("lights")
+                .default_open(true)
+                .show(ui, |ui| light_list(ui, live, &mut requests));
             egui::CollapsingHeader::new("parameters").show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .max_height(260.0)
@@ -76,7 +83,10 @@ pub fn overlay(
             egui::CollapsingHeader::new("GPU time")
                 .default_open(true)
                 .show(ui, |ui| {
-                    stage_chart(ui, status.history, live.gpu.has_timestamps())
+                    stage_chart(ui, status.history, live.gpu.has_timestamps());
+                    if live.gpu.has_timestamps() {
+                        light_chart(ui, status.history, live);
+                    }
                 });
             egui::CollapsingHeader::new("memory").show(ui, |ui| {
                 memory_table(ui, live.driver.plan(), live.driver.allocated_bytes());
@@ -105,7 +115,7 @@ fn summary(ui: &mut Ui, settings: &Settings, live: &LiveFrame, status: &Status<'
     if let Some(error) = status.error {
         ui.colored_label(Color32::from_rgb(255, 110, 110), error);
     }
-    ui.label("F1 hides, F12 screenshot; drag looks, WASD/QE fly, wheel speed, arrows/PgUp/PgDn (or shift-drag) move the light");
+    ui.label("F1 hides, F12 screenshot; drag looks, WASD/QE fly, wheel speed, arrows/PgUp/PgDn (or shift-drag) move the selected light");
 }
 
 fn pickers(ui: &mut Ui, settings: &Settings, status: &Status<'_>, requests: &mut Vec<Request>) {

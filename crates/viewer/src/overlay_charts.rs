@@ -1,9 +1,10 @@
-//! The overlay's drawings: per-stage GPU time as stacked bars over the last frames, and the
-//! plan's timeline (each resource's lifetime over the passes, coloured by where it lives).
+//! The overlay's drawings: per-stage (and per-light) GPU time as stacked bars over the last
+//! frames, and the plan's timeline (each resource's lifetime over the passes, coloured by where it lives).
 
 use crate::history::{stage_names, History, KEPT};
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Ui, Vec2};
 use epigraph_graph::plan::{Placement, Plan};
+use std::collections::VecDeque;
 
 /// Colours by index, distinct enough side by side.
 const PALETTE: [Color32; 12] = [
@@ -32,16 +33,21 @@ pub fn stage_chart(ui: &mut Ui, history: &History, has_timestamps: bool) {
         ui.label("no GPU timestamps on this device");
         return;
     }
-    let names = stage_names();
-    let top = history
-        .stages
+    let names: Vec<String> = stage_names().into_iter().map(str::to_owned).collect();
+    stacked_bars(ui, "stage", &history.stages, &names);
+}
+
+/// Stacked bars of GPU milliseconds, one bar per frame of `frames` (oldest first), one
+/// segment per series (`frames[i][s]` in series `s`, named `names[s]`, coloured by index),
+/// with the last frame's figures as the legend.
+pub fn stacked_bars(ui: &mut Ui, per: &str, frames: &VecDeque<Vec<f64>>, names: &[String]) {
+    let top = frames
         .iter()
         .map(|f| f.iter().sum::<f64>())
         .fold(0.0, f64::max)
         .max(1e-3);
     ui.label(format!(
-        "GPU ms per stage, last {} frames (top {top:.2} ms)",
-        KEPT
+        "GPU ms per {per}, last {KEPT} frames (top {top:.2} ms)"
     ));
     let (response, painter) = ui.allocate_painter(Vec2::new(300.0, 80.0), Sense::hover());
     let rect = response.rect;
@@ -52,7 +58,7 @@ pub fn stage_chart(ui: &mut Ui, history: &History, has_timestamps: bool) {
         egui::StrokeKind::Inside,
     );
     let width = rect.width() / KEPT as f32;
-    for (i, frame) in history.stages.iter().enumerate() {
+    for (i, frame) in frames.iter().enumerate() {
         let x = rect.left() + i as f32 * width;
         let mut y = rect.bottom();
         for (s, ms) in frame.iter().enumerate() {
@@ -65,10 +71,10 @@ pub fn stage_chart(ui: &mut Ui, history: &History, has_timestamps: bool) {
             y -= h;
         }
     }
-    let last = history.stages.back();
+    let last = frames.back();
     ui.horizontal_wrapped(|ui| {
         for (s, name) in names.iter().enumerate() {
-            let ms = last.map_or(0.0, |f| f[s]);
+            let ms = last.and_then(|f| f.get(s)).copied().unwrap_or(0.0);
             if ms > 0.0 {
                 ui.colored_label(colour(s), format!("{name} {ms:.2}"));
             }

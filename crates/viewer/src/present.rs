@@ -27,11 +27,10 @@ impl Viewer {
                 self.error = Some(e);
             }
         }
-        if self
-            .input
-            .apply(dt, &mut self.live.camera, &mut self.live.light)
-        {
-            if let Err(e) = self.live.apply_view() {
+        let live = &mut self.live;
+        let selected = &mut live.lights[live.selected];
+        if self.input.apply(dt, &mut live.camera, selected) {
+            if let Err(e) = self.move_view() {
                 self.error = Some(e);
             }
         }

@@ -29,12 +29,16 @@ pub enum Action {
         /// The point looked at.
         target: [f64; 3],
     },
-    /// Moves a point or spot light (and its target) by `by`; turns a directional light's
-    /// direction by `by` (x: yaw, y: pitch, in radians; z unused).
+    /// Moves the selected light ([`Action::SelectLight`], else the first): a point or spot
+    /// light (and its target) by `by`; turns a directional light's direction by `by` (x: yaw,
+    /// y: pitch, in radians; z unused).
     MoveLight {
         /// The offset.
         by: [f64; 3],
     },
+    /// Selects light k (0-based, in the scene file's order) as the one `MoveLight` and the
+    /// keys move; a k the scene has no light for is an error at the step.
+    SelectLight(usize),
     /// Sets a graph parameter (over the profile and `--set`).
     Set {
         /// Parameter name.
@@ -177,5 +181,30 @@ mod tests {
         let path = write("typo.ron", "(steps: [\n  (frame: 1, do: Resise(8, 4)),\n])");
         let err = load_script(&path).unwrap_err();
         assert!(err.starts_with(&format!("{}:2:", path.display())), "{err}");
+    }
+
+    #[test]
+    fn a_light_is_selected_by_its_index() {
+        let path = write(
+            "select.ron",
+            "(steps: [\n  (frame: 1, do: SelectLight(2)),\n  (frame: 1, do: MoveLight(by: (1.0, 0.0, 0.0))),\n])",
+        );
+        let steps = load_script(&path).unwrap();
+        assert_eq!(steps[0].action, Action::SelectLight(2));
+        assert_eq!(
+            steps[1].action,
+            Action::MoveLight {
+                by: [1.0, 0.0, 0.0]
+            }
+        );
+        let negative = write(
+            "negative.ron",
+            "(steps: [\n  (frame: 1, do: SelectLight(-1)),\n])",
+        );
+        let err = load_script(&negative).unwrap_err();
+        assert!(
+            err.starts_with(&format!("{}:2:", negative.display())),
+            "{err}"
+        );
     }
 }

@@ -2,6 +2,7 @@
 
 use crate::debug_view::DebugView;
 use crate::fly::move_light;
+use crate::lights::{kind_name, lights_line};
 use crate::screenshot::{save_frame, save_rgba};
 use crate::script::{apply_edit, step_error, Action, Step};
 use crate::viewer::Viewer;
@@ -34,12 +35,20 @@ impl Viewer {
             Action::Camera { position, target } => {
                 self.live.camera.position = DVec3::from_array(*position);
                 self.live.camera.target = DVec3::from_array(*target);
-                self.live.apply_view().map_err(|e| step_error(step, e))?;
+                self.move_view().map_err(|e| step_error(step, e))?;
                 return Ok(());
             }
             Action::MoveLight { by } => {
-                move_light(&mut self.live.light, DVec3::from_array(*by));
-                self.live.apply_view().map_err(|e| step_error(step, e))?;
+                move_light(self.live.selected_light(), DVec3::from_array(*by));
+                self.move_view().map_err(|e| step_error(step, e))?;
+                // What the frame took, for the log (and the tests that read it).
+                eprintln!("{}: {}", step.at, lights_line(self.live.driver.scene()));
+                return Ok(());
+            }
+            Action::SelectLight(k) => {
+                self.live.select(*k).map_err(|e| step_error(step, e))?;
+                let light = &self.live.lights[*k];
+                eprintln!("{}: selected light {k} ({})", step.at, kind_name(light));
                 return Ok(());
             }
             Action::DebugView(name) => {

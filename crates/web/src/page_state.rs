@@ -1,7 +1,7 @@
 //! What the page's controls show, as JSON: the pickers' choices, the parameters (what the
 //! scene and the variant decide as facts, the others grouped by stage with their declared
-//! ranges: [`epigraph_frame::controls::panel`], as the window's overlay shows them), and the
-//! pass timings of the last frames.
+//! ranges: [`epigraph_frame::controls::panel`], as the window's overlay shows them), the
+//! scene's lights, and the pass timings of the last frames.
 
 use epigraph_frame::controls::{panel, Panel};
 use epigraph_frame::settings::Settings;
@@ -9,6 +9,9 @@ use epigraph_frame::timing::{frame_median_ms, median, pass_medians};
 use epigraph_graph::plan::Plan;
 use epigraph_graph::GraphDesc;
 use epigraph_resources::FrameStats;
+use epigraph_scene::light::{Light, LightKind};
+use epigraph_scene::params::rendered_lights;
+use epigraph_scene::Scene;
 use serde::Serialize;
 use std::collections::VecDeque;
 
@@ -91,6 +94,52 @@ fn scenes() -> Vec<String> {
         .into_iter()
         .filter(|p| p.starts_with(crate::page_options::SCENE_DIR) && p.ends_with(".ron"))
         .map(str::to_owned)
+        .collect()
+}
+
+/// A light of the scene, a row of the page's light list.
+#[derive(Serialize)]
+pub struct LightRow {
+    index: usize,
+    kind: &'static str,
+    /// The radiance over its brightest channel (linear, each 0 to 1).
+    color: [f64; 3],
+    casts_shadows: bool,
+    /// Whether the frame renders it (it can reach the view).
+    rendered: bool,
+    /// Whether it is the light the keys and a shift-drag move.
+    selected: bool,
+    /// Its position, or for a directional light the direction it travels.
+    at: [f64; 3],
+}
+
+/// The rows of `scene`'s lights, light `selected` marked.
+pub fn light_rows(scene: &Scene, selected: usize) -> Vec<LightRow> {
+    let rendered = rendered_lights(scene);
+    scene
+        .lights()
+        .enumerate()
+        .map(|(index, light): (usize, &Light)| {
+            let kind = match light.kind {
+                LightKind::Point { .. } => "point",
+                LightKind::Spot { .. } => "spot",
+                LightKind::Directional { .. } => "directional",
+            };
+            let peak = light.radiance.max_element().max(f64::MIN_POSITIVE);
+            LightRow {
+                index,
+                kind,
+                color: (light.radiance / peak).to_array(),
+                casts_shadows: light.casts_shadows,
+                rendered: rendered.contains(&index),
+                selected: index == selected,
+                at: light
+                    .kind
+                    .position()
+                    .unwrap_or_else(|| light.kind.axis())
+                    .to_array(),
+            }
+        })
         .collect()
 }
 

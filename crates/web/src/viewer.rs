@@ -4,13 +4,13 @@
 use crate::canvas::{copy_into, Canvas};
 use crate::frame_pixels::read_rgba8;
 use crate::missing_features::missing_features;
-use crate::page_state::{Controls, Timings, TIMED_FRAMES};
+use crate::page_state::{light_rows, Controls, Timings, TIMED_FRAMES};
 use epigraph_frame::fly::{drag_light, fly, initial_speed, look, step_light, LOOK_PER_PIXEL};
 use epigraph_frame::settings::Settings;
-use epigraph_frame::{FrameDriver, Variant};
+use epigraph_frame::{FrameDriver, FrameError, Variant};
 use epigraph_graph::GraphDesc;
 use epigraph_resources::{FrameStats, Gpu, GpuRequest};
-use epigraph_scene::camera::Camera;
+use epigraph_scene::light::Light;
 use epigraph_scene::Scene;
 use std::collections::VecDeque;
 use wasm_bindgen::prelude::*;
@@ -22,13 +22,14 @@ pub struct WebViewer {
     gpu: Gpu,
     canvas: Canvas,
     settings: Settings,
+    /// The scene file's scene with the camera and lights where the page moved them.
     scene: Scene,
     driver: FrameDriver,
     desc: Option<GraphDesc>,
     stats: VecDeque<FrameStats>,
     presented: u32,
-    /// The eye as flown (the scene file's until the page moves it).
-    camera: Camera,
+    /// The light the keys and a shift-drag move: an index into the scene's lights.
+    selected: usize,
     /// Fly speed, scene units per second.
     speed: f64,
 }
@@ -90,7 +91,7 @@ impl WebViewer {
             }));
         let driver = FrameDriver::new(&gpu, &scene, &spec).map_err(to_js)?;
         Ok(WebViewer {
-            camera: scene.camera,
+            selected: 0,
             speed: initial_speed(&scene.camera),
             gpu,
             canvas,
@@ -176,7 +177,7 @@ impl WebViewer {
         self.driver
             .recompile(&self.gpu, &scene, &spec)
             .map_err(to_js)?;
-        self.camera = scene.camera;
+        self.selected = 0;
         self.speed = initial_speed(&scene.camera);
         self.scene = scene;
         self.settings = next;
@@ -187,7 +188,11 @@ impl WebViewer {
     /// Turns the camera by a drag of `dx`, `dy` pixels, as the window viewer's drag does;
     /// only the camera's uniform block is written.
     pub fn look(&mut self, dx: f64, dy: f64) -> Result<(), JsError> {
-        look(&mut self.camera, dx * LOOK_PER_PIXEL, -dy * LOOK_PER_PIXEL);
+        look(
+            &mut self.scene.camera,
+            dx * LOOK_PER_PIXEL,
+            -dy * LOOK_PER_PIXEL,
+        );
         self.apply_view()
     }
 
@@ -195,19 +200,38 @@ impl WebViewer {
     /// A) and `up` (E minus Q), each -1, 0 or 1.
     pub fn fly(&mut self, forward: f64, right: f64, up: f64, seconds: f64) -> Result<(), JsError> {
         let step = self.speed * seconds;
-        fly(&mut self.camera, forward * step, right * step, up * step);
+        fly(
+            &mut self.scene.camera,
+            forward * step,
+            right * step,
+            up * step,
+        );
         self.apply_view()
     }
 
-    /// Moves the light by a shift-drag of `dx`, `dy` pixels, as the window viewer's does: a
-    /// point or spot light across and along the ground, the sun turned.
+    /// Moves the selected light by a shift-drag of `dx`, `dy` pixels, as the window viewer's
+    /// does: a point or spot light across and along the ground, the sun turned.
     pub fn drag_light(&mut self, dx: f64, dy: f64) -> Result<(), JsError> {
-        drag_light(&mut self.scene.light, dx, dy, self.speed);
+        let speed = self.speed;
+        drag_light(self.selected_light(), dx, dy, speed);
         self.apply_view()
     }
 
-    /// Moves the light for `seconds` along held keys: `across` (right minus left arrow), `up`
-    /// (PgUp minus PgDn) and `along` (down minus up arrow), each -1, 0 or 1.
+    /// Selects light `index` of the scene (0-based, in the file's order) as the one the keys
+    /// and a shift-drag move.
+    pub fn select_light(&mut self, index: usize) -> Result<(), JsError> {
+        let count = self.scene.light_count();
+        if index >= count {
+            let last = count - 1;
+            let e = format!("no light {index}: the scene's lights are 0 to {last}");
+            return Err(JsError::new(&e));
+        }
+        self.selected = index;
+        Ok(())
+    }
+
+    /// Moves the selected light for `seconds` along held keys: `across` (right minus left
+    /// arrow), `up` (PgUp minus PgDn) and `along` (down minus up arrow), each -1, 0 or 1.
     pub fn step_light(
         &mut self,
         across: f64,
@@ -215,23 +239,27 @@ impl WebViewer {
         along: f64,
         seconds: f64,
     ) -> Result<(), JsError> {
-        step_light(
-            &mut self.scene.light,
-            [across, up, along],
-            self.speed,
-            seconds,
-        );
+        let speed = self.speed;
+        step_light(self.selected_light(), [across, up, along], speed, seconds);
         self.apply_view()
     }
 
-    /// The light's position (point and spot) or the direction it travels (directional), as
-    /// `[x, y, z]`.
+    /// The selected light's position (point and spot) or the direction it travels
+    /// (directional), as `[x, y, z]`, as the frame shows it.
     pub fn light(&self) -> Vec<f64> {
-        let kind = &self.scene.light.kind;
+        let kind = &self.driver.scene().light_at(self.selected).kind;
         kind.position()
             .unwrap_or_else(|| kind.axis())
             .to_array()
             .to_vec()
+    }
+
+    /// The scene's lights as the frame shows them, as JSON: per light `index`, `kind`
+    /// (point, spot, directional), `color` (the radiance scaled to a brightest channel of
+    /// 1), `casts_shadows`, `rendered` (whether it reaches the view), `selected` and `at`
+    /// (position, or direction for the sun).
+    pub fn lights(&self) -> String {
+        serde_json::to_string(&light_rows(self.driver.scene(), self.selected)).unwrap_or_default()
     }
 
     /// The pickers and parameter controls, as JSON.
@@ -265,8 +293,8 @@ impl WebViewer {
 }
 
 impl WebViewer {
-    /// Compiles the plan for `next` and keeps it on success, with the camera as flown; the
-    /// stats restart.
+    /// Compiles the plan for `next` and keeps it on success, with the camera and lights as
+    /// moved; the stats restart.
     fn apply(&mut self, next: Settings) -> Result<(), JsError> {
         let spec = next.spec().map_err(|e| JsError::new(&e))?;
         self.driver
@@ -274,19 +302,39 @@ impl WebViewer {
             .map_err(to_js)?;
         self.settings = next;
         self.stats.clear();
-        self.apply_view()
+        Ok(())
     }
 
-    /// Writes the camera as flown (and the scene's light) into the frame's uniforms; a view
-    /// the scene cannot take is an error, and the camera and light go back to the last view
-    /// the frame took.
+    /// The selected light, to move.
+    fn selected_light(&mut self) -> &mut Light {
+        match self.selected {
+            0 => &mut self.scene.light,
+            k => &mut self.scene.more_lights[k - 1],
+        }
+    }
+
+    /// Writes the camera and lights as moved into the frame's uniforms; a move that changes
+    /// which lights the frame renders compiles the plan again for the moved scene. A view
+    /// the scene cannot take is an error, and the camera and lights go back to the last
+    /// view the frame took.
     fn apply_view(&mut self) -> Result<(), JsError> {
-        let applied = self.driver.set_view(&self.camera, &self.scene.light);
+        let lights: Vec<Light> = self.scene.lights().copied().collect();
+        let applied = match self.driver.set_view_lights(&self.scene.camera, &lights) {
+            Err(FrameError::SceneNeedsPlan { .. }) => self.settings.spec().and_then(|spec| {
+                self.stats.clear();
+                let compiled = self.driver.recompile(&self.gpu, &self.scene, &spec);
+                compiled.map_err(|e| e.to_string())
+            }),
+            other => other.map_err(|e| e.to_string()),
+        };
         if applied.is_err() {
             let shown = self.driver.scene();
-            (self.camera, self.scene.light) = (shown.camera, shown.light);
+            self.scene.camera = shown.camera;
+            for (light, taken) in self.scene.lights_mut().zip(shown.lights()) {
+                *light = *taken;
+            }
         }
-        applied.map_err(to_js)
+        applied.map_err(|e| JsError::new(&e))
     }
 }
 
