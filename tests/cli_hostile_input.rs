@@ -105,7 +105,8 @@ fn a_gl_only_adapter_without_the_features_names_the_vulkan_packages() {
     let stderr = text(&out.stderr);
     assert!(
         stderr.contains(
-            "(GL) lacks features the graph needs: float32_filterable; a Vulkan adapter has them"
+            "(GL) lacks features the graph needs: float32_filterable, float32_blendable; a Vulkan \
+             adapter has them"
         ),
         "{stderr}"
     );

@@ -110,6 +110,8 @@ fn graphs_without_the_threshold_range(dir: &Path) -> String {
         "min_max_levels.ron",
         "froxel.ron",
         "march.ron",
+        "light_scene.ron",
+        "light_scatter.ron",
     ] {
         let text = std::fs::read_to_string(shipped.join(name)).expect("shipped graph");
         let range = "\"refine_threshold\": (min: 0),";
