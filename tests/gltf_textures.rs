@@ -22,7 +22,7 @@ fn repo() -> PathBuf {
 fn gpu() -> &'static Gpu {
     static GPU: OnceLock<Gpu> = OnceLock::new();
     GPU.get_or_init(|| {
-        open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+        open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
             .unwrap_or_else(|e| panic!("GPU tests need an adapter: {e}"))
     })
 }

@@ -72,9 +72,8 @@ fn further_lights_add_their_shadow_maps_alone() {
             p.memory.allocated_bytes
         );
         // Each further light's shadow map, and once the black radiance the further lights
-        // scatter against (each one's inscattering takes the slot of the scene radiance,
-        // which the first light's scattering has read by then).
-        let expected = (count as u64 - 1) * shadow + screen_rgba16f;
+        // scatter against and the further light's inscattering alive at a time.
+        let expected = (count as u64 - 1) * shadow + 2 * screen_rgba16f;
         assert_eq!(grown, expected, "{count} lights");
     }
 }

@@ -26,7 +26,7 @@ fn settings() -> Settings {
 
 #[test]
 fn every_case_stays_finite_filled_close_and_steady() {
-    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
         .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
     let s = settings();
     let rows = run_all(&gpu, &s, |_, run| {

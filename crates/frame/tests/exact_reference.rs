@@ -38,7 +38,7 @@ fn params(profile: &str) -> ParamSet {
 fn gpu() -> &'static Gpu {
     static GPU: OnceLock<Gpu> = OnceLock::new();
     GPU.get_or_init(|| {
-        open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+        open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
             .unwrap_or_else(|e| panic!("no GPU adapter for the frame test: {e}"))
     })
 }

@@ -26,7 +26,7 @@ fn colonnade(from: &str, to: &str) -> Scene {
 }
 
 fn driver(scene: &Scene) -> FrameDriver {
-    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
         .unwrap_or_else(|e| panic!("no GPU adapter for the frame test: {e}"));
     let mut spec = FrameSpec::new(&root(), Variant::by_name("epipolar").unwrap());
     spec.params = ParamSet::profile(&root().join("graphs/profiles.ron"), "lavapipe")

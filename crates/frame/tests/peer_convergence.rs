@@ -44,7 +44,7 @@ fn scene(name: &str) -> Scene {
 fn gpu() -> &'static Gpu {
     static GPU: OnceLock<Gpu> = OnceLock::new();
     GPU.get_or_init(|| {
-        open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+        open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
             .unwrap_or_else(|e| panic!("no GPU adapter for the frame test: {e}"))
     })
 }

@@ -41,7 +41,7 @@ const KNOWN_FAILURES: &[(&str, &str)] = &[
 ];
 
 fn every_case_holds(variant: &str, profile: &str) {
-    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE)
+    let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
         .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
     let s = settings(variant, profile);
     let rows = run_all(&gpu, &s, |_, _| Ok(())).unwrap_or_else(|e| panic!("{e}"));

@@ -25,7 +25,7 @@ fn gpu() -> &'static Gpu {
     static GPU: OnceLock<Gpu> = OnceLock::new();
     GPU.get_or_init(|| {
         let request = GpuRequest {
-            features: wgpu::Features::FLOAT32_FILTERABLE,
+            features: wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE,
             ..Default::default()
         };
         Gpu::new(&request).unwrap_or_else(|e| {
