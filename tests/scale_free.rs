@@ -61,7 +61,7 @@ fn a_scene_scaled_by_a_tenth_or_ten_keeps_its_image_error() {
         let mut figures = Vec::new();
         let mut epipolar = Vec::new();
         for s in SCALES {
-            let scaled = base.scaled(s);
+            let scaled = base.scaled(s).unwrap_or_else(|e| panic!("{e}"));
             let brute = render(&gpu, &scaled, "brute_force");
             let epi = render(&gpu, &scaled, "epipolar");
             let m = compare(&epi, &brute).expect("same size");

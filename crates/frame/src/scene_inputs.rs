@@ -48,8 +48,12 @@ pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet
         .with("screen.w", f64::from(screen[0]))
         .with("screen.h", f64::from(screen[1]))
         .with("primitives.bytes", bytes as f64);
+    let one_light = rendered_lights(scene).len() == 1;
     for (name, value) in graph_params(scene) {
-        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) {
+        // One light's count and masks are the graph's defaults, which follow its facts; a
+        // graph of one light need not declare them.
+        let light_mask = name == "lights" || name.starts_with("lights.");
+        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) && !(one_light && light_mask) {
             set = set.with(&name, value);
         }
     }
@@ -201,9 +205,14 @@ mod tests {
         let mut listed: Vec<&str> = SCENE_DECIDED.to_vec();
         listed.sort_unstable();
         assert_eq!(from_scene, listed);
+        // One light's count and masks are left to the graph's defaults; three lights set them.
+        let three = scene_params(&scene("three_lights"), [64, 36], ParamSet::default());
         for name in SCENE_DECIDED {
-            assert!(set.get(name).is_some(), "{name}");
+            let mask = name.starts_with("lights");
+            assert_eq!(set.get(name).is_some(), !mask, "{name}");
+            assert!(!mask || three.get(name).is_some(), "{name}");
         }
+        assert_eq!(three.get("lights"), Some(3.0));
     }
 
     #[test]

@@ -12,12 +12,14 @@ impl Scene {
     /// This scene at `s` times its size (`s` finite and positive): camera, every light and its
     /// shadow planes, primitives, glass and mesh instances scaled together, with the medium's
     /// coefficients divided by `s` and each point or spot light's intensity multiplied by s^2
-    /// (its irradiance falls off as 1 / d^2); a directional light's irradiance is kept.
-    pub fn scaled(&self, s: f64) -> Scene {
-        assert!(
-            s.is_finite() && s > 0.0,
-            "scale {s} must be finite and positive"
-        );
+    /// (its irradiance falls off as 1 / d^2); a directional light's irradiance is kept. Any
+    /// other `s` is an error that says so.
+    pub fn scaled(&self, s: f64) -> Result<Scene, String> {
+        if !(s.is_finite() && s > 0.0) {
+            return Err(format!(
+                "scale {s}: a scene scales by a finite positive factor"
+            ));
+        }
         let mut out = self.clone();
         let c = &mut out.camera;
         (c.position, c.target) = (c.position * s, c.target * s);
@@ -38,7 +40,7 @@ impl Scene {
         for i in &mut out.meshes.instances {
             i.world = by * i.world;
         }
-        out
+        Ok(out)
     }
 }
 
@@ -120,7 +122,7 @@ mod tests {
     #[test]
     fn optical_depths_and_irradiance_at_scaled_points_are_kept() {
         let a = scene("point_room");
-        let b = a.scaled(10.0);
+        let b = a.scaled(10.0).expect("a positive scale");
         let (pa, pb) = (
             a.light.kind.position().unwrap(),
             b.light.kind.position().unwrap(),
@@ -149,8 +151,17 @@ mod tests {
     #[test]
     fn a_sun_keeps_its_irradiance_and_moves_its_shadow_box() {
         let a = scene("sun_occluders");
-        let b = a.scaled(0.1);
+        let b = a.scaled(0.1).expect("a positive scale");
         assert_eq!(a.light.radiance, b.light.radiance);
         assert!((b.camera.far - a.camera.far * 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_scale_that_is_not_finite_and_positive_is_an_error() {
+        let a = scene("sun_occluders");
+        for bad in [0.0, -2.0, f64::NAN, f64::INFINITY] {
+            let err = a.scaled(bad).expect_err("not a scale");
+            assert!(err.contains("a finite positive factor"), "{bad}: {err}");
+        }
     }
 }

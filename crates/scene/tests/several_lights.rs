@@ -141,7 +141,7 @@ fn the_table_range_covers_the_farthest_light() {
 #[test]
 fn scaling_scales_every_light() {
     let s = scene(&with_lights(&[SPOT, SUN, LAMP]));
-    let big = s.scaled(10.0);
+    let big = s.scaled(10.0).expect("a positive scale");
     for (a, b) in s.lights().zip(big.lights()) {
         assert!((b.far - a.far * 10.0).abs() < 1e-9, "{} {}", a.far, b.far);
         if let Some(p) = a.kind.position() {
