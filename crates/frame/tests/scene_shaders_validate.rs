@@ -138,6 +138,10 @@ fn further_light_passes() {
     sums.sort_by(|a, b| a.0.cmp(&b.0));
     assert_eq!(
         sums,
-        named(&[("accumulate_main", f), ("black_main", f), ("light_pass_vs", v)])
+        named(&[
+            ("accumulate_main", f),
+            ("black_main", f),
+            ("light_pass_vs", v)
+        ])
     );
 }
