@@ -52,8 +52,8 @@ pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet
     for (name, value) in graph_params(scene) {
         // One light's count and masks are the graph's defaults, which follow its facts; a
         // graph of one light need not declare them.
-        let light_mask = name == "lights" || name.starts_with("lights.");
-        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) && !(one_light && light_mask) {
+        let default_mask = one_light && (name == "lights" || name.starts_with("lights."));
+        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) && !default_mask {
             set = set.with(&name, value);
         }
     }
