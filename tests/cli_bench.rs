@@ -3,7 +3,8 @@
 //! under either clock, and per-pass wall times that add up under `--clock isolated`.
 //!
 //! What each test checks:
-//! - `bench_writes_rows_json_and_charts`: exact CSV header; the reference row's time ratios 1;
+//! - `bench_writes_rows_json_and_charts`: exact CSV header (the scene's light count fourth);
+//!   the reference row's time ratios 1;
 //!   both rows measured against one ground truth (the brute force with a 4096^2 shadow map):
 //!   the brute force at the profile's 256^2 map is off it but closer than epipolar sampling
 //!   on the same map; the epipolar row's PSNR above 30 dB and more bytes; JSON stages; chart
@@ -57,37 +58,45 @@ fn bench_writes_rows_json_and_charts() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow,truth_substeps"
+        "scene,variant,profile,lights,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow,truth_substeps"
     );
     assert_eq!(lines.len(), 3, "{csv}");
     let fields = |line: &str| line.split(',').map(str::to_owned).collect::<Vec<_>>();
     let reference = fields(lines[1]);
     assert_eq!(
-        &reference[..6],
-        ["spot_colonnade", "brute_force", "lavapipe", "64", "36", "2"]
+        &reference[..7],
+        [
+            "spot_colonnade",
+            "brute_force",
+            "lavapipe",
+            "1",
+            "64",
+            "36",
+            "2"
+        ]
     );
     // The timing reference against itself: ratio 1; its error is the 256^2 shadow map's
     // against the 4096^2 ground truth, small but not zero.
-    assert_eq!(reference[7], "1");
-    assert_eq!(reference[9], "1");
-    let (reference_rmse, reference_psnr) = (number(&reference[10]), number(&reference[11]));
+    assert_eq!(reference[8], "1");
+    assert_eq!(reference[10], "1");
+    let (reference_rmse, reference_psnr) = (number(&reference[11]), number(&reference[12]));
     println!("brute force 256^2 against the 4096^2 truth: rmse {reference_rmse}, psnr {reference_psnr} dB");
     assert!(reference_rmse > 0.0 && reference_psnr > 30.0, "{csv}");
-    assert!(number(&reference[15]) > 0.0, "{csv}");
-    assert_eq!(reference[16], "1");
-    assert_eq!(reference[17], "4096");
+    assert!(number(&reference[16]) > 0.0, "{csv}");
+    assert_eq!(reference[17], "1");
+    assert_eq!(reference[18], "4096");
     let epipolar = fields(lines[2]);
     assert_eq!(&epipolar[..3], ["spot_colonnade", "epipolar", "lavapipe"]);
     let (ms, ratio, rmse, psnr) = (
-        number(&epipolar[6]),
         number(&epipolar[7]),
-        number(&epipolar[10]),
+        number(&epipolar[8]),
         number(&epipolar[11]),
+        number(&epipolar[12]),
     );
     println!("epipolar at 64x36: {ms} ms, x{ratio} of brute force, rmse {rmse}, psnr {psnr} dB");
     assert!(ms > 0.0 && ratio > 0.0);
     assert!(
-        number(&epipolar[15]) > 0.0 && number(&epipolar[16]) > 0.0,
+        number(&epipolar[16]) > 0.0 && number(&epipolar[17]) > 0.0,
         "{csv}"
     );
     assert!(
@@ -100,13 +109,13 @@ fn bench_writes_rows_json_and_charts() {
         "rmse {rmse} psnr {psnr}"
     );
     assert!(
-        number(&epipolar[14]) > number(&reference[14]),
+        number(&epipolar[15]) > number(&reference[15]),
         "epipolar allocates more"
     );
     // One ground truth: sampling adds error on top of the shared shadow map's.
     assert!(rmse > reference_rmse, "{csv}");
-    assert_eq!(epipolar[17], "4096");
-    assert_eq!(epipolar[18], "2");
+    assert_eq!(epipolar[18], "4096");
+    assert_eq!(epipolar[19], "2");
 
     let json = results(&dir);
     assert_eq!(json["clock"], "timestamps");
@@ -182,9 +191,9 @@ fn isolated_clock_times_each_pass_by_wall_clock() {
         .expect("epipolar row")
         .split(',')
         .collect();
-    assert_eq!(epipolar[6], "", "no timestamp frame time: {csv}");
+    assert_eq!(epipolar[7], "", "no timestamp frame time: {csv}");
     assert!(
-        number(epipolar[15]) > 0.0 && number(epipolar[16]) > 0.0,
+        number(epipolar[16]) > 0.0 && number(epipolar[17]) > 0.0,
         "{csv}"
     );
 }
@@ -196,7 +205,7 @@ fn bench_rejects_unknown_names() {
     let stderr = text(&out.stderr);
     assert!(
         stderr.contains(
-            "--scenes: no scene `nowhere` in graphs/scenes; expected one of: atrium, foliage_screen"
+            "--scenes: no scene `nowhere` in graphs/scenes; expected one of: atrium, eight_lights, foliage_screen"
         ),
         "{stderr}"
     );

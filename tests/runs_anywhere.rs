@@ -88,7 +88,7 @@ fn an_installed_copy_renders_the_default_scene_from_an_empty_directory() {
     assert_eq!(out.status.code(), Some(1));
     let stderr = text(&out.stderr);
     assert!(
-        stderr.contains("expected one of: atrium, foliage_screen, great_hall, inside_shaft"),
+        stderr.contains("expected one of: atrium, eight_lights, foliage_screen, great_hall"),
         "{stderr}"
     );
     let _ = std::fs::remove_dir_all(&home);

@@ -1,10 +1,14 @@
 //! `epigraph bench`: every variant x profile on every scene, timed after a warm-up (GPU
 //! timestamps or per-pass wall clock, and always the frame's wall clock), timed against the
 //! brute force of the same profile and measured against one ground truth per scene and size
-//! (the brute force with the largest shadow map); writes CSV, JSON and two charts.
+//! (the brute force with the largest shadow map); writes CSV, JSON and two charts, and with
+//! `--light-counts` the charts against light count and report.html.
 //! `--suite` runs a suite file instead ([`super::bench_suite_run`]).
 
 use super::bench_charts::{ensure_font, speed_accuracy_chart, stages_chart};
+use super::bench_lights::{print_lights_table, with_light_counts};
+use super::bench_lights_chart::write_light_charts;
+use super::bench_lights_html::lights_report;
 use super::bench_measure::{measure, Clock, Measured};
 use super::bench_report::{fill_ratios, print_table, write_csv, write_json, BenchEnv, BenchRow};
 use super::bench_select::{
@@ -15,7 +19,7 @@ use super::frame_setup::param_set;
 use super::graph_args::ParamArgs;
 use super::limit_args::LimitArgs;
 use super::numbers::at_least_one;
-use super::output::{check_dir, write_atomically};
+use super::output::{check_dir, write_atomically, write_file};
 use clap::Args;
 use epigraph_frame::metrics::compare;
 use epigraph_frame::scene_meshes::has_meshes;
@@ -37,8 +41,8 @@ pub struct BenchArgs {
     /// selection flags, and the bench writes a self-contained report.html besides the CSV
     /// and JSON.
     #[arg(long, value_name = "NAME|FILE", conflicts_with_all = [
-        "scenes", "variants", "profiles", "size", "sweep", "frames", "warmup", "clock",
-        "truth_shadow", "truth_substeps",
+        "scenes", "variants", "profiles", "size", "sweep", "light_counts", "frames", "warmup",
+        "clock", "truth_shadow", "truth_substeps",
     ])]
     pub suite: Option<String>,
     /// With --suite: keep the runs whose rows are already under --out/runs (from an
@@ -85,6 +89,11 @@ pub struct BenchArgs {
     /// labelled `profile NAME=VALUE` (graph variants side by side, e.g. minmax_build=0,1,2).
     #[arg(long, value_name = "NAME=V1,V2,...")]
     pub sweep: Option<String>,
+    /// Light counts, comma-separated: every scene runs with its first N lights for each N
+    /// (each (scene, N) with its own references and ground truth), rows labelled `lights N`;
+    /// adds the charts against light count and report.html. Default: every light.
+    #[arg(long, value_name = "N1,N2,...", value_delimiter = ',', value_parser = at_least_one)]
+    pub light_counts: Vec<usize>,
     /// Where stage and pass times come from: `timestamps` (GPU timestamps of whole frames)
     /// or `isolated` (each pass submitted and waited for alone, timed by wall clock; slower,
     /// but right where timestamps are not, e.g. lavapipe's around compute dispatches).
@@ -135,7 +144,7 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
     check_dir("--out", &args.out_dir())?;
     // The charts' font, before a long bench rather than after it.
     ensure_font()?;
-    let scenes = select_scenes(args)?;
+    let scenes = with_light_counts(select_scenes(args)?, &args.light_counts)?;
     let profiles = with_sweep(select_profiles(args)?, args.sweep.as_deref())?;
     let requested = select_variants(args)?;
     let namespaces = profile_namespaces(&args.profiles_file)?;
@@ -224,6 +233,7 @@ pub fn measure_row(
         scene: name.to_owned(),
         variant: variant.name.to_owned(),
         profile: profile.to_owned(),
+        lights: scene.light_count(),
         width: measured.screen[0],
         height: measured.screen[1],
         frames: args.frames,
@@ -262,19 +272,38 @@ fn write_outputs(
         stages_chart(rows, args.clock, tmp)
     })?;
     print_table(rows, env, out);
+    if args.light_counts.is_empty() {
+        out.line(format_args!(
+            "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png)",
+            dir.display()
+        ));
+        return Ok(());
+    }
+    let charts = write_light_charts(rows, args.clock, &dir)?;
+    let settings = format!(
+        "{} frames after {} warm-up at {}; ground truth brute force, {}^2 shadow map, {} step(s) a texel",
+        args.frames, args.warmup, args.size, args.truth_shadow, args.truth_substeps
+    );
+    write_file(
+        &file("report.html"),
+        lights_report(rows, env, &charts, &settings)?,
+    )?;
+    print_lights_table(rows, env, out);
     out.line(format_args!(
-        "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png)",
+        "wrote {} (results.csv, results.json, speed_accuracy.png, stages.png, lights_*.png, report.html)",
         dir.display()
     ));
     Ok(())
 }
 
-/// The ground truths rendered so far, one per scene, size and reference (colouring).
+/// The ground truths rendered so far, one per scene, light count, size and reference
+/// (colouring).
 #[derive(Default)]
-pub struct Truths(HashMap<(String, String, &'static str), Readback>);
+pub struct Truths(HashMap<(String, usize, String, &'static str), Readback>);
 
 impl Truths {
-    /// The truth of scene `name` at `args`' size, rendered on first use ([`ground_truth`]).
+    /// The truth of scene `name` (with its lights) at `args`' size, rendered on first use
+    /// ([`ground_truth`]).
     pub fn get(
         &mut self,
         args: &BenchArgs,
@@ -282,10 +311,12 @@ impl Truths {
         (name, scene): (&str, &Scene),
         reference: &'static Variant,
     ) -> Result<&Readback, String> {
-        match self
-            .0
-            .entry((name.to_owned(), args.size.clone(), reference.name))
-        {
+        match self.0.entry((
+            name.to_owned(),
+            scene.light_count(),
+            args.size.clone(),
+            reference.name,
+        )) {
             Entry::Occupied(e) => Ok(e.into_mut()),
             Entry::Vacant(e) => {
                 let truth = ground_truth(args, gpu, scene, reference)

@@ -57,19 +57,23 @@ pub fn pareto_front(points: &[(f64, f64)]) -> Vec<usize> {
     front
 }
 
-fn text_err(e: impl std::fmt::Display) -> String {
+/// A plotters error as the charts report it.
+pub fn text_err(e: impl std::fmt::Display) -> String {
     format!("chart: {e}")
 }
 
 /// The frame time a chart shows: its value per row, the caption and the axis label.
-struct FrameTime {
-    of: fn(&BenchRow) -> Option<f64>,
-    caption: &'static str,
-    axis: &'static str,
+pub struct FrameTime {
+    /// A row's frame time under the clock.
+    pub of: fn(&BenchRow) -> Option<f64>,
+    /// The speed-against-accuracy chart's caption.
+    pub caption: &'static str,
+    /// The time axis' label, naming the clock.
+    pub axis: &'static str,
 }
 
 /// GPU timestamps where the clock is `timestamps` and some row has them, else wall clock.
-fn frame_time(rows: &[BenchRow], clock: Clock) -> FrameTime {
+pub fn frame_time(rows: &[BenchRow], clock: Clock) -> FrameTime {
     if clock == Clock::Timestamps && rows.iter().any(|r| r.frame_ms.is_some()) {
         return FrameTime {
             of: |r| r.frame_ms,
@@ -200,7 +204,7 @@ fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 /// An axis label: two significant digits, trailing zeros dropped (`0.002`, `0.01`, `1000`),
 /// so ticks a rounding error apart read the same.
-fn short(v: f64) -> String {
+pub fn short(v: f64) -> String {
     if v <= 0.0 || !v.is_finite() {
         return format!("{v}");
     }
@@ -213,28 +217,28 @@ fn short(v: f64) -> String {
 }
 
 /// The method a variant name belongs to, for its marker.
-fn method_of(variant: &str) -> &'static str {
+pub fn method_of(variant: &str) -> &'static str {
     ["brute_force", "epipolar", "froxel", "march"]
         .into_iter()
         .find(|m| variant.starts_with(m))
         .unwrap_or("other")
 }
 
-type LogChart<'a> = ChartContext<
-    'a,
-    BitMapBackend<'a>,
-    Cartesian2d<
-        plotters::coord::combinators::LogCoord<f64>,
-        plotters::coord::combinators::LogCoord<f64>,
-    >,
->;
+/// A chart of f64 values on both axes (logarithmic or linear).
+type Chart2d<'a, X, Y> = ChartContext<'a, BitMapBackend<'a>, Cartesian2d<X, Y>>;
 
-fn draw_marker(
-    chart: &mut LogChart<'_>,
+/// The method's marker at `p`: circle brute force, triangle epipolar, square froxel, cross
+/// march.
+pub fn draw_marker<X, Y>(
+    chart: &mut Chart2d<'_, X, Y>,
     method: &str,
     p: (f64, f64),
     color: RGBAColor,
-) -> Result<(), String> {
+) -> Result<(), String>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
     let style = color.filled();
     match method {
         "epipolar" => chart.draw_series([TriangleMarker::new(p, 6, style)]),

@@ -6,6 +6,7 @@
 use super::bench_html_checks::{images_section, memory_section, stability_section};
 use super::bench_html_table::{esc, head, labels, left, left_html, mib, ms, section, table, times};
 use super::bench_images::png_data_uri;
+use super::bench_lights_html::lights_section;
 use super::bench_measure::Clock;
 use super::bench_provenance::{command_line, git_commit, utc_now};
 use super::bench_report::{BenchEnv, BenchRow};
@@ -29,6 +30,8 @@ pub struct ReportInput<'a> {
     pub env: &'a BenchEnv,
     /// The speed-against-accuracy charts.
     pub charts: &'a [Chart],
+    /// The charts against light count (none without `light_counts`).
+    pub light_charts: &'a [Chart],
     /// The stability lines.
     pub stability: &'a [CaseLine],
     /// Where the runs' images are.
@@ -45,7 +48,8 @@ pub struct Chart {
     pub file: PathBuf,
 }
 
-const STYLE: &str = "body{font-family:sans-serif;margin:1.5em;color:#222}\
+/// The reports' inline CSS.
+pub const STYLE: &str = "body{font-family:sans-serif;margin:1.5em;color:#222}\
 table{border-collapse:collapse;margin:.5em 0 1.5em}\
 td,th{border:1px solid #ccc;padding:2px 6px;font-size:13px;text-align:right}\
 th{background:#eee}td.l,th.l{text-align:left}\
@@ -76,6 +80,9 @@ pub fn report(input: &ReportInput) -> Result<String, String> {
     html.push_str(&runs_section(input.rows, input.env.clock));
     html.push_str(&paths_section(input.rows, input.env.clock));
     html.push_str(&charts_section(input.charts)?);
+    if !suite.light_counts.is_empty() {
+        html.push_str(&lights_section(input.rows, input.env, input.light_charts)?);
+    }
     html.push_str(&stages_section(input.rows, input.env.clock));
     html.push_str(&memory_section(input.rows, &suite.budgets));
     html.push_str(&stability_section(
@@ -89,18 +96,13 @@ pub fn report(input: &ReportInput) -> Result<String, String> {
 
 fn summary_section(input: &ReportInput) -> String {
     let (suite, env) = (input.suite, input.env);
-    let mut items = vec![
-        ("suite file", suite.file.display().to_string()),
-        ("adapter", env.adapter.clone()),
-        ("driver", env.driver.clone()),
-        ("clock", clock_text(env.clock).to_owned()),
-        ("uniform binding", env.uniform_binding.clone()),
-        ("git commit", git_commit()),
-        ("date (UTC)", utc_now()),
-        ("command line", command_line()),
+    let mut items = vec![("suite file", suite.file.display().to_string())];
+    items.extend(provenance(env));
+    items.extend([
         ("runs", input.runs.len().to_string()),
+        ("light counts", light_counts_text(&suite.light_counts)),
         ("this invocation", format!("{:.1} s", input.seconds)),
-    ];
+    ]);
     for g in &suite.groups {
         items.push((
             "size",
@@ -115,6 +117,31 @@ fn summary_section(input: &ReportInput) -> String {
         .map(|(k, v)| vec![left(k), left(&v)])
         .collect();
     section("summary", "Where and how it ran", &table(&[], &rows))
+}
+
+/// Where and how a report's runs ran: adapter, driver, clock, uniform binding, git commit,
+/// date and command line, as the summaries list them.
+pub fn provenance(env: &BenchEnv) -> [(&'static str, String); 7] {
+    [
+        ("adapter", env.adapter.clone()),
+        ("driver", env.driver.clone()),
+        ("clock", clock_text(env.clock).to_owned()),
+        ("uniform binding", env.uniform_binding.clone()),
+        ("git commit", git_commit()),
+        ("date (UTC)", utc_now()),
+        ("command line", command_line()),
+    ]
+}
+
+/// A suite's light counts, or what runs without them.
+fn light_counts_text(counts: &[usize]) -> String {
+    match counts.is_empty() {
+        true => "every scene with all its lights".to_owned(),
+        false => {
+            let counts: Vec<String> = counts.iter().map(usize::to_string).collect();
+            format!("each scene with its first {} lights", counts.join(", "))
+        }
+    }
 }
 
 fn clock_text(clock: Clock) -> &'static str {
@@ -178,39 +205,42 @@ fn frame_time(r: &BenchRow, clock: Clock) -> Option<f64> {
 
 /// Whole-frame and scattering-only time and speed-up per scene path, side by side.
 fn paths_section(rows: &[BenchRow], clock: Clock) -> String {
-    let mut keys: Vec<(&str, u32, u32, &str, &str)> = Vec::new();
+    let key = |r: &BenchRow| {
+        let size = [r.width, r.height];
+        (
+            r.scene.clone(),
+            r.lights,
+            size,
+            r.profile.clone(),
+            r.variant.clone(),
+        )
+    };
+    let mut keys = Vec::new();
     for r in rows {
-        let key = (
-            r.scene.as_str(),
-            r.width,
-            r.height,
-            r.profile.as_str(),
-            r.variant.as_str(),
-        );
-        if !keys.contains(&key) {
-            keys.push(key);
+        if !keys.contains(&key(r)) {
+            keys.push(key(r));
         }
     }
     let paths = ["raster", "raycast"];
-    let mut head = vec!["scene", "size", "profile", "variant"];
+    let mut head = vec!["scene", "lights", "size", "profile", "variant"];
     for frame in ["raster frame ms", "raycast frame ms"] {
         head.extend([frame, "speed-up", "scattering ms", "speed-up"]);
     }
     let body: Vec<Vec<String>> = keys
         .iter()
-        .map(|&(scene, w, h, profile, variant)| {
-            let mut cells: Vec<String> = [scene, &format!("{w}x{h}"), profile, variant]
-                .map(left)
-                .to_vec();
+        .map(|k| {
+            let (scene, lights, [w, h], profile, variant) = k;
+            let mut cells: Vec<String> = [
+                scene,
+                &lights.to_string(),
+                &format!("{w}x{h}"),
+                profile,
+                variant,
+            ]
+            .map(|s| left(s))
+            .to_vec();
             for p in paths {
-                let row = rows.iter().find(|r| {
-                    (r.scene.as_str(), r.width, r.height) == (scene, w, h)
-                        && (
-                            r.profile.as_str(),
-                            r.variant.as_str(),
-                            r.scene_path.as_str(),
-                        ) == (profile, variant, p)
-                });
+                let row = rows.iter().find(|r| key(r) == *k && r.scene_path == p);
                 let speed_up = |ratio: Option<f64>| times(ratio.map(|x| 1.0 / x));
                 cells.extend(match row {
                     Some(r) => [
@@ -238,7 +268,7 @@ fn paths_section(rows: &[BenchRow], clock: Clock) -> String {
 }
 
 /// The whole-frame ratio to brute force under the clock.
-fn time_ratio(r: &BenchRow, clock: Clock) -> Option<f64> {
+pub fn time_ratio(r: &BenchRow, clock: Clock) -> Option<f64> {
     match (clock, r.time_vs_brute_force) {
         (Clock::Timestamps, Some(t)) => Some(t),
         _ => Some(r.wall_vs_brute_force),
@@ -251,15 +281,22 @@ fn charts_section(charts: &[Chart]) -> Result<String, String> {
          (circle brute force, triangle epipolar, square froxel, cross march), the Pareto \
          front per scene drawn and ringed.</p>",
     );
+    body.push_str(&chart_figures(charts)?);
+    Ok(section("speed-accuracy", "Speed against accuracy", &body))
+}
+
+/// Each chart as a figure, 1000 pixels wide, its PNG inline, its title the caption.
+pub fn chart_figures(charts: &[Chart]) -> Result<String, String> {
+    let mut html = String::new();
     for chart in charts {
         let _ = write!(
-            body,
+            html,
             "<figure><img alt=\"{0}\" width=\"1000\" src=\"{1}\"><figcaption>{0}</figcaption></figure>",
             esc(&chart.title),
             png_data_uri(&chart.file)?
         );
     }
-    Ok(section("speed-accuracy", "Speed against accuracy", &body))
+    Ok(html)
 }
 
 /// One bar per run, its stages' times as segments, scaled to the slowest run of its size.

@@ -239,20 +239,24 @@ pub fn images_section(input: &ReportInput) -> Result<String, String> {
          thumbnail is smaller than the frame).</p>"
     );
     let runs: Vec<_> = input.runs.iter().zip(input.rows).collect();
-    let mut scenes: Vec<(&str, u32, u32)> = Vec::new();
+    let key = |r: &BenchRow| (r.scene.clone(), r.lights, r.width, r.height);
+    let mut scenes = Vec::new();
     for (_, row) in &runs {
-        let key = (row.scene.as_str(), row.width, row.height);
-        if !scenes.contains(&key) {
-            scenes.push(key);
+        if !scenes.contains(&key(row)) {
+            scenes.push(key(row));
         }
     }
-    for (scene, w, h) in scenes {
-        let _ = write!(body, "<h3>{} at {w}x{h}</h3>", esc(scene));
-        let width = shown_width(w);
-        let of: Vec<_> = runs
-            .iter()
-            .filter(|(_, r)| (r.scene.as_str(), r.width, r.height) == (scene, w, h))
-            .collect();
+    let axis = !input.suite.light_counts.is_empty();
+    for k in scenes {
+        let (scene, lights, w, h) = &k;
+        let count = match axis {
+            true if *lights == 1 => " with 1 light".to_owned(),
+            true => format!(" with {lights} lights"),
+            false => String::new(),
+        };
+        let _ = write!(body, "<h3>{}{count} at {w}x{h}</h3>", esc(scene));
+        let width = shown_width(*w);
+        let of: Vec<_> = runs.iter().filter(|(_, r)| key(r) == k).collect();
         let mut truths: Vec<(String, &str)> = Vec::new();
         for (run, _) in &of {
             let truth = (truth_image(run, input.suite), run.variant.reference().name);

@@ -73,19 +73,34 @@ pub fn mib(bytes: u64) -> String {
 }
 
 /// The headings of [`labels`].
-pub const LABELS: [&str; 5] = ["scene", "size", "scene path", "profile", "variant"];
+pub const LABELS: [&str; 6] = [
+    "scene",
+    "lights",
+    "size",
+    "scene path",
+    "profile",
+    "variant",
+];
 
 /// [`LABELS`] then `more`.
 pub fn head<'a>(more: &[&'a str]) -> Vec<&'a str> {
     LABELS.iter().copied().chain(more.iter().copied()).collect()
 }
 
-/// Scene, size, scene path, profile, variant as left-aligned cells.
+/// Scene, light count, size, scene path, profile, variant as left-aligned cells.
 pub fn labels(r: &BenchRow) -> Vec<String> {
     let size = format!("{}x{}", r.width, r.height);
-    [&r.scene, &size, &r.scene_path, &r.profile, &r.variant]
-        .map(|s| left(s))
-        .to_vec()
+    let lights = r.lights.to_string();
+    [
+        &r.scene,
+        &lights,
+        &size,
+        &r.scene_path,
+        &r.profile,
+        &r.variant,
+    ]
+    .map(|s| left(s))
+    .to_vec()
 }
 
 #[cfg(test)]

@@ -30,6 +30,9 @@ pub struct BenchRow {
     pub variant: String,
     /// Profile name.
     pub profile: String,
+    /// How many lights the scene was run with: its first `lights` (all of them without
+    /// `--light-counts`).
+    pub lights: usize,
     /// Screen width.
     pub width: u32,
     /// Screen height.
@@ -71,7 +74,7 @@ pub struct BenchRow {
 }
 
 /// Sets every row's ratios to brute force from its reference's row: the brute force of the
-/// same colouring at the same scene, profile, size and scene path.
+/// same colouring at the same scene, light count, profile, size and scene path.
 pub fn fill_ratios(rows: &mut [BenchRow]) -> Result<(), String> {
     let ratio = |a: Option<f64>, b: Option<f64>| Some(a? / b?);
     let mut ratios = Vec::with_capacity(rows.len());
@@ -84,12 +87,12 @@ pub fn fill_ratios(rows: &mut [BenchRow]) -> Result<(), String> {
                 b.variant == name
                     && (&b.scene, &b.profile, &b.scene_path)
                         == (&r.scene, &r.profile, &r.scene_path)
-                    && (b.width, b.height) == (r.width, r.height)
+                    && (b.lights, b.width, b.height) == (r.lights, r.width, r.height)
             })
             .ok_or_else(|| {
                 format!(
-                    "{} {}: no {name} reference was rendered",
-                    r.scene, r.profile
+                    "{} ({} lights) {}: no {name} reference was rendered",
+                    r.scene, r.lights, r.profile
                 )
             })?;
         ratios.push((
@@ -107,7 +110,7 @@ pub fn fill_ratios(rows: &mut [BenchRow]) -> Result<(), String> {
 }
 
 /// The CSV header; one line per row follows.
-pub const CSV_HEADER: &str = "scene,variant,profile,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow,truth_substeps";
+pub const CSV_HEADER: &str = "scene,variant,profile,lights,width,height,frames,frame_ms,time_vs_brute_force,scatter_ms,scatter_vs_brute_force,rmse,psnr_db,p99,frac_over,bytes,wall_ms,wall_vs_brute_force,truth_shadow,truth_substeps";
 
 fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| format!("{x}"))
@@ -120,10 +123,11 @@ pub fn csv(rows: &[BenchRow]) -> String {
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.scene,
             r.variant,
             r.profile,
+            r.lights,
             r.width,
             r.height,
             r.frames,
@@ -189,6 +193,7 @@ pub fn row_json(r: &BenchRow) -> serde_json::Value {
         "scene": r.scene,
         "variant": r.variant,
         "profile": r.profile,
+        "lights": r.lights,
         "width": r.width,
         "height": r.height,
         "frames": r.frames,
@@ -235,8 +240,9 @@ pub fn print_table(rows: &[BenchRow], env: &BenchEnv, out: &mut Out) {
     let times = |v: Option<f64>| v.map_or("-".into(), |r| format!("{r:.3}"));
     for row in rows {
         out.line(format_args!(
-            "{:<16} {:<28} {:<16} {:>9} ms  x{:<6} wall {:>9} ms  x{:<6} scattering {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
+            "{:<16} lights {:<2} {:<28} {:<16} {:>9} ms  x{:<6} wall {:>9} ms  x{:<6} scattering {:>9} ms  x{:<6} rmse {:.3e}  psnr {:>6.2} dB",
             row.scene,
+            row.lights,
             row.variant,
             row.profile,
             ms(row.frame_ms),

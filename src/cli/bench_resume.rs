@@ -25,12 +25,13 @@ struct Stored<T> {
 }
 
 /// A row as [`row_json`] writes it; the ratios are left out, since they are taken again
-/// from the reference's row.
+/// from the reference's row. A row stored before rows had a light count is run again.
 #[derive(Deserialize)]
 struct RowFile {
     scene: String,
     variant: String,
     profile: String,
+    lights: Option<usize>,
     width: u32,
     height: u32,
     frames: usize,
@@ -109,6 +110,7 @@ impl RunStore {
             scene: row.scene,
             variant: row.variant,
             profile: row.profile,
+            lights: row.lights?,
             width: row.width,
             height: row.height,
             frames: row.frames,

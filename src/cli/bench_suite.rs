@@ -3,6 +3,7 @@
 //! selections, memory budgets and stability cases. Every problem is reported at its
 //! `file:line:column`; a checked suite expands into its runs.
 
+use super::bench_lights::{check_light_counts, expand_suite_scenes};
 use super::bench_measure::Clock;
 use super::bench_select::{profile_names, ron_names};
 use super::bench_suite_file::{AtSize, Checker, SuiteFile};
@@ -117,6 +118,9 @@ pub struct Suite {
     pub stability: Option<StabilitySpec>,
     /// Runs left out.
     pub skip: Vec<Skip>,
+    /// The light counts each scene runs at (empty: with all its lights); [`Suite::scenes`]
+    /// holds each scene once per count.
+    pub light_counts: Vec<usize>,
 }
 
 /// The file `--suite` names: `graphs/suites/NAME.ron` for a bare name, else the path; an
@@ -184,7 +188,9 @@ pub fn load_suite(name: &str, scene_dir: &Path, profiles_file: &Path) -> Result<
         .as_ref()
         .and_then(|s| check.stability(s, &profiles, &names));
     let skip = check.skips(&raw.skip, &profiles, &names, &raw.sizes);
+    check_light_counts(&mut check, &raw.light_counts, &scenes);
     check.finish()?;
+    expand_suite_scenes(&mut scenes, &mut groups, &raw.light_counts);
     Ok(Suite {
         name: file
             .file_stem()
@@ -197,6 +203,7 @@ pub fn load_suite(name: &str, scene_dir: &Path, profiles_file: &Path) -> Result<
         budgets,
         stability,
         skip,
+        light_counts: raw.light_counts.clone(),
     })
 }
 

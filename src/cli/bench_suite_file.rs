@@ -27,6 +27,9 @@ pub struct SuiteFile {
     pub profiles: Vec<String>,
     /// Screen sizes `WxH`; every selection runs at each.
     pub sizes: Vec<String>,
+    /// Light counts: every scene runs with its first N lights for each (all without).
+    #[serde(default)]
+    pub light_counts: Vec<usize>,
     /// `raster` and/or `raycast`.
     #[serde(default = "both_paths")]
     pub scene_paths: Vec<String>,

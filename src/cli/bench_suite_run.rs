@@ -7,6 +7,8 @@ use super::bench::{bench_env, measure_row, open_for, progress, BenchArgs, Truths
 use super::bench_charts::{ensure_font, speed_accuracy_chart};
 use super::bench_html::{report, Chart, ReportInput};
 use super::bench_images::{error_map, save_error_map, save_radiance, thumbnail};
+use super::bench_lights::{print_lights_table, scene_tag};
+use super::bench_lights_chart::write_light_charts;
 use super::bench_report::{csv_with_env, fill_ratios, json, print_table, BenchEnv, BenchRow};
 use super::bench_resume::RunStore;
 use super::bench_stability::{run_stability, settings_text, CaseLine};
@@ -98,12 +100,17 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
         }
     ));
     let charts = write_charts(&suite, &rows, &dir)?;
+    let light_charts = match suite.light_counts.is_empty() {
+        true => Vec::new(),
+        false => write_light_charts(&rows, suite.clock, &dir)?,
+    };
     let html = report(&ReportInput {
         suite: &suite,
         runs: &runs,
         rows: &rows,
         env: &env,
         charts: &charts,
+        light_charts: &light_charts,
         stability: &stability,
         store: &store,
         seconds: started.elapsed().as_secs_f64(),
@@ -116,6 +123,9 @@ pub fn run(args: &BenchArgs, out: &mut Out) -> Result<(), String> {
     write_file(&dir.join("results.json"), text)?;
     write_file(&dir.join("report.html"), html)?;
     print_table(&rows, &env, out);
+    if !suite.light_counts.is_empty() {
+        print_lights_table(&rows, &env, out);
+    }
     out.line(format_args!(
         "wrote {} (report.html, results.csv, results.json, runs/)",
         dir.display()
@@ -206,7 +216,8 @@ fn measure_and_store(
 /// The file name of the ground truth's thumbnail that `run` is measured against.
 pub fn truth_image(run: &SuiteRun, suite: &Suite) -> String {
     let [w, h] = suite.groups[run.group].size;
-    let scene = &suite.scenes[run.scene].0;
+    let (name, scene) = &suite.scenes[run.scene];
+    let scene = scene_tag(name, scene, !suite.light_counts.is_empty());
     format!("truth-{w}x{h}-{scene}-{}.png", run.variant.reference().name)
 }
 

@@ -2,6 +2,7 @@
 //! brute-force references first) but those a skip pattern leaves out, each with a name that
 //! is unique in the suite and safe as a file name.
 
+use super::bench_lights::scene_tag;
 use super::bench_select::{plan_runs, profile_namespaces};
 use super::bench_suite::{ScenePath, Suite};
 use epigraph_frame::Variant;
@@ -69,10 +70,11 @@ impl Suite {
                         continue;
                     }
                     let [w, h] = group.size;
+                    let axis = !self.light_counts.is_empty();
                     let id = format!(
                         "{w}x{h}-{}-{}-{}-{}",
                         path.name(),
-                        name,
+                        scene_tag(name, &self.scenes[scene].1, axis),
                         run.profile,
                         run.variant.name
                     );
@@ -181,7 +183,7 @@ mod tests {
 
     #[test]
     fn the_shipped_suites_expand_into_unique_runs_each_with_its_reference() {
-        for name in ["quick", "full"] {
+        for name in ["quick", "full", "several_lights"] {
             let (suite, runs) = expand(&Path::new("graphs/suites").join(format!("{name}.ron")));
             assert!(!runs.is_empty(), "{name}");
             let mut ids: Vec<&str> = runs.iter().map(|r| r.id.as_str()).collect();
@@ -197,7 +199,11 @@ mod tests {
                 });
                 assert!(found, "{name}: {} has no reference", run.id);
             }
-            assert!(suite.stability.is_some(), "{name}");
+            assert_eq!(
+                suite.stability.is_some(),
+                name != "several_lights",
+                "{name}"
+            );
         }
     }
 
