@@ -11,7 +11,7 @@ use crate::scene_inputs::{
 use crate::scene_meshes::{bind_meshes, draws_meshes, mesh_params};
 use crate::variant::Variant;
 use epigraph_graph::plan::{Placement, Plan, ResourceDesc, Role};
-use epigraph_graph::{compile_with, load, Limits, ParamSet};
+use epigraph_graph::{compile_with, load, GraphDesc, Limits, ParamSet};
 use epigraph_resources::{texture_descriptor, Executor, FrameId, FrameStats, Gpu, Readback};
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
@@ -84,12 +84,17 @@ impl FrameSpec {
     /// Every override is held to its declared range first, also one a variant's switch
     /// replaces; then an override may not contradict the scene or the variant.
     pub fn compile(&self, scene: &Scene) -> Result<Plan, FrameError> {
+        self.compile_loaded(&load(&self.graph)?, scene)
+    }
+
+    /// [`Self::compile`] of a graph already loaded from [`Self::graph`]: a host that plans one
+    /// graph for many scenes or settings reads its files once.
+    pub fn compile_loaded(&self, desc: &GraphDesc, scene: &Scene) -> Result<Plan, FrameError> {
         let limits = self.limits.unwrap_or_default();
-        let desc = load(&self.graph)?;
-        self.params.check_ranges(&desc)?;
+        self.params.check_ranges(desc)?;
         check_scene_overrides(scene, &self.params)?;
         self.variant.check_overrides(&self.params)?;
-        Ok(compile_with(&desc, &self.param_set(scene), &limits)?)
+        Ok(compile_with(desc, &self.param_set(scene), &limits)?)
     }
 
     /// The compiled plan for `scene`, within `device`'s limits and [`Self::limits`].

@@ -28,6 +28,9 @@ fn every_planned_pass_of_every_scene_variant_and_profile_has_a_known_stage() {
     let names = ParamSet::profile_names(&profiles).unwrap_or_else(|e| panic!("{e}"));
     let (mut plans, mut passes) = (0, 0);
     let mut stages_seen = std::collections::BTreeSet::new();
+    // Read once: the frame graph flattens fifteen light copies.
+    let desc = epigraph_graph::load(&FrameSpec::new(&root(), &VARIANTS[0]).graph)
+        .unwrap_or_else(|e| panic!("{e}"));
     for scene_path in scenes() {
         let scene = epigraph_scene::load(&scene_path).unwrap_or_else(|e| panic!("{e}"));
         for variant in VARIANTS {
@@ -37,7 +40,9 @@ fn every_planned_pass_of_every_scene_variant_and_profile_has_a_known_stage() {
                     .unwrap_or_else(|e| panic!("{e}"))
                     .with("screen.w", 64.0)
                     .with("screen.h", 36.0);
-                let plan = spec.compile(&scene).unwrap_or_else(|e| panic!("{e}"));
+                let plan = spec
+                    .compile_loaded(&desc, &scene)
+                    .unwrap_or_else(|e| panic!("{e}"));
                 for pass in &plan.passes {
                     let stage = stage_of(&plan, &pass.name);
                     assert!(
