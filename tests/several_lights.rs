@@ -4,20 +4,17 @@
 //! sum of the frames with one, less the ambient light counted twice) and the other methods
 //! against the brute force. Figures print with `--nocapture`.
 
+mod plan_support;
+
 use epigraph_frame::metrics::compare;
 use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
-use std::path::PathBuf;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use plan_support::root;
 
 fn scene() -> Scene {
-    let path = root().join("graphs/scenes/three_lights.ron");
-    epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
+    plan_support::scene("three_lights")
 }
 
 fn params(profile: &str, size: [u32; 2]) -> ParamSet {

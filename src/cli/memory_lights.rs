@@ -3,26 +3,18 @@
 //! set the frame graph gives it (`light_{k}/`, `light_{k}_scatter/` for a further light, the
 //! frame's own passes for the first).
 
+use epigraph_frame::stages::light_copy_of;
 use epigraph_graph::plan::Plan;
 
-/// Which light a resource belongs to: `Some(k)` for light k's copy or shadow map, `Some(0)`
-/// for the first light's subgraphs and shadow map, `None` for what all lights share.
+/// Which light a resource or pass belongs to: `Some(k)` for light k's copy or shadow map
+/// ([`light_copy_of`]), `Some(0)` for the first light's subgraphs and shadow map, `None` for
+/// what all lights share.
 pub fn owner(name: &str) -> Option<usize> {
     let first = ["scatter/", "brute/", "froxel/", "march/"];
     if name == "shadow_map" || first.iter().any(|p| name.starts_with(p)) {
         return Some(0);
     }
-    if let Some(k) = name.strip_prefix("shadow_map_") {
-        return k.parse().ok();
-    }
-    let rest = name.strip_prefix("light_")?;
-    let digits: String = rest.chars().take_while(char::is_ascii_digit).collect();
-    let tail = &rest[digits.len()..];
-    if tail.starts_with('/') || tail.starts_with("_scatter/") {
-        digits.parse().ok()
-    } else {
-        None
-    }
+    light_copy_of(name)
 }
 
 /// Bytes of every live resource of each light, light 0 first (requested: each on its own,

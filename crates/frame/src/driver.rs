@@ -303,7 +303,7 @@ impl FrameDriver {
             self.scene = was;
             return Err(FrameError::View(why));
         }
-        if let Some(err) = needs_plan(&was, &self.scene) {
+        if let Some(err) = needs_plan(&was, &self.scene, false) {
             self.scene = was;
             return Err(err);
         }
@@ -322,6 +322,30 @@ impl FrameDriver {
         Ok(())
     }
 
+    /// [`Self::set_view_lights`], and where the move needs another plan (a spot turned out of
+    /// view or into it) `spec` compiled again for the moved scene: `Some` with the reason
+    /// then. On an error the previous view and plan stay.
+    pub fn move_view(
+        &mut self,
+        gpu: &Gpu,
+        spec: &FrameSpec,
+        camera: &Camera,
+        lights: &[Light],
+    ) -> Result<Option<String>, FrameError> {
+        match self.set_view_lights(camera, lights) {
+            Ok(()) => Ok(None),
+            Err(FrameError::SceneNeedsPlan { name, from, to }) => {
+                let mut moved = self.scene.clone();
+                moved.camera = *camera;
+                moved.light = lights[0];
+                moved.more_lights = lights[1..].to_vec();
+                self.recompile(gpu, &moved, spec)?;
+                Ok(Some(format!("moved view: `{name}` {from} -> {to}")))
+            }
+            Err(e) => Err(e),
+        }
+    }
+
     /// Moves to another state of the same scene (camera, light, medium, surfaces, primitives)
     /// without compiling anything, so history textures keep what earlier frames left. The
     /// scene must imply the plan's parameters (light kind, glass, tracing distance, primitive
@@ -332,7 +356,7 @@ impl FrameDriver {
     pub fn set_scene(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), FrameError> {
         let mut next = scene.clone();
         next.shadow_size = self.scene.shadow_size;
-        if let Some(err) = needs_plan(&self.scene, &next) {
+        if let Some(err) = needs_plan(&self.scene, &next, true) {
             return Err(err);
         }
         // A new view alone writes the camera and light blocks; nothing else needs binding.
@@ -507,13 +531,17 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
 /// Whether `a` and `b` differ in their camera and light alone, what [`FrameDriver::set_view`]
 /// moves.
 /// The plan parameter `then` implies differently from `now` (the lights rendered and their
-/// kinds, the glass, the tracing distance, the primitive count), as the error that says so.
-fn needs_plan(now: &Scene, then: &Scene) -> Option<FrameError> {
+/// kinds, the glass, the tracing distance and, with `primitives`, the primitive count), as
+/// the error that says so.
+fn needs_plan(now: &Scene, then: &Scene, primitives: bool) -> Option<FrameError> {
     let implied = |s: &Scene| {
         let mut p = graph_params(s);
         // The table's range reaches the shaders through the light block, not the plan.
         p.retain(|name, _| !NOT_GRAPH_PARAMS.contains(&name.as_str()));
-        p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
+        // A view move keeps the primitives: their count is compared for a new scene only.
+        if primitives {
+            p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
+        }
         p
     };
     let (now, then) = (implied(now), implied(then));

@@ -35,3 +35,20 @@ pub fn stage_of<'a>(plan: &'a Plan, pass: &str) -> &'a str {
         .filter(|stage| STAGES.contains(stage))
         .unwrap_or("other")
 }
+
+/// The further light whose copy of the per-light pass sets a pass or resource of the frame
+/// graph belongs to: `Some(k)` for the names under `light_{k}/` and `light_{k}_scatter/` (k
+/// among the rendered lights, from 1) and for `shadow_map_{k}`, `None` for the frame's own
+/// names, the first light's and the shared ones.
+pub fn light_copy_of(name: &str) -> Option<usize> {
+    if let Some(k) = name.strip_prefix("shadow_map_") {
+        return k.parse().ok();
+    }
+    let rest = name.strip_prefix("light_")?;
+    let digits = rest.bytes().take_while(u8::is_ascii_digit).count();
+    let after = &rest[digits..];
+    if digits == 0 || !(after.starts_with('/') || after.starts_with("_scatter/")) {
+        return None;
+    }
+    rest[..digits].parse().ok()
+}

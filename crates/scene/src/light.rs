@@ -75,6 +75,15 @@ impl LightKind {
         }
     }
 
+    /// `point`, `spot` or `directional`, as the hosts name the kind.
+    pub fn name(&self) -> &'static str {
+        match self {
+            LightKind::Point { .. } => "point",
+            LightKind::Spot { .. } => "spot",
+            LightKind::Directional { .. } => "directional",
+        }
+    }
+
     /// Stable numeric code shared with WGSL: 0 point, 1 spot, 2 directional.
     pub fn code(&self) -> u32 {
         match self {

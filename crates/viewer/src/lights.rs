@@ -1,17 +1,9 @@
 //! The scene's lights as the overlay and the script's log name them, and which rendered
 //! light each pass of the frame belongs to (for the per-light GPU time).
 
-use epigraph_scene::light::{Light, LightKind};
+use epigraph_frame::stages::light_copy_of;
+use epigraph_scene::light::Light;
 use epigraph_scene::Scene;
-
-/// `point`, `spot` or `directional`.
-pub fn kind_name(light: &Light) -> &'static str {
-    match light.kind {
-        LightKind::Point { .. } => "point",
-        LightKind::Spot { .. } => "spot",
-        LightKind::Directional { .. } => "directional",
-    }
-}
 
 /// The light's colour for a swatch: its radiance scaled to a brightest channel of 1,
 /// sRGB-encoded (black for a dark light).
@@ -42,30 +34,23 @@ pub fn lights_line(scene: &Scene) -> String {
     scene
         .lights()
         .enumerate()
-        .map(|(k, l)| format!("light {k} {} {}", kind_name(l), whereabouts(l)))
+        .map(|(k, l)| format!("light {k} {} {}", l.kind.name(), whereabouts(l)))
         .collect::<Vec<_>>()
         .join("; ")
 }
 
 /// The rendered light (its index among the lights the frame renders) a pass of the frame
-/// graph belongs to: k for the passes of the `light_{k}/` and `light_{k}_scatter/`
-/// subgraphs, 0 for every other pass (the first rendered light's passes are the frame's
-/// own, the shared ones among them: point-light table, tonemap).
+/// graph belongs to: its copy's light ([`light_copy_of`]), 0 for every other pass (the first
+/// rendered light's passes are the frame's own, the shared ones among them: point-light
+/// table, tonemap).
 pub fn rendered_light_of(pass: &str) -> usize {
-    let Some(rest) = pass.strip_prefix("light_") else {
-        return 0;
-    };
-    let digits = rest.bytes().take_while(u8::is_ascii_digit).count();
-    let after = &rest[digits..];
-    if digits == 0 || !(after.starts_with('/') || after.starts_with("_scatter/")) {
-        return 0;
-    }
-    rest[..digits].parse().unwrap_or(0)
+    light_copy_of(pass).unwrap_or(0)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use epigraph_scene::light::LightKind;
     use glam::DVec3;
 
     #[test]
@@ -96,7 +81,7 @@ mod tests {
             casts_shadows: true,
         };
         assert_eq!(swatch(&light), [255, 194, 0]);
-        assert_eq!(kind_name(&light), "point");
+        assert_eq!(light.kind.name(), "point");
         assert_eq!(whereabouts(&light), "at [0.0, 0.0, 0.0]");
         let dark = Light {
             radiance: DVec3::ZERO,

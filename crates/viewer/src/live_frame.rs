@@ -3,7 +3,7 @@
 
 use crate::settings::Settings;
 use crate::watch::Change;
-use epigraph_frame::{FrameDriver, FrameError, FrameSpec};
+use epigraph_frame::{FrameDriver, FrameSpec};
 use epigraph_graph::{load, GraphDesc};
 use epigraph_resources::Gpu;
 use epigraph_scene::camera::Camera;
@@ -96,14 +96,9 @@ impl LiveFrame {
     /// again for the moved scene; that is `Some` with the reason. A view the scene cannot
     /// take is an error, and the camera and lights go back to the last view the frame took.
     pub fn apply_view(&mut self) -> Result<Option<String>, String> {
-        let applied = match self.driver.set_view_lights(&self.camera, &self.lights) {
-            Ok(()) => Ok(None),
-            Err(FrameError::SceneNeedsPlan { name, from, to }) => self
-                .driver
-                .recompile(&self.gpu, &self.moved_scene(), &self.spec)
-                .map(|()| Some(format!("moved view: `{name}` {from} -> {to}"))),
-            Err(e) => Err(e),
-        };
+        let applied = self
+            .driver
+            .move_view(&self.gpu, &self.spec, &self.camera, &self.lights);
         if applied.is_err() {
             let shown = self.driver.scene();
             self.camera = shown.camera;

@@ -3,7 +3,7 @@
 //! and a script's `MoveLight` move; and the GPU time of each rendered light's passes.
 
 use crate::history::History;
-use crate::lights::{kind_name, swatch};
+use crate::lights::swatch;
 use crate::live_frame::LiveFrame;
 use crate::overlay::Request;
 use crate::overlay_charts::stacked_bars;
@@ -16,7 +16,7 @@ pub fn light_list(ui: &mut Ui, live: &LiveFrame, requests: &mut Vec<Request>) {
     let rendered = rendered_lights(shown);
     egui::Grid::new("lights").striped(true).show(ui, |ui| {
         for (k, light) in shown.lights().enumerate() {
-            let row = format!("{k} {}", kind_name(light));
+            let row = format!("{k} {}", light.kind.name());
             if ui.selectable_label(k == live.selected, row).clicked() {
                 requests.push(Request::SelectLight(k));
             }
@@ -49,7 +49,7 @@ pub fn light_chart(ui: &mut Ui, history: &History, live: &LiveFrame) {
     let shown = live.driver.scene();
     let names: Vec<String> = rendered_lights(shown)
         .into_iter()
-        .map(|k| format!("light {k} {}", kind_name(shown.light_at(k))))
+        .map(|k| format!("light {k} {}", shown.light_at(k).kind.name()))
         .collect();
     stacked_bars(ui, "rendered light", &history.lights, &names);
 }

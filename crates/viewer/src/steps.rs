@@ -2,7 +2,7 @@
 
 use crate::debug_view::DebugView;
 use crate::fly::move_light;
-use crate::lights::{kind_name, lights_line};
+use crate::lights::lights_line;
 use crate::screenshot::{save_frame, save_rgba};
 use crate::script::{apply_edit, step_error, Action, Step};
 use crate::viewer::Viewer;
@@ -48,7 +48,7 @@ impl Viewer {
             Action::SelectLight(k) => {
                 self.live.select(*k).map_err(|e| step_error(step, e))?;
                 let light = &self.live.lights[*k];
-                eprintln!("{}: selected light {k} ({})", step.at, kind_name(light));
+                eprintln!("{}: selected light {k} ({})", step.at, light.kind.name());
                 return Ok(());
             }
             Action::DebugView(name) => {

@@ -9,7 +9,7 @@ use epigraph_frame::timing::{frame_median_ms, median, pass_medians};
 use epigraph_graph::plan::Plan;
 use epigraph_graph::GraphDesc;
 use epigraph_resources::FrameStats;
-use epigraph_scene::light::{Light, LightKind};
+use epigraph_scene::light::Light;
 use epigraph_scene::params::rendered_lights;
 use epigraph_scene::Scene;
 use serde::Serialize;
@@ -120,11 +120,7 @@ pub fn light_rows(scene: &Scene, selected: usize) -> Vec<LightRow> {
         .lights()
         .enumerate()
         .map(|(index, light): (usize, &Light)| {
-            let kind = match light.kind {
-                LightKind::Point { .. } => "point",
-                LightKind::Spot { .. } => "spot",
-                LightKind::Directional { .. } => "directional",
-            };
+            let kind = light.kind.name();
             let peak = light.radiance.max_element().max(f64::MIN_POSITIVE);
             LightRow {
                 index,

@@ -7,7 +7,7 @@ use crate::missing_features::missing_features;
 use crate::page_state::{light_rows, Controls, Timings, TIMED_FRAMES};
 use epigraph_frame::fly::{drag_light, fly, initial_speed, look, step_light, LOOK_PER_PIXEL};
 use epigraph_frame::settings::Settings;
-use epigraph_frame::{FrameDriver, FrameError, Variant};
+use epigraph_frame::{FrameDriver, FrameSpec, Variant};
 use epigraph_graph::GraphDesc;
 use epigraph_resources::{FrameStats, Gpu, GpuRequest};
 use epigraph_scene::light::Light;
@@ -22,6 +22,8 @@ pub struct WebViewer {
     gpu: Gpu,
     canvas: Canvas,
     settings: Settings,
+    /// What the plan was compiled from, for a view move that needs another plan.
+    spec: FrameSpec,
     /// The scene file's scene with the camera and lights where the page moved them.
     scene: Scene,
     driver: FrameDriver,
@@ -96,6 +98,7 @@ impl WebViewer {
             gpu,
             canvas,
             settings,
+            spec,
             scene,
             driver,
             desc: Some(desc),
@@ -181,6 +184,7 @@ impl WebViewer {
         self.speed = initial_speed(&scene.camera);
         self.scene = scene;
         self.settings = next;
+        self.spec = spec;
         self.stats.clear();
         Ok(())
     }
@@ -301,6 +305,7 @@ impl WebViewer {
             .recompile(&self.gpu, &self.scene, &spec)
             .map_err(to_js)?;
         self.settings = next;
+        self.spec = spec;
         self.stats.clear();
         Ok(())
     }
@@ -319,14 +324,13 @@ impl WebViewer {
     /// view the frame took.
     fn apply_view(&mut self) -> Result<(), JsError> {
         let lights: Vec<Light> = self.scene.lights().copied().collect();
-        let applied = match self.driver.set_view_lights(&self.scene.camera, &lights) {
-            Err(FrameError::SceneNeedsPlan { .. }) => self.settings.spec().and_then(|spec| {
-                self.stats.clear();
-                let compiled = self.driver.recompile(&self.gpu, &self.scene, &spec);
-                compiled.map_err(|e| e.to_string())
-            }),
-            other => other.map_err(|e| e.to_string()),
-        };
+        let applied = self
+            .driver
+            .move_view(&self.gpu, &self.spec, &self.scene.camera, &lights);
+        // Another plan: its stats start again.
+        if let Ok(Some(_)) = applied {
+            self.stats.clear();
+        }
         if applied.is_err() {
             let shown = self.driver.scene();
             self.scene.camera = shown.camera;
@@ -334,7 +338,7 @@ impl WebViewer {
                 *light = *taken;
             }
         }
-        applied.map_err(|e| JsError::new(&e))
+        applied.map(|_| ()).map_err(to_js)
     }
 }
 
