@@ -13,6 +13,7 @@ use crate::plan::{
     Plan, Resource, ResourceDesc, ResourceId, Role, TextureDesc, TextureSlot, TextureUsages,
 };
 use crate::resolve::{resolve, Declared};
+use std::collections::HashSet;
 use std::path::Path;
 
 /// Alignment of every sub-allocation of the buffer arena (wgpu's storage offset alignment).
@@ -50,12 +51,16 @@ pub fn compile_with(desc: &GraphDesc, params: &ParamSet, limits: &Limits) -> Res
         reason: CullReason::NoConsumer,
     }));
     let mut scheduled: Vec<Option<Pass>> = enabled.into_iter().map(Some).collect();
+    let mut cached_outputs = HashSet::new();
     let mut passes: Vec<Pass> = sched
         .order
         .iter()
         .filter_map(|&i| scheduled[i].take())
         .map(|mut p| {
-            p.cached = is_cached(&p, declared);
+            p.cached = is_cached(&p, declared, &cached_outputs);
+            if p.cached {
+                cached_outputs.extend(p.uses.iter().filter(|u| u.access.writes()).map(|u| u.resource.0));
+            }
             p
         })
         .collect();
@@ -369,11 +374,15 @@ fn memory_report(
     report
 }
 
-/// Whether a pass's output is a function of its uniforms alone, kept across frames.
-fn is_cached(p: &Pass, resources: &[Declared]) -> bool {
+/// Whether a pass's output is a function of its uniforms and of earlier cached passes'
+/// outputs alone, kept across frames: it writes only history resources and reads only what
+/// cached passes before it wrote (a table built from another table).
+fn is_cached(p: &Pass, resources: &[Declared], cached_outputs: &HashSet<u32>) -> bool {
     let history = |u: &crate::plan::Use| resources[u.resource.0 as usize].role == Role::History;
-    !p.uses.is_empty()
-        && p.uses
-            .iter()
-            .all(|u| !u.access.reads() && u.access.writes() && history(u))
+    p.uses.iter().any(|u| u.access.writes())
+        && p.uses.iter().all(|u| match (u.access.reads(), u.access.writes()) {
+            (false, true) => history(u),
+            (true, false) => cached_outputs.contains(&u.resource.0),
+            _ => false,
+        })
 }

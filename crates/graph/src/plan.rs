@@ -505,9 +505,9 @@ pub struct Pass {
     /// A direct compute dispatch's x, y and z as written, for what only the shader's
     /// workgroup size decides (empty for other passes).
     pub dispatch_at: Vec<Written>,
-    /// It reads no resource and writes only history resources, so its output depends on its
-    /// uniform blocks alone: the executor runs it again only when their bytes change (and
-    /// after a rebuild).
+    /// It writes only history resources and reads only what earlier cached passes wrote, so
+    /// its output depends on uniform blocks alone: the executor runs it again only when its
+    /// blocks' bytes change, when a cached pass it reads ran, and after a rebuild.
     pub cached: bool,
 }
 

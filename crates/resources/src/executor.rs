@@ -376,15 +376,36 @@ impl Executor {
     }
 
     /// Decides which cached passes this frame skips: those whose uniforms are unchanged
-    /// since they last ran. Call before recording.
+    /// since they last ran and whose cached inputs are not rebuilt this frame. Call before
+    /// recording; the plan's order puts every producer first.
     fn plan_skips(&mut self) {
         for i in 0..self.plan.passes.len() {
             // Only cached passes pay for gathering their uniform bytes.
             self.skip[i] = self.plan.passes[i].cached
                 && self.cached_inputs[i]
                     .as_ref()
-                    .is_some_and(|last| *last == self.uniform_inputs(i));
+                    .is_some_and(|last| *last == self.uniform_inputs(i))
+                && !self.reads_a_table_rebuilt(i);
         }
+    }
+
+    /// Whether an earlier cached pass that runs this frame writes a resource pass `i` reads.
+    fn reads_a_table_rebuilt(&self, i: usize) -> bool {
+        let passes = &self.plan.passes;
+        passes[i]
+            .uses
+            .iter()
+            .filter(|u| u.access.reads())
+            .any(|read| {
+                (0..i).any(|j| {
+                    passes[j].cached
+                        && !self.skip[j]
+                        && passes[j]
+                            .uses
+                            .iter()
+                            .any(|w| w.access.writes() && w.resource == read.resource)
+                })
+            })
     }
 
     /// After a frame ran: remembers the inputs of the cached passes that ran.
