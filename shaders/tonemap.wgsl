@@ -6,6 +6,8 @@
 @group(0) @binding(1) var scattered_brute: texture_2d<f32>;
 @group(0) @binding(2) var scattered_froxel: texture_2d<f32>;
 @group(0) @binding(3) var scattered_march: texture_2d<f32>;
+@group(0) @binding(4) var sky_radiance: texture_2d<f32>;
+@group(0) @binding(5) var sky_brute: texture_2d<f32>;
 
 struct FullscreenIn {
     @builtin(position) position: vec4<f32>,
@@ -35,4 +37,14 @@ fn tonemap_froxel_main(in: FullscreenIn) -> @location(0) vec4<f32> {
 @fragment
 fn tonemap_march_main(in: FullscreenIn) -> @location(0) vec4<f32> {
     return reinhard(textureLoad(scattered_march, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_sky_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(sky_radiance, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_sky_brute_force_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(sky_brute, vec2<i32>(in.position.xy), 0).rgb);
 }

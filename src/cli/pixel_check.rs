@@ -34,7 +34,7 @@ pub fn check_image(what: &str, name: &str, image: &Readback) -> Result<(), Strin
 /// Checks the last frame's final image and scattering result; the error names the first
 /// pass that wrote a non-finite value where one can still be read.
 pub fn check_frame(driver: &FrameDriver) -> Result<(), String> {
-    let scattered = driver.variant().scattered();
+    let scattered = driver.scattered();
     let radiance = driver.radiance().map_err(|e| e.to_string())?;
     let result = check_image("scattering result", scattered, &radiance).and_then(|()| {
         let image = driver.final_image().map_err(|e| e.to_string())?;

@@ -6,7 +6,8 @@ use crate::history::FrameHistory;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
 use crate::scene_inputs::{
-    bind_scene, check_scene_overrides, scene_params, set_light_blocks, NOT_GRAPH_PARAMS,
+    bind_scene, check_scene_overrides, scene_params, set_atmosphere_block, set_light_blocks,
+    NOT_GRAPH_PARAMS,
 };
 use crate::scene_meshes::{bind_meshes, draws_meshes, mesh_params};
 use crate::variant::Variant;
@@ -319,7 +320,33 @@ impl FrameDriver {
             self.executor.set_uniform("camera", &block)?;
         }
         set_light_blocks(&mut self.executor, &self.scene)?;
+        // The sky's sun is the first light.
+        set_atmosphere_block(&mut self.executor, &self.scene)?;
         Ok(())
+    }
+
+    /// Moves the sun of a scene whose medium is an atmosphere to `hours` after midnight along
+    /// its day's path (the first light turns with it); only uniform blocks are written, and
+    /// the tables that depend on the sun are built again by the next frame. A scene without
+    /// an atmosphere, or hours outside [0, 24], is an error and nothing moves.
+    pub fn set_time_of_day(&mut self, hours: f64) -> Result<(), FrameError> {
+        let Some(mut atmosphere) = self.scene.atmosphere else {
+            return Err(FrameError::View(
+                "the scene's medium is not an atmosphere: it has no time of day".into(),
+            ));
+        };
+        if !(0.0..=24.0).contains(&hours) {
+            return Err(FrameError::View(format!(
+                "time of day {hours} hours is outside [0, 24]"
+            )));
+        }
+        let mut sun = self.scene.light;
+        atmosphere.set_time_of_day(&mut sun, hours);
+        let (was, camera) = (self.scene.atmosphere, self.scene.camera);
+        self.scene.atmosphere = Some(atmosphere);
+        self.set_view(&camera, &sun).inspect_err(|_| {
+            self.scene.atmosphere = was;
+        })
     }
 
     /// [`Self::set_view_lights`], and where the move needs another plan (a spot turned out of
@@ -417,7 +444,17 @@ impl FrameDriver {
 
     /// The linear radiance with inscattering added, before tone mapping.
     pub fn radiance(&self) -> Result<Readback, FrameError> {
-        self.read(self.variant.scattered())
+        self.read(self.scattered())
+    }
+
+    /// The texture holding [`FrameDriver::radiance`]: the variant's scattering result, or for
+    /// an atmosphere the sky pass's (the tables' or, for the reference, the brute force's).
+    pub fn scattered(&self) -> &'static str {
+        match (self.scene.atmosphere.is_some(), self.variant.brute_force) {
+            (false, _) => self.variant.scattered(),
+            (true, false) => "sky_radiance",
+            (true, true) => "sky_brute",
+        }
     }
 
     /// The inscattering alone: the radiance minus the attenuated surface radiance.

@@ -2,9 +2,12 @@
 //! uniform blocks and primitive buffer.
 
 use crate::scene_meshes::has_meshes;
+use bytemuck::Zeroable;
+use epigraph_atmosphere::{AtmosphereUniform, Sampling};
 use epigraph_graph::plan::Role;
 use epigraph_graph::{Errors, GraphError, ParamSet};
 use epigraph_resources::{ExecError, Executor, Gpu};
+use epigraph_scene::atmosphere::atmosphere_uniform;
 use epigraph_scene::params::{graph_params, rendered_lights};
 use epigraph_scene::uniforms::{
     camera_uniform, light_uniform_of, medium_uniform, primitives_gpu, surfaces_uniform,
@@ -24,9 +27,10 @@ const OVERRIDABLE: [&str; 1] = ["shadow.size"];
 /// interactive host shows as facts of the scene rather than as controls: the lights it
 /// renders and their kinds and shadows (as masks), the first light's kind,
 /// the glass, whether anything casts a shadow, the tracing distance and whether it brings
-/// meshes. (`graph_params` less the table range and the shadow map's size, and
-/// `scene_meshes`.)
-pub const SCENE_DECIDED: [&str; 11] = [
+/// meshes, and whether its medium is an atmosphere. (`graph_params` less the table range and
+/// the shadow map's size, and `scene_meshes`.)
+pub const SCENE_DECIDED: [&str; 12] = [
+    "atmosphere",
     "lights",
     "lights.point",
     "lights.spot",
@@ -53,7 +57,9 @@ pub fn scene_params(scene: &Scene, screen: [u32; 2], base: ParamSet) -> ParamSet
         // One light's count and masks are the graph's defaults, which follow its facts; a
         // graph of one light need not declare them.
         let default_mask = one_light && (name == "lights" || name.starts_with("lights."));
-        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) && !default_mask {
+        // Only host graphs that draw a sky declare it; a homogeneous medium leaves it out.
+        let no_atmosphere = name == "atmosphere" && value == 0.0;
+        if !NOT_GRAPH_PARAMS.contains(&name.as_str()) && !default_mask && !no_atmosphere {
             set = set.with(&name, value);
         }
     }
@@ -140,8 +146,20 @@ pub fn set_light_blocks(ex: &mut Executor, scene: &Scene) -> Result<(), ExecErro
     Ok(())
 }
 
+/// Writes the `atmosphere` block where some pass binds it: the scene's planet with the sun
+/// along its light, or zeros for a scene of homogeneous medium (whose plan draws no sky).
+pub fn set_atmosphere_block(ex: &mut Executor, scene: &Scene) -> Result<(), ExecError> {
+    if ex.uniform_size("atmosphere").is_none() {
+        return Ok(());
+    }
+    let block = atmosphere_uniform(scene, &Sampling::default())
+        .unwrap_or_else(|| Ok(AtmosphereUniform::zeroed()))
+        .map_err(|message| ExecError::UniformBinding(format!("atmosphere: {message}")))?;
+    ex.set_uniform("atmosphere", &block)
+}
+
 /// Sets every scene uniform block some pass of the executor's plan binds (`camera`, `light`,
-/// `medium`, `surfaces`) and, when the plan imports `primitives`, creates and imports the
+/// `medium`, `surfaces`, `atmosphere`) and, when the plan imports `primitives`, creates and imports the
 /// primitive storage buffer.
 pub fn bind_scene(
     ex: &mut Executor,
@@ -156,6 +174,7 @@ pub fn bind_scene(
     if ex.uniform_size("medium").is_some() {
         ex.set_uniform("medium", &medium_uniform(scene))?;
     }
+    set_atmosphere_block(ex, scene)?;
     if ex.uniform_size("surfaces").is_some() {
         ex.set_uniform("surfaces", &surfaces_uniform(scene))?;
     }
@@ -208,11 +227,12 @@ mod tests {
         // One light's count and masks are left to the graph's defaults; three lights set them.
         let three = scene_params(&scene("three_lights"), [64, 36], ParamSet::default());
         for name in SCENE_DECIDED {
-            let mask = name.starts_with("lights");
+            let mask = name.starts_with("lights") || name == "atmosphere";
             assert_eq!(set.get(name).is_some(), !mask, "{name}");
             assert!(!mask || three.get(name).is_some(), "{name}");
         }
         assert_eq!(three.get("lights"), Some(3.0));
+        assert_eq!(three.get("atmosphere"), None, "a homogeneous medium");
     }
 
     #[test]

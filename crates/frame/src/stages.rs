@@ -22,6 +22,10 @@ pub const STAGES: &[&str] = &[
     "brute force",
     // Each further light's inscattering added to the output (and the black radiance).
     "lights",
+    // A planet's atmosphere: its tables (built again only when what they read changes) and
+    // the sky, sun and aerial perspective drawn from them.
+    "atmosphere tables",
+    "sky",
     "tonemap",
 ];
 

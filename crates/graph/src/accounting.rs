@@ -33,7 +33,7 @@ impl Accounting {
     /// the epipolar textures, the min/max trees and the fix-up list (the screen stencil)
     /// count, whether the graph allocates or imports them. The froxel grid's and the march's
     /// outputs are left out as the epipolar one is; their volumes and half-resolution
-    /// textures count.
+    /// textures count. So are the sky's outputs; the atmosphere's tables count.
     pub fn slides() -> Self {
         let scene = [
             "back_buffer",
@@ -56,6 +56,9 @@ impl Accounting {
             "light_brute",
             "light_froxel",
             "light_march",
+            // A planet's sky: the surfaces seen through the air, the frame's output.
+            "sky_radiance",
+            "sky_brute",
         ];
         Accounting {
             scene: scene.iter().map(|s| (*s).to_owned()).collect(),

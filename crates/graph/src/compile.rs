@@ -59,7 +59,12 @@ pub fn compile_with(desc: &GraphDesc, params: &ParamSet, limits: &Limits) -> Res
         .map(|mut p| {
             p.cached = is_cached(&p, declared, &cached_outputs);
             if p.cached {
-                cached_outputs.extend(p.uses.iter().filter(|u| u.access.writes()).map(|u| u.resource.0));
+                cached_outputs.extend(
+                    p.uses
+                        .iter()
+                        .filter(|u| u.access.writes())
+                        .map(|u| u.resource.0),
+                );
             }
             p
         })
@@ -380,9 +385,11 @@ fn memory_report(
 fn is_cached(p: &Pass, resources: &[Declared], cached_outputs: &HashSet<u32>) -> bool {
     let history = |u: &crate::plan::Use| resources[u.resource.0 as usize].role == Role::History;
     p.uses.iter().any(|u| u.access.writes())
-        && p.uses.iter().all(|u| match (u.access.reads(), u.access.writes()) {
-            (false, true) => history(u),
-            (true, false) => cached_outputs.contains(&u.resource.0),
-            _ => false,
-        })
+        && p.uses
+            .iter()
+            .all(|u| match (u.access.reads(), u.access.writes()) {
+                (false, true) => history(u),
+                (true, false) => cached_outputs.contains(&u.resource.0),
+                _ => false,
+            })
 }

@@ -72,7 +72,11 @@ fn a_cached_pass_runs_when_its_uniforms_change_and_its_output_stays() {
 fn a_table_built_from_a_cached_table_runs_when_that_table_or_its_own_uniforms_change() {
     let plan = plan("cached_chain.ron", &[]);
     let cached: Vec<bool> = plan.passes.iter().map(|p| p.cached).collect();
-    assert_eq!(cached, [true, true, false], "the second table reads only the first");
+    assert_eq!(
+        cached,
+        [true, true, false],
+        "the second table reads only the first"
+    );
     let mut ex = executor(&plan);
     let (shade, tint) = (Shade::new(2.0, 1.0), Shade::new(10.0, 0.25));
     ex.set_uniform("shade", &shade).unwrap();

@@ -6,6 +6,7 @@
 //! directions may have any non-zero finite length. A whole scene must also keep its brightest
 //! radiance within 16-bit floats and its depth ranges within f32 (`validate`).
 
+pub use crate::file_atmosphere::{AtmosphereDesc, PlanetDesc};
 use serde::Deserialize;
 
 /// One scene file.
@@ -23,8 +24,13 @@ pub struct SceneFile {
     /// `light` (giving both is an error), winning over the glTF file's lights when not empty.
     #[serde(default)]
     pub lights: Vec<LightDesc>,
-    /// The homogeneous participating medium.
-    pub medium: MediumDesc,
+    /// The homogeneous participating medium; left out where `atmosphere` is the medium.
+    #[serde(default)]
+    pub medium: Option<MediumDesc>,
+    /// A planet's atmosphere as the medium instead (docs/atmosphere.md): the sky, the sun's
+    /// disc and the aerial perspective in place of a homogeneous medium's shafts.
+    #[serde(default)]
+    pub atmosphere: Option<AtmosphereDesc>,
     /// Every light's shadow map (each light has its own, all of this size).
     pub shadow: ShadowDesc,
     /// Radiance added to every lit or unlit surface (albedo x ambient), so shadows are not black;

@@ -7,12 +7,14 @@
 //! clip depth in [0, 1] with 0 at the near plane (camera and shadow map alike, cleared to 1);
 //! shadow-map UV has its origin at the top left.
 
+pub mod atmosphere;
 pub mod atrium;
 mod atrium_wall;
 pub mod base64;
 pub mod camera;
 mod checker;
 pub mod file;
+pub mod file_atmosphere;
 pub mod glass;
 pub mod gltf_export;
 pub mod gltf_extensions;
@@ -35,6 +37,7 @@ pub mod ranges;
 pub mod reach;
 pub mod scale;
 pub mod scene;
+mod sun_path;
 mod tessellate;
 pub mod texture_layers;
 pub mod uniforms;

@@ -97,6 +97,18 @@ pub struct Medium {
     pub mie_phase: Phase,
 }
 
+impl Default for Medium {
+    /// Clear air: nothing scatters or absorbs.
+    fn default() -> Medium {
+        Medium {
+            rayleigh: DVec3::ZERO,
+            mie: 0.0,
+            mie_absorption: 0.0,
+            mie_phase: Phase::Isotropic,
+        }
+    }
+}
+
 impl Medium {
     /// beta_ext = beta_R + beta_M + Mie absorption, per channel.
     pub fn extinction(&self) -> DVec3 {

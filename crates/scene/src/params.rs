@@ -61,6 +61,7 @@ pub fn graph_params(scene: &Scene) -> BTreeMap<String, f64> {
         ("lights.point", mask(&positional)),
         ("lights.spot", mask(&spot)),
         ("lights.shadowed", mask(&shadowed)),
+        ("atmosphere", flag(scene.atmosphere.is_some())),
     ]
     .into_iter()
     .map(|(k, v)| (k.to_owned(), v))

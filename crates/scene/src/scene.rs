@@ -1,5 +1,6 @@
 //! The validated scene: everything a frame needs, in f64, with derived matrices.
 
+use crate::atmosphere::SceneAtmosphere;
 use crate::camera::Camera;
 use crate::glass::Glass;
 use crate::light::Light;
@@ -20,8 +21,10 @@ pub struct Scene {
     pub light: Light,
     /// The lights after the first, in file order (empty for a scene of one light).
     pub more_lights: Vec<Light>,
-    /// The medium.
+    /// The homogeneous medium (clear air, all zero, where `atmosphere` is the medium).
     pub medium: Medium,
+    /// A planet's atmosphere, the scene's medium instead of `medium`.
+    pub atmosphere: Option<SceneAtmosphere>,
     /// Shadow-map width and height in texels.
     pub shadow_size: u32,
     /// Ambient radiance factor applied to albedo everywhere.

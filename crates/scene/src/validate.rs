@@ -4,6 +4,7 @@
 //! depth resolution of the camera and of every light's shadow map, and the brightest radiance
 //! each light forms.
 
+use crate::atmosphere::SceneAtmosphere;
 use crate::atrium::generate;
 use crate::camera::Camera;
 use crate::checker::Checker;
@@ -71,7 +72,7 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             fields
         })
         .collect();
-    let medium = c.field("medium", |c| c.medium(&file.medium));
+    let (medium, atmosphere) = scene_medium(&mut c, file);
     let shadow_size = file.shadow.size;
     if shadow_size == 0 || shadow_size > MAX_SHADOW_SIZE {
         c.field("shadow", |c| {
@@ -105,12 +106,16 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             })
         });
     }
+    if atmosphere.is_some() {
+        sun_of_atmosphere(&mut c, &lights);
+    }
     if c.errors.is_empty() {
-        let scene = Scene {
+        let mut scene = Scene {
             camera,
             light: first.light(),
             more_lights: lights[1..].iter().map(LightFields::light).collect(),
             medium,
+            atmosphere,
             shadow_size,
             ambient,
             primitives,
@@ -118,11 +123,61 @@ pub fn validate(path: &Path, map: &SourceMap, file: &SceneFile) -> Result<Scene,
             meshes,
             notes,
         };
+        if let Some(mut a) = scene.atmosphere {
+            a.planet.sun_irradiance = scene.light.radiance;
+            if let Some(hours) = a.time_of_day {
+                a.set_time_of_day(&mut scene.light, hours);
+            }
+            scene.atmosphere = Some(a);
+        }
         if let Some(scene) = derive(&mut c, scene, &lights) {
             return Ok(scene);
         }
     }
     Err(Errors(c.errors))
+}
+
+/// The scene's medium: `medium` (homogeneous) or `atmosphere` (a planet's, with clear air
+/// as the homogeneous medium), exactly one of them.
+fn scene_medium(c: &mut Checker, file: &SceneFile) -> (Medium, Option<SceneAtmosphere>) {
+    match (&file.medium, &file.atmosphere) {
+        (Some(m), None) => (c.field("medium", |c| c.medium(m)), None),
+        (None, Some(a)) => (
+            Medium::default(),
+            Some(c.field("atmosphere", |c| c.atmosphere(a))),
+        ),
+        (Some(_), Some(_)) => {
+            c.fail_at(
+                &["atmosphere"],
+                "give `medium` (homogeneous) or `atmosphere` (a planet's), not both",
+            );
+            (Medium::default(), None)
+        }
+        (None, None) => {
+            c.fail("the scene has no medium: give `medium` (homogeneous) or `atmosphere`");
+            (Medium::default(), None)
+        }
+    }
+}
+
+/// An atmosphere's sun is the scene's one light, and directional.
+fn sun_of_atmosphere(c: &mut Checker, lights: &[LightFields]) {
+    let at = |k: usize| lights.get(k).map(|l| l.at.clone()).unwrap_or_default();
+    if lights.len() > 1 {
+        c.within(&at(1), |c| {
+            c.fail(format!(
+                "a scene whose medium is an atmosphere takes the sun alone: {} lights given",
+                lights.len()
+            ))
+        });
+    } else if !matches!(
+        lights.first().map(|l| l.kind),
+        Some(LightKind::Directional { .. })
+    ) {
+        c.within(&at(0), |c| {
+            c.fail("the sun of an atmosphere is a `Directional` light")
+        });
+    }
 }
 
 /// A light as checked field by field, before its shadow range is derived.
