@@ -1,4 +1,6 @@
-// The atmosphere uniform block, laid out like epigraph_scene::AtmosphereUniform. Lengths are
+// The atmosphere and sun uniform blocks, laid out like epigraph_atmosphere's AtmosphereUniform
+// and SunUniform: the planet's block never holds the sun, so the tables that do not see the
+// sun (transmittance, multiple scattering) are not built again when it moves. Lengths are
 // kilometres and coefficients per kilometre on the GPU: f32 keeps metre precision at a
 // planet's radius only in kilometres, and every table is parameterised in them.
 struct Atmosphere {
@@ -15,10 +17,6 @@ struct Atmosphere {
     ozone_tent: vec4<f32>,
     // rgb ground albedo, w = 0.
     ground_albedo: vec4<f32>,
-    // rgb sun irradiance at the top of the atmosphere, w = 0.
-    sun_irradiance: vec4<f32>,
-    // xyz unit direction towards the sun (world), w = 0.
-    sun_direction: vec4<f32>,
     // xyz the world origin in planet space (km, the planet's centre at 0; y up), w km per
     // world unit.
     origin: vec4<f32>,
@@ -26,4 +24,11 @@ struct Atmosphere {
     // second alone, ..., 255 the whole series), y sky-view samples per ray, z aerial
     // perspective volume depth (km, f32 bits: bitcast<f32>), w brute-force samples per ray.
     counts: vec4<u32>,
+}
+
+struct Sun {
+    // xyz unit direction towards the sun (world), w = 0.
+    direction: vec4<f32>,
+    // rgb sun irradiance at the top of the atmosphere, w = 0.
+    irradiance: vec4<f32>,
 }

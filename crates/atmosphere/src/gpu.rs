@@ -1,5 +1,6 @@
-//! The atmosphere's GPU block, laid out like `shaders/common/atmosphere_types.wgsl`: lengths
+//! The atmosphere's GPU blocks, laid out like `shaders/common/atmosphere_types.wgsl`: lengths
 //! in kilometres and coefficients per kilometre, the precision f32 keeps at a planet's radius.
+//! The sun has a block of its own, so that the tables blind to it are not rebuilt as it moves.
 
 use crate::planet::{Atmosphere, Profile};
 use bytemuck::{Pod, Zeroable};
@@ -52,10 +53,6 @@ pub struct AtmosphereUniform {
     pub ozone_tent: Vec4,
     /// rgb ground albedo.
     pub ground_albedo: Vec4,
-    /// rgb sun irradiance at the top of the atmosphere.
-    pub sun_irradiance: Vec4,
-    /// xyz unit direction towards the sun (world).
-    pub sun_direction: Vec4,
     /// xyz the world origin in planet space (km), w km per world unit.
     pub origin: Vec4,
     /// x extra orders, y sky samples, z aerial-perspective depth (km, as f32 bits), w brute
@@ -80,13 +77,11 @@ fn km(v: DVec3, w: f32) -> Vec4 {
 }
 
 impl AtmosphereUniform {
-    /// The block for `atmosphere` with the sun towards `sun_direction` (world, unit), the
-    /// world origin `origin_height` metres above the ground and world units of
-    /// `metres_per_unit`.
+    /// The block for `atmosphere`, the world origin `origin_height` metres above the ground
+    /// and world units of `metres_per_unit`.
     pub fn new(
         atmosphere: &Atmosphere,
         sampling: &Sampling,
-        sun_direction: DVec3,
         origin_height: f64,
         metres_per_unit: f64,
     ) -> Result<AtmosphereUniform, String> {
@@ -134,8 +129,6 @@ impl AtmosphereUniform {
             ozone,
             ozone_tent: tent,
             ground_albedo: a.ground_albedo.as_vec3().extend(0.0),
-            sun_irradiance: a.sun_irradiance.as_vec3().extend(0.0),
-            sun_direction: sun_direction.normalize().as_vec3().extend(0.0),
             origin: Vec4::new(
                 0.0,
                 ((a.ground_radius + origin_height) / 1000.0) as f32,
@@ -149,5 +142,25 @@ impl AtmosphereUniform {
                 sampling.brute_samples,
             ),
         })
+    }
+}
+
+/// WGSL `Sun`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub struct SunUniform {
+    /// xyz unit direction towards the sun (world), w = 0.
+    pub direction: Vec4,
+    /// rgb irradiance at the top of the atmosphere, w = 0.
+    pub irradiance: Vec4,
+}
+
+impl SunUniform {
+    /// The sun towards `direction` (world; normalised here) with `atmosphere`'s irradiance.
+    pub fn new(atmosphere: &Atmosphere, direction: DVec3) -> SunUniform {
+        SunUniform {
+            direction: direction.normalize().as_vec3().extend(0.0),
+            irradiance: atmosphere.sun_irradiance.as_vec3().extend(0.0),
+        }
     }
 }

@@ -3,11 +3,11 @@
 
 use crate::scene_meshes::has_meshes;
 use bytemuck::Zeroable;
-use epigraph_atmosphere::{AtmosphereUniform, Sampling};
+use epigraph_atmosphere::{AtmosphereUniform, Sampling, SunUniform};
 use epigraph_graph::plan::Role;
 use epigraph_graph::{Errors, GraphError, ParamSet};
 use epigraph_resources::{ExecError, Executor, Gpu};
-use epigraph_scene::atmosphere::atmosphere_uniform;
+use epigraph_scene::atmosphere::atmosphere_uniforms;
 use epigraph_scene::params::{graph_params, rendered_lights};
 use epigraph_scene::uniforms::{
     camera_uniform, light_uniform_of, medium_uniform, primitives_gpu, surfaces_uniform,
@@ -146,16 +146,37 @@ pub fn set_light_blocks(ex: &mut Executor, scene: &Scene) -> Result<(), ExecErro
     Ok(())
 }
 
-/// Writes the `atmosphere` block where some pass binds it: the scene's planet with the sun
-/// along its light, or zeros for a scene of homogeneous medium (whose plan draws no sky).
+/// The sky's sampling as the plan's `atmosphere.*` parameters set it (defaults where a
+/// graph leaves one out).
+pub fn sky_sampling(params: &std::collections::BTreeMap<String, f64>) -> Sampling {
+    let default = Sampling::default();
+    let get = |name: &str, or: f64| params.get(name).copied().unwrap_or(or);
+    Sampling {
+        extra_orders: get("atmosphere.orders", f64::from(default.extra_orders)) as u32,
+        sky_samples: get("atmosphere.sky_samples", f64::from(default.sky_samples)) as u32,
+        aerial_depth: get("atmosphere.aerial_depth", default.aerial_depth),
+        brute_samples: get("atmosphere.brute_samples", f64::from(default.brute_samples)) as u32,
+    }
+}
+
+/// Writes the `atmosphere` and `sun` blocks where some pass binds them: the scene's planet
+/// and its sun along the first light, or zeros for a scene of homogeneous medium (whose plan
+/// draws no sky).
 pub fn set_atmosphere_block(ex: &mut Executor, scene: &Scene) -> Result<(), ExecError> {
-    if ex.uniform_size("atmosphere").is_none() {
+    let (planet, sun) = (ex.uniform_size("atmosphere"), ex.uniform_size("sun"));
+    if planet.is_none() && sun.is_none() {
         return Ok(());
     }
-    let block = atmosphere_uniform(scene, &Sampling::default())
-        .unwrap_or_else(|| Ok(AtmosphereUniform::zeroed()))
+    let (block, sun_block) = atmosphere_uniforms(scene, &sky_sampling(&ex.plan().params))
+        .unwrap_or_else(|| Ok((AtmosphereUniform::zeroed(), SunUniform::zeroed())))
         .map_err(|message| ExecError::UniformBinding(format!("atmosphere: {message}")))?;
-    ex.set_uniform("atmosphere", &block)
+    if planet.is_some() {
+        ex.set_uniform("atmosphere", &block)?;
+    }
+    if sun.is_some() {
+        ex.set_uniform("sun", &sun_block)?;
+    }
+    Ok(())
 }
 
 /// Sets every scene uniform block some pass of the executor's plan binds (`camera`, `light`,

@@ -5,7 +5,7 @@ use crate::checker::Checker;
 use crate::file_atmosphere::{AtmosphereDesc, PlanetDesc};
 use crate::light::{Light, LightKind};
 pub use crate::sun_path::SunPath;
-use epigraph_atmosphere::{Atmosphere, Profile};
+use epigraph_atmosphere::{Atmosphere, AtmosphereUniform, Profile, SunUniform};
 use glam::DVec3;
 
 /// The checked `atmosphere` of a scene.
@@ -156,20 +156,16 @@ impl Checker<'_> {
     }
 }
 
-/// The `atmosphere` block of `scene`, when its medium is an atmosphere: the sun along the
-/// reverse of its light's direction, the world in metres.
-pub fn atmosphere_uniform(
+/// The `atmosphere` and `sun` blocks of `scene`, when its medium is an atmosphere: the sun
+/// along the reverse of its light's direction with the light's radiance as its irradiance,
+/// the world in metres.
+pub fn atmosphere_uniforms(
     scene: &crate::Scene,
     sampling: &epigraph_atmosphere::Sampling,
-) -> Option<Result<epigraph_atmosphere::AtmosphereUniform, String>> {
+) -> Option<Result<(AtmosphereUniform, SunUniform), String>> {
     let a = scene.atmosphere.as_ref()?;
     let mut planet = a.planet;
     planet.sun_irradiance = scene.light.radiance;
-    Some(epigraph_atmosphere::AtmosphereUniform::new(
-        &planet,
-        sampling,
-        -scene.light.kind.axis(),
-        a.origin_height,
-        1.0,
-    ))
+    let sun = SunUniform::new(&planet, -scene.light.kind.axis());
+    Some(AtmosphereUniform::new(&planet, sampling, a.origin_height, 1.0).map(|block| (block, sun)))
 }

@@ -1,0 +1,51 @@
+// Sky-view table: texel (i, j) of W x H holds the radiance (rgb; a = 1) reaching the camera
+// from the direction at azimuth phi from the sun and view zenith angle theta: single
+// scattering plus scattering * psi_ms, integrated to the top of the atmosphere or to the
+// ground (no light reflected by the ground: the scene draws it), atmosphere.counts.y steps
+// of atmosphere/common.wgsl's march plan (crowded where the air is densest), each as in
+// atmosphere/march.wgsl. Parameterisation
+// (atmosphere/common.wgsl): phi = pi i / (W - 1) (the sky is symmetric about the sun's
+// vertical plane); rows 0 .. H/2 - 1 run from the zenith to the horizon with
+// theta = theta_h (1 - a^2), a = 1 - j / (H/2 - 1), rows H/2 .. H - 1 from the horizon to
+// the nadir with theta = theta_h + (pi - theta_h) b^2, b = (j - H/2) / (H - H/2 - 1), where
+// theta_h is the zenith angle of the ray grazing the ground (cos theta_h = -rho / r); the
+// horizon is two texel centres, so filtering never mixes sky and ground. Read with
+// atmosphere/sky_lookup.wgsl.
+@group(0) @binding(0) var<uniform> camera: Camera;
+@group(0) @binding(1) var<uniform> atmosphere: Atmosphere;
+@group(0) @binding(15) var<uniform> sun: Sun;
+@group(0) @binding(2) var transmittance_table: texture_2d<f32>;
+@group(0) @binding(3) var multiple_scattering_table: texture_2d<f32>;
+@group(0) @binding(4) var linear_clamp: sampler;
+@group(0) @binding(5) var sky_view_table: texture_storage_2d<rgba16float, write>;
+
+#include "common/scene_types.wgsl"
+#include "atmosphere/march.wgsl"
+#include "atmosphere/view.wgsl"
+
+@compute @workgroup_size(8, 8, 1)
+fn sky_view_main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let size = textureDimensions(sky_view_table);
+    if id.x >= size.x || id.y >= size.y {
+        return;
+    }
+    let eye = sky_view_eye();
+    let theta_h = horizon_zenith_angle(eye.h, eye.r);
+    let theta = sky_view_row_zenith(id.y, size.y, theta_h);
+    let phi = sky_view_column_azimuth(id.x, size.x);
+    let mu = cos(theta);
+    let sin_s = sqrt(max(1.0 - eye.mu_s * eye.mu_s, 0.0));
+    let nu = mu * eye.mu_s + sin(theta) * sin_s * cos(phi);
+    let ray = view_ray(eye.h, eye.r, mu, eye.mu_s, nu);
+    let span = atmosphere_span(eye.h, eye.r, ray.b);
+    var acc = Inscatter(vec3(0.0), vec3(1.0));
+    if span.y > span.x {
+        let tl = lowest_point(span, ray.b);
+        let plan = march_plan(atmosphere.counts.y, span.x, span.y, tl, eye.h, eye.r, ray.b);
+        for (var i = 0u; i < plan.n; i++) {
+            let seg = plan_segment(plan, i);
+            acc = march_step(acc, ray, seg.x, seg.y);
+        }
+    }
+    textureStore(sky_view_table, id.xy, nearest_f16(vec4(acc.radiance, 1.0)));
+}
