@@ -591,7 +591,13 @@ fn needs_plan(now: &Scene, then: &Scene, primitives: bool) -> Option<FrameError>
 }
 
 fn same_but_the_view(a: &Scene, b: &Scene) -> bool {
+    // The time of day moves the sun, which is the view's light.
+    let air = |s: &Scene| {
+        s.atmosphere
+            .map(|x| (x.planet, x.sun_path, x.origin_height))
+    };
     a.medium == b.medium
+        && air(a) == air(b)
         && a.ambient == b.ambient
         && a.primitives == b.primitives
         && a.glass == b.glass
