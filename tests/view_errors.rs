@@ -1,8 +1,9 @@
 //! Bad viewer input fails with a positioned message and exit code 1: a script that does not
-//! parse (before any window opens), a step naming an unknown variant or a light the scene
-//! lacks, an edit whose text is not in the file, and a screenshot that cannot be written. A
-//! parameter the graph rejects is reported at its step and leaves the last good frame
-//! running.
+//! parse or sets a time of day outside the day (before any window opens), a step naming an
+//! unknown variant or a light the scene lacks, a time of day for a scene without an
+//! atmosphere, an edit whose text is not in the file, and a screenshot that cannot be
+//! written. A parameter the graph rejects is reported at its step and leaves the last good
+//! frame running.
 
 mod view_support;
 
@@ -30,6 +31,36 @@ fn a_misspelt_step_is_an_error_at_its_line() {
     );
     assert!(log.starts_with("script.ron:3:"), "{log}");
     assert!(!log.contains("plan ("), "a window opened:\n{log}");
+}
+
+#[test]
+fn a_time_of_day_outside_the_day_is_an_error_at_its_value() {
+    let log = failing(
+        "view_error_hours",
+        "(steps: [\n    (frame: 1, do: Screenshot(\"a.png\")),\n    (frame: 2, do: TimeOfDay(25.0)),\n])",
+        &[],
+    );
+    assert!(
+        log.starts_with("script.ron:3:30: time of day 25 hours is outside [0, 24]"),
+        "{log}"
+    );
+    assert!(!log.contains("plan ("), "a window opened:\n{log}");
+}
+
+#[test]
+fn a_time_of_day_for_a_scene_without_an_atmosphere_is_an_error_at_its_step() {
+    let log = failing(
+        "view_error_no_sky",
+        "(steps: [\n    (frame: 1, do: TimeOfDay(12.0)),\n])",
+        &[],
+    );
+    assert!(
+        log.contains(
+            "script.ron:2:5: the moved view: the scene's medium is not an atmosphere: it has \
+             no time of day"
+        ),
+        "{log}"
+    );
 }
 
 #[test]

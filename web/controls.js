@@ -1,5 +1,6 @@
 // The overlay: scene, variant and profile pickers, the scene's lights (a row each; the
-// selected one is what the keys and a shift-drag move), the graph's parameters (what the scene and
+// selected one is what the keys and a shift-drag move), the time of day where the scene's
+// medium is an atmosphere (a slider that moves the sun), the graph's parameters (what the scene and
 // the variant decide as read-only facts, then a group per stage with a control per parameter
 // within its declared range: epigraph_frame::controls, as the window's overlay), and the
 // per-pass GPU times. Every change goes through the viewer, which compiles the plan again; a
@@ -13,6 +14,19 @@ export class Controls {
     this.status = document.getElementById("status");
     this.params = document.getElementById("params");
     this.lights = document.getElementById("lights");
+    this.sky = document.getElementById("sky");
+    this.hours = document.getElementById("time-of-day");
+    this.hoursShown = document.getElementById("time-of-day-hours");
+    // Only uniform blocks are written, nothing compiles: applied while it is dragged.
+    this.hours.addEventListener("input", () => {
+      try {
+        viewer.set_time_of_day(Number(this.hours.value));
+        document.getElementById("error").hidden = true;
+      } catch (e) {
+        this.onError(e instanceof Error ? e.message : String(e));
+      }
+      this.showSky();
+    });
     this.timings = document.querySelector("#timings tbody");
     // Titles of the parameter groups the user closed.
     this.closed = new Set();
@@ -46,6 +60,7 @@ export class Controls {
     fill("variant", state.variants, state.variant);
     fill("profile", ["", ...state.profiles], state.profile ?? "");
     this.showLights();
+    this.showSky();
     this.params.replaceChildren(
       ...facts(state.facts),
       ...state.groups.map((g) => this.group(g)),
@@ -89,6 +104,16 @@ export class Controls {
       return row;
     });
     this.lights.replaceChildren(...rows);
+  }
+
+  /** The time-of-day slider (hours after midnight, 0 to 24 in tenths) where the scene's medium
+   * is an atmosphere, hidden for any other scene (`time_of_day()` is then undefined). */
+  showSky() {
+    const hours = this.viewer.time_of_day();
+    this.sky.hidden = hours === undefined;
+    if (hours === undefined) return;
+    if (document.activeElement !== this.hours) this.hours.value = hours;
+    this.hoursShown.textContent = hours.toFixed(1);
   }
 
   /** A stage's controls under its title, open; a closed one stays closed across refreshes. */

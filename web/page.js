@@ -69,6 +69,7 @@ async function main() {
   hooks.controls = () => JSON.parse(viewer.controls());
   hooks.light = () => Array.from(viewer.light());
   hooks.lights = () => JSON.parse(viewer.lights());
+  hooks.timeOfDay = () => viewer.time_of_day() ?? null;
   hooks.state = "running";
 
   // Frame rate over the last second of animation frames.

@@ -109,6 +109,12 @@ impl Viewer {
                 }
                 return;
             }
+            Request::TimeOfDay(hours) => {
+                if let Err(e) = self.live.set_time_of_day(hours) {
+                    self.error = Some(e);
+                }
+                return;
+            }
         }
         self.change(settings, "overlay change");
     }

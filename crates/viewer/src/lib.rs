@@ -1,10 +1,10 @@
 //! `epigraph view`: a window on the frame graph. The frame runs through the embeddable loop
 //! ([`epigraph_frame::FrameDriver::encode_frame`] into the window's encoder, stats polled as
 //! they arrive) and a blit draws its final image; an egui overlay picks variant, profile,
-//! scene, parameters, debug views and the light to move, and charts GPU time (per stage and
-//! per light) and memory; the graph, shader, scene and profile files are watched and
-//! reloaded as they change, the last good frame running while an edit is broken. A RON
-//! script drives headless runs for tests.
+//! scene, parameters, debug views, the light to move and (for a scene with an atmosphere)
+//! the time of day, and charts GPU time (per stage and per light) and memory; the graph,
+//! shader, scene and profile files are watched and reloaded as they change, the last good
+//! frame running while an edit is broken. A RON script drives headless runs for tests.
 //!
 //! ```text
 //! ViewOptions --run--> window + device --each redraw--> reload changed files, script steps,
@@ -31,6 +31,7 @@ mod overlay_charts;
 mod overlay_lights;
 mod overlay_memory;
 mod overlay_params;
+mod overlay_sky;
 mod present;
 pub mod screenshot;
 pub mod script;

@@ -16,7 +16,7 @@ use std::time::Instant;
 pub struct LiveFrame {
     /// The device.
     pub gpu: Gpu,
-    /// The last scene that loaded.
+    /// The last scene that loaded, at the time of day set since (a compile keeps it).
     pub scene: Scene,
     /// The frame.
     pub driver: FrameDriver,
@@ -80,6 +80,21 @@ impl LiveFrame {
     /// The selected light, to move.
     pub fn selected_light(&mut self) -> &mut Light {
         &mut self.lights[self.selected]
+    }
+
+    /// Moves the sun of a scene whose medium is an atmosphere to `hours` after midnight
+    /// along its day's path ([`FrameDriver::set_time_of_day`]: uniform blocks only). The
+    /// first light and the recorded time follow it, so that a later move or compile keeps
+    /// the sun where it went; a scene without an atmosphere or hours outside [0, 24] are an
+    /// error, and nothing moves.
+    pub fn set_time_of_day(&mut self, hours: f64) -> Result<(), String> {
+        self.driver
+            .set_time_of_day(hours)
+            .map_err(|e| e.to_string())?;
+        let shown = self.driver.scene();
+        self.lights[0] = shown.light;
+        self.scene.atmosphere = shown.atmosphere;
+        Ok(())
     }
 
     /// The scene with the camera and lights as moved.

@@ -1,5 +1,6 @@
 //! The overlay: pickers for variant, profile and scene, the scene's lights (which one moves:
-//! `overlay_lights`), the graph's parameters (what the scene and the variant decide as facts,
+//! `overlay_lights`), the time of day where the scene's medium is an atmosphere
+//! (`overlay_sky`), the graph's parameters (what the scene and the variant decide as facts,
 //! a control per other parameter within its declared range, grouped by stage:
 //! `overlay_params`), the debug views, frame time, the stage and light charts, the memory
 //! table and timeline, and the last reload or error. It asks for changes; the viewer applies
@@ -12,6 +13,7 @@ use crate::overlay_charts::{stage_chart, timeline};
 use crate::overlay_lights::{light_chart, light_list};
 use crate::overlay_memory::memory_table;
 use crate::overlay_params::parameters;
+use crate::overlay_sky::time_of_day;
 use crate::settings::Settings;
 use egui::{Color32, Ui};
 use epigraph_frame::{Variant, VARIANTS};
@@ -33,6 +35,8 @@ pub enum Request {
     DebugView(Option<DebugView>),
     /// Move light k of the scene from now on.
     SelectLight(usize),
+    /// Move the sun to this many hours after midnight (a scene with an atmosphere).
+    TimeOfDay(f64),
 }
 
 /// What the overlay shows besides the frame.
@@ -73,6 +77,11 @@ pub fn overlay(
             egui::CollapsingHeader::new("lights")
                 .default_open(true)
                 .show(ui, |ui| light_list(ui, live, &mut requests));
+            if live.driver.scene().atmosphere.is_some() {
+                egui::CollapsingHeader::new("sky")
+                    .default_open(true)
+                    .show(ui, |ui| time_of_day(ui, live, &mut requests));
+            }
             egui::CollapsingHeader::new("parameters").show(ui, |ui| {
                 egui::ScrollArea::vertical()
                     .max_height(260.0)

@@ -39,6 +39,11 @@ pub enum Action {
     /// Selects light k (0-based, in the scene file's order) as the one `MoveLight` and the
     /// keys move; a k the scene has no light for is an error at the step.
     SelectLight(usize),
+    /// Moves the sun of a scene whose medium is an atmosphere to this many hours after
+    /// midnight along its day's path ([`epigraph_frame::FrameDriver::set_time_of_day`]), as
+    /// the overlay's slider does; hours outside [0, 24] are an error at the value, a scene
+    /// without an atmosphere one at the step.
+    TimeOfDay(f64),
     /// Sets a graph parameter (over the profile and `--set`).
     Set {
         /// Parameter name.
@@ -83,12 +88,17 @@ pub struct Step {
     pub location: Location,
 }
 
+/// The hours a `TimeOfDay` step (and the overlay's slider) may set.
+pub const HOURS: std::ops::RangeInclusive<f64> = 0.0..=24.0;
+
 /// Reads a script; steps come out sorted by frame (file order among equals). Paths in
-/// `Edit` and `Screenshot` are made relative to the script's directory.
+/// `Edit` and `Screenshot` are made relative to the script's directory. A value no scene
+/// could take (a time of day outside [`HOURS`]) is an error at its position.
 pub fn load_script(path: &Path) -> Result<Vec<Step>, String> {
     let src = read_text(path).map_err(|e| e.to_string())?;
     let file: ScriptFile = parse_ron(path, &src).map_err(|e| e.to_string())?;
     let map = SourceMap::build(&src);
+    check_values(path, &map, &file)?;
     let dir = path.parent().unwrap_or(Path::new(""));
     let mut steps: Vec<Step> = file
         .steps
@@ -111,6 +121,28 @@ pub fn load_script(path: &Path) -> Result<Vec<Step>, String> {
         .collect();
     steps.sort_by_key(|s| s.frame);
     Ok(steps)
+}
+
+/// The first out-of-range value of `file`, at its `file:line:column`.
+fn check_values(path: &Path, map: &SourceMap, file: &ScriptFile) -> Result<(), String> {
+    for (i, step) in file.steps.iter().enumerate() {
+        if let Action::TimeOfDay(hours) = step.action {
+            if !HOURS.contains(&hours) {
+                let seg = [
+                    PathSeg::field("steps"),
+                    PathSeg::Index(i),
+                    PathSeg::field("do"),
+                    PathSeg::Index(0),
+                ];
+                let (line, column) = map.locate_nearest(&seg);
+                return Err(format!(
+                    "{}:{line}:{column}: time of day {hours} hours is outside [0, 24]",
+                    path.display()
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 fn relative_to(dir: &Path, action: Action) -> Action {
@@ -206,5 +238,59 @@ mod tests {
             err.starts_with(&format!("{}:2:", negative.display())),
             "{err}"
         );
+    }
+
+    #[test]
+    fn a_time_of_day_is_read_in_hours_and_one_out_of_range_is_an_error_at_its_value() {
+        let path = write(
+            "hours.ron",
+            "(steps: [\n  (frame: 2, do: TimeOfDay(18.5)),\n  (frame: 3, do: TimeOfDay(0)),\n  (frame: 4, do: TimeOfDay(24.0)),\n])",
+        );
+        let steps = load_script(&path).unwrap();
+        let hours: Vec<Action> = steps.into_iter().map(|s| s.action).collect();
+        assert_eq!(
+            hours,
+            [18.5, 0.0, 24.0].map(Action::TimeOfDay).to_vec(),
+            "both ends of the day are hours"
+        );
+        for (name, text) in [
+            (
+                "late.ron",
+                "(steps: [\n  (frame: 1, do: Screenshot(\"a.png\")),\n  (frame: 2, do: TimeOfDay(24.5)),\n])",
+            ),
+            (
+                "early.ron",
+                "(steps: [\n (frame: 2, do: TimeOfDay( -0.1 )),\n])",
+            ),
+            ("nan.ron", "(steps: [(frame: 2, do: TimeOfDay(NaN))])"),
+        ] {
+            let path = write(name, text);
+            let err = load_script(&path).unwrap_err();
+            // The value's line and column (1-based), counted here from the text.
+            let (row, line) = text
+                .lines()
+                .enumerate()
+                .find(|(_, l)| l.contains("TimeOfDay("))
+                .unwrap();
+            let after = line.find("TimeOfDay(").unwrap() + "TimeOfDay(".len();
+            let value = line[after..].split(')').next().unwrap();
+            let column = after + (value.len() - value.trim_start().len()) + 1;
+            let hours: f64 = value.trim().parse().unwrap();
+            let expected = format!(
+                "{}:{}:{column}: time of day {hours} hours is outside [0, 24]",
+                path.display(),
+                row + 1
+            );
+            assert_eq!(err, expected, "{name}");
+            if name == "late.ron" {
+                assert!(err.contains(".ron:3:28: "), "the value, not its step: {err}");
+            }
+        }
+        let words = write(
+            "words.ron",
+            "(steps: [\n  (frame: 2, do: TimeOfDay(\"noon\")),\n])",
+        );
+        let err = load_script(&words).unwrap_err();
+        assert!(err.starts_with(&format!("{}:2:", words.display())), "{err}");
     }
 }

@@ -51,6 +51,15 @@ impl Viewer {
                 eprintln!("{}: selected light {k} ({})", step.at, light.kind.name());
                 return Ok(());
             }
+            Action::TimeOfDay(hours) => {
+                self.live
+                    .set_time_of_day(*hours)
+                    .map_err(|e| step_error(step, e))?;
+                // Where the sun went, for the log (and the tests that read it).
+                let scene = self.live.driver.scene();
+                eprintln!("{}: time of day {hours} h: {}", step.at, lights_line(scene));
+                return Ok(());
+            }
             Action::DebugView(name) => {
                 self.debug_view = match name {
                     Some(n) => Some(DebugView::by_name(n).map_err(|e| step_error(step, e))?),

@@ -8,6 +8,7 @@
 //! page query --page_options--> Settings --WebViewer::start(canvas)--> adapter, device, frame
 //!     requestAnimationFrame --frame()--> encode, copy to the canvas, submit, poll stats
 //!     controls --set_param / set_variant / set_profile / set_scene--> recompile
+//!     time-of-day slider --set_time_of_day--> the sun's uniform blocks (atmosphere scenes)
 //!     tests --read_frame()--> RGBA8 of the last frame's back buffer
 //! ```
 
@@ -15,6 +16,7 @@
 
 pub mod missing_features;
 pub mod page_options;
+pub mod sky;
 
 #[cfg(target_arch = "wasm32")]
 mod bundle;

@@ -5,6 +5,7 @@ use crate::canvas::{copy_into, Canvas};
 use crate::frame_pixels::read_rgba8;
 use crate::missing_features::missing_features;
 use crate::page_state::{light_rows, Controls, Timings, TIMED_FRAMES};
+use crate::sky::{follow_sun, time_of_day};
 use epigraph_frame::fly::{drag_light, fly, initial_speed, look, step_light, LOOK_PER_PIXEL};
 use epigraph_frame::settings::Settings;
 use epigraph_frame::{FrameDriver, FrameSpec, Variant};
@@ -246,6 +247,24 @@ impl WebViewer {
         let speed = self.speed;
         step_light(self.selected_light(), [across, up, along], speed, seconds);
         self.apply_view()
+    }
+
+    /// Moves the sun of a scene whose medium is an atmosphere to `hours` after midnight (0 to
+    /// 24) along its day's path, as the time-of-day slider asks: only uniform blocks are
+    /// written, nothing compiles, and later moves and compiles keep the sun there. A scene
+    /// without an atmosphere, or hours outside [0, 24] (NaN too), is an error and nothing
+    /// moves.
+    pub fn set_time_of_day(&mut self, hours: f64) -> Result<(), JsError> {
+        self.driver.set_time_of_day(hours).map_err(to_js)?;
+        follow_sun(&mut self.scene, self.driver.scene());
+        Ok(())
+    }
+
+    /// The hours the time-of-day slider shows: the time the sun was placed at (noon where
+    /// the scene file leaves it out), `undefined` for a scene without an atmosphere, which
+    /// shows no slider.
+    pub fn time_of_day(&self) -> Option<f64> {
+        time_of_day(self.driver.scene())
     }
 
     /// The selected light's position (point and spot) or the direction it travels
