@@ -25,6 +25,8 @@ enum Command {
     Render(cli::render::RenderArgs),
     /// Time every variant x profile on every scene against brute force: CSV, JSON, charts.
     Bench(cli::bench::BenchArgs),
+    /// Time the atmosphere's tables at every table size and sample count against the brute-force sky: CSV, chart.
+    BenchSky(cli::bench_sky::BenchSkyArgs),
     /// Sweep every failure case against brute force: stability.csv, worst frames, exit code.
     Stability(cli::stability::StabilityArgs),
     /// Render one epipolar frame and write its sample classification, slice end points and fix-up mask.
@@ -58,6 +60,7 @@ fn main() -> ExitCode {
         Some(Command::Dot(args)) => cli::dot::run(&args, &mut out),
         Some(Command::Render(args)) => cli::render::run(&args, &mut out),
         Some(Command::Bench(args)) => cli::bench::run(&args, &mut out),
+        Some(Command::BenchSky(args)) => cli::bench_sky::run(&args, &mut out),
         Some(Command::Stability(args)) => cli::stability::run(&args, &mut out),
         Some(Command::DebugViews(args)) => cli::debug_views::run(&args, &mut out),
         Some(Command::ExportGltf(args)) => cli::export::run(&args, &mut out),

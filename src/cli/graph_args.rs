@@ -102,18 +102,7 @@ impl GraphArgs {
 }
 
 fn parse_size(text: &str) -> Result<(f64, f64), GraphError> {
-    let fail = || {
-        GraphError::new(
-            &PathBuf::from("--size"),
-            (1, 1),
-            format!("`{text}`: expected WxH with two positive whole numbers, e.g. 256x144"),
-        )
-    };
-    let (w, h) = text.split_once(['x', 'X']).ok_or_else(fail)?;
-    let w: u32 = w.trim().parse().map_err(|_| fail())?;
-    let h: u32 = h.trim().parse().map_err(|_| fail())?;
-    if w == 0 || h == 0 {
-        return Err(fail());
-    }
+    let [w, h] = super::numbers::screen_size(text)
+        .map_err(|message| GraphError::new(&PathBuf::from("--size"), (1, 1), message))?;
     Ok((f64::from(w), f64::from(h)))
 }

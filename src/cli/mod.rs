@@ -14,6 +14,8 @@ pub mod bench_provenance;
 pub mod bench_report;
 pub mod bench_resume;
 pub mod bench_select;
+pub mod bench_sky;
+pub mod bench_sky_chart;
 pub mod bench_stability;
 pub mod bench_suite;
 pub mod bench_suite_file;
