@@ -11,113 +11,12 @@
 //! storage: the kernels round to the nearest half (2^-12 relative, under 2.5e-4 on values up
 //! to 1), where lavapipe's storage writes alone would truncate (twice that).
 
-use epigraph_atmosphere::{Atmosphere, AtmosphereUniform, Profile, Sampling, SunUniform};
-use epigraph_graph::{load_and_compile, ParamSet};
-use epigraph_resources::{Executor, Gpu, GpuRequest, Readback};
-use epigraph_scene::uniforms::CameraUniform;
-use glam::{DMat4, DVec3, Vec4};
-use std::path::PathBuf;
-use std::sync::OnceLock;
+mod atmosphere_support;
 
-/// The host graphs' screen (crates/frame/tests/graphs/atmosphere_*.ron).
-const SCREEN: [u32; 2] = [32, 18];
-/// Transmittance on the table's texels, after f16 storage.
-const TOLERANCE: f64 = 1e-3;
-
-fn repo(path: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(path)
-}
-
-fn gpu() -> &'static Gpu {
-    static GPU: OnceLock<Gpu> = OnceLock::new();
-    GPU.get_or_init(|| {
-        let request = GpuRequest {
-            features: wgpu::Features::FLOAT32_FILTERABLE,
-            ..Default::default()
-        };
-        Gpu::new(&request).unwrap_or_else(|e| {
-            panic!(
-                "the atmosphere's GPU tests need an adapter (install mesa-vulkan-drivers for \
-                 lavapipe): {e}"
-            )
-        })
-    })
-}
-
-fn executor(graph: &str) -> Executor {
-    let plan = load_and_compile(&repo(graph), &ParamSet::default())
-        .unwrap_or_else(|e| panic!("{graph}: {e}"));
-    Executor::new(gpu(), &plan, &repo("shaders")).unwrap_or_else(|e| panic!("{graph}: {e}"))
-}
-
-/// A camera at `eye` looking at `target` (world metres, y up), 40 degrees tall, near 1 m,
-/// far 100 km.
-fn camera(eye: DVec3, target: DVec3) -> CameraUniform {
-    let (w, h) = (f64::from(SCREEN[0]), f64::from(SCREEN[1]));
-    let aspect = w / h;
-    let (fov, near, far) = (40f64.to_radians(), 1.0, 100_000.0);
-    let view = DMat4::look_at_rh(eye, target, DVec3::Y);
-    let proj = DMat4::perspective_rh(fov, aspect, near, far);
-    let view_proj = proj * view;
-    CameraUniform {
-        view: view.as_mat4(),
-        proj: proj.as_mat4(),
-        view_proj: view_proj.as_mat4(),
-        inv_view_proj: view_proj.inverse().as_mat4(),
-        position: eye.as_vec3().extend(1.0),
-        forward: (target - eye).normalize().as_vec3().extend(0.0),
-        clip: Vec4::new(
-            near as f32,
-            far as f32,
-            (fov / 2.0).tan() as f32,
-            aspect as f32,
-        ),
-        screen: Vec4::new(w as f32, h as f32, (1.0 / w) as f32, (1.0 / h) as f32),
-    }
-}
-
-/// One frame with `atmosphere`, the world origin on the ground, one metre a world unit.
-fn run(ex: &mut Executor, atmosphere: &Atmosphere, sampling: &Sampling, sun: DVec3) {
-    run_from(
-        ex,
-        atmosphere,
-        sampling,
-        sun,
-        &camera(DVec3::new(0.0, 2.0, 0.0), DVec3::X * 1e3),
-    );
-}
-
-fn run_from(
-    ex: &mut Executor,
-    atmosphere: &Atmosphere,
-    sampling: &Sampling,
-    sun: DVec3,
-    camera: &CameraUniform,
-) {
-    let block =
-        AtmosphereUniform::new(atmosphere, sampling, 0.0, 1.0).unwrap_or_else(|e| panic!("{e}"));
-    ex.set_uniform("atmosphere", &block)
-        .unwrap_or_else(|e| panic!("{e}"));
-    ex.set_uniform("sun", &SunUniform::new(atmosphere, sun))
-        .unwrap_or_else(|e| panic!("{e}"));
-    ex.set_uniform("camera", camera)
-        .unwrap_or_else(|e| panic!("{e}"));
-    ex.run_frame().unwrap_or_else(|e| panic!("{e}"));
-}
-
-fn read(ex: &Executor, name: &str) -> Readback {
-    ex.read_f32(name).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
-fn rgb(texel: &[f32]) -> DVec3 {
-    DVec3::new(
-        f64::from(texel[0]),
-        f64::from(texel[1]),
-        f64::from(texel[2]),
-    )
-}
+use atmosphere_support::*;
+use epigraph_atmosphere::{Atmosphere, Profile, Sampling};
+use epigraph_resources::Readback;
+use glam::DVec3;
 
 /// The synthetic planet's radii, km.
 const GROUND: f64 = 1000.0;
