@@ -1,5 +1,6 @@
 //! Where a ray is cut into quadrature segments: at heights graded to each profile's scale height, the tent's kinks, the tangent point, given extra cuts, and where a segment would be optically thick.
 
+use super::optical::densities;
 use super::ray::{height_at, sphere_roots, Span};
 use crate::planet::{Atmosphere, Profile};
 
@@ -17,6 +18,9 @@ pub(super) struct Scheme {
     pub max_depth: f64,
     /// Gauss-Legendre nodes per segment.
     pub nodes: usize,
+    /// Extra heights graded towards the ground, a quarter apart (step, step / 4, ... scale
+    /// heights): for integrands that change like the square root of the height there.
+    pub ground_levels: u32,
 }
 
 /// The profiles of the constituents present (non-zero coefficients) of an atmosphere.
@@ -87,6 +91,15 @@ pub(super) fn height_cuts(
     kinks.sort_by(f64::total_cmp);
     let mut next_kink = kinks.iter().copied().filter(|&k| k > h_min);
     let mut kink = next_kink.next().unwrap_or(f64::INFINITY);
+    if scale.is_finite() {
+        let mut level = scheme.step * scale;
+        for _ in 0..scheme.ground_levels {
+            level /= 4.0;
+            if level > h_min && level < top {
+                out.push(level);
+            }
+        }
+    }
     let mut h = h_min;
     loop {
         let step = (scheme.step * scale).max(scheme.growth * (h - h_min));
@@ -105,12 +118,11 @@ pub(super) fn height_cuts(
 }
 
 /// The bound (largest channel) of the extinction of the atmosphere's constituents on a stretch
-/// where each density is monotone, from the densities at its ends.
-fn extinction_bound(atm: &Atmosphere, ha: f64, hb: f64) -> f64 {
-    let top = |p: Profile| p.density(ha).max(p.density(hb));
-    atm.rayleigh.max_element() * top(atm.rayleigh_profile)
-        + atm.mie_extinction * top(atm.mie_profile)
-        + atm.ozone.max_element() * top(atm.ozone_profile)
+/// where each density is monotone, from the density factors at its ends.
+fn extinction_bound(atm: &Atmosphere, da: [f64; 3], db: [f64; 3]) -> f64 {
+    atm.rayleigh.max_element() * da[0].max(db[0])
+        + atm.mie_extinction * da[1].max(db[1])
+        + atm.ozone.max_element() * da[2].max(db[2])
 }
 
 /// The cuts, ascending from `span.start` to `span.end`, of the ray from radius `r` with
@@ -173,22 +185,22 @@ pub(super) fn cuts(
     }
     if let Some(atm) = depth_of {
         if scheme.max_depth.is_finite() {
-            let mut split = Vec::with_capacity(out.len() * 2);
-            split.push(out[0]);
-            for pair in out.windows(2) {
-                let (ta, tb) = (pair[0], pair[1]);
-                let bound = extinction_bound(
-                    atm,
-                    height_at(r, mu, ta, ground),
-                    height_at(r, mu, tb, ground),
-                ) * (tb - ta);
+            // Even splits of thick segments go after the cuts, then all are sorted again.
+            let n = out.len();
+            let mut prev = densities(atm, height_at(r, mu, out[0], ground));
+            for i in 1..n {
+                let (ta, tb) = (out[i - 1], out[i]);
+                let next = densities(atm, height_at(r, mu, tb, ground));
+                let bound = extinction_bound(atm, prev, next) * (tb - ta);
+                prev = next;
                 let pieces = (bound / scheme.max_depth).ceil().clamp(1.0, 256.0) as usize;
                 for k in 1..pieces {
-                    split.push(ta + (tb - ta) * k as f64 / pieces as f64);
+                    out.push(ta + (tb - ta) * k as f64 / pieces as f64);
                 }
-                split.push(tb);
             }
-            *out = split;
+            if out.len() > n {
+                out.sort_by(f64::total_cmp);
+            }
         }
     }
 }
@@ -206,6 +218,7 @@ mod tests {
             growth: 0.25,
             max_depth: 1.0,
             nodes: 6,
+            ground_levels: 0,
         };
         let r = atm.ground_radius + 30_000.0;
         let mu = -0.05;

@@ -1,28 +1,51 @@
 //! Optical lengths and transmittances: composite Gauss-Legendre quadrature of the densities along straight rays.
 
+use super::exp::exp_neg;
 use super::grading::{cuts, Present, Scheme};
 use super::quadrature::{for_each_node, rule};
 use super::ray::{height_at, hits_ground, shell_span, Span};
 use crate::planet::{Atmosphere, Profile};
 use glam::DVec3;
 
-/// The cuts and nodes of rays towards the sun and of the public optical lengths: segments of
-/// three scale heights, growing to 0.35 of their height above the ray's lowest point farther
-/// up, 6 nodes each.
+/// The cuts and nodes of the first order's rays towards the sun and of the second order's
+/// sun table: segments of three scale heights, growing to 0.35 of their height above the
+/// ray's lowest point farther up, 6 nodes each.
 pub(super) const SUN_SCHEME: Scheme = Scheme {
     step: 3.0,
     growth: 0.35,
     max_depth: f64::INFINITY,
     nodes: 6,
+    ground_levels: 0,
 };
 
+/// The cuts and nodes of the public optical lengths and transmittances, finer than
+/// [`SUN_SCHEME`] since they are called one at a time: segments of 1.5 scale heights, growing
+/// to a fifth of their height above the ray's lowest point farther up, 10 nodes each.
+const PUBLIC_SCHEME: Scheme = Scheme {
+    step: 1.5,
+    growth: 0.2,
+    max_depth: f64::INFINITY,
+    nodes: 10,
+    ground_levels: 0,
+};
+
+/// A profile's density at height `h`: [`Profile::density`], with the inlined exponential.
+#[inline(always)]
+fn density(profile: Profile, h: f64) -> f64 {
+    match profile {
+        // The reciprocal is loop-invariant where the division would not be.
+        Profile::Exponential { scale_height } => exp_neg(-h * (1.0 / scale_height)),
+        other => other.density(h),
+    }
+}
+
 /// The density factors (Rayleigh, Mie, ozone) at height `h`.
-#[inline]
+#[inline(always)]
 pub(super) fn densities(atm: &Atmosphere, h: f64) -> [f64; 3] {
     [
-        atm.rayleigh_profile.density(h),
-        atm.mie_profile.density(h),
-        atm.ozone_profile.density(h),
+        density(atm.rayleigh_profile, h),
+        density(atm.mie_profile, h),
+        density(atm.ozone_profile, h),
     ]
 }
 
@@ -104,9 +127,9 @@ pub(super) fn sun_depth_at(
 /// has cosine mu with the local up, to where it leaves the atmosphere or meets the ground.
 ///
 /// Integrates `profile.density(h)` over the ray's length inside the shell between the ground
-/// and the top with composite 8-point Gauss-Legendre quadrature, the segments cut at heights
-/// two scale heights apart near the ray's lowest point (growing by a quarter of the height
-/// above it farther up), at the tent's kinks and at the tangent point. A radius below the
+/// and the top with composite 10-point Gauss-Legendre quadrature, the segments cut at
+/// heights 1.5 scale heights apart near the ray's lowest point (growing to a fifth of the
+/// height above it farther up), at the tent's kinks and at the tangent point. A radius below the
 /// ground is taken as the ground; from above the top the ray is integrated from where it
 /// enters.
 pub fn optical_length(atm: &Atmosphere, profile: Profile, r: f64, mu: f64) -> f64 {
@@ -121,7 +144,7 @@ pub fn optical_length(atm: &Atmosphere, profile: Profile, r: f64, mu: f64) -> f6
         t,
         &[profile],
         None,
-        &SUN_SCHEME,
+        &PUBLIC_SCHEME,
         r,
         mu,
         &span,
@@ -129,7 +152,7 @@ pub fn optical_length(atm: &Atmosphere, profile: Profile, r: f64, mu: f64) -> f6
         &mut out,
     );
     let mut sum = 0.0;
-    for_each_node(&out, rule(SUN_SCHEME.nodes), |x, w| {
+    for_each_node(&out, rule(PUBLIC_SCHEME.nodes), |x, w| {
         sum += w * profile.density(height_at(r, mu, x, g));
     });
     sum
@@ -145,7 +168,7 @@ pub fn transmittance(atm: &Atmosphere, r: f64, mu: f64) -> DVec3 {
     match shell_span(atm.ground_radius, atm.top_radius, r, mu, f64::INFINITY) {
         Some(span) => (-depth(
             atm,
-            optical_lengths(atm, &SUN_SCHEME, r, mu, &span, &mut Vec::new()),
+            optical_lengths(atm, &PUBLIC_SCHEME, r, mu, &span, &mut Vec::new()),
         ))
         .exp(),
         None => DVec3::ONE,
@@ -156,7 +179,8 @@ pub fn transmittance(atm: &Atmosphere, r: f64, mu: f64) -> DVec3 {
 /// atmosphere).
 ///
 /// The optical depth of the part of the segment inside the top sphere, integrated as in
-/// [`transmittance`]; zero where the segment passes through the ground.
+/// [`transmittance`]; zero where the segment passes through the ground (a segment ending on
+/// the ground is not blocked by it).
 pub fn transmittance_between(atm: &Atmosphere, from: DVec3, to: DVec3) -> DVec3 {
     let delta = to - from;
     let d = delta.length();
@@ -166,11 +190,13 @@ pub fn transmittance_between(atm: &Atmosphere, from: DVec3, to: DVec3) -> DVec3 
     let dir = delta / d;
     let r = lift(atm, from.length());
     let mu = (from.dot(dir) / from.length()).clamp(-1.0, 1.0);
+    // A segment ending on the ground (to rounding) reaches it; one going on beneath is cut.
+    let blocked_before = d * (1.0 - 1e-9) - 1e-6;
     match shell_span(atm.ground_radius, atm.top_radius, r, mu, d) {
-        Some(span) if span.ground => DVec3::ZERO,
+        Some(span) if span.ground && span.end < blocked_before => DVec3::ZERO,
         Some(span) => (-depth(
             atm,
-            optical_lengths(atm, &SUN_SCHEME, r, mu, &span, &mut Vec::new()),
+            optical_lengths(atm, &PUBLIC_SCHEME, r, mu, &span, &mut Vec::new()),
         ))
         .exp(),
         None => DVec3::ONE,
@@ -185,7 +211,7 @@ pub fn transmittance_between(atm: &Atmosphere, from: DVec3, to: DVec3) -> DVec3 
 pub fn sun_transmittance(atm: &Atmosphere, position: DVec3, sun: DVec3) -> DVec3 {
     let r = position.length();
     let mu_s = (position.dot(sun) / r).clamp(-1.0, 1.0);
-    sun_depth_at(atm, &SUN_SCHEME, lift(atm, r), mu_s, &mut Vec::new())
+    sun_depth_at(atm, &PUBLIC_SCHEME, lift(atm, r), mu_s, &mut Vec::new())
         .map_or(DVec3::ZERO, |d| (-d).exp())
 }
 
@@ -198,10 +224,12 @@ mod tests {
         for atm in [Atmosphere::earth(), Atmosphere::synthetic()] {
             for h in [0.0, 500.0, 12_000.0, 25_000.0, 33_000.0, 99_000.0] {
                 let d = densities(&atm, h);
-                assert_eq!(extinction(&atm, d), atm.extinction(h));
+                let close =
+                    |a: DVec3, b: DVec3| ((a - b).abs().max_element()) <= 1e-13 * b.max_element();
+                assert!(close(extinction(&atm, d), atm.extinction(h)));
                 let (rayleigh, mie) = atm.scattering(h);
-                assert_eq!(atm.rayleigh * d[0], rayleigh);
-                assert_eq!(atm.mie_scattering * d[1], mie);
+                assert!(close(atm.rayleigh * d[0], rayleigh));
+                assert!(((atm.mie_scattering * d[1]) - mie).abs() <= 1e-13 * mie);
             }
         }
     }

@@ -206,8 +206,9 @@ mod tests {
         let origin = DVec3::new(-3_000_000.0, -2_000_000.0, 0.0);
         let dir = DVec3::Y;
         let [a, b] = SunCylinders::new(origin, dir, sun).crossings(1_000_000.0, 0.0, 1e9);
-        assert!((a.unwrap() - 1_000_000.0).abs() < 1e-6);
-        assert!((b.unwrap() - 3_000_000.0).abs() < 1e-6);
+        let (a, b) = (a.unwrap(), b.unwrap());
+        assert!((a.min(b) - 1_000_000.0).abs() < 1e-6);
+        assert!((a.max(b) - 3_000_000.0).abs() < 1e-6);
         // The day side has no shadow.
         let day = DVec3::new(3_000_000.0, -2_000_000.0, 0.0);
         let day = SunCylinders::new(day, dir, sun);

@@ -1,20 +1,14 @@
-//! The second order: at nodes along the view ray, the single-scattered radiance arriving from every direction, weighted by the phase functions, scattered once more towards the eye; and the sky's single-scattered light reflected by the ground where the ray ends.
+//! The second order: along the view ray, the single-scattered light arriving from every direction scattered once more towards the eye; and, where the ray ends on the ground, the single-scattered sky reflected there.
 
-use super::grading::{cuts, height_cuts, Present, Scheme};
-#[cfg(test)]
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-/// Test-only tallies: outer nodes, directions, inner nodes.
-#[cfg(test)]
-pub(super) static COUNTERS: [AtomicUsize; 3] = [const { AtomicUsize::new(0) }; 3];
-use super::march::march;
+use super::arriving::{min_scale_height, Arrival, ArrivalCounts};
+use super::grading::{cuts, Present, Scheme};
+use super::march::{march, Grade};
 use super::optical::lift;
-use super::phase;
 use super::quadrature::rule;
-use super::ray::shell_span;
-use super::single::{single_scattering, RayLight, Scratch};
-use super::sphere::{sphere_rule, Peak, SphereCounts};
-use super::sun_table::{sun_table, SunTable};
+use super::ray::{height_at, shell_span};
+use super::single::sun_cuts;
+use super::sphere::SphereCounts;
+use super::sun_table::sun_table;
 use crate::planet::Atmosphere;
 use glam::DVec3;
 use std::f64::consts::PI;
@@ -22,246 +16,103 @@ use std::f64::consts::PI;
 /// The quadrature counts of the second order.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Counts {
-    /// Cuts and nodes of the view ray, where the second scattering happens.
+    /// Cuts of the view ray, where the second scattering happens, and the nodes per segment at
+    /// which the light arriving there is integrated over directions.
     pub outer: Scheme,
-    /// Cuts and nodes of the rays along which the first scattering is integrated.
-    pub inner: Scheme,
-    /// The grading of the limb's polar cuts (its nodes unused).
-    pub limb: Scheme,
-    /// The rule over the directions of the first-order light at each outer node.
-    pub sphere: SphereCounts,
+    /// Nodes per segment of the view ray integrating the densities and the transmittance,
+    /// with the arriving light interpolated from the `outer` nodes.
+    pub outer_fine: usize,
+    /// How the arriving light is integrated at each of those nodes.
+    pub arrival: ArrivalCounts,
 }
 
 impl Counts {
-    /// The counts [`super::sky_radiance`] uses.
+    /// The counts [`super::sky_radiance`] uses: within about 0.4% of much finer ones over a
+    /// spread of eyes, views and suns on both test planets, and about 40 ms a ray in release.
     pub const STANDARD: Counts = Counts {
         outer: Scheme {
-            step: 3.0,
-            growth: 0.5,
-            max_depth: 1.5,
-            nodes: 4,
+            step: 8.0,
+            growth: 2.0,
+            max_depth: 4.0,
+            nodes: 3,
+            ground_levels: 2,
         },
-        inner: Scheme {
-            step: 3.0,
-            growth: 0.5,
-            max_depth: 1.5,
-            nodes: 4,
-        },
-        limb: Scheme {
-            step: 3.0,
-            growth: 0.5,
-            max_depth: f64::INFINITY,
-            nodes: 0,
-        },
-        sphere: SphereCounts {
-            theta_nodes: 3,
-            phi_nodes: 3,
-            phi_segments: 4,
-            ring_peak_limit: 0.8,
-            peak_cuts: [0.5, 1.5, 4.0],
+        outer_fine: 8,
+        arrival: ArrivalCounts {
+            rays: Scheme {
+                step: 3.5,
+                growth: 0.6,
+                max_depth: 3.0,
+                nodes: 3,
+                ground_levels: 0,
+            },
+            limb: Scheme {
+                step: 5.0,
+                growth: 0.7,
+                max_depth: f64::INFINITY,
+                nodes: 0,
+                ground_levels: 0,
+            },
+            angle_ratio: 4.0,
+            peak_share: 1e-3,
+            sphere: SphereCounts {
+                theta_nodes: 3,
+                phi_nodes: 4,
+                peak_theta_nodes: 3,
+                peak_phi_nodes: 3,
+                phi_segments: 3,
+                ring_peak_limit: 0.5,
+                peak_cuts: &[0.7, 2.5],
+            },
         },
     };
 
-    /// Twice the nodes of every rule.
+    /// Twice the nodes of every rule (the cuts unchanged).
     #[cfg(test)]
     pub fn doubled(&self) -> Counts {
         let twice = |s: Scheme| Scheme {
             nodes: (s.nodes * 2).min(super::quadrature::MAX_NODES),
             ..s
         };
+        let sphere = &self.arrival.sphere;
         Counts {
             outer: twice(self.outer),
-            inner: twice(self.inner),
-            limb: self.limb,
-            sphere: SphereCounts {
-                theta_nodes: self.sphere.theta_nodes * 2,
-                phi_nodes: self.sphere.phi_nodes * 2,
-                ..self.sphere
-            },
-        }
-    }
-
-    /// Half the segments' lengths and twice the nodes of every rule: a reference for the
-    /// counts' own error.
-    #[cfg(test)]
-    pub fn refined(&self) -> Counts {
-        let finer = |s: Scheme| Scheme {
-            step: s.step / 2.0,
-            growth: s.growth / 2.0,
-            max_depth: s.max_depth / 2.0,
-            nodes: (s.nodes * 2).min(super::quadrature::MAX_NODES),
-        };
-        Counts {
-            outer: finer(self.outer),
-            inner: finer(self.inner),
-            limb: finer(self.limb),
-            sphere: SphereCounts {
-                theta_nodes: self.sphere.theta_nodes * 2,
-                phi_nodes: self.sphere.phi_nodes * 2,
-                phi_segments: self.sphere.phi_segments * 2,
-                ring_peak_limit: self.sphere.ring_peak_limit * 2.0,
-                ..self.sphere
+            outer_fine: (self.outer_fine * 2).min(super::quadrature::MAX_NODES),
+            arrival: ArrivalCounts {
+                rays: twice(self.arrival.rays),
+                sphere: SphereCounts {
+                    theta_nodes: sphere.theta_nodes * 2,
+                    phi_nodes: sphere.phi_nodes * 2,
+                    peak_theta_nodes: sphere.peak_theta_nodes * 2,
+                    peak_phi_nodes: sphere.peak_phi_nodes * 2,
+                    ..*sphere
+                },
+                ..self.arrival
             },
         }
     }
 }
 
-/// [`SecondOrder::polar_cuts`] for the tests.
-#[cfg(test)]
-pub(super) fn polar_cuts_for_test(atm: &Atmosphere, counts: &Counts, r: f64) -> Vec<f64> {
-    let table = sun_table(atm);
-    let second = SecondOrder {
-        atm,
-        table: &table,
-        counts,
-        sun: DVec3::Y,
-        rule: Vec::new(),
-        scratch: Scratch::default(),
-    };
-    second.polar_cuts(r)
-}
-
-/// The local frame of a rule over directions at `x`: its up, and the horizontal direction of
-/// the sun (of world x, or z, where the sun is within 1e-6 of the zenith or nadir).
-fn frame(x: DVec3, sun: DVec3) -> (DVec3, DVec3) {
-    let up = x.normalize();
-    let across = |v: DVec3| {
-        let a = v - up * v.dot(up);
-        (a.length() > 1e-6).then(|| a.normalize())
-    };
-    let east = across(sun)
-        .or_else(|| across(DVec3::X))
-        .unwrap_or_else(|| across(DVec3::Z).expect("x and z are not both along up"));
-    (up, east)
-}
-
-struct SecondOrder<'a> {
-    atm: &'a Atmosphere,
-    table: &'a SunTable,
-    counts: &'a Counts,
-    sun: DVec3,
-    rule: Vec<(DVec3, f64)>,
-    scratch: Scratch,
-}
-
-impl SecondOrder<'_> {
-    /// The single scattering (and sunlit ground) seen from `x` along `dir`, the sun's
-    /// transmittance from the table.
-    fn first_order(&mut self, x: DVec3, dir: DVec3) -> RayLight {
-        let table = self.table;
-        let light = single_scattering(
-            self.atm,
-            &self.counts.inner,
-            x,
-            dir,
-            self.sun,
-            f64::INFINITY,
-            true,
-            |p, radius| table.depth(radius, (p.dot(self.sun) / p.length()).clamp(-1.0, 1.0)),
-            &mut self.scratch,
-        );
-        #[cfg(test)]
-        COUNTERS[2].fetch_add(
-            self.scratch.cuts().len().saturating_sub(1) * self.counts.inner.nodes,
-            Ordering::Relaxed,
-        );
-        light
-    }
-
-    /// Polar angles (from up, at radius `r`) where the rule over directions is cut: the
-    /// ground's horizon, a few angles graded below it towards the ground's grazing rays, and
-    /// above it the directions whose rays graze the heights graded from the ground (the limb).
-    fn polar_cuts(&self, r: f64) -> Vec<f64> {
-        let g = self.atm.ground_radius;
-        // Below the horizontal, the ray of polar angle theta grazes radius r sin(theta).
-        let grazing = |radius: f64| PI - (radius / r).clamp(0.0, 1.0).asin();
-        let horizon = grazing(g);
-        let mut out = vec![horizon];
-        out.extend([0.01, 0.05, 0.2].map(|f| horizon + (PI - horizon) * f));
-        let mut levels = Vec::new();
-        height_cuts(
-            Present::of(self.atm).profiles(),
-            &self.counts.limb,
-            0.0,
-            r - g,
-            &mut levels,
-        );
-        out.extend(levels.iter().map(|&h| grazing(g + h)));
-        out
-    }
-
-    fn peaks(&self, view: Option<DVec3>) -> Vec<Peak> {
-        if self.atm.mie_scattering == 0.0 {
-            return Vec::new();
-        }
-        let width = phase::mie_peak_width(self.atm.mie_g);
-        std::iter::once(self.sun)
-            .chain(view)
-            .map(|dir| Peak { dir, width })
-            .collect()
-    }
-
-    /// At `x`, the first-order radiance from every direction weighted by the Rayleigh and
-    /// the Mie phase functions towards `view`: (Rayleigh RGB, Mie RGB), per steradian.
-    fn incoming(&mut self, x: DVec3, view: DVec3) -> (DVec3, DVec3) {
-        let (up, east) = frame(x, self.sun);
-        let r = lift(self.atm, x.length());
-        let thetas = self.polar_cuts(r);
-        let peaks = self.peaks(Some(view));
-        let mut rule = std::mem::take(&mut self.rule);
-        rule.clear();
-        sphere_rule(
-            up,
-            east,
-            (0.0, PI),
-            &thetas,
-            &peaks,
-            &self.counts.sphere,
-            &mut rule,
-        );
-        #[cfg(test)]
-        {
-            COUNTERS[0].fetch_add(1, Ordering::Relaxed);
-            COUNTERS[1].fetch_add(rule.len(), Ordering::Relaxed);
-        }
-        let (mut rayleigh, mut mie) = (DVec3::ZERO, DVec3::ZERO);
-        for &(dir, w) in &rule {
-            let light = self.first_order(x, dir).radiance * w;
-            let c = dir.dot(view);
-            rayleigh += light * phase::rayleigh(c);
-            mie += light * phase::mie(c, self.atm.mie_g);
-        }
-        self.rule = rule;
-        (rayleigh, mie)
-    }
-
-    /// The irradiance of the ground at `point` from the single-scattered sky.
-    fn sky_irradiance(&mut self, point: DVec3) -> DVec3 {
-        let (up, east) = frame(point, self.sun);
-        let peaks = self.peaks(None);
-        let mut rule = std::mem::take(&mut self.rule);
-        rule.clear();
-        sphere_rule(
-            up,
-            east,
-            (0.0, PI / 2.0),
-            &[],
-            &peaks,
-            &self.counts.sphere,
-            &mut rule,
-        );
-        let mut sum = DVec3::ZERO;
-        for &(dir, w) in &rule {
-            sum += self.first_order(point, dir).radiance * (w * dir.dot(up));
-        }
-        self.rule = rule;
-        sum
-    }
+/// The Lagrange basis polynomial of node `j` of `nodes` at `x`.
+fn lagrange(nodes: &[f64], j: usize, x: f64) -> f64 {
+    nodes
+        .iter()
+        .enumerate()
+        .filter(|&(k, _)| k != j)
+        .map(|(_, &xk)| (x - xk) / (nodes[j] - xk))
+        .product()
 }
 
 /// The second-order radiance towards `origin` from along unit `dir` up to `limit`: light
 /// scattered twice in the atmosphere, or reflected by the ground and then scattered, and (with
 /// `with_ground`, where the span ends on the ground) scattered and then reflected there.
+///
+/// The view ray is cut like the first order's (with the shadow's edges, since the aureole
+/// vanishes in the planet's shadow); on each segment the phase-weighted light arriving over
+/// the sphere of directions is found at `counts.outer` nodes and interpolated to the finer
+/// nodes that integrate it against the scattering coefficients and the transmittance from
+/// the eye. Segments that end on or start near the ground crowd their nodes towards it: the
+/// arriving light changes like the square root of the height there, as the horizon dips.
 pub(super) fn second_order(
     atm: &Atmosphere,
     origin: DVec3,
@@ -279,49 +130,73 @@ pub(super) fn second_order(
         return DVec3::ZERO;
     };
     let table = sun_table(atm);
-    let mut second = SecondOrder {
+    let mut arrival = Arrival::new(atm, &table, &counts.arrival, sun);
+    let present = Present::of(atm);
+    let profiles = present.profiles();
+    let (mut levels, mut extra, mut outer_cuts) = (Vec::new(), Vec::new(), Vec::new());
+    let scheme = &counts.outer;
+    sun_cuts(
         atm,
-        table: &table,
-        counts,
+        profiles,
+        scheme,
+        origin,
+        dir,
         sun,
-        rule: Vec::new(),
-        scratch: Scratch::default(),
-    };
-    let mut outer_cuts = Vec::new();
+        &span,
+        &mut levels,
+        &mut extra,
+    );
     cuts(
         g,
         top,
-        Present::of(atm).profiles(),
+        profiles,
         Some(atm),
-        &counts.outer,
+        scheme,
         r,
         mu,
         &span,
-        &[],
+        &extra,
         &mut outer_cuts,
     );
-    let (sum, transmittance) = march(
-        atm,
-        rule(counts.outer.nodes),
-        origin,
-        dir,
-        r,
-        mu,
-        &outer_cuts,
-        |s| {
-            if s.density[0] == 0.0 && s.density[1] == 0.0 {
-                return (DVec3::ZERO, DVec3::ZERO);
-            }
-            let (rayleigh, mie) = second.incoming(s.position, dir);
-            let c =
-                atm.rayleigh * s.density[0] * rayleigh + mie * (atm.mie_scattering * s.density[1]);
-            (c, DVec3::ZERO)
+    let (coarse, fine) = (rule(counts.outer.nodes), rule(counts.outer_fine));
+    let m = coarse.len();
+    let basis: Vec<f64> = fine
+        .nodes
+        .iter()
+        .flat_map(|&x| (0..m).map(move |j| lagrange(&coarse.nodes, j, x)))
+        .collect();
+    let low = 0.02 * counts.outer.step * min_scale_height(atm);
+    let ends = (
+        if height_at(r, mu, span.start, g) < low {
+            Grade::Start
+        } else {
+            Grade::Even
         },
+        if span.ground { Grade::End } else { Grade::Even },
     );
+    let mut at_coarse = vec![(DVec3::ZERO, DVec3::ZERO); m];
+    let (sum, transmittance) = march(atm, fine, origin, dir, r, mu, &outer_cuts, ends, |s| {
+        let (a, len, grade) = s.segment;
+        if s.node == 0 {
+            for (slot, &x) in at_coarse.iter_mut().zip(&coarse.nodes) {
+                let t = a + len * grade.map(x).0;
+                *slot = arrival.phase_weighted(origin + dir * t, dir);
+            }
+        }
+        let weights = &basis[s.node * m..(s.node + 1) * m];
+        let (rayleigh, mie) = weights
+            .iter()
+            .zip(&at_coarse)
+            .fold((DVec3::ZERO, DVec3::ZERO), |(ar, am), (w, (ir, im))| {
+                (ar + *ir * *w, am + *im * *w)
+            });
+        let c = atm.rayleigh * s.density[0] * rayleigh + mie * (atm.mie_scattering * s.density[1]);
+        (c, DVec3::ZERO)
+    });
     let mut radiance = sum;
     if with_ground && span.ground && atm.ground_albedo != DVec3::ZERO {
         let point = origin + dir * span.end;
-        radiance += transmittance * atm.ground_albedo / PI * second.sky_irradiance(point);
+        radiance += transmittance * atm.ground_albedo / PI * arrival.sky_irradiance(point);
     }
     radiance
 }

@@ -1,7 +1,8 @@
 //! Single scattering along a ray: sunlight scattered once towards the eye, and the sunlit ground seen at the ray's end.
 
+use super::exp::exp_neg3;
 use super::grading::{cuts, height_cuts, Present, Scheme};
-use super::march::march;
+use super::march::{march, Grade};
 use super::optical::{lift, sun_depth_at, SUN_SCHEME};
 use super::phase;
 use super::quadrature::rule;
@@ -18,6 +19,7 @@ pub(super) const FIRST_ORDER_SCHEME: Scheme = Scheme {
     growth: 0.3,
     max_depth: 1.0,
     nodes: 8,
+    ground_levels: 0,
 };
 
 /// Buffers reused from ray to ray.
@@ -28,21 +30,13 @@ pub(super) struct Scratch {
     levels: Vec<f64>,
 }
 
-impl Scratch {
-    /// The last ray's cuts.
-    #[cfg(test)]
-    pub fn cuts(&self) -> &[f64] {
-        &self.cuts
-    }
-}
-
-/// Appends to `out` the cuts where the ray towards the sun from the view ray's points grazes
+/// Fills `out` with the cuts where the ray towards the sun from the view ray's points grazes
 /// the ground (the edge of the planet's shadow) and where its lowest point is at the heights
 /// graded from the ground, so that the sun's transmittance, which changes with that lowest
 /// height, is smooth on each segment. Only points on the night side of the terminator plane
 /// have such a lowest point.
 #[allow(clippy::too_many_arguments)]
-fn sun_cuts(
+pub(super) fn sun_cuts(
     atm: &Atmosphere,
     profiles: &[Profile],
     scheme: &Scheme,
@@ -75,8 +69,6 @@ pub(super) struct RayLight {
     pub radiance: DVec3,
     /// Transmittance over the integrated span.
     pub transmittance: DVec3,
-    /// Where the span ends on the ground, if it does.
-    pub ground: Option<DVec3>,
 }
 
 /// Single scattering along `origin + t dir` (unit `dir`, the origin not below the ground) over
@@ -104,7 +96,6 @@ pub(super) fn single_scattering(
         return RayLight {
             radiance: DVec3::ZERO,
             transmittance: DVec3::ONE,
-            ground: None,
         };
     };
     let present = Present::of(atm);
@@ -133,38 +124,37 @@ pub(super) fn single_scattering(
     let (p_rayleigh, p_mie) = (phase::rayleigh(c), phase::mie(c, atm.mie_g));
     let rayleigh = atm.rayleigh * p_rayleigh;
     let mie = atm.mie_scattering * p_mie;
-    let (sum, transmittance) =
-        march(
-            atm,
-            rule(scheme.nodes),
-            origin,
-            dir,
-            r,
-            mu,
-            cut_list,
-            |s| match sun_depth(s.position, s.radius) {
-                Some(d) => (
-                    rayleigh * s.density[0] + DVec3::splat(mie * s.density[1]),
-                    d,
-                ),
-                None => (DVec3::ZERO, DVec3::ZERO),
-            },
-        );
+    let (sum, transmittance) = march(
+        atm,
+        rule(scheme.nodes),
+        origin,
+        dir,
+        r,
+        mu,
+        cut_list,
+        (Grade::Even, Grade::Even),
+        |s| match sun_depth(s.position, s.radius) {
+            Some(d) => (
+                rayleigh * s.density[0] + DVec3::splat(mie * s.density[1]),
+                d,
+            ),
+            None => (DVec3::ZERO, DVec3::ZERO),
+        },
+    );
     let mut radiance = sum * atm.sun_irradiance;
-    let ground = span.ground.then(|| origin + dir * span.end);
-    if let (true, Some(point)) = (with_ground, ground) {
+    if with_ground && span.ground {
+        let point = origin + dir * span.end;
         let cos = point.normalize().dot(sun);
         if cos > 0.0 && atm.ground_albedo != DVec3::ZERO {
             if let Some(d) = sun_depth(point, g) {
                 radiance +=
-                    transmittance * atm.ground_albedo / PI * atm.sun_irradiance * (-d).exp() * cos;
+                    transmittance * atm.ground_albedo / PI * atm.sun_irradiance * exp_neg3(d) * cos;
             }
         }
     }
     RayLight {
         radiance,
         transmittance,
-        ground,
     }
 }
 
