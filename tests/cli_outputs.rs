@@ -103,16 +103,18 @@ fn graphs_without_the_threshold_range(dir: &Path) -> String {
     let copy = dir.join("graphs");
     std::fs::create_dir_all(&copy).expect("graphs copy");
     let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("graphs");
-    for name in [
-        "frame.ron",
-        "epipolar.ron",
-        "brute_force.ron",
-        "min_max_levels.ron",
-        "froxel.ron",
-        "march.ron",
-        "light_scene.ron",
-        "light_scatter.ron",
-    ] {
+    // Every graph file the frame may include as a subgraph.
+    let names: Vec<String> = std::fs::read_dir(&shipped)
+        .expect("graphs")
+        .map(|e| {
+            e.expect("graphs entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .filter(|n| n.ends_with(".ron"))
+        .collect();
+    for name in &names {
         let text = std::fs::read_to_string(shipped.join(name)).expect("shipped graph");
         let range = "\"refine_threshold\": (min: 0),";
         assert!(

@@ -137,9 +137,12 @@ fn assert_parameters_grouped(summary: &serde_json::Value) {
     };
     let facts = strings("facts");
     assert_eq!(facts.len(), 2, "{facts:?}");
-    // The colonnade's one spot light: the light count and masks, then the first one's kind.
+    // The colonnade's medium, not an atmosphere; its one spot light: the light count and
+    // masks, then the first one's kind.
     assert!(
-        facts[0].starts_with("the scene decides: lights: 1 · lights point: 1 · lights spot: 1"),
+        facts[0].starts_with(
+            "the scene decides: atmosphere: no · lights: 1 · lights point: 1 · lights spot: 1"
+        ),
         "{facts:?}"
     );
     assert!(

@@ -102,6 +102,7 @@ const GROUPS: &[(&str, &[&str])] = &[
     ("march", &["march.", "march_"]),
     ("brute force", &["brute."]),
     ("scene passes", &["raster", "light_color."]),
+    ("atmosphere", &["atmosphere."]),
     ("method", &["brute_force", "method", "temporal"]),
 ];
 

@@ -250,7 +250,8 @@ mod tests {
         for name in SCENE_DECIDED {
             let mask = name.starts_with("lights") || name == "atmosphere";
             assert_eq!(set.get(name).is_some(), !mask, "{name}");
-            assert!(!mask || three.get(name).is_some(), "{name}");
+            let lights = name.starts_with("lights");
+            assert!(!lights || three.get(name).is_some(), "{name}");
         }
         assert_eq!(three.get("lights"), Some(3.0));
         assert_eq!(three.get("atmosphere"), None, "a homogeneous medium");

@@ -198,9 +198,11 @@ fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     // Then the black radiance the further lights scatter against, and each of the 15
     // further lights' copies: light_scene.ron's 7 passes, light_scatter.ron's 4 sums and the
     // four methods' 102 passes, as the first light has them (130 less the frame's own 28).
+    // Then the sky's: its five tables, the sky, its brute force, the two dome images, and
+    // their two tonemaps.
     assert_eq!(
         desc.passes.len(),
-        66 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (7 + 4 + 102)
+        66 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (7 + 4 + 102) + 5 + 4 + 2
     );
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
