@@ -22,6 +22,18 @@ pub fn finite_bound(text: &str) -> Result<f64, String> {
     Ok(value)
 }
 
+/// A screen size `WxH`: two positive whole numbers.
+pub fn screen_size(text: &str) -> Result<[u32; 2], String> {
+    let fail = || format!("`{text}`: expected WxH with two positive whole numbers, e.g. 256x144");
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(fail)?;
+    let w: u32 = w.trim().parse().map_err(|_| fail())?;
+    let h: u32 = h.trim().parse().map_err(|_| fail())?;
+    if w == 0 || h == 0 {
+        return Err(fail());
+    }
+    Ok([w, h])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -43,16 +55,4 @@ mod tests {
         assert_eq!(finite_bound("-0.5").unwrap_err(), "must not be negative");
         assert_eq!(finite_bound("x").unwrap_err(), "expected a number");
     }
-}
-
-/// A screen size `WxH`: two positive whole numbers.
-pub fn screen_size(text: &str) -> Result<[u32; 2], String> {
-    let fail = || format!("`{text}`: expected WxH with two positive whole numbers, e.g. 256x144");
-    let (w, h) = text.split_once(['x', 'X']).ok_or_else(fail)?;
-    let w: u32 = w.trim().parse().map_err(|_| fail())?;
-    let h: u32 = h.trim().parse().map_err(|_| fail())?;
-    if w == 0 || h == 0 {
-        return Err(fail());
-    }
-    Ok([w, h])
 }
