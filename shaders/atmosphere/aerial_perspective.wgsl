@@ -10,7 +10,10 @@
 // repeat the last value); past the ground it goes on at the ground's height, so that a
 // froxel beyond it holds an extrapolation that filtering can blend with a neighbour whose
 // surface lies farther. Each thread marches its ray once, slice by slice, with
-// max(2, ceil(counts.y / S)) equal steps a slice (atmosphere/march.wgsl).
+// max(2, ceil(counts.y / S)) equal steps a slice (atmosphere/march.wgsl), each lit or not
+// by the planet's shadow at its weighted centre: the steps are short (1 / S of the volume's
+// depth or less) and the sunlight fades to nothing at the shadow's edge (its ray grazes the
+// ground), so cutting them there, as the sky view's long steps are, would change little.
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> atmosphere: Atmosphere;
 @group(0) @binding(15) var<uniform> sun: Sun;
@@ -46,17 +49,14 @@ fn aerial_perspective_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let depth = bitcast<f32>(atmosphere.counts.z);
     let slices = size.z;
     let steps = max(2u, (atmosphere.counts.y + slices - 1u) / slices);
-    var acc = Inscatter(vec3(0.0), vec3(1.0));
+    var acc = inscatter_start();
     var start = 0.0;
     for (var k = 0u; k < slices; k++) {
         let end = depth * f32(k + 1u) / f32(slices);
         // The part of this slice's interval inside the atmosphere.
         let ta = clamp(start, span.x, max(span.y, span.x));
         let tb = clamp(end, span.x, max(span.y, span.x));
-        let dt = (tb - ta) / f32(steps);
-        for (var i = 0u; i < steps; i++) {
-            acc = march_step(acc, ray, ta + f32(i) * dt, ta + f32(i + 1u) * dt);
-        }
+        acc = march_equal(acc, ray, ta, tb, steps, true);
         let grey = dot(acc.transmittance, vec3(1.0 / 3.0));
         textureStore(aerial_perspective_table, vec3(id.xy, k), nearest_f16(vec4(acc.radiance, grey)));
         start = end;

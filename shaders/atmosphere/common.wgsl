@@ -35,6 +35,33 @@ fn ozone_tent(h: f32) -> f32 {
     return (tent.z - h) / max(tent.z - tent.y, 1e-30);
 }
 
+// Integral of the ozone tent from below its bottom to height h (km).
+fn ozone_tent_integral(h: f32) -> f32 {
+    let tent = atmosphere.ozone_tent;
+    let rise = max(tent.y - tent.x, 1e-30);
+    let fall = max(tent.z - tent.y, 1e-30);
+    if h <= tent.x {
+        return 0.0;
+    }
+    if h <= tent.y {
+        return 0.5 * (h - tent.x) * (h - tent.x) / rise;
+    }
+    let above = max(tent.z - h, 0.0);
+    return 0.5 * (tent.y - tent.x) + 0.5 * (fall * fall - above * above) / fall;
+}
+
+// The ozone tent's mean over the heights between ha and hb (its value at their middle
+// where they nearly meet): exact whatever kinks lie between.
+fn ozone_tent_mean(ha: f32, hb: f32) -> f32 {
+    if atmosphere.ozone.w != 1.0 {
+        return 0.0;
+    }
+    if abs(hb - ha) < 1e-3 {
+        return ozone_tent(0.5 * (ha + hb));
+    }
+    return (ozone_tent_integral(hb) - ozone_tent_integral(ha)) / (hb - ha);
+}
+
 // Density factors at height h (km): x Rayleigh, y Mie, z ozone. An inverse scale height of
 // 0 gives exp(0) = 1, the constant profile, with no branch.
 fn densities(h: f32) -> vec3<f32> {
@@ -251,10 +278,172 @@ fn optical_lengths_to_top(h: f32, r: f32, b: f32, segments: u32) -> vec3<f32> {
     return optical_lengths(h, r, b, distance_to_top(r, b), segments);
 }
 
-// (1 - exp(-x)) / x, by its series where the quotient loses f32's digits.
+// (1 - exp(-x)) / x for either sign of x, by its series where the quotient loses f32's
+// digits.
 fn one_minus_exp_over(x: vec3<f32>) -> vec3<f32> {
     let series = 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0)));
-    return select((1.0 - exp(-x)) / max(x, vec3(1e-30)), series, x < vec3(0.1));
+    let near = abs(x) < vec3(0.1);
+    return select((1.0 - exp(-x)) / select(x, vec3(1.0), near), series, near);
+}
+
+// ---------------------------------------------------------------------------------------
+// The planet's shadow
+
+// The part of the line from (h, r, b = r mu) that lies in the planet's shadow, for a
+// directional sun at zenith cosine mu_s at the origin and nu = cos(line, sun): the night
+// side (r mu_s + t nu < 0) of the cylinder of the ground's radius about the axis through the
+// centre along the sun. The squared distance from that axis is r(t)^2 - (r mu_s + t nu)^2,
+// so the cylinder's inside is (1 - nu^2) t^2 + 2 (b - r mu_s nu) t + rho^2 - (r mu_s)^2 < 0,
+// rho^2 = r^2 - ground^2. Returns (from, to); to <= from where the line is lit throughout.
+// A point of the night side is lit exactly where its ray towards the sun misses the ground,
+// so this interval and meets_ground(h, r mu_s) agree.
+fn shadow_interval(h: f32, r: f32, b: f32, mu_s: f32, nu: f32) -> vec2<f32> {
+    let none = vec2(1.0, 0.0);
+    let bs = r * mu_s;
+    let a = (1.0 - nu) * (1.0 + nu);
+    let half_b = b - bs * nu;
+    let c = rho_squared(max(h, 0.0)) - bs * bs;
+    var lo = -3e38;
+    var hi = 3e38;
+    if a > 1e-6 {
+        let disc = half_b * half_b - a * c;
+        if disc <= 0.0 {
+            return none;
+        }
+        // The two roots without cancellation: q / a and c / q.
+        let q = -(half_b + select(1.0, -1.0, half_b < 0.0) * sqrt(disc));
+        lo = min(q / a, c / q);
+        hi = max(q / a, c / q);
+    } else if c >= 0.0 {
+        // Along the axis the distance from it does not change.
+        return none;
+    }
+    if nu > 0.0 {
+        hi = min(hi, -bs / nu);
+    } else if nu < 0.0 {
+        lo = max(lo, -bs / nu);
+    } else if bs >= 0.0 {
+        return none;
+    }
+    if hi <= lo {
+        return none;
+    }
+    return vec2(lo, hi);
+}
+
+// The span [t0, t1] of a ray cut by its shadow interval: the lit piece before the shadow,
+// the shadowed piece and the lit piece after it, each (from, to) with to <= from where
+// empty.
+struct ShadowCut {
+    before: vec2<f32>,
+    shade: vec2<f32>,
+    after: vec2<f32>,
+}
+
+fn cut_by_shadow(t0: f32, t1: f32, shadow: vec2<f32>) -> ShadowCut {
+    if shadow.y <= shadow.x || shadow.y <= t0 || shadow.x >= t1 {
+        return ShadowCut(vec2(t0, t1), vec2(t1, t1), vec2(t1, t1));
+    }
+    let a = max(shadow.x, t0);
+    let b = min(shadow.y, t1);
+    return ShadowCut(vec2(t0, a), vec2(a, b), vec2(b, t1));
+}
+
+// ---------------------------------------------------------------------------------------
+// One step of a march
+
+// The exponential through 1 at the middle of a step of length dt that falls at the rate k
+// along the ray (a density): x its value at the step's start, e^(k dt / 2), y its mean
+// over the step, sinh(k dt / 2) / (k dt / 2), z = k dt. k dt is held within +-60, far past
+// any density that matters, so that nothing overflows f32.
+fn step_exponential(k: f32, dt: f32) -> vec3<f32> {
+    let kd = clamp(k * dt, -60.0, 60.0);
+    let half = 0.5 * kd;
+    let start = exp(half);
+    var mean = 1.0 + half * half / 6.0;
+    if abs(half) > 1e-2 {
+        mean = 0.5 * (start - 1.0 / start) / half;
+    }
+    return vec3(start, mean, kd);
+}
+
+// Integral over s in [0, dt] of that exponential (e = step_exponential) times the
+// transmittance from the step's start, for a step of optical depth tau (transmittance
+// t = exp(-tau), the extinction constant across it): (e^(kd/2) - t e^(-kd/2)) / (tau + kd)
+// dt, by its series where the quotient loses f32's digits. No new exponential is taken.
+fn step_scattering(e: vec3<f32>, dt: f32, tau: vec3<f32>, t: vec3<f32>) -> vec3<f32> {
+    let x = tau + e.z;
+    let series = e.x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0))));
+    let near = abs(x) < vec3(0.1);
+    let quotient = (e.x - t / e.x) / select(x, vec3(1.0), near);
+    return dt * select(quotient, series, near);
+}
+
+// Where, from a step's start, the mean of s over [0, dt] weighted by exp(-k s) lies, given
+// e = exp(k dt) (k dt = x): dt (1 / x - 1 / (e - 1)).
+fn weighted_centre(x: f32, e: f32, dt: f32) -> f32 {
+    if abs(x) < 1e-2 {
+        return dt * (0.5 - x / 12.0);
+    }
+    return dt * clamp(1.0 / x - 1.0 / (e - 1.0), 0.0, 1.0);
+}
+
+// Height at offset u from a point of a ray at height h (radius r) where its zenith cosine is
+// mu, to second order: h + mu u + (1 - mu^2) u^2 / (2 r); within a step of the march (u
+// half a step at most) off by tens of metres over the longest steps, by far less over most.
+fn height_near(h: f32, r: f32, mu: f32, u: f32) -> f32 {
+    return h + u * (mu + (1.0 - mu * mu) * u / (2.0 * r));
+}
+
+// One step [ta, tb] of the ray from (h0, r0, b0 = r0 mu0) with nu = cos(ray, sun), bs0 =
+// r0 mu_s0. Within the step each density is taken as the exponential through its value at
+// the middle with the rate at which it falls there (the height's derivative along the ray
+// is the local cosine, (b0 + t) / r(t)), the height as linear in t, and the extinction as
+// constant: the optical depth and the integrals of Rayleigh's and Mie's scattering against
+// the transmittance from the step's start are then closed forms, exact for the air's
+// exponential fall over steps many scale heights long (ozone's tent is averaged exactly over
+// the heights the step spans, so its kinks cost nothing). What varies besides the air (the
+// sunlight, psi_ms) is looked up by the caller once, at the centre of the step weighted by
+// Rayleigh's density (the point where a quantity linear within the step takes its weighted
+// mean, which the middle is not once the air thins several times over the step), whose
+// height, radius and sun zenith cosine are returned.
+struct MarchStep {
+    h: f32,
+    r: f32,
+    mu_s: f32,
+    // Integrals over the step of the Rayleigh and Mie scattering (/km) times the
+    // transmittance from the step's start (dimensionless, rgb).
+    rayleigh: vec3<f32>,
+    mie: vec3<f32>,
+    // Transmittance across the step.
+    transmittance: vec3<f32>,
+}
+
+fn march_step_at(h0: f32, r0: f32, b0: f32, bs0: f32, nu: f32, ta: f32, tb: f32) -> MarchStep {
+    let dt = max(tb - ta, 0.0);
+    let tm = 0.5 * (ta + tb);
+    let hm = max(height_along(h0, r0, b0, tm), 0.0);
+    let rm = ground_radius() + hm;
+    let mu = clamp((b0 + tm) / rm, -1.0, 1.0);
+    let d = densities(hm);
+    let k_rayleigh = mu * atmosphere.rayleigh.w;
+    let rayleigh = step_exponential(k_rayleigh, dt);
+    let mie = step_exponential(mu * atmosphere.mie.z, dt);
+    let depth = atmosphere.rayleigh.rgb * (d.x * dt * rayleigh.y)
+        + (atmosphere.mie.x + atmosphere.mie.y) * d.y * dt * mie.y
+        + atmosphere.ozone.rgb * (dt * ozone_tent_mean(height_near(hm, rm, mu, -0.5 * dt),
+                                                       height_near(hm, rm, mu, 0.5 * dt)));
+    var out: MarchStep;
+    out.transmittance = exp(-depth);
+    out.rayleigh = rayleigh_scattering_of(d) * step_scattering(rayleigh, dt, depth,
+                                                               out.transmittance);
+    out.mie = mie_scattering_of(d) * step_scattering(mie, dt, depth, out.transmittance);
+    // Rayleigh's weighted centre: e^(k dt) = (e^(k dt / 2))^2.
+    let tc = ta + weighted_centre(rayleigh.z, rayleigh.x * rayleigh.x, dt);
+    out.h = max(height_near(hm, rm, mu, tc - tm), 0.0);
+    out.r = ground_radius() + out.h;
+    out.mu_s = clamp((bs0 + tc * nu) / out.r, -1.0, 1.0);
+    return out;
 }
 
 // How a march of n segments covers the span [t0, t1] of a ray: from its lowest point tl (where
@@ -354,6 +543,36 @@ fn plan_segment(p: MarchPlan, i: u32) -> vec2<f32> {
     let s0 = piece_boundary(f32(i - p.n_down) / nu, p.up, p.ell_up);
     let s1 = piece_boundary(f32(i - p.n_down + 1u) / nu, p.up, p.ell_up);
     return vec2(p.tl + s0, p.tl + s1);
+}
+
+// The air of [t0, t1] of the ray from (h, r, b = r mu), in the plan's measure (km of air at
+// the density of the span's lowest point) times that density: what the lit pieces of a ray
+// cut by the planet's shadow share its steps by.
+fn span_air(t0: f32, t1: f32, h: f32, r: f32, b: f32) -> f32 {
+    if t1 <= t0 {
+        return 0.0;
+    }
+    let p = march_plan(2u, t0, t1, clamp(-b, t0, t1), h, r, b);
+    let scale = march_scale_height();
+    var density = 1.0;
+    if scale > 0.0 {
+        density = exp(-max(height_along(h, r, b, p.tl), 0.0) / scale);
+    }
+    return density * (piece_air(p.down, p.ell_down) + piece_air(p.up, p.ell_up));
+}
+
+// How n steps are shared by the lit pieces of a ray cut by the shadow (from (h, r, b)):
+// all to the one there is, or in proportion to their air, at least 2 each, where there are
+// two. x: the steps before the shadow, y: after it.
+fn lit_steps(cut: ShadowCut, n_in: u32, h: f32, r: f32, b: f32) -> vec2<u32> {
+    if cut.before.y > cut.before.x && cut.after.y > cut.after.x {
+        let n = max(n_in, 4u);
+        let a = span_air(cut.before.x, cut.before.y, h, r, b);
+        let c = span_air(cut.after.x, cut.after.y, h, r, b);
+        let before = clamp(u32(round(f32(n) * a / max(a + c, 1e-30))), 2u, n - 2u);
+        return vec2(before, n - before);
+    }
+    return vec2(n_in);
 }
 
 // The lowest point of the span [t0, t1] of a ray with b = r mu.

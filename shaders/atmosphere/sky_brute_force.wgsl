@@ -1,11 +1,13 @@
 // The sky without tables, the reference the tables are measured against: SINGLE
 // scattering only (no multiple-scattering term, whatever atmosphere.counts.x says). Each
-// pixel marches its view ray with atmosphere.counts.w steps of atmosphere/common.wgsl's
-// march plan (crowded where the air is densest), each step's sunlight dimmed by a nested
-// Gauss-Legendre quadrature of the optical depth to the top towards the sun (max(2,
-// counts.w / 32) segments of 4 points a leg, 8 at the default 256 steps; 0 where the planet
-// hides the sun) and integrated analytically over the step against the view ray's own
-// transmittance.
+// pixel marches the parts of its view ray outside the planet's shadow (the cylinder behind
+// it, atmosphere/common.wgsl's shadow_interval) with atmosphere.counts.w steps of
+// common.wgsl's march plan (crowded where the air is densest), each step's sunlight dimmed
+// by a nested Gauss-Legendre quadrature of the optical depth to the top towards the sun
+// (max(2, counts.w / 32) segments of 4 points a leg, 8 at the default 256 steps) at the
+// step's weighted centre and integrated in closed form over the step against the view ray's
+// own transmittance (common.wgsl's march_step_at); the shadowed part adds only its
+// transmittance, by the same nested quadrature.
 // sky_brute_force_main: a surface pixel (camera_depth < 1) gives scene_radiance *
 // T_sun(surface) * T_view + inscatter over the whole distance to the surface (no volume
 // depth here); a sky pixel the inscatter to the top or the ground plus the sun's disc
@@ -44,8 +46,32 @@ struct Brute {
     ground: f32,
 }
 
+// n steps of the march plan over the lit piece [t0, t1] of the ray from the eye with
+// b = r mu and nu = cos(ray, sun), each integrated as atmosphere/common.wgsl's
+// march_step_at with the nested quadrature's sunlight at the step's weighted centre.
+fn brute_piece(acc: Brute, eye: Eye, b: f32, nu: f32, t0: f32, t1: f32, n: u32) -> Brute {
+    var out = acc;
+    if t1 <= t0 {
+        return out;
+    }
+    let phase_r = rayleigh_phase(nu);
+    let phase_m = mie_phase(nu);
+    let plan = march_plan(n, t0, t1, clamp(-b, t0, t1), eye.h, eye.r, b);
+    for (var i = 0u; i < plan.n; i++) {
+        let seg = plan_segment(plan, i);
+        let s = march_step_at(eye.h, eye.r, b, eye.r * eye.mu_s, nu, seg.x, seg.y);
+        let source = (s.rayleigh * phase_r + s.mie * phase_m)
+            * sun_transmittance_nested(s.h, s.r, s.mu_s);
+        out.radiance += out.transmittance * source;
+        out.transmittance *= s.transmittance;
+    }
+    return out;
+}
+
 // Single scattering along `dir` from the eye to distance `reach` (km; clamped to the
-// atmosphere).
+// atmosphere): counts.w steps over the parts of the ray outside the planet's shadow (shared
+// in proportion to their air where the shadow splits the ray in two), and the shadowed
+// part's transmittance by the nested quadrature.
 fn brute_march(eye: Eye, dir: vec3<f32>, reach: f32) -> Brute {
     var out = Brute(vec3(0.0), vec3(1.0), 0.0);
     let mu = clamp(dot(dir, eye.up), -1.0, 1.0);
@@ -57,23 +83,17 @@ fn brute_march(eye: Eye, dir: vec3<f32>, reach: f32) -> Brute {
         return out;
     }
     let nu = dot(dir, sun.direction.xyz);
-    let phase_r = rayleigh_phase(nu);
-    let phase_m = mie_phase(nu);
-    let plan = march_plan(atmosphere.counts.w, span.x, t1, clamp(-b, span.x, t1), eye.h, eye.r, b);
-    for (var i = 0u; i < plan.n; i++) {
-        let seg = plan_segment(plan, i);
-        let dt = seg.y - seg.x;
-        let t = 0.5 * (seg.x + seg.y);
-        let h = max(height_along(eye.h, eye.r, b, t), 0.0);
-        let r = ground_radius() + h;
-        let mu_s = clamp((eye.r * eye.mu_s + t * nu) / r, -1.0, 1.0);
-        let d = densities(h);
-        let sigma = extinction_of(d);
-        let source = (rayleigh_scattering_of(d) * phase_r + mie_scattering_of(d) * phase_m)
-            * sun_transmittance_nested(h, r, mu_s);
-        out.radiance += out.transmittance * source * (dt * one_minus_exp_over(sigma * dt));
-        out.transmittance *= exp(-sigma * dt);
+    let cut = cut_by_shadow(span.x, t1, shadow_interval(eye.h, eye.r, b, eye.mu_s, nu));
+    let steps = lit_steps(cut, atmosphere.counts.w, eye.h, eye.r, b);
+    out = brute_piece(out, eye, b, nu, cut.before.x, cut.before.y, steps.x);
+    if cut.shade.y > cut.shade.x {
+        // The shadowed piece seen from its start: r mu there is b + t.
+        let hs = max(height_along(eye.h, eye.r, b, cut.shade.x), 0.0);
+        let lengths = optical_lengths(hs, ground_radius() + hs, b + cut.shade.x,
+                                      cut.shade.y - cut.shade.x, nested_segments());
+        out.transmittance *= exp(-extinction_of(lengths));
     }
+    out = brute_piece(out, eye, b, nu, cut.after.x, cut.after.y, steps.y);
     out.radiance *= sun.irradiance.rgb;
     return out;
 }

@@ -2,7 +2,8 @@
 // from the direction at azimuth phi from the sun and view zenith angle theta: single
 // scattering plus scattering * psi_ms, integrated to the top of the atmosphere or to the
 // ground (no light reflected by the ground: the scene draws it), atmosphere.counts.y steps
-// of atmosphere/common.wgsl's march plan (crowded where the air is densest), each as in
+// of atmosphere/common.wgsl's march plan (crowded where the air is densest) over the ray's
+// lit pieces, and a quarter as many over the piece in the planet's shadow, each as in
 // atmosphere/march.wgsl. Parameterisation
 // (atmosphere/common.wgsl): phi = pi i / (W - 1) (the sky is symmetric about the sun's
 // vertical plane); rows 0 .. H/2 - 1 run from the zenith to the horizon with
@@ -38,14 +39,15 @@ fn sky_view_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let nu = mu * eye.mu_s + sin(theta) * sin_s * cos(phi);
     let ray = view_ray(eye.h, eye.r, mu, eye.mu_s, nu);
     let span = atmosphere_span(eye.h, eye.r, ray.b);
-    var acc = Inscatter(vec3(0.0), vec3(1.0));
+    var acc = inscatter_start();
     if span.y > span.x {
-        let tl = lowest_point(span, ray.b);
-        let plan = march_plan(atmosphere.counts.y, span.x, span.y, tl, eye.h, eye.r, ray.b);
-        for (var i = 0u; i < plan.n; i++) {
-            let seg = plan_segment(plan, i);
-            acc = march_step(acc, ray, seg.x, seg.y);
-        }
+        acc = march_ray(acc, ray, span.x, span.y, atmosphere.counts.y);
     }
-    textureStore(sky_view_table, id.xy, nearest_f16(vec4(acc.radiance, 1.0)));
+    // Per unit sun irradiance, 256 sqrt(L / E) spans f16's normal range (6e-5 to 65504, 11
+    // bits) for L / E from 6e-14 to 6e4: twilight's radiance falls far below f16's own range.
+    let per_unit = max(acc.radiance, vec3(0.0)) / max(sun.irradiance.rgb, vec3(1e-30));
+    let total = acc.radiance.r + acc.radiance.g + acc.radiance.b;
+    let single = acc.single.r + acc.single.g + acc.single.b;
+    let share = select(0.0, clamp(single / total, 0.0, 1.0), total > 0.0);
+    textureStore(sky_view_table, id.xy, nearest_f16(vec4(256.0 * sqrt(per_unit), share)));
 }

@@ -23,13 +23,26 @@ fn transmittance_to_top(h_in: f32, r_in: f32, b_in: f32) -> vec3<f32> {
 }
 
 // Transmittance of sunlight reaching height h (radius r) with the sun at zenith cosine mu_s:
-// 0 where the planet stands in front of the sun (its centre below the horizon).
+// 0 where the planet stands in front of the sun (its ray towards the sun meets the ground).
+// Where the sun is below the local horizon that ray dips to a lowest point (radius r_p,
+// r_p^2 - ground^2 = rho^2 - (r mu_s)^2) before it rises to the top, and its transmittance
+// can lie far below f16's normal range (6e-5), where the table's texels keep few digits and
+// their interpolation fails; it is formed instead from larger values: the chord through the
+// lowest point transmits T(r_p, horizontal)^2, and the part of it behind r, which rises to
+// the top from (r, -mu_s), is divided out. Above the horizon the first look-up is of the
+// ray itself and the second repeats it: one path, not a branch, whose both sides a CPU
+// rasteriser would run (llvmpipe masks lanes rather than skipping code).
 fn transmittance_to_sun(h: f32, r: f32, mu_s: f32) -> vec3<f32> {
     let b = r * mu_s;
-    if meets_ground(h, b) {
-        return vec3(0.0);
-    }
-    return transmittance_to_top(h, r, b);
+    let below = b < 0.0;
+    let rg = ground_radius();
+    let q = max(rho_squared(max(h, 0.0)) - b * b, 0.0);
+    let rp = sqrt(rg * rg + q);
+    let first = transmittance_to_top(select(h, q / (rp + rg), below), select(r, rp, below),
+                                     select(b, 0.0, below));
+    let second = transmittance_to_top(h, r, abs(b));
+    let t = select(first, min(first * first / max(second, vec3(1e-30)), vec3(1.0)), below);
+    return select(t, vec3(0.0), meets_ground(h, b));
 }
 
 // Transmittance between the origin (h, r, b = r mu) of a ray inside the atmosphere and its
