@@ -278,12 +278,10 @@ fn optical_lengths_to_top(h: f32, r: f32, b: f32, segments: u32) -> vec3<f32> {
     return optical_lengths(h, r, b, distance_to_top(r, b), segments);
 }
 
-// (1 - exp(-x)) / x for either sign of x, by its series where the quotient loses f32's
-// digits.
+// (1 - exp(-x)) / x, by its series where the quotient loses f32's digits.
 fn one_minus_exp_over(x: vec3<f32>) -> vec3<f32> {
     let series = 1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0)));
-    let near = abs(x) < vec3(0.1);
-    return select((1.0 - exp(-x)) / select(x, vec3(1.0), near), series, near);
+    return select((1.0 - exp(-x)) / max(x, vec3(1e-30)), series, x < vec3(0.1));
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,4 +1,6 @@
-// Reading the sky-view table in a direction, and the view ray's transmittance from the
+// Reading the sky-view table in a direction (decoding atmosphere/sky_view.wgsl's texels and
+// interpolating them by hand, across the planet's shadow with the help of an analytic
+// stand-in for the single scattering), and the view ray's transmittance from the
 // transmittance table: the sky and the dome passes share them. Needs `camera`,
 // `atmosphere`, `sun`, `transmittance_table`, `sky_view_table` (texture_2d<f32>) and
 // `linear_clamp`.
@@ -73,11 +75,12 @@ fn sky_view_texel(c: vec2<i32>) -> vec4<f32> {
 
 // Radiance from the sky-view table in the unit direction `dir`, bilinear over its four
 // nearest texels (by hand: the table is stored encoded). Each texel's radiance is split by
-// its single-scattering share; the multiple-scattering parts are interpolated as they are,
-// the single-scattering parts divided by single_scattering_proxy at their own directions
-// and the result multiplied by it at `dir`. Both interpolations are geometric where every
-// value is positive (exact for radiance falling exponentially across texels, as twilight's
-// does), linear elsewhere.
+// its single-scattering share: the multiple-scattering parts are interpolated linearly;
+// the single-scattering parts are divided by single_scattering_proxy at their own
+// directions (those wholly in the shadow left out), interpolated geometrically where every
+// quotient is positive (exact for radiance that falls exponentially across texels, as it
+// does near the horizon at sunset), linearly elsewhere, and multiplied by the proxy at
+// `dir`.
 fn sky_view_radiance(eye: Eye, dir: vec3<f32>) -> vec3<f32> {
     let size = textureDimensions(sky_view_table);
     let uv = sky_view_uv(eye, dir, size);
