@@ -4,7 +4,7 @@
 // the sky passes add scattering(x) * psi_ms * E_sun. Parameterisation with the texel
 // centres at the ends: mu_s = -1 + 2 i / (N - 1) (the sun's zenith cosine) across,
 // h = (top - ground) j / (N - 1) down. For each texel, 64 directions of a spherical
-// Fibonacci set (equal weights) are marched to the top or the ground, MS_STEPS steps of
+// Fibonacci set (equal weights) are marched to the top or the ground, MS_STEPS (32) steps of
 // atmosphere/common.wgsl's march plan over the parts outside the planet's shadow
 // (common.wgsl's shadow_interval) and half as many over the part in it, each step as
 // common.wgsl's march_step_at:
