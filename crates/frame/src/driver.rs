@@ -5,9 +5,9 @@ use crate::error::FrameError;
 use crate::history::FrameHistory;
 use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
+use crate::scene_change::{needs_plan, same_but_the_view, same_light};
 use crate::scene_inputs::{
     bind_scene, check_scene_overrides, scene_params, set_atmosphere_block, set_light_blocks,
-    NOT_GRAPH_PARAMS,
 };
 use crate::scene_meshes::{bind_meshes, draws_meshes, mesh_params};
 use crate::variant::Variant;
@@ -16,9 +16,8 @@ use epigraph_graph::{compile_with, load, GraphDesc, Limits, ParamSet};
 use epigraph_resources::{texture_descriptor, Executor, FrameId, FrameStats, Gpu, Readback};
 use epigraph_scene::camera::Camera;
 use epigraph_scene::light::Light;
-use epigraph_scene::params::graph_params;
 use epigraph_scene::ranges::refit_shadow_range;
-use epigraph_scene::uniforms::{camera_uniform, primitives_gpu};
+use epigraph_scene::uniforms::camera_uniform;
 use epigraph_scene::Scene;
 use std::path::{Path, PathBuf};
 
@@ -563,49 +562,4 @@ fn back_buffer(gpu: &Gpu, plan: &Plan) -> Option<wgpu::Texture> {
     // Sampled too, so that a window host draws it without a copy.
     descriptor.usage |= wgpu::TextureUsages::TEXTURE_BINDING;
     Some(gpu.device.create_texture(&descriptor))
-}
-
-/// Whether `a` and `b` differ in their camera and light alone, what [`FrameDriver::set_view`]
-/// moves.
-/// The plan parameter `then` implies differently from `now` (the lights rendered and their
-/// kinds, the glass, the tracing distance and, with `primitives`, the primitive count), as
-/// the error that says so.
-fn needs_plan(now: &Scene, then: &Scene, primitives: bool) -> Option<FrameError> {
-    let implied = |s: &Scene| {
-        let mut p = graph_params(s);
-        // The table's range reaches the shaders through the light block, not the plan.
-        p.retain(|name, _| !NOT_GRAPH_PARAMS.contains(&name.as_str()));
-        // A view move keeps the primitives: their count is compared for a new scene only.
-        if primitives {
-            p.insert("primitives".to_owned(), primitives_gpu(s).len() as f64);
-        }
-        p
-    };
-    let (now, then) = (implied(now), implied(then));
-    let (name, &to) = then.iter().find(|(k, v)| now.get(*k) != Some(*v))?;
-    Some(FrameError::SceneNeedsPlan {
-        name: name.clone(),
-        from: now.get(name).copied().unwrap_or(f64::NAN),
-        to,
-    })
-}
-
-fn same_but_the_view(a: &Scene, b: &Scene) -> bool {
-    // The time of day moves the sun, which is the view's light.
-    let air = |s: &Scene| {
-        s.atmosphere
-            .map(|x| (x.planet, x.sun_path, x.origin_height))
-    };
-    a.medium == b.medium
-        && air(a) == air(b)
-        && a.ambient == b.ambient
-        && a.primitives == b.primitives
-        && a.glass == b.glass
-        && a.meshes == b.meshes
-}
-
-/// Whether two lights light the scene alike: the shadow range is fitted to the view, so it
-/// changes with the camera alone.
-fn same_light(a: &Light, b: &Light) -> bool {
-    a.kind == b.kind && a.radiance == b.radiance && a.casts_shadows == b.casts_shadows
 }

@@ -27,6 +27,7 @@ pub mod history;
 mod inscatter;
 pub mod metrics;
 pub mod plan_params;
+mod scene_change;
 pub mod scene_inputs;
 pub mod scene_meshes;
 pub mod settings;
