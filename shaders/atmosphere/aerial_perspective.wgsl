@@ -23,6 +23,7 @@
 @group(0) @binding(5) var aerial_perspective_table: texture_storage_3d<rgba16float, write>;
 
 #include "common/scene_types.wgsl"
+#include "common/pixel_ray.wgsl"
 #include "atmosphere/march.wgsl"
 #include "atmosphere/view.wgsl"
 
@@ -32,10 +33,8 @@ fn aerial_perspective_main(@builtin(global_invocation_id) id: vec3<u32>) {
     if id.x >= size.x || id.y >= size.y {
         return;
     }
-    let uv = (vec2<f32>(id.xy) + 0.5) / vec2<f32>(size.xy);
-    let ndc = vec2(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0);
-    let far = camera.inv_view_proj * vec4(ndc, 1.0, 1.0);
-    let dir = normalize(far.xyz / far.w - camera.position.xyz);
+    // The froxel column's ray: the pixel ray through its centre on a screen of the volume's size.
+    let dir = pixel_ray_dir(vec2<f32>(id.xy) + 0.5, vec2<f32>(size.xy));
     let eye = sky_view_eye();
     let mu = clamp(dot(dir, eye.up), -1.0, 1.0);
     let ray = view_ray(eye.h, eye.r, mu, eye.mu_s, dot(dir, sun.direction.xyz));
