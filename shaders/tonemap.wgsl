@@ -8,6 +8,8 @@
 @group(0) @binding(3) var scattered_march: texture_2d<f32>;
 @group(0) @binding(4) var sky_radiance: texture_2d<f32>;
 @group(0) @binding(5) var sky_brute: texture_2d<f32>;
+@group(0) @binding(6) var outdoor_scattered: texture_2d<f32>;
+@group(0) @binding(7) var outdoor_brute: texture_2d<f32>;
 
 struct FullscreenIn {
     @builtin(position) position: vec4<f32>,
@@ -47,4 +49,14 @@ fn tonemap_sky_main(in: FullscreenIn) -> @location(0) vec4<f32> {
 @fragment
 fn tonemap_sky_brute_force_main(in: FullscreenIn) -> @location(0) vec4<f32> {
     return reinhard(textureLoad(sky_brute, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_outdoor_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(outdoor_scattered, vec2<i32>(in.position.xy), 0).rgb);
+}
+
+@fragment
+fn tonemap_outdoor_brute_force_main(in: FullscreenIn) -> @location(0) vec4<f32> {
+    return reinhard(textureLoad(outdoor_brute, vec2<i32>(in.position.xy), 0).rgb);
 }

@@ -7,6 +7,7 @@
 // zero. One entry point per light family: point and spot (table), the sun (closed form, no
 // table bound). Rule: interpolate.rs.
 #include "epipolar/unshadowed.wgsl"
+#include "epipolar/interpolation_sources.wgsl"
 
 @group(0) @binding(3) var interpolation_source: texture_2d<u32>;
 @group(0) @binding(4) var epipolar_z: texture_2d<f32>;
@@ -16,28 +17,6 @@
 @group(0) @binding(8) var<uniform> medium: Medium;
 @group(0) @binding(9) var point_light_table: texture_2d<f32>;
 @group(0) @binding(10) var linear_clamp: sampler;
-
-// A sample's two interpolation sources and its weight between them; `valid` false for an
-// invalid sample (stored as zero).
-struct Sources {
-    valid: bool,
-    left: u32,
-    right: u32,
-    w: f32,
-}
-
-fn sources(id: vec2<u32>) -> Sources {
-    var s = Sources(false, 0u, 0u, 0.0);
-    if !sample_valid(textureLoad(epipolar_z, id, 0).x) {
-        return s;
-    }
-    let packed = textureLoad(interpolation_source, id, 0).x;
-    s = Sources(true, packed & 0xFFFFu, packed >> 16u, 0.0);
-    if s.right > s.left {
-        s.w = f32(id.x - s.left) / f32(s.right - s.left);
-    }
-    return s;
-}
 
 // The view ray of ray-marching sample `index` of the slice, and its marched inscattering.
 fn source_ray(index: u32, slice: u32) -> ViewRay {

@@ -14,6 +14,7 @@
 #include "epipolar/common.wgsl"
 #include "common/medium.wgsl"
 #include "epipolar/cone_interval.wgsl"
+#include "epipolar/min_max_node.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var shadow_map: texture_depth_2d;
@@ -250,20 +251,6 @@ fn march_slice_texels(ray: ViewRay, seg: LightSegment, slice: u32) -> vec3<f32> 
         prev = cur;
     }
     return sum;
-}
-
-// The coarsest level the walk may take at sample k: k aligned to it, its 2^level samples
-// inside the ray's (k + 2^level - 1 <= last) and the row's (k + 2^level <= r).
-fn walk_level(k: i32, last: i32, r: i32, levels: u32) -> u32 {
-    let room = min(last - k + 1, r - k);
-    if k < 0 || room <= 0 {
-        return 0u;
-    }
-    var level = min(levels, firstLeadingBit(u32(room)));
-    if k > 0 {
-        level = min(level, firstTrailingBit(u32(k)));
-    }
-    return level;
 }
 
 // Walks the slice's samples the segment covers: takes the coarsest aligned node, skips nodes

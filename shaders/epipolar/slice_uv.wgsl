@@ -3,22 +3,17 @@
 // and the direction to the exit; its line in the light's projection plane (axis distance 1)
 // is the slice's height map. Invalid slices get a zero direction. Rule: slice_uv.rs.
 #include "epipolar/common.wgsl"
+#include "epipolar/slice_plane.wgsl"
 
 @group(0) @binding(3) var slice_end_points: texture_2d<f32>;
 @group(0) @binding(4) var slice_uv: texture_storage_2d<rgba32float, write>;
 
-const DEGENERATE: f32 = 1.0e-6;
 const INVALID_SLICE_UV: vec4<f32> = vec4(INVALID_NDC, INVALID_NDC, 0.0, 0.0);
 
 fn shadow_uv(p: vec3<f32>) -> vec2<f32> {
     let clip = light.view_proj * vec4(p, 1.0);
     let ndc = clip.xy / clip.w;
     return vec2(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
-}
-
-fn view_direction(ndc: vec2<f32>) -> vec3<f32> {
-    let p = camera.inv_view_proj * vec4(ndc, 0.5, 1.0);
-    return normalize(p.xyz / p.w - camera.position.xyz);
 }
 
 fn slice_origin_direction(ends: vec4<f32>) -> vec4<f32> {
@@ -36,17 +31,12 @@ fn slice_origin_direction(ends: vec4<f32>) -> vec4<f32> {
         }
         to_light = normalize(towards);
     }
-    let plane_normal = cross(view_direction(ends.zw), to_light);
-    if length(plane_normal) < DEGENERATE {
+    let plane = slice_plane(ends, to_light, a);
+    if !plane.valid {
         return INVALID_SLICE_UV;
     }
-    let n = normalize(plane_normal);
-    // Oriented so that moving along a slice ray away from the epipole moves along +d.
-    let d_raw = cross(n, a);
-    if length(d_raw) < DEGENERATE {
-        return INVALID_SLICE_UV;
-    }
-    let d = normalize(d_raw);
+    let n = plane.normal;
+    let d = plane.line;
     var origin = c;
     var on_plane = c;
     if kind == LIGHT_SPOT {

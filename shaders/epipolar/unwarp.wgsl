@@ -8,6 +8,7 @@
 // minimum, or that lies next to a point or spot light's epipole, is listed for the fix-up
 // pass (list, length, dispatch arguments).
 #include "epipolar/unshadowed.wgsl"
+#include "epipolar/unwarp_filter.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var camera_z: texture_2d<f32>;
@@ -34,45 +35,6 @@ fn clear_fixup_args_main() {
     atomicStore(&fixup_count, 0u);
 }
 
-// Continuous slice index of a point on the border (exits run counter-clockwise from the
-// bottom-left corner, S/4 per side), in [0, S).
-fn border_slice(p: vec2<f32>, border: vec2<f32>, slices: u32) -> f32 {
-    let q = p / border;
-    var side = 0.0;
-    var u = 0.0;
-    if abs(q.y) >= abs(q.x) {
-        if q.y < 0.0 {
-            side = 0.0;
-            u = (q.x + 1.0) * 0.5;
-        } else {
-            side = 2.0;
-            u = (1.0 - q.x) * 0.5;
-        }
-    } else if q.x > 0.0 {
-        side = 1.0;
-        u = (q.y + 1.0) * 0.5;
-    } else {
-        side = 3.0;
-        u = (1.0 - q.y) * 0.5;
-    }
-    let s = (side + clamp(u, 0.0, 1.0)) * f32(slices / 4u);
-    return s - f32(slices) * floor(s / f32(slices));
-}
-
-// Far crossing of the ray from the epipole through p with the border.
-fn border_exit_through(epipole: vec2<f32>, p: vec2<f32>, border: vec2<f32>) -> vec2<f32> {
-    let d = p - epipole;
-    var t_out = 1.0e30;
-    for (var axis = 0u; axis < 2u; axis++) {
-        if d[axis] != 0.0 {
-            let ta = (-border[axis] - epipole[axis]) / d[axis];
-            let tb = (border[axis] - epipole[axis]) / d[axis];
-            t_out = min(t_out, max(ta, tb));
-        }
-    }
-    return epipole + d * t_out;
-}
-
 // Pixels whose centre lies within this many pixels of a point or spot light's epipole are
 // marched along their own ray (with the ray's own h, as the brute force): their inscattering
 // is the 1 / h peak a fraction of a pixel away, which no sample stands for, and a fraction
@@ -92,45 +54,18 @@ struct Neighbourhood {
 }
 
 fn neighbourhood(id: vec2<u32>) -> Neighbourhood {
-    let slices = epipolar.counts.x;
-    let n = epipolar.counts.y;
-    let border = screen_border();
-    let p = (vec2<f32>(id.xy) + vec2(0.5)) * camera.screen.zw * vec2(2.0, -2.0) + vec2(-1.0, 1.0);
-    let z = textureLoad(camera_z, id.xy, 0).x;
-    let epipole = light_screen_position(light_clip());
-    var slice_f = 0.0;
-    if distance(p, epipole) > 0.0 {
-        slice_f = border_slice(border_exit_through(epipole, p, border), border, slices);
-    }
-    let s0 = u32(floor(slice_f)) % slices;
-    let fs = fract(slice_f);
-    let threshold = epipolar.thresholds.y * z;
+    let near = neighbours(id);
     var total = 0.0;
     var sum = vec3(0.0);
-    for (var j = 0u; j < 2u; j++) {
-        let slice = (s0 + j) % slices;
-        let ends = textureLoad(slice_end_points, vec2(slice, 0u), 0);
-        if !slice_valid(ends) {
-            continue;
-        }
-        let d = ends.zw - ends.xy;
-        let t = clamp(dot(p - ends.xy, d) / max(dot(d, d), 1.0e-12), 0.0, 1.0);
-        let sample_f = t * f32(n - 1u);
-        let i0 = min(u32(floor(sample_f)), n - 2u);
-        let fi = sample_f - f32(i0);
-        let w_slice = select(1.0 - fs, fs, j == 1u);
-        for (var i = 0u; i < 2u; i++) {
-            let texel = vec2(i0 + i, slice);
-            let dz = abs(z - textureLoad(epipolar_z, texel, 0).x);
-            let w_depth = pow(threshold / max(dz, threshold), 4.0);
-            let shadowed = textureLoad(interpolated_inscatter, texel, 0);
-            // Alpha 0: no defined fraction to contribute.
-            let w = w_slice * select(1.0 - fi, fi, i == 1u) * w_depth * shadowed.w;
-            sum += w * shadowed.xyz;
-            total += w;
-        }
+    for (var k = 0u; k < 4u; k++) {
+        let shadowed = textureLoad(interpolated_inscatter, near.texels[k], 0);
+        // Alpha 0: no defined fraction to contribute.
+        let w = near.weights[k] * shadowed.w;
+        sum += w * shadowed.xyz;
+        total += w;
     }
-    return Neighbourhood(view_ray(p, z), sum, total, length((p - epipole) * pixels_per_ndc()));
+    let pixels = length((near.p - near.epipole) * pixels_per_ndc());
+    return Neighbourhood(view_ray(near.p, near.z), sum, total, pixels);
 }
 
 // Composites the pixel given its unshadowed inscattering `lit` (the entry points differ only

@@ -6,7 +6,9 @@
 // a texel of its layer of `base_colors` (layer 0 is white), and a masked material's
 // fragments below its alpha cutoff are discarded in both passes. Blended materials are drawn
 // by the `*_blend_fs` entries after the opaque ones, blended by alpha over them.
+// `cascade_shadow_vs` draws the casters into layer CASCADE of the sun's cascaded shadow map.
 #include "scene/unshadowed.wgsl"
+#include "common/cascades_types.wgsl"
 
 struct InstanceData {
     world: mat4x4<f32>,
@@ -22,6 +24,10 @@ struct InstanceData {
 @group(0) @binding(7) var<storage, read> instances: array<InstanceData>;
 @group(0) @binding(8) var base_colors: texture_2d_array<f32>;
 @group(0) @binding(9) var linear_clamp: sampler;
+@group(0) @binding(10) var<uniform> cascades: Cascades;
+
+// The cascade a `cascade_shadow_vs` pass draws (its layer of the cascaded map).
+override CASCADE: u32 = 0u;
 
 // Factor x texel; the texture repeats (fract), filtered within one period.
 fn base_color(instance: u32, uv: vec2<f32>) -> vec4<f32> {
@@ -51,6 +57,19 @@ fn shadow_vs(
 ) -> ShadowOut {
     var out: ShadowOut;
     out.clip = light.view_proj * (instances[instance].world * vec4(position, 1.0));
+    out.uv = texcoord;
+    out.instance = instance;
+    return out;
+}
+
+@vertex
+fn cascade_shadow_vs(
+    @location(0) position: vec3<f32>,
+    @location(2) texcoord: vec2<f32>,
+    @builtin(instance_index) instance: u32,
+) -> ShadowOut {
+    var out: ShadowOut;
+    out.clip = cascades.world_to_shadow[CASCADE] * (instances[instance].world * vec4(position, 1.0));
     out.uv = texcoord;
     out.instance = instance;
     return out;

@@ -7,7 +7,8 @@ use crate::inscatter::inscatter;
 use crate::plan_params::from_plan_params;
 use crate::scene_change::{needs_plan, same_but_the_view, same_light};
 use crate::scene_inputs::{
-    bind_scene, check_scene_overrides, scene_params, set_atmosphere_block, set_light_blocks,
+    bind_scene, check_scene_overrides, scene_params, set_atmosphere_block, set_cascades_block,
+    set_light_blocks,
 };
 use crate::scene_meshes::{bind_meshes, draws_meshes, mesh_params};
 use crate::variant::Variant;
@@ -319,8 +320,9 @@ impl FrameDriver {
             self.executor.set_uniform("camera", &block)?;
         }
         set_light_blocks(&mut self.executor, &self.scene)?;
-        // The sky's sun is the first light.
+        // The sky's sun is the first light; its cascades follow the camera.
         set_atmosphere_block(&mut self.executor, &self.scene)?;
+        set_cascades_block(&mut self.executor, &self.scene, self.screen)?;
         Ok(())
     }
 
@@ -449,10 +451,17 @@ impl FrameDriver {
     /// The texture holding [`FrameDriver::radiance`]: the variant's scattering result, or for
     /// an atmosphere the sky pass's (the tables' or, for the reference, the brute force's).
     pub fn scattered(&self) -> &'static str {
-        match (self.scene.atmosphere.is_some(), self.variant.brute_force) {
-            (false, _) => self.variant.scattered(),
-            (true, false) => "sky_radiance",
-            (true, true) => "sky_brute",
+        let shafts = self.plan().params.get("shafts").is_some_and(|&v| v != 0.0);
+        match (
+            self.scene.atmosphere.is_some(),
+            shafts,
+            self.variant.brute_force,
+        ) {
+            (false, _, _) => self.variant.scattered(),
+            (true, false, false) => "sky_radiance",
+            (true, false, true) => "sky_brute",
+            (true, true, false) => "outdoor_scattered",
+            (true, true, true) => "outdoor_brute",
         }
     }
 

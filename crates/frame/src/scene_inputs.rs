@@ -8,6 +8,7 @@ use epigraph_graph::plan::Role;
 use epigraph_graph::{Errors, GraphError, ParamSet};
 use epigraph_resources::{ExecError, Executor, Gpu};
 use epigraph_scene::atmosphere::atmosphere_uniforms;
+use epigraph_scene::cascades::{cascades_uniform_of, CascadeSettings, CascadesUniform};
 use epigraph_scene::params::{graph_params, rendered_lights};
 use epigraph_scene::uniforms::{
     camera_uniform, light_uniform_of, medium_uniform, primitives_gpu, surfaces_uniform,
@@ -179,8 +180,37 @@ pub fn set_atmosphere_block(ex: &mut Executor, scene: &Scene) -> Result<(), Exec
     Ok(())
 }
 
+/// The sun's cascades as the plan's `cascades`, `cascade.first` and `shadow.size` set them.
+pub fn cascade_settings(params: &std::collections::BTreeMap<String, f64>) -> CascadeSettings {
+    let default = CascadeSettings::default();
+    let get = |name: &str, or: u32| params.get(name).map_or(or, |&v| v as u32);
+    CascadeSettings {
+        count: get("cascades", default.count),
+        first: get("cascade.first", default.first),
+        size: get("shadow.size", default.size),
+        ..default
+    }
+}
+
+/// Writes the `cascades` block where some pass binds it: the sun's cascades fitted to the
+/// scene's camera, or zeros for a scene whose first light is not directional.
+pub fn set_cascades_block(
+    ex: &mut Executor,
+    scene: &Scene,
+    screen: [u32; 2],
+) -> Result<(), ExecError> {
+    if ex.uniform_size("cascades").is_none() {
+        return Ok(());
+    }
+    let settings = cascade_settings(&ex.plan().params);
+    let block = cascades_uniform_of(scene, screen, &settings)
+        .map_err(|message| ExecError::UniformBinding(format!("cascades: {message}")))?
+        .unwrap_or_else(CascadesUniform::zeroed);
+    ex.set_uniform("cascades", &block)
+}
+
 /// Sets every scene uniform block some pass of the executor's plan binds (`camera`, `light`,
-/// `medium`, `surfaces`, `atmosphere`) and, when the plan imports `primitives`, creates and imports the
+/// `medium`, `surfaces`, `atmosphere`, `cascades`) and, when the plan imports `primitives`, creates and imports the
 /// primitive storage buffer.
 pub fn bind_scene(
     ex: &mut Executor,
@@ -196,6 +226,7 @@ pub fn bind_scene(
         ex.set_uniform("medium", &medium_uniform(scene))?;
     }
     set_atmosphere_block(ex, scene)?;
+    set_cascades_block(ex, scene, screen)?;
     if ex.uniform_size("surfaces").is_some() {
         ex.set_uniform("surfaces", &surfaces_uniform(scene))?;
     }

@@ -1,15 +1,17 @@
-//! The Rust uniform structs and `shaders/common/scene_types.wgsl` agree byte for byte:
-//! naga's member offsets and struct sizes against `offset_of!` and `size_of`.
+//! The Rust uniform structs and `shaders/common/scene_types.wgsl` (and
+//! `shaders/common/cascades_types.wgsl`) agree byte for byte: naga's member offsets and struct
+//! sizes against `offset_of!` and `size_of`.
 
+use epigraph_scene::cascades::CascadesUniform;
 use epigraph_scene::uniforms::{
     CameraUniform, LightUniform, MediumUniform, PrimitiveGpu, SurfacesUniform,
 };
 use std::mem::{offset_of, size_of};
 use std::path::PathBuf;
 
-fn wgsl_layout(name: &str) -> (u32, Vec<(String, u32)>) {
+fn wgsl_layout(file: &str, name: &str) -> (u32, Vec<(String, u32)>) {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
-    let shader = epigraph_resources::shader::load_shader(&root, "common/scene_types.wgsl".as_ref())
+    let shader = epigraph_resources::shader::load_shader(&root, file.as_ref())
         .unwrap_or_else(|e| panic!("{e}"));
     let ty = shader
         .module
@@ -31,8 +33,11 @@ fn wgsl_layout(name: &str) -> (u32, Vec<(String, u32)>) {
 }
 
 macro_rules! assert_layout {
-    ($wgsl:literal, $ty:ty, [$($field:ident),* $(,)?]) => {{
-        let (span, members) = wgsl_layout($wgsl);
+    ($wgsl:literal, $ty:ty, [$($field:ident),* $(,)?]) => {
+        assert_layout!("common/scene_types.wgsl", $wgsl, $ty, [$($field),*])
+    };
+    ($file:literal, $wgsl:literal, $ty:ty, [$($field:ident),* $(,)?]) => {{
+        let (span, members) = wgsl_layout($file, $wgsl);
         assert_eq!(span as usize, size_of::<$ty>(), "size of {}", $wgsl);
         let rust: Vec<(String, u32)> = vec![$((stringify!($field).to_owned(), offset_of!($ty, $field) as u32)),*];
         assert_eq!(members, rust, "member offsets of {}", $wgsl);
@@ -106,4 +111,16 @@ fn surfaces_matches() {
         ]
     );
     assert_eq!(size_of::<SurfacesUniform>(), 224);
+}
+
+#[test]
+fn cascades_matches() {
+    assert_layout!(
+        "common/cascades_types.wgsl",
+        "Cascades",
+        CascadesUniform,
+        [world_to_shadow, ranges, counts]
+    );
+    // 8 matrices, 8 ranges and the counts: the WGSL arrays hold MAX_CASCADES too.
+    assert_eq!(size_of::<CascadesUniform>(), 8 * 64 + 8 * 16 + 16);
 }

@@ -65,6 +65,27 @@ impl Accounting {
         }
     }
 
+    /// The outdoor chapter's rule (GPU Pro 5's table, docs/outdoor.md): besides the frame's
+    /// own images and camera-space z, the sun's cascaded shadow map, the sky's transmittance
+    /// table (the atmosphere's memory, counted with its tables) and the screen-sized fix-up
+    /// list (the chapter's table holds no screen-sized buffer) are left out. What counts is
+    /// 40 bytes an epipolar sample, 4 bytes a min/max tree node of every marched cascade's
+    /// slices, 16 bytes a slice and a slice in each marched cascade, and 40 bytes of
+    /// dispatch arguments and counts.
+    pub fn outdoor_chapter() -> Self {
+        let mut rule = Self::slides();
+        for name in [
+            "cascade_shadow",
+            "transmittance_table",
+            "fixup_list",
+            "outdoor_scattered",
+            "outdoor_brute",
+        ] {
+            rule.scene.push(name.to_owned());
+        }
+        rule
+    }
+
     /// Whether `resource` is live and technique data under this rule.
     pub fn counts(&self, resource: &Resource) -> bool {
         let local = resource.name.rsplit('/').next().unwrap_or(&resource.name);

@@ -237,7 +237,8 @@ fn append(mesh: &mut Mesh, part: Mesh) {
         .extend(part.indices.into_iter().map(|i| i + base));
 }
 
-/// The meshes of a `generated` entry, or `None` after reporting its bad parameters.
+/// The meshes of a `generated` entry, or `None` after reporting its bad parameters (a
+/// terrain's by [`crate::terrain`]).
 pub(crate) fn generate(c: &mut Checker, g: &GeneratedDesc) -> Option<MeshSet> {
     let GeneratedDesc::Atrium {
         half_size,
@@ -254,7 +255,10 @@ pub(crate) fn generate(c: &mut Checker, g: &GeneratedDesc) -> Option<MeshSet> {
         lattice_cells,
         lattice_heights,
         bar_width,
-    } = *g;
+    } = *g
+    else {
+        return crate::terrain::generate(c, g);
+    };
     let d = AtriumParams::default();
     let p = AtriumParams {
         half_size: half_size.unwrap_or(d.half_size),

@@ -116,6 +116,31 @@ pub enum GeneratedDesc {
         #[serde(default)]
         bar_width: Option<f64>,
     },
+    /// A heightfield of rolling hills and ridged mountains over a square
+    /// ([`crate::terrain::TerrainParams`] documents each parameter and its default).
+    Terrain {
+        /// Half the side of the square (x and z), in metres.
+        #[serde(default)]
+        half_size: Option<f64>,
+        /// Centre of the square; its y is the middle of the height range.
+        #[serde(default)]
+        center: Option<[f64; 3]>,
+        /// Quads a side, in [1, 1024].
+        #[serde(default)]
+        resolution: Option<u32>,
+        /// Seed of the noise.
+        #[serde(default)]
+        seed: Option<u32>,
+        /// Peak amplitude in metres, >= 0: heights lie within `center.y +- height`.
+        #[serde(default)]
+        height: Option<f64>,
+        /// Share of the amplitude given to ridged mountains, in [0, 1].
+        #[serde(default)]
+        ridges: Option<f64>,
+        /// Diffuse albedo, RGB in [0, 1].
+        #[serde(default)]
+        albedo: Option<[f64; 3]>,
+    },
 }
 
 /// A perspective camera.
