@@ -162,7 +162,8 @@ fn round_trip(dir: &Path, name: &str) {
             .to_cols_array()
             .iter()
             .zip(original.camera.view().to_cols_array()))
-        .all(|(a, b)| (a - b).abs() < 1e-5),
+        // Relative: glTF keeps f32, and a camera kilometres out has a view translation of 1e4.
+        .all(|(a, b)| (a - b).abs() < 1e-5 * b.abs().max(1.0)),
         "{name}: camera view"
     );
     for (a, b) in [

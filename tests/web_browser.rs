@@ -222,6 +222,44 @@ fn the_page_renders_what_render_renders() {
 }
 
 #[test]
+fn the_valley_renders_as_render_does_and_its_time_of_day_slider_moves_the_sun_as_render_does() {
+    let query = "scene=valley&profile=lavapipe&size=96x54";
+    let args = ["--query", query, "--frames", "3", "--hours", "15"];
+    let (out, summary) = drive("web_valley", &args);
+    assert_clean_at(&summary, [96, 54]);
+    assert_eq!(summary["sky_shown"], true, "{summary:#}");
+    assert_eq!(summary["hours_shown"], "15.0", "{summary:#}");
+    let valley = Path::new("graphs/scenes/valley.ron");
+    let first = page_rgb(&out.join("frame.rgba"));
+    let db = psnr(
+        &first,
+        &native_at("web_valley_native", valley, "96x54", &[]),
+    );
+    eprintln!("valley page vs render: {db:.2} dB");
+    assert!(db >= SAME_IMAGE_DB, "valley page vs render: {db:.2} dB");
+    // The same scene with its sun at 15 h, from the file's 17.75 h.
+    let text = std::fs::read_to_string(Path::new(REPO).join(valley)).expect("the valley");
+    let at_three = text.replacen("time_of_day: 17.75", "time_of_day: 15.0", 1);
+    assert_ne!(
+        at_three, text,
+        "the valley's time_of_day line was not found"
+    );
+    let moved_scene = Path::new(env!("CARGO_TARGET_TMPDIR")).join("valley_15h.ron");
+    std::fs::write(&moved_scene, at_three).expect("writes the moved scene");
+    let moved = page_rgb(&out.join("hours.rgba"));
+    assert_changed(&out, &moved, 30.0, "the slider");
+    let db = psnr(
+        &moved,
+        &native_at("web_valley_15h", &moved_scene, "96x54", &[]),
+    );
+    eprintln!("valley page at 15 h vs render at 15 h: {db:.2} dB");
+    assert!(
+        db >= SAME_IMAGE_DB,
+        "valley page at 15 h vs render: {db:.2} dB"
+    );
+}
+
+#[test]
 fn a_parameter_typed_into_the_overlay_changes_the_frame_as_render_does() {
     let args = ["--query", QUERY, "--frames", "4", "--edit", "slices=16"];
     let (out, summary) = drive("web_edit", &args);

@@ -11,6 +11,7 @@
 // never looks up the sun. The including shader declares `atmosphere`, `sun`,
 // `transmittance_table`, `multiple_scattering_table` (texture_2d<f32>) and `linear_clamp`.
 #include "atmosphere/transmittance_lookup.wgsl"
+#include "atmosphere/multiple_scattering_lookup.wgsl"
 
 // A view ray: its origin's height, radius, b = r mu, the sun's zenith cosine there and the
 // cosine between the ray and the sun, with both phase functions at that angle.
@@ -38,13 +39,6 @@ struct Inscatter {
 
 fn inscatter_start() -> Inscatter {
     return Inscatter(vec3(0.0), vec3(0.0), vec3(1.0));
-}
-
-fn multiple_scattering(h: f32, mu_s: f32) -> vec3<f32> {
-    let unit = multiple_scattering_unit(h, mu_s);
-    let size = textureDimensions(multiple_scattering_table);
-    let uv = vec2(unit_to_texture(unit.x, size.x), unit_to_texture(unit.y, size.y));
-    return textureSampleLevel(multiple_scattering_table, linear_clamp, uv, 0.0).rgb;
 }
 
 // One step [ta, tb] of the ray; `lit` says whether it lies outside the planet's shadow.

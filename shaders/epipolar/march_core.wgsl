@@ -15,6 +15,7 @@
 #include "common/medium.wgsl"
 #include "epipolar/cone_interval.wgsl"
 #include "epipolar/min_max_node.wgsl"
+#include "epipolar/slice_span.wgsl"
 
 @group(0) @binding(3) var<uniform> medium: Medium;
 @group(0) @binding(4) var shadow_map: texture_depth_2d;
@@ -193,27 +194,8 @@ fn tree_node(level: u32, index: i32, slice: u32) -> vec2<f32> {
     return unpack2x16float(textureLoad(min_max_tree_b, vec2(offset + index, i32(slice)), 0).x);
 }
 
-// The segment's span over the slice's shadow-map samples k (origin + k * step in UV):
-// k_a, k_b at its ends; `valid` false when the slice has no step or the span is empty.
-struct SliceSpan {
-    valid: bool,
-    origin: vec2<f32>,
-    dir: vec2<f32>,
-    k_a: f32,
-    k_b: f32,
-}
-
 fn slice_span(seg: LightSegment, slice: u32) -> SliceSpan {
-    let suv = textureLoad(slice_uv, vec2(slice, 0u), 0);
-    var span = SliceSpan(false, suv.xy, suv.zw, 0.0, 0.0);
-    let dd = dot(span.dir, span.dir);
-    if dd == 0.0 {
-        return span;
-    }
-    span.k_a = dot(seg.uv_a - span.origin, span.dir) / dd;
-    span.k_b = dot(seg.uv_b - span.origin, span.dir) / dd;
-    span.valid = span.k_b > span.k_a;
-    return span;
+    return span_along(textureLoad(slice_uv, vec2(slice, 0u), 0), seg.uv_a, seg.uv_b);
 }
 
 // Light depth at slice sample k (linear in k along the segment).

@@ -3,13 +3,15 @@
 // the cascade's map along the ray's UV line, each step's single scattering integrated in
 // closed form (atmosphere/common.wgsl's march_step_at: the air's exponential within the
 // step, the sunlight from the transmittance table at its weighted centre) and gated by the
-// PCF visibility at the step's middle, against the running transmittance to the camera.
+// PCF visibility at the step's middle, against the running transmittance to the camera,
+// plus the multiple-scattering table's orders past the first, which no shadow gates.
 // Past the last cascade (and in any gap a light box leaves between two) the ray goes on
 // unshadowed with atmosphere.counts.w steps of the march plan (crowded where the air is
 // densest). No epipolar sampling, no trees and no cumulative knots: what the epipolar
 // passes approximate, it steps.
 #include "epipolar/common.wgsl"
 #include "epipolar/outdoor_ray.wgsl"
+#include "atmosphere/multiple_scattering_lookup.wgsl"
 #include "epipolar/outdoor_cascades.wgsl"
 #include "epipolar/outdoor_composite.wgsl"
 
@@ -23,6 +25,7 @@
 @group(0) @binding(10) var camera_depth: texture_depth_2d;
 @group(0) @binding(11) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(12) var outdoor_brute: texture_storage_2d<rgba32float, write>;
+@group(0) @binding(13) var multiple_scattering_table: texture_2d<f32>;
 
 struct BruteMarch {
     radiance: vec3<f32>,
@@ -38,7 +41,9 @@ fn brute_step(acc: BruteMarch, ray: OutdoorRay, ta: f32, tb: f32, v: f32) -> Bru
     let s = march_step_at(ray.eye.h, ray.eye.r, ray.b, ray.eye.r * ray.eye.mu_s, ray.nu, ta, tb);
     let source = (s.rayleigh * rayleigh_phase(ray.nu) + s.mie * mie_phase(ray.nu))
         * transmittance_to_sun(s.h, s.r, s.mu_s);
-    out.radiance += acc.transmittance * source * v;
+    // The orders past the first light shadowed air too.
+    let multiple = (s.rayleigh + s.mie) * multiple_scattering(s.h, s.mu_s);
+    out.radiance += acc.transmittance * (source * v + multiple);
     out.transmittance *= s.transmittance;
     return out;
 }

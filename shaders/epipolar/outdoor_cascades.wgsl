@@ -1,8 +1,7 @@
 // Walking a view ray through the sun's cascaded shadow maps (epipolar_outdoor.ron): the
 // ray's piece in each cascade (its view-depth range, clipped to the cascade's light box)
-// with shadow-map UV and depth at both ends, PCF visibility in a cascade's layer, and the
-// sum of lit pieces' unshadowed scattering (outdoor_ray.wgsl's F) one texel at a time along
-// a UV line. The first marched cascade, which holds the camera, starts at the camera.
+// with shadow-map UV and depth at both ends, and PCF visibility in a cascade's layer. The
+// first marched cascade, which holds the camera, starts at the camera.
 // The including shader declares `cascades`, `cascade_shadow` and `shadow_compare`.
 #include "common/cascades_types.wgsl"
 
@@ -63,21 +62,4 @@ fn cascade_piece(ray: OutdoorRay, c: u32, from_camera: bool, reach: f32) -> Casc
 
 fn cascade_pcf(c: u32, uv: vec2<f32>, depth: f32) -> f32 {
     return textureSampleCompareLevel(cascade_shadow, shadow_compare, uv, c, depth);
-}
-
-// One PCF sample per texel along the piece's own UV line (at most `max_steps`).
-fn march_piece_texels(ray: OutdoorRay, c: u32, piece: CascadePiece, max_steps: u32) -> vec3<f32> {
-    let size = f32(cascades.counts.z);
-    let texels = max(abs(piece.uv_b.x - piece.uv_a.x), abs(piece.uv_b.y - piece.uv_a.y)) * size;
-    let n = clamp(u32(ceil(texels)), 1u, max(max_steps, 1u));
-    var prev = cumulative(ray, piece.t.x);
-    var sum = vec3(0.0);
-    for (var j = 0u; j < n; j++) {
-        let tau = (f32(j) + 0.5) / f32(n);
-        let v = cascade_pcf(c, mix(piece.uv_a, piece.uv_b, tau), mix(piece.depth.x, piece.depth.y, tau));
-        let cur = cumulative(ray, mix(piece.t.x, piece.t.y, f32(j + 1u) / f32(n)));
-        sum += (cur - prev) * v;
-        prev = cur;
-    }
-    return sum;
 }

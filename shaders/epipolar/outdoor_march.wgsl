@@ -1,5 +1,7 @@
 // The outdoor ray march (epipolar_outdoor.ron): each listed epipolar sample's ray through
-// the atmosphere, its lit single scattering summed cascade by cascade along its slice's
+// the atmosphere, stored as the part its inscattering is of the ray's coarse unshadowed
+// inscattering (outdoor_knots.wgsl's unshadowed_total), its lit single scattering summed
+// cascade by cascade along its slice's
 // line in that cascade's map (slice_uv_cascades.wgsl), texel by texel or by the cascade's
 // min/max tree (its slice's row in layer cascade - first), which skips runs of texels wholly lit
 // or wholly shadowed as march_core.wgsl's walk does. A cascade the ray crosses in fewer
@@ -10,7 +12,8 @@
 // binds only what it reads.
 #include "epipolar/common.wgsl"
 #include "epipolar/min_max_node.wgsl"
-#include "epipolar/outdoor_ray.wgsl"
+#include "epipolar/slice_span.wgsl"
+#include "epipolar/outdoor_knots.wgsl"
 #include "epipolar/outdoor_cascades.wgsl"
 #include "epipolar/outdoor_composite.wgsl"
 
@@ -37,49 +40,50 @@
 @group(0) @binding(19) var camera_z: texture_2d<f32>;
 @group(0) @binding(20) var scene_radiance: texture_2d<f32>;
 @group(0) @binding(21) var outdoor_scattered: texture_storage_2d<rgba16float, write>;
+@group(0) @binding(22) var multiple_scattering_table: texture_2d<f32>;
 
 const MIN_TREE_TEXELS: f32 = 16.0;
 
-#if WALK
-// A piece's span over its slice line's texels k (origin + k * step in UV).
-struct LineSpan {
-    valid: bool,
-    origin: vec2<f32>,
-    dir: vec2<f32>,
-    k_a: f32,
-    k_b: f32,
+// One PCF sample per texel along the piece's own UV line (at most `max_steps`).
+fn march_piece_texels(ray: OutdoorRay, c: u32, piece: CascadePiece, max_steps: u32) -> vec3<f32> {
+    let size = f32(cascades.counts.z);
+    let texels = max(abs(piece.uv_b.x - piece.uv_a.x), abs(piece.uv_b.y - piece.uv_a.y)) * size;
+    let n = clamp(u32(ceil(texels)), 1u, max(max_steps, 1u));
+    var prev = cumulative(ray, piece.t.x);
+    var sum = vec3(0.0);
+    for (var j = 0u; j < n; j++) {
+        let tau = (f32(j) + 0.5) / f32(n);
+        let v = cascade_pcf(c, mix(piece.uv_a, piece.uv_b, tau), mix(piece.depth.x, piece.depth.y, tau));
+        let cur = cumulative(ray, mix(piece.t.x, piece.t.y, f32(j + 1u) / f32(n)));
+        sum += (cur - prev) * v;
+        prev = cur;
+    }
+    return sum;
 }
 
-fn line_span(piece: CascadePiece, c: u32, slice: u32) -> LineSpan {
-    let s = textureLoad(slice_uv_cascades, vec2(slice, c - cascades.counts.y), 0);
-    var span = LineSpan(false, s.xy, s.zw, 0.0, 0.0);
-    let dd = dot(span.dir, span.dir);
-    if dd == 0.0 {
-        return span;
-    }
-    span.k_a = dot(piece.uv_a - span.origin, span.dir) / dd;
-    span.k_b = dot(piece.uv_b - span.origin, span.dir) / dd;
-    span.valid = span.k_b > span.k_a;
-    return span;
+#if WALK
+fn line_span(piece: CascadePiece, c: u32, slice: u32) -> SliceSpan {
+    let line = textureLoad(slice_uv_cascades, vec2(slice, c - cascades.counts.y), 0);
+    return span_along(line, piece.uv_a, piece.uv_b);
 }
 
 // Ray distance (km) and light depth at line texel k (both linear in k: the map is
 // orthographic).
-fn span_t(piece: CascadePiece, span: LineSpan, k: f32) -> f32 {
+fn span_t(piece: CascadePiece, span: SliceSpan, k: f32) -> f32 {
     return mix(piece.t.x, piece.t.y, clamp((k - span.k_a) / (span.k_b - span.k_a), 0.0, 1.0));
 }
 
-fn span_depth(piece: CascadePiece, span: LineSpan, k: f32) -> f32 {
+fn span_depth(piece: CascadePiece, span: SliceSpan, k: f32) -> f32 {
     return mix(piece.depth.x, piece.depth.y, (k - span.k_a) / (span.k_b - span.k_a));
 }
 
-fn span_visibility(c: u32, piece: CascadePiece, span: LineSpan, k: i32) -> f32 {
+fn span_visibility(c: u32, piece: CascadePiece, span: SliceSpan, k: i32) -> f32 {
     return cascade_pcf(c, span.origin + span.dir * f32(k), span_depth(piece, span, f32(k)));
 }
 
 // Texels [k, k + count) of the line stand for the ray's [k - 1/2, k + count - 1/2], the
 // last section ending at the piece's end.
-fn section_end(ray: OutdoorRay, piece: CascadePiece, span: LineSpan, k: i32, count: i32) -> vec3<f32> {
+fn section_end(ray: OutdoorRay, piece: CascadePiece, span: SliceSpan, k: i32, count: i32) -> vec3<f32> {
     return cumulative(ray, span_t(piece, span, min(f32(k + count) - 0.5, span.k_b)));
 }
 
@@ -153,7 +157,7 @@ fn shadowed_scattering(ray: OutdoorRay, slice: u32) -> vec3<f32> {
     var sum = vec3(0.0);
     var covered = 0.0;
     for (var c = first; c < cascades.counts.x; c++) {
-        let piece = cascade_piece(ray, c, c == first, ray.end);
+        let piece = cascade_piece(ray, c, c == first, knots_reach);
         if !piece.valid {
             continue;
         }
@@ -162,16 +166,24 @@ fn shadowed_scattering(ray: OutdoorRay, slice: u32) -> vec3<f32> {
         sum += walk_cascade(ray, c, piece, slice);
         covered = max(covered, piece.t.y);
     }
-    return sum + cumulative(ray, ray.end) - cumulative(ray, covered);
+    return sum + cumulative(ray, knots_reach) - cumulative(ray, covered);
+}
+
+// How far along the ray (km) the cascades reach: the last one's far view depth.
+fn cascades_reach(ray: OutdoorRay) -> f32 {
+    let along = max(dot(ray.dir, camera.forward.xyz), 1.0e-6);
+    return cascades.ranges[cascades.counts.x - 1u].y / along * atmosphere.origin.w;
 }
 
 fn march_sample(index: u32) {
     let n = epipolar.counts.y;
     let texel = vec2(index % n, index / n);
     let ray = outdoor_ray(textureLoad(coordinates, texel, 0).xy, textureLoad(epipolar_z, texel, 0).x);
-    build_knots(ray);
-    let sum = shadowed_scattering(ray, texel.y);
-    textureStore(initial_inscatter, texel, vec4(sum, 1.0));
+    let totals = build_knots(ray, cascades_reach(ray));
+    let sum = shadowed_scattering(ray, texel.y) + totals.tail + totals.multiple;
+    // As a part of the coarse unshadowed value: smooth along the slice where that is not.
+    let fraction = lit_fraction(sum, unshadowed_total(ray, COARSE_STEPS));
+    textureStore(initial_inscatter, texel, vec4(fraction, 1.0));
 }
 
 @compute @workgroup_size(64)
@@ -191,8 +203,9 @@ fn fixup_outdoor_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let pixel = vec2(fixup_list[id.x] % w, fixup_list[id.x] / w);
     let ndc = (vec2<f32>(pixel) + vec2(0.5)) * camera.screen.zw * vec2(2.0, -2.0) + vec2(-1.0, 1.0);
     let ray = outdoor_ray(ndc, textureLoad(camera_z, pixel, 0).x);
-    let transmittance = build_knots(ray);
-    let inscatter = shadowed_scattering(ray, 0u);
+    let totals = build_knots(ray, cascades_reach(ray));
+    let inscatter = shadowed_scattering(ray, 0u) + totals.tail + totals.multiple;
     let surface = textureLoad(scene_radiance, pixel, 0);
-    textureStore(outdoor_scattered, pixel, vec4(composite_outdoor(ray, surface.rgb, inscatter, transmittance), surface.w));
+    let radiance = composite_outdoor(ray, surface.rgb, inscatter, totals.transmittance);
+    textureStore(outdoor_scattered, pixel, vec4(radiance, surface.w));
 }

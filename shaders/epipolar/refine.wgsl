@@ -9,10 +9,16 @@
 // relative depth, so the same for a scene at any scale) or, with the pass's define
 // INSCATTER_CRITERION, where their coarse unshadowed inscattering differs by more than the
 // threshold times the larger (POINT_LIGHT picks the table or the sun's closed form); an
-// invalid neighbour always breaks. Rule: refine.rs.
+// invalid neighbour always breaks. With the define OUTDOOR (epipolar_outdoor.ron) they break
+// on either: the camera z (and the sky's distance through the air) as above, or the coarse
+// unshadowed inscattering through the atmosphere (COARSE_STEPS steps of the sky's march
+// plan, outdoor_knots.wgsl) by more than the inscattering threshold. Rule: refine.rs.
 #include "epipolar/common.wgsl"
 #if INSCATTER_CRITERION
 #include "epipolar/unshadowed.wgsl"
+#endif
+#if OUTDOOR
+#include "epipolar/outdoor_knots.wgsl"
 #endif
 
 @group(0) @binding(3) var epipolar_z: texture_2d<f32>;
@@ -22,6 +28,17 @@
 @group(0) @binding(6) var<uniform> medium: Medium;
 @group(0) @binding(7) var point_light_table: texture_2d<f32>;
 @group(0) @binding(8) var linear_clamp: sampler;
+#endif
+#if OUTDOOR
+@group(0) @binding(9) var<uniform> atmosphere: Atmosphere;
+@group(0) @binding(10) var<uniform> sun: Sun;
+@group(0) @binding(11) var transmittance_table: texture_2d<f32>;
+@group(0) @binding(12) var multiple_scattering_table: texture_2d<f32>;
+@group(0) @binding(13) var linear_clamp: sampler;
+
+fn outdoor_coarse(texel: vec2<u32>, z: f32) -> vec3<f32> {
+    return unshadowed_total(outdoor_ray(textureLoad(coordinates, texel, 0).xy, z), COARSE_STEPS);
+}
 #endif
 
 const REFINE_THREADS: u32 = 64u;
@@ -53,6 +70,14 @@ fn breaks(texel: vec2<u32>) -> bool {
     if !sample_valid(z0) || !sample_valid(z1) {
         return true;
     }
+#if OUTDOOR
+    if abs(z0 - z1) > epipolar.thresholds.x * min(z0, z1) {
+        return true;
+    }
+    let a = outdoor_coarse(texel, z0);
+    let b = outdoor_coarse(next, z1);
+    return any(abs(a - b) > epipolar.thresholds.w * max(a, b));
+#endif
 #if INSCATTER_CRITERION
     let l0 = coarse_inscatter(texel, z0);
     let l1 = coarse_inscatter(next, z1);

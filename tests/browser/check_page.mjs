@@ -2,7 +2,8 @@
 // scene and takes the frame out through the page's readback, edits a parameter in the
 // overlay as a user would and takes the frame again, selects a light in the overlay's light
 // list (--select K), drags the canvas (--drag PIXELS, with --shift 1 to move the selected
-// light), optionally measures the frame rate and
+// light), moves the time-of-day slider (--hours H, where the scene's medium is an
+// atmosphere), optionally measures the frame rate and
 // the pass timings, and opens a page that must stop with an error (--broken QUERY: a graph
 // needing a feature the adapter lacks, a malformed option). Writes what it
 // saw into --out (raw RGBA frames, summary.json); tests/web_browser.rs asserts on them.
@@ -124,6 +125,14 @@ async function main() {
       const picked = await frameAfter(page, frames);
       if (picked) await writeFile(join(out, "picked.rgba"), Buffer.from(picked.rgba, "base64"));
       summary.picked = await page.locator(`select#${id}`).inputValue();
+    }
+    if (first && args.hours) {
+      // As a user would: move the sky's slider to the hour.
+      summary.sky_shown = !(await page.locator("#sky").isHidden());
+      await page.locator("#time-of-day").fill(args.hours);
+      const moved = await frameAfter(page, frames);
+      if (moved) await writeFile(join(out, "hours.rgba"), Buffer.from(moved.rgba, "base64"));
+      summary.hours_shown = await page.textContent("#time-of-day-hours");
     }
     if (first && args.select) {
       // As a user would: click the light's row in the overlay's light list.

@@ -41,7 +41,9 @@ fn driver(scene: &Scene) -> FrameDriver {
     spec.params = ParamSet::default()
         .with("screen.w", 32.0)
         .with("screen.h", 18.0)
-        .with("shadow.size", 64.0);
+        .with("shadow.size", 64.0)
+        // The sky pass's tables: the light shafts read the transmittance table alone.
+        .with("shafts", 0.0);
     FrameDriver::new(gpu(), scene, &spec).unwrap_or_else(|e| panic!("{e}"))
 }
 

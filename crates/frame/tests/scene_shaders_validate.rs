@@ -103,6 +103,7 @@ fn rasterised_scene_passes() {
         ("camera_unshadowed_fs", f),
         ("camera_unshadowed_main", f),
         ("camera_vs", v),
+        ("cascade_shadow_vs", v),
         ("shadow_fs", f),
         ("shadow_map_cleared_main", f),
         ("shadow_vs", v),

@@ -224,7 +224,11 @@ fn refine_kernel_matches_cpu_sample_for_sample() {
     let h = Harness::new();
     let k = h.kernel_defined(
         "refine.wgsl",
-        &[("INSCATTER_CRITERION", 0.0), ("POINT_LIGHT", 0.0)],
+        &[
+            ("INSCATTER_CRITERION", 0.0),
+            ("POINT_LIGHT", 0.0),
+            ("OUTDOOR", 0.0),
+        ],
     );
     let mut rng = Rng::new(11);
     let z = random_depth_rows(&mut rng, slices as usize, samples as usize);

@@ -42,7 +42,6 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
             &["min_max_level_from_a_fs", "min_max_level_from_b_fs"],
         ),
         ("min_max_level_compute.wgsl", &["min_max_level_main"]),
-        ("reconstruct_z.wgsl", &["reconstruct_z_main"]),
         (
             "interpolate.wgsl",
             &["interpolate_main", "interpolate_directional_main"],
@@ -55,6 +54,15 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
                 "unwarp_directional_main",
             ],
         ),
+        ("slice_uv_cascades.wgsl", &["slice_uv_cascades_main"]),
+        (
+            "min_max_init_cascades.wgsl",
+            &["min_max_init_cascades_main"],
+        ),
+        ("interpolate_outdoor.wgsl", &["interpolate_outdoor_main"]),
+        ("unwarp_outdoor.wgsl", &["unwarp_outdoor_main"]),
+        ("outdoor_brute_force.wgsl", &["outdoor_brute_force_main"]),
+        ("reconstruct_z.wgsl", &["reconstruct_z_main"]),
         ("unshadowed_point.wgsl", &["unshadowed_point_main"]),
         (
             "unshadowed_directional.wgsl",
@@ -73,6 +81,15 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         "light_directional.wgsl",
         "unshadowed_core.wgsl",
         "unshadowed.wgsl",
+        "f16_bounds.wgsl",
+        "slice_plane.wgsl",
+        "slice_span.wgsl",
+        "unwarp_filter.wgsl",
+        "interpolation_sources.wgsl",
+        "outdoor_ray.wgsl",
+        "outdoor_knots.wgsl",
+        "outdoor_cascades.wgsl",
+        "outdoor_composite.wgsl",
     ];
     let mut on_disk: Vec<String> = std::fs::read_dir(shader_root().join("epipolar"))
         .unwrap()
@@ -80,7 +97,8 @@ fn every_epipolar_shader_validates_and_has_its_entry_points() {
         .collect();
     on_disk.sort();
     let mut listed: Vec<String> = want.iter().map(|(f, _)| f.to_string()).collect();
-    listed.extend(["ray_march.wgsl".to_owned(), "refine.wgsl".to_owned()]);
+    // The files that need their pass's defines (validated in their permutations below).
+    listed.extend(["ray_march.wgsl", "refine.wgsl", "outdoor_march.wgsl"].map(str::to_owned));
     listed.extend(fragments.iter().map(|f| f.to_string()));
     listed.sort();
     assert_eq!(on_disk, listed);
@@ -180,13 +198,20 @@ fn ray_march_permutations_validate_and_bind_only_what_they_read() {
 }
 
 /// The refine file per criterion: depth binds neither the medium nor the table, inscattering
-/// binds the medium, and the table only for point and spot lights.
+/// binds the medium, and the table only for point and spot lights; the outdoor one binds the
+/// atmosphere and no medium.
 #[test]
 fn refine_permutations_validate_and_bind_only_what_they_read() {
-    for (inscatter, point) in [(0.0, 0.0), (1.0, 1.0), (1.0, 0.0)] {
+    for (inscatter, point, outdoor) in [
+        (0.0, 0.0, 0.0),
+        (1.0, 1.0, 0.0),
+        (1.0, 0.0, 0.0),
+        (0.0, 0.0, 1.0),
+    ] {
         let defines = [
             ("INSCATTER_CRITERION".to_owned(), inscatter),
             ("POINT_LIGHT".to_owned(), point),
+            ("OUTDOOR".to_owned(), outdoor),
         ];
         let path = Path::new("epipolar/refine.wgsl");
         let shader = load_shader_defined(&shader_root(), path, &defines)
@@ -202,6 +227,39 @@ fn refine_permutations_validate_and_bind_only_what_they_read() {
         };
         assert_eq!(reads("medium"), inscatter == 1.0, "{defines:?}");
         assert_eq!(reads("point_light_table"), point == 1.0, "{defines:?}");
+        assert_eq!(reads("atmosphere"), outdoor == 1.0, "{defines:?}");
         assert!(reads("epipolar_z"), "{defines:?}");
+    }
+}
+
+/// The outdoor march's walks: the fix-up's own line binds neither the slices' lines nor the
+/// trees, the slice walk the lines alone, the tree walk both.
+#[test]
+fn outdoor_march_walks_bind_only_what_they_read() {
+    for (walk, trees) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)] {
+        let defines = [("WALK".to_owned(), walk), ("TREES".to_owned(), trees)];
+        let path = Path::new("epipolar/outdoor_march.wgsl");
+        let shader = load_shader_defined(&shader_root(), path, &defines)
+            .unwrap_or_else(|e| panic!("{defines:?}: {e}"));
+        assert_eq!(
+            entry_points(&shader),
+            ["ray_march_outdoor_main", "fixup_outdoor_main"]
+        );
+        let declared = |name| {
+            shader
+                .module
+                .global_variables
+                .iter()
+                .any(|(_, g)| g.name.as_deref() == Some(name))
+        };
+        let entry = if walk == 1.0 {
+            "ray_march_outdoor_main"
+        } else {
+            "fixup_outdoor_main"
+        };
+        let reads = |name| declared(name) && uses_global(&shader, entry, name);
+        assert_eq!(reads("slice_uv_cascades"), walk == 1.0, "{defines:?}");
+        assert_eq!(reads("min_max_tree_b"), trees == 1.0, "{defines:?}");
+        assert!(reads("cascade_shadow"), "{defines:?}");
     }
 }
