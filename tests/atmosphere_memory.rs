@@ -11,13 +11,16 @@ use epigraph_graph::plan::{Plan, Role};
 use epigraph_graph::ParamSet;
 use plan_support::{root, scene};
 
+/// The frame's plan with the sky pass drawing the air (`shafts` 0: the light shafts,
+/// docs/outdoor.md, read the transmittance and multiple-scattering tables alone).
 fn plan(scene_name: &str, profile: &str, extra: &[(&str, f64)]) -> Plan {
     let variant = Variant::by_name("epipolar").unwrap_or_else(|e| panic!("{e}"));
     let mut spec = FrameSpec::new(&root(), variant);
     let mut params = ParamSet::profile(&root().join("graphs/sky_profiles.ron"), profile)
         .unwrap_or_else(|e| panic!("{e}"))
         .with("screen.w", 1280.0)
-        .with("screen.h", 720.0);
+        .with("screen.h", 720.0)
+        .with("shafts", 0.0);
     for (name, value) in extra {
         params = params.with(name, *value);
     }
@@ -26,16 +29,20 @@ fn plan(scene_name: &str, profile: &str, extra: &[(&str, f64)]) -> Plan {
         .unwrap_or_else(|e| panic!("{scene_name} at {profile}: {e}"))
 }
 
-/// Bytes of every live atmosphere table in `plan`, by local name.
+/// Bytes of every live atmosphere table in `plan`, by local name (the sky's own, and those
+/// the frame maps for the light shafts under their own names).
 fn tables(plan: &Plan) -> Vec<(String, u64)> {
+    const MAPPED: [&str; 2] = ["transmittance_table", "multiple_scattering_table"];
     plan.resources
         .iter()
         .filter(|r| {
-            r.lifetime.is_some() && r.name.starts_with("sky/") && r.name.ends_with("_table")
+            let sky = r.name.starts_with("sky/") && r.name.ends_with("_table");
+            r.lifetime.is_some() && (sky || MAPPED.contains(&r.name.as_str()))
         })
         .map(|r| {
             assert_eq!(r.role, Role::History, "{} is kept across frames", r.name);
-            (r.name["sky/".len()..].to_owned(), r.bytes)
+            let local = r.name.strip_prefix("sky/").unwrap_or(&r.name);
+            (local.to_owned(), r.bytes)
         })
         .collect()
 }

@@ -46,6 +46,12 @@ fn one_row_per_profile_with_totals_and_aliasing() {
         "march_16",
         "march_256",
         "march_64",
+        "outdoor_balanced",
+        "outdoor_hd_balanced",
+        "outdoor_hd_high_performance",
+        "outdoor_hd_high_quality",
+        "outdoor_high_performance",
+        "outdoor_high_quality",
     ];
     // A title, a header and one row per profile.
     assert_eq!(stdout.lines().count(), 2 + profiles.len(), "{stdout}");

@@ -115,7 +115,7 @@ fn cumulative(ray: OutdoorRay, t: f32) -> vec3<f32> {
 }
 
 // Steps of the coarse unshadowed inscattering below.
-const COARSE_STEPS: u32 = 8u;
+const COARSE_STEPS: u32 = 4u;
 
 // The ray's whole unshadowed inscattering (single and multiple, scaled by the sun's
 // irradiance) in `steps` steps of the march plan: the coarse value the outdoor refinement

@@ -10,15 +10,17 @@
 // INSCATTER_CRITERION, where their coarse unshadowed inscattering differs by more than the
 // threshold times the larger (POINT_LIGHT picks the table or the sun's closed form); an
 // invalid neighbour always breaks. With the define OUTDOOR (epipolar_outdoor.ron) they break
-// on either: the camera z (and the sky's distance through the air) as above, or the coarse
-// unshadowed inscattering through the atmosphere (COARSE_STEPS steps of the sky's march
-// plan, outdoor_knots.wgsl) by more than the inscattering threshold. Rule: refine.rs.
+// on either: the camera z as above, or the share of light the air along the ray takes,
+// 1 - T_view from the transmittance table (what the unshadowed inscattering grows with
+// where the sunlight is alike, and cheap), by more than the inscattering threshold times
+// the larger: near the horizon the sky's path through the air changes fast while its depth
+// does not. Rule: refine.rs.
 #include "epipolar/common.wgsl"
 #if INSCATTER_CRITERION
 #include "epipolar/unshadowed.wgsl"
 #endif
 #if OUTDOOR
-#include "epipolar/outdoor_knots.wgsl"
+#include "epipolar/outdoor_ray.wgsl"
 #endif
 
 @group(0) @binding(3) var epipolar_z: texture_2d<f32>;
@@ -33,11 +35,13 @@
 @group(0) @binding(9) var<uniform> atmosphere: Atmosphere;
 @group(0) @binding(10) var<uniform> sun: Sun;
 @group(0) @binding(11) var transmittance_table: texture_2d<f32>;
-@group(0) @binding(12) var multiple_scattering_table: texture_2d<f32>;
 @group(0) @binding(13) var linear_clamp: sampler;
 
+// The share of light the air along the sample's ray scatters or absorbs, 1 - T_view (rgb):
+// where it changes, the ray's unshadowed inscattering does.
 fn outdoor_coarse(texel: vec2<u32>, z: f32) -> vec3<f32> {
-    return unshadowed_total(outdoor_ray(textureLoad(coordinates, texel, 0).xy, z), COARSE_STEPS);
+    let ray = outdoor_ray(textureLoad(coordinates, texel, 0).xy, z);
+    return vec3(1.0) - transmittance_along(ray.eye.h, ray.eye.r, ray.b, ray.end);
 }
 #endif
 

@@ -26,8 +26,8 @@ pub struct TechniqueMemory {
 impl Accounting {
     /// The slides' rule: the back buffer (here also the radiance the technique reads and the
     /// `scattered` output it writes in place of adding to the back buffer), the depth buffer,
-    /// the shadow map, the light-colour texture and primitive array (scene data like the
-    /// shadow map) and camera-space z (counted with the scene's buffers) are left out, and so
+    /// the shadow map, the light-colour texture, primitive array, mesh instances and
+    /// base-colour textures (scene data like the shadow map) and camera-space z (counted with the scene's buffers) are left out, and so
     /// are the further lights' shadow maps, the black radiance they scatter against and each
     /// one's inscattering before it is added to the output. The point-light table,
     /// the epipolar textures, the min/max trees and the fix-up list (the screen stencil)
@@ -42,6 +42,8 @@ impl Accounting {
             "scene_radiance",
             "light_color",
             "primitives",
+            "instances",
+            "base_colors",
             "camera_z",
             "scattered",
             "scattered_epipolar",

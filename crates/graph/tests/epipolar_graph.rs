@@ -199,10 +199,12 @@ fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     // further lights' copies: light_scene.ron's 7 passes, light_scatter.ron's 4 sums and the
     // four methods' 102 passes, as the first light has them (130 less the frame's own 28).
     // Then the sky's: its five tables, the sky, its brute force, the two dome images, and
-    // their two tonemaps.
+    // their two tonemaps; and the outdoor light shafts': the sun's eight cascade layers, the
+    // outdoor pass set's 26 (its 12 tree levels unrolled), its brute force and their two
+    // tonemaps.
     assert_eq!(
         desc.passes.len(),
-        66 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (7 + 4 + 102) + 5 + 4 + 2
+        66 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (7 + 4 + 102) + 5 + 4 + 2 + 8 + 26 + 1 + 2
     );
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.
@@ -344,7 +346,7 @@ fn unknown_profile_lists_the_known_ones_at_the_profiles_field() {
     );
     assert_eq!(
         e.list()[0].message,
-        "no profile `ultra` (expected one of: balanced, froxel_16x64, froxel_32x32, froxel_8x128, gdc2013_high, high_performance, high_quality, lavapipe, low, march_16, march_256, march_64)"
+        "no profile `ultra` (expected one of: balanced, froxel_16x64, froxel_32x32, froxel_8x128, gdc2013_high, high_performance, high_quality, lavapipe, low, march_16, march_256, march_64, outdoor_balanced, outdoor_hd_balanced, outdoor_hd_high_performance, outdoor_hd_high_quality, outdoor_high_performance, outdoor_high_quality)"
     );
     // A profile value for a parameter the graph lacks is skipped; an override is not.
     let set = ParamSet::profile(&path, "balanced").expect("profile");
