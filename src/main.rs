@@ -27,6 +27,8 @@ enum Command {
     Bench(cli::bench::BenchArgs),
     /// Time the atmosphere's tables at every table size and sample count against the brute-force sky: CSV, chart.
     BenchSky(cli::bench_sky::BenchSkyArgs),
+    /// Time the outdoor light shafts at the GPU Pro 5 chapter's profiles, with and without min/max trees, against the brute force: CSV, chart.
+    BenchOutdoor(cli::bench_outdoor::BenchOutdoorArgs),
     /// Sweep every failure case against brute force: stability.csv, worst frames, exit code.
     Stability(cli::stability::StabilityArgs),
     /// Render one epipolar frame and write its sample classification, slice end points and fix-up mask.
@@ -61,6 +63,7 @@ fn main() -> ExitCode {
         Some(Command::Render(args)) => cli::render::run(&args, &mut out),
         Some(Command::Bench(args)) => cli::bench::run(&args, &mut out),
         Some(Command::BenchSky(args)) => cli::bench_sky::run(&args, &mut out),
+        Some(Command::BenchOutdoor(args)) => cli::bench_outdoor::run(&args, &mut out),
         Some(Command::Stability(args)) => cli::stability::run(&args, &mut out),
         Some(Command::DebugViews(args)) => cli::debug_views::run(&args, &mut out),
         Some(Command::ExportGltf(args)) => cli::export::run(&args, &mut out),

@@ -10,6 +10,8 @@ pub mod bench_lights;
 pub mod bench_lights_chart;
 pub mod bench_lights_html;
 pub mod bench_measure;
+pub mod bench_outdoor;
+pub mod bench_outdoor_chart;
 pub mod bench_provenance;
 pub mod bench_report;
 pub mod bench_resume;
