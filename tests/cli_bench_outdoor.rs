@@ -24,8 +24,9 @@ trees_march_speedup,trees_march_build_speedup,trees_whole_speedup,psnr_db,p99,ps
 published_gpu,published_ms,published_brute_ms,published_speedup_vs_brute,\
 published_trees_march_speedup,published_trees_march_build_speedup,published_trees_whole_speedup";
 
-/// The tiny run's arguments before `--out`.
-const TINY: [&str; 18] = [
+/// The tiny run's arguments before `--out`: the accuracy sweep on the one scene in the air
+/// at two hours.
+const TINY: [&str; 24] = [
     "bench-outdoor",
     "--sizes",
     "64x36",
@@ -43,6 +44,12 @@ const TINY: [&str; 18] = [
     "minmax_res=256",
     "--set",
     "max_step=16",
+    "--accuracy-sizes",
+    "64x36",
+    "--accuracy-scenes",
+    "graphs/scenes/valley_air.ron",
+    "--hours",
+    "9,16.5",
     "--scene",
 ];
 
@@ -133,6 +140,30 @@ fn bench_outdoor_writes_the_row_and_the_chart() {
     for name in &names[23..] {
         assert_eq!(field(name), "", "{name}: {csv}");
     }
+
+    // The sweep: one row an hour, the first profile's, with the sun moved there.
+    let accuracy = std::fs::read_to_string(dir.join("accuracy.csv")).expect("accuracy.csv");
+    let rows: Vec<Vec<&str>> = accuracy.lines().map(|l| l.split(',').collect()).collect();
+    assert_eq!(
+        rows[0].join(","),
+        "width,height,profile,scene,hours,psnr_db,p99"
+    );
+    assert_eq!(rows.len(), 3, "{accuracy}");
+    for (row, hours) in rows[1..].iter().zip(["9", "16.5"]) {
+        assert_eq!(
+            row[..5],
+            [
+                "64",
+                "36",
+                "outdoor_hd_high_performance",
+                "graphs/scenes/valley_air.ron",
+                hours
+            ]
+        );
+        let psnr = number(row[5]);
+        assert!(psnr > 20.0 && psnr.is_finite(), "{accuracy}");
+    }
+    assert_ne!(rows[1][5], rows[2][5], "the sun moved: {accuracy}");
 
     let chart = dir.join("outdoor_speed_accuracy.png");
     let bytes = std::fs::read(&chart).expect("chart");

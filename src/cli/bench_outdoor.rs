@@ -4,6 +4,7 @@
 //! the whole algorithm's time, the speed-ups the chapter tabulates, the error of the image,
 //! the chapter's own figures beside them, a CSV and a chart.
 
+use super::bench_outdoor_accuracy::{accuracy_csv, accuracy_table, load_scenes, run_sweep, Sweep};
 use super::bench_outdoor_chart::{chapter, write_outdoor_chart};
 use super::frame_setup::{binding_mode, load_scene};
 use super::numbers::{at_least_one, screen_size};
@@ -50,7 +51,22 @@ pub struct BenchOutdoorArgs {
     /// Parameter override name=value (repeatable); wins over the profiles and the size.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// Output directory: outdoor.csv and outdoor_speed_accuracy.png.
+    /// Scenes of the accuracy sweep, comma-separated: the first profile of each
+    /// `--accuracy-sizes` size against the brute force at every `--hours` (one frame each).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "graphs/scenes/valley.ron,graphs/scenes/valley_air.ron"
+    )]
+    pub accuracy_scenes: Vec<PathBuf>,
+    /// Hours after midnight of the accuracy sweep, comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "10,15,17.75")]
+    pub hours: Vec<f64>,
+    /// Sizes of the accuracy sweep, comma-separated (each must be one of --sizes; none: no
+    /// sweep).
+    #[arg(long, value_delimiter = ',', default_value = "1280x720")]
+    pub accuracy_sizes: Vec<String>,
+    /// Output directory: outdoor.csv, accuracy.csv and outdoor_speed_accuracy.png.
     #[arg(long, default_value = "out/bench_outdoor")]
     pub out: PathBuf,
 }
@@ -158,6 +174,11 @@ pub fn run(args: &BenchOutdoorArgs, out: &mut Out) -> Result<(), String> {
         }
         plans.push((size, of_size));
     }
+    let sweep = Sweep {
+        scenes: load_scenes(&args.accuracy_scenes)?,
+        hours: &args.hours,
+        sizes: sweep_sizes(args, &plans)?,
+    };
     let brute = Variant::by_name("brute_force").map_err(|e| e.to_string())?;
     let trees = Variant::by_name("epipolar").map_err(|e| e.to_string())?;
     let no_trees = Variant::by_name("epipolar_no_trees").map_err(|e| e.to_string())?;
@@ -215,17 +236,46 @@ pub fn run(args: &BenchOutdoorArgs, out: &mut Out) -> Result<(), String> {
             });
         }
     }
+    let accuracy = run_sweep(&gpu, &sweep)?;
     let csv_path = args.out.join("outdoor.csv");
     write_file(&csv_path, to_csv(&rows, args.frames))?;
     let chart = args.out.join("outdoor_speed_accuracy.png");
     write_outdoor_chart(&rows, &chart)?;
     out.text(table(&rows));
+    let accuracy_path = args.out.join("accuracy.csv");
+    if !accuracy.is_empty() {
+        write_file(&accuracy_path, accuracy_csv(&accuracy))?;
+        out.text(accuracy_table(&accuracy));
+    }
     out.line(format_args!(
-        "wrote {} and {}",
+        "wrote {}, {} and {}",
         csv_path.display(),
+        accuracy_path.display(),
         chart.display()
     ));
     Ok(())
+}
+
+/// The sizes `--accuracy-sizes` names, each with its first profile and parameters; `none`
+/// alone names no size.
+fn sweep_sizes(
+    args: &BenchOutdoorArgs,
+    plans: &[([u32; 2], Vec<(String, ParamSet)>)],
+) -> Result<Vec<([u32; 2], String, ParamSet)>, String> {
+    if args.accuracy_sizes.iter().all(|s| s == "none") {
+        return Ok(Vec::new());
+    }
+    let mut sizes = Vec::new();
+    for text in &args.accuracy_sizes {
+        let size = screen_size(text).map_err(|e| format!("--accuracy-sizes: {e}"))?;
+        let (_, of_size) = plans
+            .iter()
+            .find(|(s, _)| *s == size)
+            .ok_or_else(|| format!("--accuracy-sizes: {text} is not one of --sizes"))?;
+        let (profile, params) = &of_size[0];
+        sizes.push((size, profile.clone(), params.clone()));
+    }
+    Ok(sizes)
 }
 
 fn spec(variant: &'static Variant, params: ParamSet) -> FrameSpec {

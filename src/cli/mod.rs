@@ -11,6 +11,7 @@ pub mod bench_lights_chart;
 pub mod bench_lights_html;
 pub mod bench_measure;
 pub mod bench_outdoor;
+pub mod bench_outdoor_accuracy;
 pub mod bench_outdoor_chart;
 pub mod bench_provenance;
 pub mod bench_report;
