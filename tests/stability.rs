@@ -1,8 +1,9 @@
 //! The stability suite at a tiny size on lavapipe: every case of docs/technique.md section 7 over
-//! three sweep positions, held to the `lavapipe` profile's bounds.
+//! three sweep positions, held to the `lavapipe` profile's bounds (the outdoor cases are
+//! tests/outdoor_stability.rs), and the command over every case.
 
 use epigraph_frame::stability::report::{failing, summary};
-use epigraph_frame::stability::{bounds, run_all, Settings, CASES};
+use epigraph_frame::stability::{bounds, cases_for, run_cases, Settings, CASES};
 use epigraph_frame::{open_gpu, Variant};
 use epigraph_graph::ParamSet;
 use std::path::PathBuf;
@@ -29,7 +30,7 @@ fn every_case_stays_finite_filled_close_and_steady() {
     let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
         .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
     let s = settings();
-    let rows = run_all(&gpu, &s, |_, run| {
+    let rows = run_cases(&gpu, &s, CASES, |_, run| {
         let worst = run.worst.as_ref().expect("a worst frame");
         assert_eq!((worst.variant.width, worst.variant.height), (96, 54));
         Ok(())
@@ -69,9 +70,12 @@ fn the_command_writes_the_csv_and_worst_frames_and_fails_on_a_broken_bound() {
     let text = std::fs::read_to_string(dir.join("stability.csv")).expect("csv");
     let lines: Vec<&str> = text.lines().collect();
     assert!(lines[0].ends_with(",pass"), "{}", lines[0]);
-    assert_eq!(lines.len(), 1 + CASES.len());
+    // The indoor cases, then the outdoor ones: epipolar sampling draws the valley's shafts.
+    let cases: Vec<_> = cases_for(Variant::by_name("epipolar").expect("epipolar")).collect();
+    assert!(cases.len() > CASES.len());
+    assert_eq!(lines.len(), 1 + cases.len());
     assert!(lines[1..].iter().all(|l| l.ends_with(",true")), "{text}");
-    for case in CASES {
+    for case in &cases {
         for variant in ["epipolar", "brute_force"] {
             let png = dir.join(format!("{}_worst_{variant}.png", case.name));
             assert!(png.is_file(), "{}", png.display());
@@ -81,7 +85,7 @@ fn the_command_writes_the_csv_and_worst_frames_and_fails_on_a_broken_bound() {
     let (bad, dir) = command("stability_bad", &["--error-bound", "1e-6"]);
     assert_eq!(bad.status.code(), Some(1));
     let stderr = String::from_utf8_lossy(&bad.stderr);
-    let n = CASES.len();
+    let n = cases.len();
     assert!(
         stderr.contains(&format!("{n} of {n} rows fail their bounds")),
         "{stderr}"

@@ -78,8 +78,9 @@ fn is_shadow_pass(name: &str) -> bool {
 #[test]
 fn an_unshadowed_scene_plans_no_shadow_map_trees_or_march_in_any_profile() {
     let names = ParamSet::profile_names(&profiles()).unwrap_or_else(|e| panic!("{e}"));
-    // Six quality profiles, three froxel grids, three march step counts.
-    assert_eq!(names.len(), 12, "{names:?}");
+    // Six quality profiles, three froxel grids, three march step counts and the outdoor
+    // chapter's six rows (which set the same sampling parameters).
+    assert_eq!(names.len(), 18, "{names:?}");
     for (name, pass) in UNSHADOWED {
         let s = scene(name);
         for profile in &names {

@@ -1,5 +1,8 @@
-//! What a stability case must stay within, per quality profile and per method.
+//! What a stability case must stay within, per quality profile and per method, and for the
+//! outdoor cases.
 
+use super::cases::Case;
+use super::outdoor_cases::OUTDOOR_CASES;
 use crate::variant::{Method, Variant};
 
 /// Bounds on a frame's figures.
@@ -57,5 +60,61 @@ pub fn for_variant(variant: &Variant, profile: &str) -> Bounds {
             error: 0.08,
             temporal: 15.0,
         },
+    }
+}
+
+/// The largest error an outdoor case ([`OUTDOOR_CASES`]) may show, whatever the profile's
+/// bound. Measured on the valley at 96 x 54 (`lavapipe` profile, 7 positions a case): the
+/// good rows read at most 0.0046 (`outdoor_sun_behind_the_camera` after the move; the
+/// graphs and shaders of commit cbfc032), and at most 0.0115 with the outdoor passes of
+/// commit 510079b; at 256 x 144 at most 0.0023 (0.0035 at 510079b). The profiles' 0.05 to
+/// 0.08 were set where the indoor cases reach 0.03; outdoors they pass the outdoor passes
+/// with their refinement off (`refine_threshold` and `inscatter_threshold` 1e9: the slices
+/// interpolate across the towers' and the ridges' silhouettes against the bright sky), which
+/// read 0.028 to 0.070 on the same sweeps (0.029 to 0.150 at 510079b, its depth refinement
+/// off). 0.02 holds every good row of both versions and fails every defective one.
+pub const OUTDOOR_ERROR: f64 = 0.02;
+
+/// Whether `case` is one of the [`OUTDOOR_CASES`].
+pub fn is_outdoor(case: &Case) -> bool {
+    OUTDOOR_CASES.iter().any(|c| c.name == case.name)
+}
+
+/// The bounds `case` is held to under `bounds` (the variant's at its profile, or the command
+/// line's): those, with an outdoor case's error at most [`OUTDOOR_ERROR`]. The temporal bound
+/// stays the profile's: the good outdoor rows reach 1.27 and the same defect's 4.8 (the sun
+/// behind the camera) and 3.5 (the shaft across a split), past the loosest profile's 3.
+pub fn for_case(case: &Case, bounds: Bounds) -> Bounds {
+    if is_outdoor(case) {
+        Bounds {
+            error: bounds.error.min(OUTDOOR_ERROR),
+            ..bounds
+        }
+    } else {
+        bounds
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::stability::CASES;
+
+    #[test]
+    fn outdoor_cases_are_held_to_the_tighter_error() {
+        let profile = for_profile("lavapipe");
+        for case in CASES {
+            assert_eq!(for_case(case, profile), profile, "{}", case.name);
+        }
+        for case in OUTDOOR_CASES {
+            let b = for_case(case, profile);
+            assert_eq!((b.error, b.temporal), (OUTDOOR_ERROR, profile.temporal));
+            // A tighter bound from the command line stays.
+            let tight = Bounds {
+                error: 1e-6,
+                temporal: 0.5,
+            };
+            assert_eq!(for_case(case, tight), tight);
+        }
     }
 }

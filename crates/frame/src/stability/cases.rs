@@ -2,6 +2,7 @@
 //! from a sweep position t in [0, 1] (plus a small motion for the temporal figure) to the
 //! scene moved there.
 
+use super::outdoor_cases::{set_sun_elevation, sun_placed_by_direction};
 use epigraph_scene::light::LightKind;
 use epigraph_scene::medium::Phase;
 use epigraph_scene::ranges::refit_shadow_range;
@@ -117,6 +118,23 @@ pub enum Sweep {
         /// Offset at t = 1.
         by: [f64; 3],
     },
+    /// The sun of an atmosphere scene moves along its day's path, in the afternoon, so that
+    /// its elevation goes from `from` to `to` degrees (negative: below the horizon): the time
+    /// of day places it, so the sky's sun and the light agree.
+    SunElevation {
+        /// Elevation at t = 0, degrees.
+        from: f64,
+        /// Elevation at t = 1, degrees.
+        to: f64,
+    },
+    /// The camera and the point it looks at move together along the scene's view direction,
+    /// `from` to `to` metres (negative: backwards).
+    CameraAlongView {
+        /// Distance at t = 0.
+        from: f64,
+        /// Distance at t = 1.
+        to: f64,
+    },
 }
 
 /// One failure case: which item of docs/technique.md section 7, from which scene, how it moves.
@@ -135,8 +153,9 @@ pub struct Case {
 /// Sweep-parameter step of the small motion the temporal figure compares across.
 pub const MOTION: f64 = 0.02;
 
-/// Every case, in report order: the failure cases of section 7 on the analytic scenes, then
-/// one case per corpus scene (docs/corpus.md), a small move of its camera or light.
+/// Every indoor case, in report order: the failure cases of section 7 on the analytic
+/// scenes, then one case per corpus scene (docs/corpus.md), a small move of its camera or
+/// light. The outdoor ones follow in [`OUTDOOR_CASES`](super::OUTDOOR_CASES).
 pub const CASES: &[Case] = &[
     Case {
         name: "light_across_screen_border",
@@ -462,6 +481,21 @@ impl Case {
                     move_light(&mut s, light + DVec3::from_array(by) * t);
                 }
             }
+            Sweep::SunElevation { from, to } => {
+                set_sun_elevation(&mut s, lerp(from, to, t).to_radians())
+                    .map_err(|why| format!("{} at t = {t}: {why}", self.name))?;
+            }
+            Sweep::CameraAlongView { from, to } => {
+                let by = cam.forward() * lerp(from, to, t);
+                s.camera.position = cam.position + by;
+                s.camera.target = cam.target + by;
+            }
+        }
+        if matches!(
+            self.sweep,
+            Sweep::SunOverTheCamera { .. } | Sweep::SunAzimuth { .. }
+        ) {
+            sun_placed_by_direction(&mut s);
         }
         refit_shadow_range(&mut s).map_err(|why| format!("{} at t = {t}: {why}", self.name))?;
         Ok(s)

@@ -122,8 +122,10 @@ pub fn summary(rows: &[Row]) -> String {
             cases.push(r.case);
         }
     }
+    // The case column as wide as the longest name (the outdoor ones pass 30 characters).
+    let width = cases.iter().map(|c| c.len()).max().unwrap_or(0).max(30);
     let mut out = format!(
-        "{:<30} {:>4} {:>9} {:>10} {:>10} {:>9} {:>8} {:>9}  pass\n",
+        "{:<width$} {:>4} {:>9} {:>10} {:>10} {:>9} {:>8} {:>9}  pass\n",
         "case", "item", "positions", "max error", "max moved", "bound", "max temp", "bound"
     );
     for case in cases {
@@ -133,7 +135,7 @@ pub fn summary(rows: &[Row]) -> String {
         let temporal = of.iter().map(|r| r.temporal).fold(0.0, f64::max);
         let _ = writeln!(
             out,
-            "{:<30} {:>4} {:>9} {:>10.4} {:>10.4} {:>9} {:>8.3} {:>9}  {}",
+            "{:<width$} {:>4} {:>9} {:>10.4} {:>10.4} {:>9} {:>8.3} {:>9}  {}",
             case,
             of[0].item,
             of.len(),

@@ -3,9 +3,10 @@
 //! variant settles over one jitter period at the position, then renders the moved scene as
 //! the next frame of the same driver: its history must follow the motion.
 
-use super::bounds::Bounds;
+use super::bounds::{for_case, Bounds};
 use super::cases::{positions, Case, MOTION};
-use super::figures::{frame_figures, temporal_ratio};
+use super::figures::{frame_figures, skip_either, temporal_ratio};
+use super::outdoor_cases::sun_disc_pixels;
 use super::report::Row;
 use crate::history::JITTER_PERIOD;
 use crate::{FrameDriver, FrameError, FrameSpec, Variant};
@@ -28,7 +29,8 @@ pub struct Settings {
     pub size: [u32; 2],
     /// Sweep positions per case.
     pub positions: usize,
-    /// The bounds every row is held to.
+    /// The bounds the rows are held to, an outdoor case's error at most
+    /// [`OUTDOOR_ERROR`](super::bounds::OUTDOOR_ERROR) ([`for_case`]).
     pub bounds: Bounds,
 }
 
@@ -134,20 +136,37 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
         let (v0, v1) = render_pair(gpu, &here, &moved, settings.variant, settings)?;
         let b0 = render(gpu, &here, reference, settings)?;
         let b1 = render(gpu, &moved, reference, settings)?;
+        let (disc0, disc1) = (
+            sun_disc_pixels(&here, settings.size),
+            sun_disc_pixels(&moved, settings.size),
+        );
         let row = Row {
             case: case.name,
             item: case.item,
             scene: case.scene,
             position: i,
             t,
-            figures: frame_figures(&v0.radiance, &v0.inscatter, &b0.inscatter, &b0.radiance),
-            moved: frame_figures(&v1.radiance, &v1.inscatter, &b1.inscatter, &b1.radiance),
+            figures: frame_figures(
+                &v0.radiance,
+                &v0.inscatter,
+                &b0.inscatter,
+                &b0.radiance,
+                &disc0,
+            ),
+            moved: frame_figures(
+                &v1.radiance,
+                &v1.inscatter,
+                &b1.inscatter,
+                &b1.radiance,
+                &disc1,
+            ),
             temporal: temporal_ratio(
                 [&v0.inscatter, &v1.inscatter],
                 [&b0.inscatter, &b1.inscatter],
                 &b0.radiance,
+                &skip_either(&disc0, &disc1),
             ),
-            bounds: settings.bounds,
+            bounds: for_case(case, settings.bounds),
         };
         let severity = row.severity();
         if worst.as_ref().is_none_or(|(s, _)| severity > *s) {
@@ -173,15 +192,27 @@ pub fn run_case(gpu: &Gpu, case: &Case, settings: &Settings) -> Result<CaseRun, 
     })
 }
 
-/// Every case of [`CASES`](super::CASES) in order, `each` called with a case and its run (to
-/// keep its worst frames); the rows of all of them, or the first error, named by its case.
+/// Every case the variant runs ([`cases_for`](super::cases_for): [`CASES`](super::CASES),
+/// then the outdoor ones for epipolar sampling and brute force) in order, `each` called with
+/// a case and its run (to keep its worst frames); the rows of all of them, or the first
+/// error, named by its case.
 pub fn run_all(
     gpu: &Gpu,
     settings: &Settings,
+    each: impl FnMut(&Case, &CaseRun) -> Result<(), String>,
+) -> Result<Vec<Row>, String> {
+    run_cases(gpu, settings, super::cases_for(settings.variant), each)
+}
+
+/// [`run_all`] over `cases` alone.
+pub fn run_cases<'a>(
+    gpu: &Gpu,
+    settings: &Settings,
+    cases: impl IntoIterator<Item = &'a Case>,
     mut each: impl FnMut(&Case, &CaseRun) -> Result<(), String>,
 ) -> Result<Vec<Row>, String> {
     let mut rows = Vec::new();
-    for case in super::CASES {
+    for case in cases {
         let run = run_case(gpu, case, settings).map_err(|e| format!("{}: {e}", case.name))?;
         each(case, &run)?;
         rows.extend(run.rows);
