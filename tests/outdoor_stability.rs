@@ -4,31 +4,16 @@
 //! outdoor error bound (`stability::bounds::OUTDOOR_ERROR`); and that bound failing the
 //! outdoor passes with their refinement off. Figures print with `--nocapture`.
 
-use epigraph_frame::stability::bounds::{self, OUTDOOR_ERROR};
-use epigraph_frame::stability::report::{csv, failing, summary};
-use epigraph_frame::stability::{run_cases, Settings, OUTDOOR_CASES};
-use epigraph_frame::{open_gpu, Variant};
-use epigraph_graph::ParamSet;
-use epigraph_resources::Gpu;
-use std::path::PathBuf;
-use std::time::Instant;
+mod stability_support;
 
-fn settings(positions: usize) -> Settings {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let size = [96, 54];
-    let params = ParamSet::profile(&root.join("graphs/profiles.ron"), "lavapipe")
-        .unwrap_or_else(|e| panic!("{e}"))
-        .with("screen.w", f64::from(size[0]))
-        .with("screen.h", f64::from(size[1]));
-    Settings {
-        root,
-        variant: Variant::by_name("epipolar").unwrap_or_else(|e| panic!("{e}")),
-        params,
-        size,
-        positions,
-        bounds: bounds::for_profile("lavapipe"),
-    }
-}
+use stability_support::settings;
+
+use epigraph_frame::open_gpu;
+use epigraph_frame::stability::bounds::OUTDOOR_ERROR;
+use epigraph_frame::stability::report::{csv, failing, summary};
+use epigraph_frame::stability::{run_cases, OUTDOOR_CASES};
+use epigraph_resources::Gpu;
+use std::time::Instant;
 
 fn gpu() -> Gpu {
     open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)

@@ -2,34 +2,20 @@
 //! three sweep positions, held to the `lavapipe` profile's bounds (the outdoor cases are
 //! tests/outdoor_stability.rs), and the command over every case.
 
-use epigraph_frame::stability::report::{failing, summary};
-use epigraph_frame::stability::{bounds, cases_for, run_cases, Settings, CASES};
-use epigraph_frame::{open_gpu, Variant};
-use epigraph_graph::ParamSet;
+mod stability_support;
+
+use stability_support::settings;
 use std::path::PathBuf;
 
-fn settings() -> Settings {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let size = [96, 54];
-    let params = ParamSet::profile(&root.join("graphs/profiles.ron"), "lavapipe")
-        .unwrap_or_else(|e| panic!("{e}"))
-        .with("screen.w", f64::from(size[0]))
-        .with("screen.h", f64::from(size[1]));
-    Settings {
-        root,
-        variant: Variant::by_name("epipolar").unwrap_or_else(|e| panic!("{e}")),
-        params,
-        size,
-        positions: 3,
-        bounds: bounds::for_profile("lavapipe"),
-    }
-}
+use epigraph_frame::stability::report::{failing, summary};
+use epigraph_frame::stability::{cases_for, run_cases, CASES};
+use epigraph_frame::{open_gpu, Variant};
 
 #[test]
 fn every_case_stays_finite_filled_close_and_steady() {
     let gpu = open_gpu(wgpu::Features::FLOAT32_FILTERABLE | wgpu::Features::FLOAT32_BLENDABLE)
         .unwrap_or_else(|e| panic!("the stability suite needs an adapter (lavapipe): {e}"));
-    let s = settings();
+    let s = settings(3);
     let rows = run_cases(&gpu, &s, CASES, |_, run| {
         let worst = run.worst.as_ref().expect("a worst frame");
         assert_eq!((worst.variant.width, worst.variant.height), (96, 54));
