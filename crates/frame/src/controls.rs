@@ -97,12 +97,13 @@ const GROUPS: &[(&str, &[&str])] = &[
         &["use_trees", "minmax_res", "max_step", "minmax_build"],
     ),
     ("shadow map", &["shadow."]),
+    ("cascaded shadow map", &["cascades", "cascade."]),
     ("point-light table", &["table."]),
     ("froxel grid", &["froxel."]),
     ("march", &["march.", "march_"]),
     ("brute force", &["brute."]),
     ("scene passes", &["raster", "light_color."]),
-    ("atmosphere", &["atmosphere."]),
+    ("atmosphere", &["atmosphere.", "shafts", "outdoor."]),
     ("method", &["brute_force", "method", "temporal"]),
 ];
 
@@ -330,6 +331,8 @@ mod tests {
             ("max_step", "min/max trees"),
             ("minmax_build", "min/max trees"),
             ("shadow.size", "shadow map"),
+            ("cascades", "cascaded shadow map"),
+            ("cascade.first", "cascaded shadow map"),
             ("table.size", "point-light table"),
             ("froxel.tile", "froxel grid"),
             ("froxel.temporal", "froxel grid"),
