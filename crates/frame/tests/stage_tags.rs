@@ -34,12 +34,21 @@ fn every_planned_pass_of_every_scene_variant_and_profile_has_a_known_stage() {
     for scene_path in scenes() {
         let scene = epigraph_scene::load(&scene_path).unwrap_or_else(|e| panic!("{e}"));
         for variant in VARIANTS {
-            for profile in &names {
+            // A planet's air draws either the light shafts or the sky pass alone.
+            let shafts: &[f64] = match scene.atmosphere {
+                Some(_) => &[1.0, 0.0],
+                None => &[1.0],
+            };
+            for (profile, &shafts) in names
+                .iter()
+                .flat_map(|p| shafts.iter().map(move |s| (p, s)))
+            {
                 let mut spec = FrameSpec::new(&root(), variant);
                 spec.params = ParamSet::profile(&profiles, profile)
                     .unwrap_or_else(|e| panic!("{e}"))
                     .with("screen.w", 64.0)
-                    .with("screen.h", 36.0);
+                    .with("screen.h", 36.0)
+                    .with("shafts", shafts);
                 let plan = spec
                     .compile_loaded(&desc, &scene)
                     .unwrap_or_else(|e| panic!("{e}"));

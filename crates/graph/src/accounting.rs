@@ -69,7 +69,8 @@ impl Accounting {
 
     /// The outdoor chapter's rule (GPU Pro 5's table, docs/outdoor.md): besides the frame's
     /// own images and camera-space z, the sun's cascaded shadow map, the sky's transmittance
-    /// table (the atmosphere's memory, counted with its tables) and the screen-sized fix-up
+    /// and multiple-scattering tables (the atmosphere's memory, counted with its tables) and
+    /// the screen-sized fix-up
     /// list (the chapter's table holds no screen-sized buffer) are left out. What counts is
     /// 40 bytes an epipolar sample, 4 bytes a min/max tree node of every marched cascade's
     /// slices, 16 bytes a slice and a slice in each marched cascade, and 40 bytes of
@@ -79,6 +80,7 @@ impl Accounting {
         for name in [
             "cascade_shadow",
             "transmittance_table",
+            "multiple_scattering_table",
             "fixup_list",
             "outdoor_scattered",
             "outdoor_brute",
