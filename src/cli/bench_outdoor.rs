@@ -256,11 +256,14 @@ pub fn run(args: &BenchOutdoorArgs, out: &mut Out) -> Result<(), String> {
     Ok(())
 }
 
+/// Each size with its profiles and their parameters, in `--sizes` order.
+type SizePlans = [([u32; 2], Vec<(String, ParamSet)>)];
+
 /// The sizes `--accuracy-sizes` names, each with its first profile and parameters; `none`
 /// alone names no size.
 fn sweep_sizes(
     args: &BenchOutdoorArgs,
-    plans: &[([u32; 2], Vec<(String, ParamSet)>)],
+    plans: &SizePlans,
 ) -> Result<Vec<([u32; 2], String, ParamSet)>, String> {
     if args.accuracy_sizes.iter().all(|s| s == "none") {
         return Ok(Vec::new());
