@@ -247,10 +247,13 @@ pub fn run(args: &BenchOutdoorArgs, out: &mut Out) -> Result<(), String> {
         write_file(&accuracy_path, accuracy_csv(&accuracy))?;
         out.text(accuracy_table(&accuracy));
     }
+    let accuracy_written = match accuracy.is_empty() {
+        true => String::new(),
+        false => format!(", {}", accuracy_path.display()),
+    };
     out.line(format_args!(
-        "wrote {}, {} and {}",
+        "wrote {}{accuracy_written} and {}",
         csv_path.display(),
-        accuracy_path.display(),
         chart.display()
     ));
     Ok(())
