@@ -14,12 +14,14 @@
 #include "epipolar/outdoor_ray.wgsl"
 #include "atmosphere/multiple_scattering_lookup.wgsl"
 
-const OUTDOOR_KNOTS: u32 = 32u;
-const TAIL_STEPS: u32 = 24u;
+// 32 knots and 24 tail steps gave the same images within 0.2 dB (tests/outdoor_vs_brute_force.rs)
+// at 1.4 times the march's time (docs/changelog.md, outdoor light shafts).
+const OUTDOOR_KNOTS: u32 = 16u;
+const TAIL_STEPS: u32 = 12u;
 
 // Where the ray's rgb integrand is followed: F and the integrand at every knot.
-var<private> knot_f: array<vec3<f32>, 33>;
-var<private> knot_g: array<vec3<f32>, 33>;
+var<private> knot_f: array<vec3<f32>, 17>;
+var<private> knot_g: array<vec3<f32>, 17>;
 
 // Where the knots end: the shadowed part of the ray, [0, reach].
 var<private> knots_reach: f32;
