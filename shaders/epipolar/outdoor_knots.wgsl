@@ -14,7 +14,7 @@
 #include "epipolar/outdoor_ray.wgsl"
 #include "atmosphere/multiple_scattering_lookup.wgsl"
 
-// 32 knots and 24 tail steps gave the same images within 0.2 dB (tests/outdoor_vs_brute_force.rs)
+// 32 knots and 24 tail steps gave the same images within 0.7 dB (tests/outdoor_vs_brute_force.rs)
 // at 1.4 times the march's time (docs/changelog.md, outdoor light shafts).
 const OUTDOOR_KNOTS: u32 = 16u;
 const TAIL_STEPS: u32 = 12u;
