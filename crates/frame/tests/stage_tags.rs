@@ -34,13 +34,13 @@ fn every_planned_pass_of_every_scene_variant_and_profile_has_a_known_stage() {
     for scene_path in scenes() {
         let scene = epigraph_scene::load(&scene_path).unwrap_or_else(|e| panic!("{e}"));
         for variant in VARIANTS {
-            // A planet's air draws either the light shafts or the sky pass alone.
-            let shafts: &[f64] = match scene.atmosphere {
-                Some(_) => &[1.0, 0.0],
-                None => &[1.0],
-            };
+            // A planet's air draws either the light shafts or the sky pass alone; the outdoor
+            // profiles set the parameters the others do, so indoors they add nothing.
+            let outdoors = scene.atmosphere.is_some();
+            let shafts: &[f64] = if outdoors { &[1.0, 0.0] } else { &[1.0] };
             for (profile, &shafts) in names
                 .iter()
+                .filter(|p| outdoors || !p.starts_with("outdoor_"))
                 .flat_map(|p| shafts.iter().map(move |s| (p, s)))
             {
                 let mut spec = FrameSpec::new(&root(), variant);
