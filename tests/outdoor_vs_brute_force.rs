@@ -3,25 +3,18 @@
 //! and in the air, at three times of day (320 x 180, the chapter's high quality at 1280 x
 //! 720 with its slices and samples scaled to the screen). Figures print with `--nocapture`.
 
+mod plan_support;
+
 use epigraph_frame::metrics::{compare, reinhard, ErrorMetrics};
 use epigraph_frame::{open_gpu, FrameDriver, FrameSpec, Variant};
 use epigraph_graph::ParamSet;
 use epigraph_resources::{Gpu, Readback};
 use epigraph_scene::Scene;
-use std::path::PathBuf;
+use plan_support::{root, scene};
 
 const SIZE: [u32; 2] = [320, 180];
 /// Late morning, afternoon and the low evening sun whose shafts the valley is laid out for.
 const HOURS: [f64; 3] = [10.0, 15.0, 17.75];
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scene(name: &str) -> Scene {
-    let path = root().join(format!("graphs/scenes/{name}.ron"));
-    epigraph_scene::load(&path).unwrap_or_else(|e| panic!("{e}"))
-}
 
 /// outdoor_hd_high_quality (1024 x 1024 at 1280 x 720) with a quarter of its slices and
 /// samples: the same sampling density on a screen a quarter as wide and tall.

@@ -189,8 +189,7 @@ fn march_plain(ray: ViewRay, seg: LightSegment, max_steps: u32) -> vec3<f32> {
 // (min, max) clearance 1 - depth of tree node `index` at `level` (1 = finest): every level
 // is in tree b, whichever way graphs/min_max_levels.ron built it.
 fn tree_node(level: u32, index: i32, slice: u32) -> vec2<f32> {
-    let r = i32(epipolar.tree.x);
-    let offset = r - (r >> (level - 1u));
+    let offset = i32(level_offset(epipolar.tree.x, level));
     return unpack2x16float(textureLoad(min_max_tree_b, vec2(offset + index, i32(slice)), 0).x);
 }
 

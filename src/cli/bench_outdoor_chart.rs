@@ -184,14 +184,7 @@ fn time_against_psnr(rows: &[OutdoorRow], area: &Area<'_>) -> Result<(), String>
             ))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 18, y)], color.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE)
-        .border_style(BLACK)
-        .draw()
-        .map_err(text_err)
+    legend(&mut chart)
 }
 
 /// The three speed-ups' names, as the chapter's table heads them.
@@ -280,6 +273,13 @@ fn tree_speedups(rows: &[OutdoorRow], area: &Area<'_>) -> Result<(), String> {
             BLACK.stroke_width(1),
         )))
         .map_err(text_err)?;
+    legend(&mut chart)
+}
+
+/// A panel's legend: upper right, boxed.
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), String> {
     chart
         .configure_series_labels()
         .label_font(("sans-serif", 15))

@@ -112,13 +112,28 @@ fn the_chapters_six_profiles_take_the_memory_of_its_table() {
 }
 
 #[test]
-fn a_first_cascade_past_the_last_is_an_error_at_its_range() {
+fn a_first_cascade_past_the_last_leaves_no_layer_and_says_where() {
     let set = ParamSet::default()
         .with("cascades", 4.0)
         .with("cascade.first", 4.0);
     let err = load_and_compile(&root("graphs/epipolar_outdoor.ron"), &set)
         .expect_err("no cascade left to march");
-    let text = err.to_string();
-    assert!(text.contains("epipolar_outdoor.ron:"), "{text}");
-    assert!(text.contains("cascade"), "{text}");
+    // The first error is at the slices' lines' height, the first extent of the marched count.
+    let src = std::fs::read_to_string(root("graphs/epipolar_outdoor.ron")).expect("graph");
+    let (line, text) = src
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.contains("height: \"cascades - cascade.first\""))
+        .expect("the lines' height");
+    // The expression's own first character.
+    let column = text.find("cascades - cascade.first").expect("expression") as u32 + 1;
+    let first = &err.list()[0];
+    assert_eq!(
+        (first.location.line, first.location.column),
+        (line as u32 + 1, column)
+    );
+    assert_eq!(
+        first.message,
+        "height of `slice_uv_cascades` `cascades - cascade.first` gives 0: expected at least 1"
+    );
 }
