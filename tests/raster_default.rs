@@ -47,7 +47,11 @@ fn scene_passes(scene: &Scene, raster: Option<f64>) -> Vec<String> {
 #[test]
 fn scenes_over_sixteen_primitives_are_rasterised_by_default() {
     let ray_cast = ["camera", "shadow_map"];
-    let raster = ["camera_raster", "shadow_map_raster"];
+    let raster = [
+        "camera_raster",
+        "shadow_map_masked_raster",
+        "shadow_map_raster",
+    ];
     assert_eq!(scene_passes(&scene("spot_colonnade"), None), ray_cast);
     assert_eq!(scene_passes(&with_primitives(16), None), ray_cast);
     assert_eq!(scene_passes(&with_primitives(17), None), raster);

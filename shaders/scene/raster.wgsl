@@ -5,7 +5,9 @@
 // comes from `instances` by instance index; the base colour is the material's factor times
 // a texel of its layer of `base_colors` (layer 0 is white), and a masked material's
 // fragments below its alpha cutoff are discarded in both passes. Blended materials are drawn
-// by the `*_blend_fs` entries after the opaque ones, blended by alpha over them.
+// by the `*_blend_fs` entries after the opaque ones, blended by alpha over them. Shadow
+// casters without a cutoff draw with `shadow_solid_fs`, the masked ones after them with
+// `shadow_fs`.
 // `cascade_shadow_vs` draws the casters into layer CASCADE of the sun's cascaded shadow map.
 #include "scene/unshadowed.wgsl"
 #include "common/cascades_types.wgsl"
@@ -80,6 +82,11 @@ fn cascade_shadow_vs(
 fn shadow_fs(in: ShadowOut) {
     cut(in.instance, base_color(in.instance, in.uv).a);
 }
+
+// Depth only for casters without a cutoff: no discard, so the depth test runs before any
+// fragment work and nothing is read.
+@fragment
+fn shadow_solid_fs() {}
 
 struct CameraOut {
     @builtin(position) clip: vec4<f32>,

@@ -23,6 +23,12 @@ pub const BASE_COLORS: &str = "base_colors";
 /// The tag of draws that go into the shadow map.
 pub const SHADOW_CASTERS: &str = "shadow_casters";
 
+/// The shadow casters without an alpha cutoff: depth alone, no fragment work.
+pub const SOLID_CASTERS: &str = "solid_casters";
+
+/// The shadow casters with an alpha cutoff, drawn after the solid ones with the texture test.
+pub const MASKED_CASTERS: &str = "masked_casters";
+
 /// The tag of draws the camera pass draws first, writing depth (opaque and masked materials).
 pub const OPAQUE: &str = "opaque";
 
@@ -118,6 +124,8 @@ pub fn bind_meshes(ex: &mut Executor, gpu: &Gpu, set: &MeshSet) -> Result<(), Ex
             instances: d.instance..d.instance + 1,
             tags: [
                 (d.casts_shadows, SHADOW_CASTERS),
+                (d.casts_shadows && !d.masked, SOLID_CASTERS),
+                (d.casts_shadows && d.masked, MASKED_CASTERS),
                 (!d.blended, OPAQUE),
                 (d.blended, BLENDED),
             ]

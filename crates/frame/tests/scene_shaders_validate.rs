@@ -106,6 +106,7 @@ fn rasterised_scene_passes() {
         ("cascade_shadow_vs", v),
         ("shadow_fs", f),
         ("shadow_map_cleared_main", f),
+        ("shadow_solid_fs", f),
         ("shadow_vs", v),
     ]
     .iter()

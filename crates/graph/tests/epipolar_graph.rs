@@ -187,8 +187,9 @@ fn frame_graph_composes_scatter_and_culls_the_unused_reference() {
 fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     let desc = load(&graph("frame.ron")).expect("loads");
     // Counting the unshadowed scene passes, the two unshadowed scattering passes, the sun's
-    // own interpolation and unwarp, the three rasterised scene passes, the two blended ones
-    // and the inscattering criterion's two refine passes (66), the min/max
+    // own interpolation and unwarp, the four rasterised scene passes (the masked casters'
+    // shadow map apart), the two blended ones and the inscattering criterion's two refine
+    // passes (67), the min/max
     // level builds' repeated passes unrolled for levels 2 ..= 13 (31 more than the 17 they
     // replaced), then the froxel grid's 11 (six injections, plain and jittered, each with
     // glass, without and without a shadow map, the reprojection and its history copy, two
@@ -196,15 +197,15 @@ fn subgraph_passes_keep_the_stage_their_own_file_gives_them() {
     // and without a shadow map, and the upsample), their 2 tonemaps and the light colour's mip
     // chain for the froxel grid (levels 1 ..= 13).
     // Then the black radiance the further lights scatter against, and each of the 15
-    // further lights' copies: light_scene.ron's 7 passes, light_scatter.ron's 4 sums and the
-    // four methods' 102 passes, as the first light has them (130 less the frame's own 28).
+    // further lights' copies: light_scene.ron's 8 passes, light_scatter.ron's 4 sums and the
+    // four methods' 102 passes, as the first light has them (131 less the frame's own 29).
     // Then the sky's: its five tables, the sky, its brute force, the two dome images, and
-    // their two tonemaps; and the outdoor light shafts': the sun's eight cascade layers, the
-    // outdoor pass set's 26 (its 12 tree levels unrolled), its brute force and their two
-    // tonemaps.
+    // their two tonemaps; and the outdoor light shafts': the sun's eight cascade layers (solid
+    // and masked casters each), the outdoor pass set's 26 (its 12 tree levels unrolled), its
+    // brute force and their two tonemaps.
     assert_eq!(
         desc.passes.len(),
-        66 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (7 + 4 + 102) + 5 + 4 + 2 + 8 + 26 + 1 + 2
+        67 + 31 + 11 + 7 + 2 + 13 + 1 + 15 * (8 + 4 + 102) + 5 + 4 + 2 + 16 + 26 + 1 + 2
     );
     assert!(desc.passes.iter().all(|p| p.stage.is_some()));
     // Subgraph passes, two levels deep included, keep the stage their own file gives them.

@@ -140,6 +140,9 @@ pub struct InstanceDraw {
     pub casts_shadows: bool,
     /// Alpha blended over the opaque surfaces ([`AlphaMode::Blend`]), after them.
     pub blended: bool,
+    /// Cut where alpha is below a cutoff ([`AlphaMode::Mask`]): its fragments need the
+    /// texture, which solid draws skip.
+    pub masked: bool,
 }
 
 /// Every mesh's vertices and indices in one array each, a draw per instance and the
@@ -227,6 +230,8 @@ impl MeshSet {
             out.indices.extend_from_slice(&mesh.indices);
         }
         let blended = |i: &Instance| self.materials[i.material].alpha_mode == AlphaMode::Blend;
+        let masked =
+            |i: &Instance| matches!(self.materials[i.material].alpha_mode, AlphaMode::Mask(_));
         let order = self
             .instances
             .iter()
@@ -242,6 +247,7 @@ impl MeshSet {
                 instance: i as u32,
                 casts_shadows: instance.casts_shadows && !blend,
                 blended: blend,
+                masked: masked(instance),
             });
             out.instances
                 .push(instance_gpu(instance, &self.materials[instance.material]));

@@ -252,11 +252,14 @@ fn base_colour_textures_are_decoded_with_their_coordinates() {
 #[test]
 fn alpha_modes_and_cutoffs_are_read() {
     let mut doc = good();
+    let opaque = loaded("opaque", &doc).meshes.flatten();
+    assert!(!opaque.draws[0].masked && opaque.draws[0].casts_shadows);
     doc["materials"][0]["alphaMode"] = json!("MASK");
-    assert_eq!(
-        loaded("mask", &doc).meshes.materials[0].alpha_mode,
-        AlphaMode::Mask(0.5)
-    );
+    let masked = loaded("mask", &doc);
+    assert_eq!(masked.meshes.materials[0].alpha_mode, AlphaMode::Mask(0.5));
+    // A masked caster is drawn apart (the solid ones skip the texture test).
+    let flat = masked.meshes.flatten();
+    assert!(flat.draws[0].masked && flat.draws[0].casts_shadows);
     doc["materials"][0]["alphaCutoff"] = json!(0.25);
     assert_eq!(
         loaded("cutoff", &doc).meshes.materials[0].alpha_mode,
@@ -269,7 +272,7 @@ fn alpha_modes_and_cutoffs_are_read() {
     assert_eq!(s.meshes.materials[0].alpha, 0.5);
     // Blended instances go last and cast no shadow.
     let flat = s.meshes.flatten();
-    assert!(flat.draws[0].blended && !flat.draws[0].casts_shadows);
+    assert!(flat.draws[0].blended && !flat.draws[0].casts_shadows && !flat.draws[0].masked);
 }
 
 #[test]
