@@ -68,6 +68,10 @@ fn irradiance_at(p: vec3<f32>) -> array<vec3<f32>, 2> {
 // Colour of the glass tile on the light's whole ray through p (the pane acts as a gobo, as
 // the light-colour texture does).
 fn glass_tint(p: vec3<f32>) -> vec3<f32> {
+    // Without glass nothing below is read (a read per lane in a fragment stage on lavapipe).
+    if surfaces.counts.y == 0u {
+        return vec3(1.0);
+    }
     let reach = 4.0 * camera.clip.y;
     if light.kind.x == LIGHT_DIRECTIONAL {
         return glass_transmittance(p - light.direction.xyz * reach, p + light.direction.xyz * reach);

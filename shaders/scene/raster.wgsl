@@ -31,24 +31,27 @@ struct InstanceData {
 // The cascade a `cascade_shadow_vs` pass draws (its layer of the cascaded map).
 override CASCADE: u32 = 0u;
 
-// Factor x texel; the texture repeats (fract), filtered within one period.
-fn base_color(instance: u32, uv: vec2<f32>) -> vec4<f32> {
-    let data = instances[instance];
-    let texel = textureSampleLevel(base_colors, linear_clamp, fract(uv), i32(data.surface.x), 0.0);
-    return data.base_color * texel;
+// Factor x texel of the texture layer `surface.x`; the texture repeats (fract), filtered
+// within one period.
+fn base_color(factor: vec4<f32>, surface: vec4<f32>, uv: vec2<f32>) -> vec4<f32> {
+    let texel = textureSampleLevel(base_colors, linear_clamp, fract(uv), i32(surface.x), 0.0);
+    return factor * texel;
 }
 
-// A masked material's fragment below its cutoff is no surface.
-fn cut(instance: u32, alpha: f32) {
-    if alpha < instances[instance].surface.y {
+// A masked material's fragment below its cutoff (`surface.y`) is no surface.
+fn cut(surface: vec4<f32>, alpha: f32) {
+    if alpha < surface.y {
         discard;
     }
 }
 
+// The instance's material reaches the fragments as flat inputs, which the vertex stage reads
+// once per vertex (a fragment stage reads storage lane by lane on lavapipe).
 struct ShadowOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) uv: vec2<f32>,
-    @location(1) @interpolate(flat) instance: u32,
+    @location(1) @interpolate(flat) factor: vec4<f32>,
+    @location(2) @interpolate(flat) surface: vec4<f32>,
 }
 
 @vertex
@@ -60,7 +63,8 @@ fn shadow_vs(
     var out: ShadowOut;
     out.clip = light.view_proj * (instances[instance].world * vec4(position, 1.0));
     out.uv = texcoord;
-    out.instance = instance;
+    out.factor = instances[instance].base_color;
+    out.surface = instances[instance].surface;
     return out;
 }
 
@@ -73,14 +77,15 @@ fn cascade_shadow_vs(
     var out: ShadowOut;
     out.clip = cascades.world_to_shadow[CASCADE] * (instances[instance].world * vec4(position, 1.0));
     out.uv = texcoord;
-    out.instance = instance;
+    out.factor = instances[instance].base_color;
+    out.surface = instances[instance].surface;
     return out;
 }
 
 // Depth only (the rasteriser writes it), where the mask keeps the surface.
 @fragment
 fn shadow_fs(in: ShadowOut) {
-    cut(in.instance, base_color(in.instance, in.uv).a);
+    cut(in.surface, base_color(in.factor, in.surface, in.uv).a);
 }
 
 // Depth only for casters without a cutoff: no discard, so the depth test runs before any
@@ -93,7 +98,9 @@ struct CameraOut {
     @location(0) world: vec3<f32>,
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
-    @location(3) @interpolate(flat) instance: u32,
+    @location(3) @interpolate(flat) factor: vec4<f32>,
+    @location(4) @interpolate(flat) surface: vec4<f32>,
+    @location(5) @interpolate(flat) emissive: vec3<f32>,
 }
 
 @vertex
@@ -110,7 +117,9 @@ fn camera_vs(
     out.world = world.xyz;
     out.normal = data.normal_world * normal;
     out.uv = texcoord;
-    out.instance = instance;
+    out.factor = data.base_color;
+    out.surface = data.surface;
+    out.emissive = data.emissive.xyz;
     return out;
 }
 
@@ -120,13 +129,13 @@ fn raster_surface(in: CameraOut) -> Surface {
     let view = in.world - camera.position.xyz;
     let n = normalize(in.normal);
     let facing = select(n, -n, dot(n, view) > 0.0);
-    let color = base_color(in.instance, in.uv);
-    cut(in.instance, color.a);
+    let color = base_color(in.factor, in.surface, in.uv);
+    cut(in.surface, color.a);
     return Surface(true, in.world, facing, color.xyz, in.clip.z);
 }
 
 fn emitted(in: CameraOut) -> vec4<f32> {
-    return vec4(instances[in.instance].emissive.xyz, 0.0);
+    return vec4(in.emissive, 0.0);
 }
 
 @fragment
@@ -141,14 +150,14 @@ fn camera_fs(in: CameraOut) -> Shaded {
 @fragment
 fn camera_blend_fs(in: CameraOut) -> @location(0) vec4<f32> {
     let shaded = shade(raster_surface(in));
-    let alpha = base_color(in.instance, in.uv).a;
+    let alpha = base_color(in.factor, in.surface, in.uv).a;
     return vec4(shaded.color.xyz + emitted(in).xyz, alpha);
 }
 
 @fragment
 fn camera_unshadowed_blend_fs(in: CameraOut) -> @location(0) vec4<f32> {
     let shaded = shade_unshadowed(raster_surface(in));
-    let alpha = base_color(in.instance, in.uv).a;
+    let alpha = base_color(in.factor, in.surface, in.uv).a;
     return vec4(shaded.color.xyz + emitted(in).xyz, alpha);
 }
 

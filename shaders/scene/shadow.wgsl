@@ -5,9 +5,9 @@
 @group(0) @binding(5) var shadow_map: texture_depth_2d;
 @group(0) @binding(6) var shadow_compare: sampler_comparison;
 
-// Shadow-map UV (top-left origin), depth, and w = 1 when in front of the light.
-fn shadow_coords(p: vec3<f32>) -> vec4<f32> {
-    let clip = light.view_proj * vec4(p, 1.0);
+// Shadow-map UV (top-left origin), depth, and w = 1 when in front of the light, of a point's
+// light clip coordinates.
+fn shadow_coords(clip: vec4<f32>) -> vec4<f32> {
     if clip.w <= 0.0 {
         return vec4(0.0, 0.0, 0.0, 0.0);
     }
@@ -35,18 +35,23 @@ fn pcf(s: vec4<f32>, bias: f32) -> f32 {
     return textureSampleCompareLevel(shadow_map, shadow_compare, s.xy, s.z - bias);
 }
 
-// World size of one shadow-map texel at p.
-fn shadow_texel_size(p: vec3<f32>) -> f32 {
+// World size of one shadow-map texel at a point of light clip coordinates `clip`: a
+// perspective light's clip w is the point's depth in the light's view.
+fn shadow_texel_size(clip: vec4<f32>) -> f32 {
+    let texel = 2.0 * light.frustum.x / light.radiance.w;
     if light.kind.x == LIGHT_DIRECTIONAL {
-        return 2.0 * light.frustum.x / light.radiance.w;
+        return texel;
     }
-    let dist = max(-(light.view * vec4(p, 1.0)).z, 1e-4);
-    return 2.0 * dist * light.frustum.x / light.radiance.w;
+    return max(clip.w, 1e-4) * texel;
 }
 
 // Visibility of a surface point with normal n: offset along the normal by 1.5 texels so a
-// surface does not shadow itself, then PCF and the cone.
+// surface does not shadow itself, then PCF and the cone. The light's matrix is read once for
+// both points (the offset is linear in clip space): a fragment stage reads uniform blocks
+// bound as storage lane by lane on lavapipe.
 fn surface_visibility(p: vec3<f32>, n: vec3<f32>) -> f32 {
-    let q = p + n * (1.5 * shadow_texel_size(p));
-    return pcf(shadow_coords(q), 0.0) * in_cone(p);
+    let view_proj = light.view_proj;
+    let clip = view_proj * vec4(p, 1.0);
+    let offset = view_proj * vec4(n * (1.5 * shadow_texel_size(clip)), 0.0);
+    return pcf(shadow_coords(clip + offset), 0.0) * in_cone(p);
 }
