@@ -8,7 +8,8 @@
 //!
 //! Only compute entry points copy: a fragment shader runs once per pixel quad, where copying
 //! every block costs more than the few reads it makes (measured on lavapipe: the ray-cast
-//! camera pass 546 ms copied against 375 ms read in place, at 640x360).
+//! camera pass 546 ms copied against 375 ms read in place, at 640x360); render passes read
+//! uniform buffers through the opaque index instead (`crate::opaque_uniforms`).
 
 use naga::{
     AddressSpace, Block, Expression, Function, GlobalVariable, Handle, Module, Range, Span,

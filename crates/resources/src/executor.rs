@@ -262,6 +262,22 @@ impl Executor {
         self.cache.uniform_binding
     }
 
+    /// The plan's passes whose vertex and fragment stages read their uniform blocks as
+    /// uniform buffers through the opaque index (lavapipe's `storage-copied`; see
+    /// [`UniformBinding::StorageCopied`]), in plan order.
+    pub fn opaque_uniform_passes(&self) -> Vec<&str> {
+        self.plan
+            .passes
+            .iter()
+            .zip(&self.prepared)
+            .filter(|(_, p)| {
+                p.pipeline
+                    .is_some_and(|i| !self.cache.pipelines[i].key.opaque.is_empty())
+            })
+            .map(|(pass, _)| pass.name.as_str())
+            .collect()
+    }
+
     /// Whether `shadow_compare` clamps to a white border (else to the edge).
     pub fn shadow_border(&self) -> bool {
         self.samplers.shadow_border

@@ -58,6 +58,7 @@ mod frames;
 mod geometry;
 pub mod gpu;
 mod image_io;
+mod opaque_uniforms;
 mod pipelines;
 mod pool;
 mod prepare;

@@ -56,6 +56,9 @@ pub struct PipelineKey {
     /// Globals rewritten in the IR: read-only storage widened to read-write
     /// ([`widened_globals`]) and uniform blocks read as storage ([`uniforms_as_storage`]).
     pub widened: Vec<String>,
+    /// Uniform blocks a render pass reads through the opaque index
+    /// ([`crate::opaque_uniforms`]), bound as uniform buffers.
+    pub opaque: Vec<String>,
     /// Entry points.
     pub stages: Stages,
     /// Layout entries per bind group, in group order.

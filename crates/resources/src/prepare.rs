@@ -34,8 +34,12 @@ pub struct PreparedPass {
     pub vertex_slots: Vec<usize>,
 }
 
-/// A wgpu module's identity: shader path, defines (by bits) and widened globals.
-pub(crate) type ModuleKey = (PathBuf, Vec<(String, u64)>, Vec<String>);
+/// A wgpu module's identity: shader path, defines (by bits), widened globals and the blocks
+/// read through the opaque index.
+pub(crate) type ModuleKey = (PathBuf, Vec<(String, u64)>, Vec<String>, Vec<String>);
+
+/// A render pass's opaque-index rewrite: shader path, defines, blocks and entry points.
+type OpaqueKey = (PathBuf, Vec<(String, u64)>, Vec<String>, Vec<String>);
 
 /// Shader modules and pipelines kept across plans.
 #[derive(Debug)]
@@ -50,6 +54,9 @@ pub struct Cache {
     pub pipelines: Vec<BuiltPipeline>,
     /// How uniform blocks are bound ([`UniformBinding::for_adapter`]).
     pub uniform_binding: UniformBinding,
+    /// Render passes' sources with their blocks read through the opaque index, `None` where
+    /// the rewrite does not apply ([`crate::opaque_uniforms`]).
+    opaque_sources: HashMap<OpaqueKey, Option<String>>,
 }
 
 impl Cache {
@@ -77,6 +84,7 @@ impl Cache {
             fullscreen_vs,
             pipelines: Vec::new(),
             uniform_binding,
+            opaque_sources: HashMap::new(),
         }
     }
 }
@@ -202,13 +210,16 @@ fn prepare_pass(
                 })?;
         }
     }
-    if cache.uniform_binding.as_storage() {
+    let opaque = opaque_blocks(cache, &shader, &entries, &bindings, &widened, &limits);
+    if cache.uniform_binding.as_storage() && opaque.is_none() {
         widened.extend(uniforms_as_storage(&mut bindings));
     }
+    let (opaque, opaque_source) = opaque.unzip();
     let key = PipelineKey {
         shader: shader_ref.path.clone(),
         defines: define_bits(&shader_ref.defines),
         widened,
+        opaque: opaque.unwrap_or_default(),
         stages,
         groups: layout_entries(&bindings, &sources),
         colors: color_formats(plan, pass),
@@ -221,7 +232,7 @@ fn prepare_pass(
         vertex,
         raster,
     };
-    let pipeline = pipeline_for(device, cache, &shader, key, pass)?;
+    let pipeline = pipeline_for(device, cache, &shader, key, opaque_source.as_deref(), pass)?;
     Ok(PreparedPass {
         bindings,
         sources,
@@ -328,11 +339,56 @@ fn depth_target(plan: &Plan, pass: &Pass) -> Option<(wgpu::TextureFormat, bool)>
     })
 }
 
+/// A render pass's uniform blocks and its source reading them through the opaque index, on
+/// lavapipe's default binding (`storage-copied`): blocks that fit a uniform binding, of a
+/// pass that widens no storage, whose source allows the rewrite.
+fn opaque_blocks(
+    cache: &mut Cache,
+    shader: &Shader,
+    entries: &[(naga::ShaderStage, &str)],
+    bindings: &[ReflectedBinding],
+    widened: &[String],
+    limits: &wgpu::Limits,
+) -> Option<(Vec<String>, String)> {
+    let render = entries.iter().all(|e| e.0 != naga::ShaderStage::Compute);
+    if cache.uniform_binding != UniformBinding::StorageCopied || !render || !widened.is_empty() {
+        return None;
+    }
+    let mut names = Vec::new();
+    for b in bindings {
+        if let BindingKind::Uniform { size } = b.kind {
+            if size > limits.max_uniform_buffer_binding_size {
+                return None;
+            }
+            names.push(b.name.clone());
+        }
+    }
+    let key = (
+        shader.path.clone(),
+        define_bits(&shader.defines),
+        names.clone(),
+        entries.iter().map(|e| e.1.to_owned()).collect(),
+    );
+    let capabilities = cache.library.capabilities();
+    let source = cache.opaque_sources.entry(key).or_insert_with(|| {
+        crate::opaque_uniforms::opaque_uniform_reads(
+            &shader.composed.text,
+            &shader.module,
+            &shader.info,
+            entries,
+            &names,
+            capabilities,
+        )
+    });
+    Some((names, source.clone()?))
+}
+
 fn pipeline_for(
     device: &wgpu::Device,
     cache: &mut Cache,
     shader: &Arc<Shader>,
     key: PipelineKey,
+    opaque_source: Option<&str>,
     pass: &Pass,
 ) -> Result<usize, Vec<LoadError>> {
     if let Some(i) = cache.pipelines.iter().position(|p| p.key == key) {
@@ -350,10 +406,13 @@ fn pipeline_for(
         shader.path.clone(),
         key.defines.clone(),
         key.widened.clone(),
+        key.opaque.clone(),
     );
     if !cache.modules.contains_key(&module_key) {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let source = if key.widened.is_empty() {
+        let source = if let Some(text) = opaque_source {
+            wgpu::ShaderSource::Wgsl(text.to_owned().into())
+        } else if key.widened.is_empty() {
             wgpu::ShaderSource::Wgsl(shader.composed.text.as_str().into())
         } else {
             wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(widen_module(

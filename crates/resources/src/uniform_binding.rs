@@ -16,8 +16,10 @@ pub enum UniformBinding {
     Uniform,
     /// Read-only storage buffers, read where the WGSL reads them.
     Storage,
-    /// Read-only storage buffers, each copied once into a private variable at the entry
-    /// point, which every later read uses.
+    /// Compute passes: read-only storage buffers, each copied once into a private variable
+    /// at the entry point, which every later read uses. Vertex and fragment stages: uniform
+    /// buffers read through an index lavapipe cannot prove zero (`opaque_uniforms`), else
+    /// storage read in place.
     StorageCopied,
 }
 
@@ -55,7 +57,8 @@ impl UniformBinding {
     /// The default for an adapter: lavapipe (Mesa's Vulkan on llvmpipe) inlines the uniform
     /// values that steer branches and compiles the pipeline again, on every bind in Mesa 22
     /// (and per distinct value set later), keeping each copy; it gets storage buffers copied
-    /// at the entry point. Every other adapter gets uniform buffers.
+    /// at the entry point (and render passes uniform buffers through the opaque index).
+    /// Every other adapter gets uniform buffers.
     pub fn default_for(info: &AdapterInfo) -> UniformBinding {
         if specialises_on_uniforms(info) {
             UniformBinding::StorageCopied

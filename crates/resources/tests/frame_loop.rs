@@ -53,19 +53,31 @@ fn a_host_encoder_holds_its_own_passes_around_the_frame() {
     let stats = ex.finish_frames().unwrap();
     assert_eq!(read_target(&copy_of_target), expected(&staging, &buffer));
     // The pass a uniform steers reads the block's values however it is bound.
-    let mixed = ex.read_f32("mixed").unwrap().data;
     let off =
         |(got, want): (&f32, f64)| (f64::from(*got) - want).abs() > 1e-4 * want.abs().max(1.0);
-    let wrong = mixed
-        .iter()
-        .zip(expected_mixed())
-        .filter(|&p| off(p))
-        .count();
-    assert_eq!(wrong, 0, "{mixed:?}");
+    for name in ["mixed", "mixed_drawn"] {
+        let mixed = ex.read_f32(name).unwrap().data;
+        let wrong = mixed
+            .iter()
+            .zip(expected_mixed())
+            .filter(|&p| off(p))
+            .count();
+        assert_eq!(wrong, 0, "{name}: {mixed:?}");
+    }
     assert_eq!(stats.len(), 1);
     assert_eq!(stats[0].0, frame);
     let names: Vec<&str> = stats[0].1.passes.iter().map(|p| p.name.as_str()).collect();
-    assert_eq!(names, ["build_table", "fill", "combine", "present", "mix"]);
+    assert_eq!(
+        names,
+        [
+            "build_table",
+            "fill",
+            "combine",
+            "present",
+            "mix",
+            "mix_drawn"
+        ]
+    );
     assert!(stats[0].1.timestamps);
     let spans: Vec<_> = stats[0].1.passes.iter().map(|p| p.gpu.unwrap()).collect();
     assert!(spans.iter().all(|s| s.end_ns > s.begin_ns), "{spans:?}");

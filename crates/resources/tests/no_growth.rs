@@ -1,7 +1,8 @@
 //! Hundreds of frames hold memory steady, blocking (`run_frame`) and pipelined
 //! (`submit_frame` + `poll_stats`): after warm-up, the same wgpu objects of every kind stay
 //! alive and resident memory stays within a small margin, with timestamps on, a cached pass,
-//! imports alternating every frame, uniforms changing every tenth and a pass a uniform steers.
+//! imports alternating every frame, uniforms changing every tenth and a compute and a fragment
+//! pass a uniform steers.
 
 mod common;
 

@@ -1,7 +1,9 @@
 //! Every uniform-binding mode reads the same values: a kernel whose loop bound, branch and
 //! array index come from a uniform block (read in the entry point and in a helper) writes the
 //! sums a CPU loop computes, bound as uniforms, as storage and as storage copied at the entry
-//! point, for two value sets in a row (a mode that kept the first values would fail the second).
+//! point, for two value sets in a row (a mode that kept the first values would fail the second);
+//! a fragment stage draws the same sums (in `storage-copied`, reading uniform buffers through
+//! the opaque index).
 
 mod common;
 
@@ -59,6 +61,9 @@ fn every_binding_mode_reads_the_values_the_host_set() {
             .unwrap_or_else(|e| panic!("{mode}: {e}"));
         assert_eq!(ex.uniform_binding(), mode);
         assert_eq!(ex.uniforms_as_storage(), mode != UniformBinding::Uniform);
+        let opaque = mode == UniformBinding::StorageCopied;
+        let expected_opaque: &[&str] = if opaque { &["steered_fragment"] } else { &[] };
+        assert_eq!(ex.opaque_uniform_passes(), expected_opaque, "{mode}");
         for values in [steer(7, false, 2.0), steer(13, true, 0.25)] {
             ex.set_uniform("steer", &values).unwrap();
             ex.run_frame().unwrap();
@@ -68,6 +73,13 @@ fn every_binding_mode_reads_the_values_the_host_set() {
                 got,
                 expected(&values).as_slice(),
                 "{mode}, count {}",
+                values.count
+            );
+            let drawn = ex.read_f32("drawn_sums").unwrap();
+            assert_eq!(
+                drawn.data,
+                expected(&values),
+                "{mode}, fragment, count {}",
                 values.count
             );
         }

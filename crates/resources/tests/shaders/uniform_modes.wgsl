@@ -1,5 +1,6 @@
 // Each of 64 threads sums `count` terms (the loop bound, a branch and an array index all come
-// from the uniform block, read in a helper function as well as in the entry point).
+// from the uniform block, read in a helper function as well as in the entry point); the
+// fragment entry point sums the same for the pixel of its column.
 struct Steer {
     count: u32,
     flip: u32,
@@ -26,4 +27,14 @@ fn main(@builtin(local_invocation_index) thread: u32) {
         sum += term(i, thread);
     }
     sums[thread] = sum * steer.scale;
+}
+
+@fragment
+fn fragment_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let thread = u32(position.x);
+    var sum = 0.0;
+    for (var i = 0u; i < steer.count; i++) {
+        sum += term(i, thread);
+    }
+    return vec4(sum * steer.scale, 0.0, 0.0, 1.0);
 }
