@@ -1,6 +1,6 @@
 //! The graph's refine dispatch covers every segment exactly as the kernel packs them: for
 //! initial steps from 1 to 256, `epipolar.ron` dispatches the workgroups
-//! `EpipolarConfig::refine_groups` counts (segments, 64 / lanes to a group), which the refine
+//! `EpipolarConfig::refine_groups` counts (segments, a thread each, 64 to a group), which the refine
 //! kernel's test runs against the CPU rule. Pure compilation, no GPU.
 
 use epigraph_graph::plan::{Dispatch, PassKind};
@@ -44,7 +44,7 @@ fn refine_groups_follow_the_initial_step() {
             "initial step {initial_step}"
         );
         // Every segment has a workgroup, and no workgroup is wholly idle.
-        let per_group = 64 / config.refine_lanes();
+        let per_group = 64;
         assert!(
             groups[0] * per_group >= config.segments(),
             "step {initial_step}"

@@ -1,9 +1,9 @@
-// Refine sample locations: a workgroup holds segments between two initial samples of a slice
-// (workgroup y = slice), as many as fit its 64 threads at one thread per interval rounded up
-// to a power of two (8 to 64 lanes a segment: 4 segments of the default 16 samples), so few
-// threads idle. Ray-marching samples (initial ones and both sides of every depth break) are
-// set as 1-bit flags in workgroup memory; each sample's interpolation source is the nearest
-// set bit at or below it (firstLeadingBit) and at or above it (firstTrailingBit), packed
+// Refine sample locations: one thread per segment between two initial samples of a slice (64
+// segments to a workgroup, workgroup y = slice). Ray-marching samples (initial ones and both
+// sides of every depth break) are set as 1-bit flags in the thread's own words, with no
+// workgroup memory, atomics or barriers (which lavapipe runs lane by lane); each sample's
+// interpolation source is the nearest set bit at or below it (firstLeadingBit) and the
+// nearest at or above it (the last one met walking down the segment), packed
 // left | right << 16. Initial samples are denser in segments near the epipole. Neighbours
 // break where their camera z differs by more than the threshold times the nearer one (a
 // relative depth, so the same for a scene at any scale) or, with the pass's define
@@ -49,11 +49,6 @@ const REFINE_THREADS: u32 = 64u;
 // Segments hold up to 256 intervals, so 257 flags.
 const MAX_STEP: u32 = 256u;
 const FLAG_WORDS: u32 = 9u;
-// Fewest lanes a segment gets, so at most 8 segments share a workgroup.
-const MIN_LANES: u32 = 8u;
-const MAX_SEGMENTS: u32 = REFINE_THREADS / MIN_LANES;
-
-var<workgroup> marched: array<atomic<u32>, FLAG_WORDS * MAX_SEGMENTS>;
 
 #if INSCATTER_CRITERION
 // The unshadowed inscattering along sample `texel`'s view ray.
@@ -92,98 +87,69 @@ fn breaks(texel: vec2<u32>) -> bool {
 #endif
 }
 
-// Lanes per segment of `step` intervals: the power of two at or above it, within 8..64 (the
-// graph's dispatch divides the segments by 64 over the same count).
-fn segment_lanes(step: u32) -> u32 {
-    var lanes = MIN_LANES;
-    while lanes < step && lanes < REFINE_THREADS {
-        lanes *= 2u;
-    }
-    return lanes;
-}
-
-fn set_flag(base: u32, k: u32) {
-    atomicOr(&marched[base + k / 32u], 1u << (k % 32u));
-}
-
-// Nearest flag at or below k in the segment's words from `base` (flag 0 is always set).
-fn flag_at_or_below(base: u32, k: u32) -> u32 {
+// Nearest flag at or below k (flag 0 is always set).
+fn flag_at_or_below(flags: ptr<function, array<u32, FLAG_WORDS>>, k: u32) -> u32 {
     var word = k / 32u;
-    var bits = atomicLoad(&marched[base + word]) & (0xFFFFFFFFu >> (31u - k % 32u));
+    var bits = (*flags)[word] & (0xFFFFFFFFu >> (31u - k % 32u));
     while bits == 0u && word > 0u {
         word -= 1u;
-        bits = atomicLoad(&marched[base + word]);
+        bits = (*flags)[word];
     }
     return word * 32u + firstLeadingBit(bits);
 }
 
-// Nearest flag at or above k (the segment's last flag is always set).
-fn flag_at_or_above(base: u32, k: u32) -> u32 {
-    var word = k / 32u;
-    var bits = atomicLoad(&marched[base + word]) & (0xFFFFFFFFu << (k % 32u));
-    while bits == 0u && word + 1u < FLAG_WORDS {
-        word += 1u;
-        bits = atomicLoad(&marched[base + word]);
-    }
-    return word * 32u + firstTrailingBit(bits);
+fn is_set(flags: ptr<function, array<u32, FLAG_WORDS>>, k: u32) -> bool {
+    return ((*flags)[k / 32u] & (1u << (k % 32u))) != 0u;
+}
+
+fn set_flag(flags: ptr<function, array<u32, FLAG_WORDS>>, k: u32) {
+    (*flags)[k / 32u] |= 1u << (k % 32u);
 }
 
 @compute @workgroup_size(REFINE_THREADS)
-fn refine_main(
-    @builtin(workgroup_id) group: vec3<u32>,
-    @builtin(local_invocation_index) thread: u32,
-) {
+fn refine_main(@builtin(global_invocation_id) id: vec3<u32>) {
     let samples = epipolar.counts.y;
     let step = clamp(epipolar.counts.z, 1u, MAX_STEP);
     let density = max(epipolar.counts.w, 1u);
-    let lanes = segment_lanes(step);
-    let lane = thread % lanes;
-    let segment = group.x * (REFINE_THREADS / lanes) + thread / lanes;
-    let base = (thread / lanes) * FLAG_WORDS;
-    let slice = group.y;
+    let segment = id.x;
+    let slice = id.y;
     let first = segment * step;
-    // Threads past the last segment idle but still meet the barriers.
-    let in_range = first < samples - 1u && slice < epipolar.counts.x;
+    if first >= samples - 1u || slice >= epipolar.counts.x {
+        return;
+    }
     let last = min(first + step, samples - 1u);
-    let len = select(0u, last - first, in_range);
+    let len = last - first;
 
-    for (var w = thread; w < FLAG_WORDS * MAX_SEGMENTS; w += REFINE_THREADS) {
-        atomicStore(&marched[w], 0u);
+    var local_step = step;
+    let epipole = light_screen_position(light_clip());
+    let on_screen = light_on_screen(epipole, screen_border());
+    // Near the epipole, on screen or just off it, the inscattering climbs steeply.
+    let p = textureLoad(coordinates, vec2(first, slice), 0).xy;
+    let near = p.x > -2.0 && length((p - epipole) * pixels_per_ndc()) < f32(density * step);
+    if (on_screen && segment < density) || near {
+        local_step = max(step / density, 1u);
     }
-    workgroupBarrier();
-
-    if in_range {
-        var local_step = step;
-        let epipole = light_screen_position(light_clip());
-        let on_screen = light_on_screen(epipole, screen_border());
-        // Near the epipole, on screen or just off it, the inscattering climbs steeply.
-        let p = textureLoad(coordinates, vec2(first, slice), 0).xy;
-        let near = p.x > -2.0 && length((p - epipole) * pixels_per_ndc()) < f32(density * step);
-        if (on_screen && segment < density) || near {
-            local_step = max(step / density, 1u);
+    var flags: array<u32, FLAG_WORDS>;
+    for (var k = 0u; k <= len; k++) {
+        if k % local_step == 0u || k == len {
+            set_flag(&flags, k);
         }
-        for (var k = lane; k <= len; k += lanes) {
-            if k % local_step == 0u || k == len {
-                set_flag(base, k);
-            }
-            if k < len {
-                if breaks(vec2(first + k, slice)) {
-                    set_flag(base, k);
-                    set_flag(base, k + 1u);
-                }
-            }
+        if k < len && breaks(vec2(first + k, slice)) {
+            set_flag(&flags, k);
+            set_flag(&flags, k + 1u);
         }
     }
-    workgroupBarrier();
 
     // Each segment writes its samples [first, last); the final segment also writes the last.
-    if in_range {
-        for (var k = lane; k <= len; k += lanes) {
-            if k < len || last == samples - 1u {
-                let left = first + flag_at_or_below(base, k);
-                let right = first + flag_at_or_above(base, k);
-                textureStore(interpolation_source, vec2(first + k, slice), vec4(left | (right << 16u)));
-            }
+    var right = len;
+    for (var j = 0u; j <= len; j++) {
+        let k = len - j;
+        if is_set(&flags, k) {
+            right = k;
+        }
+        if k < len || last == samples - 1u {
+            let left = first + flag_at_or_below(&flags, k);
+            textureStore(interpolation_source, vec2(first + k, slice), vec4(left | ((first + right) << 16u)));
         }
     }
 }

@@ -79,15 +79,9 @@ impl EpipolarConfig {
         (self.samples - 1).div_ceil(self.initial_step)
     }
 
-    /// Threads of a refine workgroup that one segment takes: its interval count rounded up to
-    /// a power of two, within 8..=64 (the kernel's `segment_lanes`).
-    pub fn refine_lanes(&self) -> u32 {
-        self.initial_step.next_power_of_two().clamp(8, 64)
-    }
-
-    /// Refine workgroups per slice: the segments, 64 / [`Self::refine_lanes`] to a group.
+    /// Refine workgroups per slice: the segments, a thread each, 64 to a group.
     pub fn refine_groups(&self) -> u32 {
-        self.segments().div_ceil(64 / self.refine_lanes())
+        self.segments().div_ceil(64)
     }
 }
 
