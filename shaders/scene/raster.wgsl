@@ -60,11 +60,12 @@ fn shadow_vs(
     @location(2) texcoord: vec2<f32>,
     @builtin(instance_index) instance: u32,
 ) -> ShadowOut {
+    let data = instances[instance];
     var out: ShadowOut;
-    out.clip = light.view_proj * (instances[instance].world * vec4(position, 1.0));
+    out.clip = light.view_proj * (data.world * vec4(position, 1.0));
     out.uv = texcoord;
-    out.factor = instances[instance].base_color;
-    out.surface = instances[instance].surface;
+    out.factor = data.base_color;
+    out.surface = data.surface;
     return out;
 }
 
@@ -74,11 +75,12 @@ fn cascade_shadow_vs(
     @location(2) texcoord: vec2<f32>,
     @builtin(instance_index) instance: u32,
 ) -> ShadowOut {
+    let data = instances[instance];
     var out: ShadowOut;
-    out.clip = cascades.world_to_shadow[CASCADE] * (instances[instance].world * vec4(position, 1.0));
+    out.clip = cascades.world_to_shadow[CASCADE] * (data.world * vec4(position, 1.0));
     out.uv = texcoord;
-    out.factor = instances[instance].base_color;
-    out.surface = instances[instance].surface;
+    out.factor = data.base_color;
+    out.surface = data.surface;
     return out;
 }
 

@@ -18,7 +18,8 @@ const OPAQUE: &str = "epigraph_opaque_zero";
 /// `names` read through the opaque index, set at the top of the entry points `entries`;
 /// `None` where that cannot be done safely (a function, argument or local of a block's
 /// name, a block without a named type or a 32-bit first word, an entry point of none of
-/// them) or the result does not validate against `capabilities`.
+/// them) or the result does not validate against `capabilities`. The text comes with its
+/// parsed module, which wgpu takes as is (no second parse).
 pub(crate) fn opaque_uniform_reads(
     text: &str,
     module: &Module,
@@ -26,7 +27,7 @@ pub(crate) fn opaque_uniform_reads(
     entries: &[(ShaderStage, &str)],
     names: &[String],
     capabilities: naga::valid::Capabilities,
-) -> Option<String> {
+) -> Option<(String, Module)> {
     if names.is_empty() || text.contains(OPAQUE) || shadowed(module, names) {
         return None;
     }
@@ -44,7 +45,8 @@ pub(crate) fn opaque_uniform_reads(
             first_word(module, var.ty)?,
         ));
     }
-    let mut edits = identifier_edits(text, &blocks)?;
+    let ids = identifiers(text);
+    let mut edits = identifier_edits(text, &ids, &blocks)?;
     for &(stage, entry) in entries {
         let index = module
             .entry_points
@@ -57,7 +59,7 @@ pub(crate) fn opaque_uniform_reads(
         };
         let v = format!("bitcast<u32>({name}[0]{word})");
         let set = format!("\n    {OPAQUE} = u32((({v} * {v}) & 3u) == 2u);");
-        edits.push((body_start(text, entry)?, 0, set));
+        edits.push((body_start(text, &ids, entry)?, 0, set));
     }
     edits.sort_by_key(|e| e.0);
     let mut out = String::with_capacity(text.len() + 256);
@@ -73,7 +75,7 @@ pub(crate) fn opaque_uniform_reads(
     naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
         .validate(&parsed)
         .ok()?;
-    Some(out)
+    Some((out, parsed))
 }
 
 /// Whether a function, argument, local or named expression bears a block's name (the text
@@ -123,9 +125,13 @@ type Block<'a> = (naga::Handle<naga::GlobalVariable>, &'a str, String, String);
 
 /// Edits (start, length replaced, text inserted) that declare each block as a one-element
 /// array and index every read of it; `None` where a block's name is called as a function.
-fn identifier_edits(text: &str, blocks: &[Block]) -> Option<Vec<(usize, usize, String)>> {
+fn identifier_edits(
+    text: &str,
+    ids: &[(usize, usize)],
+    blocks: &[Block],
+) -> Option<Vec<(usize, usize, String)>> {
     let mut edits = Vec::new();
-    for (start, end) in identifiers(text) {
+    for &(start, end) in ids {
         let word = &text[start..end];
         let Some((_, _, type_name, _)) = blocks.iter().find(|b| b.1 == word) else {
             continue;
@@ -198,9 +204,9 @@ fn identifiers(text: &str) -> Vec<(usize, usize)> {
     out
 }
 
-/// Byte just inside the opening brace of function `name`'s body.
-fn body_start(text: &str, name: &str) -> Option<usize> {
-    let ids = identifiers(text);
+/// Byte just inside the opening brace of function `name`'s body (`ids`: the identifiers of
+/// `text`).
+fn body_start(text: &str, ids: &[(usize, usize)], name: &str) -> Option<usize> {
     let at = ids
         .windows(2)
         .find(|w| &text[w[0].0..w[0].1] == "fn" && &text[w[1].0..w[1].1] == name)?[1]
@@ -255,6 +261,7 @@ fn main(@builtin(position) p: vec4<f32>) -> @location(0) vec4<f32> {
             &["steer".to_owned()],
             naga::valid::Capabilities::all(),
         )
+        .map(|(text, _)| text)
     }
 
     #[test]

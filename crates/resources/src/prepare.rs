@@ -54,9 +54,9 @@ pub struct Cache {
     pub pipelines: Vec<BuiltPipeline>,
     /// How uniform blocks are bound ([`UniformBinding::for_adapter`]).
     pub uniform_binding: UniformBinding,
-    /// Render passes' sources with their blocks read through the opaque index, `None` where
+    /// Render passes' modules with their blocks read through the opaque index, `None` where
     /// the rewrite does not apply ([`crate::opaque_uniforms`]).
-    opaque_sources: HashMap<OpaqueKey, Option<String>>,
+    opaque_modules: HashMap<OpaqueKey, Option<Arc<naga::Module>>>,
 }
 
 impl Cache {
@@ -84,7 +84,7 @@ impl Cache {
             fullscreen_vs,
             pipelines: Vec::new(),
             uniform_binding,
-            opaque_sources: HashMap::new(),
+            opaque_modules: HashMap::new(),
         }
     }
 }
@@ -214,7 +214,7 @@ fn prepare_pass(
     if cache.uniform_binding.as_storage() && opaque.is_none() {
         widened.extend(uniforms_as_storage(&mut bindings));
     }
-    let (opaque, opaque_source) = opaque.unzip();
+    let (opaque, opaque_module) = opaque.unzip();
     let key = PipelineKey {
         shader: shader_ref.path.clone(),
         defines: define_bits(&shader_ref.defines),
@@ -232,7 +232,7 @@ fn prepare_pass(
         vertex,
         raster,
     };
-    let pipeline = pipeline_for(device, cache, &shader, key, opaque_source.as_deref(), pass)?;
+    let pipeline = pipeline_for(device, cache, &shader, key, opaque_module.as_deref(), pass)?;
     Ok(PreparedPass {
         bindings,
         sources,
@@ -339,7 +339,7 @@ fn depth_target(plan: &Plan, pass: &Pass) -> Option<(wgpu::TextureFormat, bool)>
     })
 }
 
-/// A render pass's uniform blocks and its source reading them through the opaque index, on
+/// A render pass's uniform blocks and its module reading them through the opaque index, on
 /// lavapipe's default binding (`storage-copied`): blocks that fit a uniform binding, of a
 /// pass that widens no storage, whose source allows the rewrite.
 fn opaque_blocks(
@@ -349,7 +349,7 @@ fn opaque_blocks(
     bindings: &[ReflectedBinding],
     widened: &[String],
     limits: &wgpu::Limits,
-) -> Option<(Vec<String>, String)> {
+) -> Option<(Vec<String>, Arc<naga::Module>)> {
     let render = entries.iter().all(|e| e.0 != naga::ShaderStage::Compute);
     if cache.uniform_binding != UniformBinding::StorageCopied || !render || !widened.is_empty() {
         return None;
@@ -370,7 +370,7 @@ fn opaque_blocks(
         entries.iter().map(|e| e.1.to_owned()).collect(),
     );
     let capabilities = cache.library.capabilities();
-    let source = cache.opaque_sources.entry(key).or_insert_with(|| {
+    let module = cache.opaque_modules.entry(key).or_insert_with(|| {
         crate::opaque_uniforms::opaque_uniform_reads(
             &shader.composed.text,
             &shader.module,
@@ -379,8 +379,9 @@ fn opaque_blocks(
             &names,
             capabilities,
         )
+        .map(|(_, module)| Arc::new(module))
     });
-    Some((names, source.clone()?))
+    Some((names, module.clone()?))
 }
 
 fn pipeline_for(
@@ -388,7 +389,7 @@ fn pipeline_for(
     cache: &mut Cache,
     shader: &Arc<Shader>,
     key: PipelineKey,
-    opaque_source: Option<&str>,
+    opaque_module: Option<&naga::Module>,
     pass: &Pass,
 ) -> Result<usize, Vec<LoadError>> {
     if let Some(i) = cache.pipelines.iter().position(|p| p.key == key) {
@@ -410,8 +411,8 @@ fn pipeline_for(
     );
     if !cache.modules.contains_key(&module_key) {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let source = if let Some(text) = opaque_source {
-            wgpu::ShaderSource::Wgsl(text.to_owned().into())
+        let source = if let Some(module) = opaque_module {
+            wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(module.clone()))
         } else if key.widened.is_empty() {
             wgpu::ShaderSource::Wgsl(shader.composed.text.as_str().into())
         } else {

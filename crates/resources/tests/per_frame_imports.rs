@@ -38,10 +38,10 @@ fn alternating_imports_rebind_only_their_passes_and_stop_creating_bind_groups() 
         }
         created.push(ex.bind_groups_created());
     }
-    // One group per pass: build_table, fill and mix once, present once per target (2),
-    // combine once per (input, buffer) pair (4), all seen by frame 5.
-    assert_eq!(&created[..6], [5, 7, 7, 7, 8, 9]);
-    assert!(created[6..].iter().all(|&c| c == 9), "{created:?}");
+    // One group per pass: build_table, fill, mix and mix_drawn once, present once per target
+    // (2), combine once per (input, buffer) pair (4), all seen by frame 5.
+    assert_eq!(&created[..6], [6, 8, 8, 8, 9, 10]);
+    assert!(created[6..].iter().all(|&c| c == 10), "{created:?}");
     assert!(ex.skipped(0), "the table was built once");
 }
 
@@ -57,11 +57,11 @@ fn importing_the_same_resources_again_creates_nothing() {
         ex.import_texture("target", target.clone()).unwrap();
         ex.run_frame().unwrap();
     }
-    assert_eq!(ex.bind_groups_created(), 5);
+    assert_eq!(ex.bind_groups_created(), 6);
     assert_eq!(read_target(&target), expected(&input, &buffer));
     // A rebuild binds every pass again.
     let plan = ex.plan().clone();
     ex.rebuild(&plan).unwrap();
     ex.run_frame().unwrap();
-    assert_eq!(ex.bind_groups_created(), 10);
+    assert_eq!(ex.bind_groups_created(), 12);
 }
